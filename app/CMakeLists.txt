@@ -1,0 +1,8 @@
+# The executables: shr-studio (viewer, or headless --render-to) and shr (command line).
+add_executable(shr-studio shr_studio_main.cpp)
+target_link_libraries(shr-studio PRIVATE shr_ui shr_core CLI11::CLI11)
+target_compile_options(shr-studio PRIVATE -Wall -Wextra)
+
+add_executable(shr shr_main.cpp)
+target_link_libraries(shr PRIVATE shr_core CLI11::CLI11)
+target_compile_options(shr PRIVATE -Wall -Wextra)

@@ -1,0 +1,25 @@
+# shr_core: the SHR engine. No OpenGL, no ImGui, no windowing.
+add_library(shr_core
+  src/bfm2009_loader.cpp
+  src/bfm2017_loader.cpp
+  src/contour.cpp
+  src/face_model.cpp
+  src/face_model_io.cpp
+  src/landmark_layout.cpp
+  src/landmark_sidecar.cpp
+  src/landmark_table.cpp
+  src/mediapipe_face.cpp
+  src/mesh_loader.cpp
+  src/projected_model.cpp
+  src/rendered_sample.cpp
+  src/software_renderer.cpp
+  src/weak_perspective.cpp
+)
+target_include_directories(shr_core PUBLIC include PRIVATE src ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(shr_core PRIVATE
+  SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_options(shr_core PRIVATE -Wall -Wextra)
+target_link_libraries(shr_core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO
+          ${TORCH_LIBRARIES})

@@ -1,0 +1,22 @@
+# shr_ui: draws what core computed (OpenGL 3.3 core, ImGui), in a GLFW window or headless
+# through EGL.
+include(EmbedShaders)
+shr_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
+                  ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.h)
+
+add_library(shr_ui
+  src/egl_context.cpp
+  src/frame.cpp
+  src/headless.cpp
+  src/imgui_setup.cpp
+  src/overlay_renderer.cpp
+  src/panels.cpp
+  src/scene.cpp
+  src/window.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
+)
+target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_options(shr_ui PRIVATE -Wall -Wextra)
+target_link_libraries(shr_ui
+  PUBLIC shr_core
+  PRIVATE PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})

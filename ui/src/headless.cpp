@@ -1,0 +1,78 @@
+#include "shr/ui/headless.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <opencv2/imgproc.hpp>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "shr/ui/egl_context.h"
+#include "shr/ui/frame.h"
+#include "shr/ui/gl.h"
+#include "shr/ui/imgui_setup.h"
+
+namespace shr::ui {
+
+namespace {
+
+// An RGBA8 framebuffer object of the given size, bound while it lives.
+class OffscreenTarget {
+ public:
+  OffscreenTarget(int width, int height) {
+    glGenFramebuffers(1, &fbo_);
+    glGenRenderbuffers(1, &color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("headless OpenGL: a " + std::to_string(width) + "x" +
+                               std::to_string(height) + " framebuffer is not supported");
+    }
+  }
+  ~OffscreenTarget() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteRenderbuffers(1, &color_);
+    glDeleteFramebuffers(1, &fbo_);
+  }
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+ private:
+  GLuint fbo_ = 0, color_ = 0;
+};
+
+constexpr int kMaxSide = 8192;
+
+}  // namespace
+
+cv::Mat render_headless(const Scene& scene, ViewState view, int width, int height) {
+  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide) {
+    throw std::runtime_error("render size must be between 1 and " + std::to_string(kMaxSide) +
+                             " pixels a side, not " + std::to_string(width) + "x" +
+                             std::to_string(height));
+  }
+  EglContext context;
+  OffscreenTarget target(width, height);
+  ImGuiSession imgui;
+  ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  OverlayRenderer renderer;
+  renderer.upload(scene);
+  // ImGui lays a window out from the previous frame's sizes: the second frame is the one a
+  // window settled into, as a person would see it.
+  for (int frame = 0; frame < 2; ++frame) render_frame(renderer, scene, view, width, height);
+  glFinish();
+
+  cv::Mat rgba(height, width, CV_8UC4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  cv::Mat rgb;
+  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+  cv::flip(rgb, rgb, 0);  // GL's first row is the bottom one
+  return rgb;
+}
+
+}  // namespace shr::ui

@@ -1,0 +1,141 @@
+#include "shr/ui/window.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "shr/ui/frame.h"
+#include "shr/ui/gl.h"
+#include "shr/ui/imgui_setup.h"
+#include "shr/ui/overlay_renderer.h"
+
+namespace shr::ui {
+
+namespace {
+
+std::string glfw_error;
+
+void on_glfw_error(int, const char* description) { glfw_error = description; }
+
+// GLFW's library state and one window, released in order.
+class GlfwWindow {
+ public:
+  GlfwWindow(int width, int height) {
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit()) {
+      throw std::runtime_error("cannot open a window (" + glfw_error +
+                               "); with no display, use --render-to FILE.png");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window_ = glfwCreateWindow(width, height, "SHR Studio", nullptr, nullptr);
+    if (!window_) {
+      glfwTerminate();
+      throw std::runtime_error("cannot create an OpenGL 3.3 core window (" + glfw_error + ")");
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+  }
+  ~GlfwWindow() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  GlfwWindow(const GlfwWindow&) = delete;
+  GlfwWindow& operator=(const GlfwWindow&) = delete;
+  GLFWwindow* get() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+void reset_camera(ViewState& view) {
+  view.zoom = 1.0f;
+  view.pan = Eigen::Vector2f::Zero();
+}
+
+// Keys the panel does not take: layer toggles and the camera.
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+  if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+  auto& view = *static_cast<ViewState*>(glfwGetWindowUserPointer(window));
+  switch (key) {
+    case GLFW_KEY_TAB: view.show_panels = !view.show_panels; break;
+    case GLFW_KEY_I: view.show_image = !view.show_image; break;
+    case GLFW_KEY_M: view.show_mesh = !view.show_mesh; break;
+    case GLFW_KEY_F: view.show_fps = !view.show_fps; break;
+    case GLFW_KEY_N: view.show_nfps = !view.show_nfps; break;
+    case GLFW_KEY_R: reset_camera(view); break;
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    default: break;
+  }
+}
+
+// Wheel zooms about the cursor; a left drag pans. Only where the panel is not.
+void handle_mouse(ViewState& view, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse) return;
+  if (io.MouseWheel != 0.0f) {
+    const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
+    const Eigen::Matrix3f before = image_to_framebuffer(image, view, fb_w, fb_h);
+    const Eigen::Vector2f under = before.topLeftCorner<2, 2>().inverse() *
+                                  (cursor - before.topRightCorner<2, 1>());
+    view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
+    const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
+    view.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    view.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
+  }
+}
+
+}  // namespace
+
+void run_window(Scene scene, ViewState view, const SceneBuilder& rebuild, int width,
+                int height) {
+  GlfwWindow window(width, height);
+  glfwSetWindowUserPointer(window.get(), &view);
+  glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
+  ImGuiSession imgui;
+  ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
+  {
+    OverlayRenderer renderer;
+    renderer.upload(scene);
+    while (!glfwWindowShouldClose(window.get())) {
+      glfwPollEvents();
+      int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+      glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
+      glfwGetWindowSize(window.get(), &win_w, &win_h);
+      if (fb_w == 0 || fb_h == 0) {  // minimised
+        glfwWaitEvents();
+        continue;
+      }
+      ImGui_ImplGlfw_NewFrame();
+      handle_mouse(view, scene.image.size(), fb_w, fb_h,
+                   static_cast<float>(fb_w) / std::max(win_w, 1));
+      render_frame(renderer, scene, view, fb_w, fb_h);
+      glfwSwapBuffers(window.get());
+      if (view.pose_edited) {
+        view.pose_edited = false;
+        try {
+          scene = rebuild(view.requested_pose);
+          renderer.upload(scene);
+          view.error.clear();
+        } catch (const std::exception& e) {
+          view.error = e.what();
+        }
+      }
+    }
+  }
+  ImGui_ImplGlfw_Shutdown();
+}
+
+}  // namespace shr::ui

@@ -21,5 +21,6 @@ target_compile_definitions(shr_core PRIVATE
 target_compile_options(shr_core PRIVATE -Wall -Wextra)
 target_link_libraries(shr_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO
-          ${TORCH_LIBRARIES})
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
+# libtorch is found at configure time (cmake/ShrDependencies.cmake) and linked by the first
+# translation unit that uses tensors: linking it unused costs every process ~0.7 s to start.

@@ -87,6 +87,7 @@ class H5Reader {
     if (H5Tis_variable_str(type.id) > 0) {
       Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
       H5Tset_size(mem.id, H5T_VARIABLE);
+      H5Tset_cset(mem.id, H5Tget_cset(type.id));  // h5py writes UTF-8; HDF5 won't convert
       char* text = nullptr;
       if (H5Aread(attr.id, mem.id, &text) < 0 || !text) return {};
       std::string s(text);

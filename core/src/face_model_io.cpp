@@ -1,6 +1,7 @@
 #include "shr/face_model_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
@@ -35,13 +36,19 @@ void finish_model(FaceModel& model, const std::string& landmarks, bool apply_uni
   }
 }
 
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
 }  // namespace detail
 
 FaceModel load_face_model(const std::string& path, const std::string& landmarks) {
   if (path.empty() || path == "default") return load_default_face();
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  const std::string ext = detail::lowercase_extension(path);
   if (ext == ".h5" || ext == ".hdf5") return load_bfm2017(path, landmarks);
   if (ext == ".mat") return load_bfm2009(path, landmarks);
   return load_mesh(path, landmarks);

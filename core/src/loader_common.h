@@ -12,4 +12,7 @@ namespace shr::detail {
 // the model. Throws std::runtime_error naming the file.
 void finish_model(FaceModel& model, const std::string& landmarks, bool apply_units);
 
+// ".h5" for "Face.H5": loaders dispatch on the extension, whatever its case.
+std::string lowercase_extension(const std::string& path);
+
 }  // namespace shr::detail

@@ -1,0 +1,124 @@
+// The viewer's frame rendered headlessly through EGL: golden images, and the overlay drawn
+// where core put the landmarks.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "shr/ui/headless.h"
+#include "shr/ui/overlay_renderer.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A golden comparison: a pixel differs when any channel is off by more than kChannelLimit;
+// at most kPixelBudget of the pixels may differ (drivers differ slightly in rasterisation).
+constexpr int kChannelLimit = 32;
+constexpr double kPixelBudget = 0.005;
+
+cv::Mat to_bgr(const cv::Mat& rgb) {
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+// Compares `rgb` with tests/golden/NAME.png. SHR_UPDATE_GOLDEN=1 rewrites the reference
+// instead. On a mismatch the new image and a diff (differing pixels in red) are written to
+// the test output folder.
+void expect_matches_golden(const cv::Mat& rgb, const std::string& name) {
+  const fs::path golden = fs::path(SHR_TEST_GOLDEN_DIR) / (name + ".png");
+  if (const char* update = std::getenv("SHR_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+    ASSERT_TRUE(cv::imwrite(golden.string(), to_bgr(rgb)));
+    GTEST_SKIP() << "rewrote " << golden;
+  }
+  const cv::Mat expected = cv::imread(golden.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(expected.empty()) << golden << " is missing (SHR_UPDATE_GOLDEN=1 writes it)";
+  const cv::Mat actual = to_bgr(rgb);
+  ASSERT_EQ(actual.size(), expected.size());
+  cv::Mat diff;
+  cv::absdiff(actual, expected, diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  cv::Mat worst = cv::max(channels[0], cv::max(channels[1], channels[2]));
+  const cv::Mat differing = worst > kChannelLimit;
+  const int count = cv::countNonZero(differing);
+  const double fraction = static_cast<double>(count) / static_cast<double>(worst.total());
+  if (fraction > kPixelBudget) {
+    const fs::path out = fs::path(SHR_TEST_OUTPUT_DIR);
+    cv::imwrite((out / (name + ".actual.png")).string(), actual);
+    cv::Mat marked = expected / 3;
+    marked.setTo(cv::Scalar(0, 0, 255), differing);
+    cv::imwrite((out / (name + ".diff.png")).string(), marked);
+  }
+  EXPECT_LE(fraction, kPixelBudget) << count << " pixels differ from " << golden
+                                    << "; see " << name << ".actual.png and " << name
+                                    << ".diff.png in " << SHR_TEST_OUTPUT_DIR;
+}
+
+class HeadlessRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = test::default_model();
+    if (!model_) GTEST_SKIP() << "the default model (npm package) is not available here";
+    scene_ = ui::make_scene(*model_, SamplePose{});
+  }
+  std::optional<FaceModel> model_;
+  ui::Scene scene_;
+};
+
+TEST_F(HeadlessRender, DefaultViewWithPanelsMatchesGolden) {
+  expect_matches_golden(ui::render_headless(scene_, ui::ViewState{}, 960, 540), "default_view");
+}
+
+TEST_F(HeadlessRender, DefaultViewWithoutPanelsMatchesGolden) {
+  ui::ViewState view;
+  view.show_panels = false;
+  expect_matches_golden(ui::render_headless(scene_, view, 640, 480), "default_view_no_panels");
+}
+
+TEST_F(HeadlessRender, MarkersAreDrawnWhereCoreProjectedTheLandmarks) {
+  ui::ViewState view;
+  view.show_panels = false;
+  view.show_mesh = false;
+  const int w = 800, h = 600;
+  const cv::Mat frame = ui::render_headless(scene_, view, w, h);
+  const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene_.image.size(), view, w, h);
+  int checked = 0;
+  for (int i = 0; i < kNumFPs; ++i) {
+    if (scene_.projected.fp_self_occluded[i]) continue;  // rings are hollow
+    const Eigen::Vector3f p = to_fb * scene_.projected.fps.col(i).homogeneous();
+    const cv::Vec3b c = frame.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
+                                            static_cast<int>(std::lround(p.x())));
+    EXPECT_NEAR(c[0], 255 * ui::kFpColor[0], 3) << fp_layout()[i].name;
+    EXPECT_NEAR(c[1], 255 * ui::kFpColor[1], 3) << fp_layout()[i].name;
+    EXPECT_NEAR(c[2], 255 * ui::kFpColor[2], 3) << fp_layout()[i].name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+TEST_F(HeadlessRender, HidingLayersLeavesOnlyTheBackground) {
+  ui::ViewState view;
+  view.show_panels = view.show_image = view.show_mesh = view.show_fps = view.show_nfps = false;
+  const cv::Mat frame = ui::render_headless(scene_, view, 64, 48);
+  cv::Mat grey;
+  cv::cvtColor(frame, grey, cv::COLOR_RGB2GRAY);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  EXPECT_LE(hi - lo, 0.0) << "a hidden layer was drawn";
+}
+
+TEST_F(HeadlessRender, RejectsImpossibleSizes) {
+  EXPECT_THROW(ui::render_headless(scene_, ui::ViewState{}, 0, 100), std::runtime_error);
+  EXPECT_THROW(ui::render_headless(scene_, ui::ViewState{}, 100, 100000), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace shr

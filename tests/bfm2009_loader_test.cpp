@@ -48,15 +48,6 @@ void write_bfm2009(const std::string& path, const Layout& layout) {
   Mat_Close(mat);
 }
 
-std::string error_of(const std::string& path) {
-  try {
-    load_face_model(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(loaded)";
-}
-
 TEST(Bfm2009Loader, RoundTripsAFileWrittenInItsLayout) {
   const auto dir = test::scratch_dir();
   const std::string path = (dir / "01_MorphableModel.mat").string();
@@ -82,22 +73,22 @@ TEST(Bfm2009Loader, BadFilesNameTheFileAndTheField) {
   test::write_text(dir / "landmarks.json", test::sidecar_json());
   const std::string no_tl = (dir / "no_tl.mat").string();
   write_bfm2009(no_tl, {false});
-  EXPECT_EQ(error_of(no_tl), no_tl + ": missing variable 'tl'");
+  EXPECT_EQ(test::load_error(no_tl), no_tl + ": missing variable 'tl'");
 
   const std::string zero = (dir / "zero.mat").string();
   write_bfm2009(zero, {true, true});
-  EXPECT_NE(error_of(zero).find("'tl' holds a vertex index outside [1, 100] (it is 1-based)"),
+  EXPECT_NE(test::load_error(zero).find("'tl' holds a vertex index outside [1, 100] (it is 1-based)"),
             std::string::npos)
-      << error_of(zero);
+      << test::load_error(zero);
 
   const std::string pc = (dir / "pc.mat").string();
   write_bfm2009(pc, {true, false, 3});
-  EXPECT_NE(error_of(pc).find("'shapePC' is 297x2"), std::string::npos) << error_of(pc);
+  EXPECT_NE(test::load_error(pc).find("'shapePC' is 297x2"), std::string::npos) << test::load_error(pc);
 
   const std::string text = (dir / "text.mat").string();
   test::write_text(text, "MATLAB? no");
-  EXPECT_NE(error_of(text).find("text.mat: not a MATLAB .mat file"), std::string::npos)
-      << error_of(text);
+  EXPECT_NE(test::load_error(text).find("text.mat: not a MATLAB .mat file"), std::string::npos)
+      << test::load_error(text);
 }
 
 }  // namespace

@@ -76,15 +76,6 @@ void write_bfm2017(const std::string& path, const Layout& layout) {
   }
 }
 
-std::string error_of(const std::string& path) {
-  try {
-    load_face_model(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(loaded)";
-}
-
 TEST(Bfm2017Loader, RoundTripsAFileWrittenInItsLayout) {
   const auto dir = test::scratch_dir();
   const std::string path = (dir / "model2017.h5").string();
@@ -121,16 +112,16 @@ TEST(Bfm2017Loader, BadFilesNameTheFileAndTheField) {
   test::write_text(dir / "landmarks.json", test::sidecar_json());
   const std::string no_basis = (dir / "no_basis.h5").string();
   write_bfm2017(no_basis, {false, true, true});
-  EXPECT_EQ(error_of(no_basis), no_basis + ": missing dataset 'shape/model/pcaBasis'");
+  EXPECT_EQ(test::load_error(no_basis), no_basis + ": missing dataset 'shape/model/pcaBasis'");
 
   const std::string bad_cells = (dir / "bad_cells.h5").string();
   write_bfm2017(bad_cells, {true, true, true, 17});
-  EXPECT_NE(error_of(bad_cells).find("triangle index is outside [0, 100)"), std::string::npos)
-      << error_of(bad_cells);
+  EXPECT_NE(test::load_error(bad_cells).find("triangle index is outside [0, 100)"), std::string::npos)
+      << test::load_error(bad_cells);
 
   const std::string text = (dir / "text.h5").string();
   test::write_text(text, "this is not HDF5");
-  EXPECT_EQ(error_of(text), text + ": not an HDF5 file");
+  EXPECT_EQ(test::load_error(text), text + ": not an HDF5 file");
 }
 
 TEST(Bfm2017Loader, LoadsTheSharedIctModelUnchanged) {

@@ -21,15 +21,6 @@ std::string grid_obj() {
   return obj;
 }
 
-std::string error_of(const std::string& path, const std::string& landmarks = {}) {
-  try {
-    load_face_model(path, landmarks);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(loaded)";
-}
-
 TEST(MeshLoader, ReadsAnObjWithItsSidecarAndUnits) {
   const auto dir = test::scratch_dir();
   test::write_text(dir / "grid.obj", grid_obj());
@@ -56,32 +47,32 @@ TEST(MeshLoader, BadInputsNameTheFileAndTheProblem) {
   const auto dir = test::scratch_dir();
   const std::string obj = (dir / "grid.obj").string();
   test::write_text(obj, grid_obj());
-  EXPECT_NE(error_of(obj).find("no landmark file"), std::string::npos) << error_of(obj);
+  EXPECT_NE(test::load_error(obj).find("no landmark file"), std::string::npos) << test::load_error(obj);
 
   const std::string bad_json = (dir / "bad.json").string();
   test::write_text(bad_json, "{\"ibug68\": [1, 2,");
-  EXPECT_NE(error_of(obj, bad_json).find("bad.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(test::load_error(obj, bad_json).find("bad.json: not valid JSON"), std::string::npos);
 
   const std::string short_list = (dir / "short.json").string();
   test::write_text(short_list, "{\"ibug68\": [1, 2, 3]}");
-  EXPECT_NE(error_of(obj, short_list).find("'ibug68' has 3 entries, expected 68"),
+  EXPECT_NE(test::load_error(obj, short_list).find("'ibug68' has 3 entries, expected 68"),
             std::string::npos);
 
   const std::string out_of_range = (dir / "range.json").string();
   test::write_text(out_of_range, test::sidecar_json(40));  // ids up to 107 on 100 vertices
-  EXPECT_NE(error_of(obj, out_of_range).find("outside [0, 100)"), std::string::npos)
-      << error_of(obj, out_of_range);
+  EXPECT_NE(test::load_error(obj, out_of_range).find("outside [0, 100)"), std::string::npos)
+      << test::load_error(obj, out_of_range);
 
   const std::string units = (dir / "units.json").string();
   test::write_text(units, test::sidecar_json(0, ", \"units\": \"inch\""));
-  EXPECT_NE(error_of(obj, units).find("'units'"), std::string::npos);
+  EXPECT_NE(test::load_error(obj, units).find("'units'"), std::string::npos);
 
   const std::string garbage = (dir / "garbage.ply").string();
   test::write_text(garbage, "ply\nthis is not a mesh\n");
-  EXPECT_NE(error_of(garbage, units).find("assimp cannot read it"), std::string::npos)
-      << error_of(garbage, units);
+  EXPECT_NE(test::load_error(garbage, units).find("assimp cannot read it"), std::string::npos)
+      << test::load_error(garbage, units);
 
-  EXPECT_NE(error_of((dir / "missing.obj").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(test::load_error((dir / "missing.obj").string()).find("no such file"), std::string::npos);
 }
 
 }  // namespace

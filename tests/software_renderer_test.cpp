@@ -19,12 +19,19 @@ struct TwoSquares {
   }
 };
 
-TEST(SoftwareRenderer, FillsTheProjectedTrianglesOnly) {
+// The squares seen frontally at scale 1, centred in a 100 x 80 image.
+RenderedFace render_squares(const RenderOptions& options,
+                            const std::optional<Eigen::Matrix3Xf>& color = std::nullopt) {
   const TwoSquares s;
-  RenderOptions o;
+  RenderOptions o = options;
   o.size = {100, 80};
   const auto pose = WeakPerspective::from_angles(1.0f, 0, 0, 0, {50.0f, 40.0f});
-  const RenderedFace r = render_face(s.vertices, s.triangles, std::nullopt, pose, o);
+  return render_face(s.vertices, s.triangles, color, pose, o);
+}
+
+TEST(SoftwareRenderer, FillsTheProjectedTrianglesOnly) {
+  const RenderOptions o;
+  const RenderedFace r = render_squares(o);
   // The far square spans x 10..90, y 10..70; outside it the depth stays empty.
   EXPECT_EQ(r.depth.at<float>(0, 0), -std::numeric_limits<float>::infinity());
   EXPECT_EQ(r.image.at<cv::Vec3b>(0, 0), o.background_top);
@@ -38,11 +45,7 @@ TEST(SoftwareRenderer, FillsTheProjectedTrianglesOnly) {
 }
 
 TEST(SoftwareRenderer, VisibilityFollowsTheDepthBuffer) {
-  const TwoSquares s;
-  RenderOptions o;
-  o.size = {100, 80};
-  const auto pose = WeakPerspective::from_angles(1.0f, 0, 0, 0, {50.0f, 40.0f});
-  const RenderedFace r = render_face(s.vertices, s.triangles, std::nullopt, pose, o);
+  const RenderedFace r = render_squares({});
   // A point on the far square behind the near one is hidden; beside it, it is seen.
   EXPECT_FALSE(r.visible({30, 40}, 0.0f, 1.0f));
   EXPECT_TRUE(r.visible({80, 40}, 0.0f, 1.0f));
@@ -51,14 +54,11 @@ TEST(SoftwareRenderer, VisibilityFollowsTheDepthBuffer) {
 }
 
 TEST(SoftwareRenderer, UsesPerVertexColour) {
-  const TwoSquares s;
   RenderOptions o;
-  o.size = {100, 80};
   o.ambient = 1.0f;  // no lighting: the colour itself
   Eigen::Matrix3Xf color = Eigen::Matrix3Xf::Zero(3, 8);
   color.row(2).setOnes();  // blue
-  const auto pose = WeakPerspective::from_angles(1.0f, 0, 0, 0, {50.0f, 40.0f});
-  const RenderedFace r = render_face(s.vertices, s.triangles, color, pose, o);
+  const RenderedFace r = render_squares(o, color);
   EXPECT_EQ(r.image.at<cv::Vec3b>(40, 80), cv::Vec3b(0, 0, 255));
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "shr/face_model.h"
+#include "shr/face_model_io.h"
 #include "shr/mediapipe_face.h"
 
 namespace shr::test {
@@ -43,6 +44,16 @@ inline std::optional<FaceModel> default_model() {
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+// What load_face_model says about a file it refuses ("(loaded)" when it does not refuse).
+inline std::string load_error(const std::string& path, const std::string& landmarks = {}) {
+  try {
+    load_face_model(path, landmarks);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(loaded)";
 }
 
 // A sidecar mapping the 68 iBUG points onto vertices first + 0..67.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <string>
 
 namespace shr {
 namespace {
@@ -10,10 +11,13 @@ namespace {
 // The nose direction (+z, 10 mm) and the subject's left (+x) under known poses, scale 2,
 // principal point (100, 50): worked out by hand from the conventions in the header.
 struct Case {
+  const char* name;
   float yaw, pitch, roll;
   Eigen::Vector3f point;
   Eigen::Vector2f expected;
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class KnownPoses : public ::testing::TestWithParam<Case> {};
 
@@ -28,13 +32,14 @@ TEST_P(KnownPoses, ProjectAsTheConventionsSay) {
 INSTANTIATE_TEST_SUITE_P(
     WeakPerspective, KnownPoses,
     ::testing::Values(
-        Case{0, 0, 0, {10, 0, 0}, {120, 50}},    // subject's left is the image's right
-        Case{0, 0, 0, {0, 10, 0}, {100, 30}},    // model up is image up (y down)
-        Case{0, 0, 0, {0, 0, 10}, {100, 50}},    // depth does not move a point
-        Case{90, 0, 0, {0, 0, 10}, {120, 50}},   // yaw > 0: the nose turns image-right
-        Case{0, 90, 0, {0, 0, 10}, {100, 70}},   // pitch > 0: the nose turns down
-        Case{0, 0, 90, {10, 0, 0}, {100, 30}},   // roll > 0: counter-clockwise in the image
-        Case{30, 0, 0, {0, 0, 10}, {110, 50}}));  // 2 * 10 * sin 30
+        Case{"x_is_image_right", 0, 0, 0, {10, 0, 0}, {120, 50}},    // subject's left is the image's right
+        Case{"y_is_image_up", 0, 0, 0, {0, 10, 0}, {100, 30}},    // model up is image up (y down)
+        Case{"depth_is_dropped", 0, 0, 0, {0, 0, 10}, {100, 50}},    // depth does not move a point
+        Case{"yaw90", 90, 0, 0, {0, 0, 10}, {120, 50}},   // yaw > 0: the nose turns image-right
+        Case{"pitch90", 0, 90, 0, {0, 0, 10}, {100, 70}},   // pitch > 0: the nose turns down
+        Case{"roll90", 0, 0, 90, {10, 0, 0}, {100, 30}},   // roll > 0: counter-clockwise in the image
+        Case{"yaw30", 30, 0, 0, {0, 0, 10}, {110, 50}}),  // 2 * 10 * sin 30
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(WeakPerspective, MatrixAgreesWithProject) {
   const auto p = WeakPerspective::from_angles(1.7f, 25, -12, 8, {320, 240});

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Installs what SHR Studio needs and this machine lacks; does nothing when all is there.
+#   - Debian packages (through apt-get; as root, or with sudo),
+#   - the built-in default face model: the npm package @mediapipe/face_mesh, pinned, into
+#     ${SHR_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/shr-studio}.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build pkg-config g++
+  libeigen3-dev libopencv-dev libtorch-dev libassimp-dev
+  libhdf5-dev libmatio-dev nlohmann-json3-dev libcli11-dev
+  libimgui-dev libglfw3-dev libgl-dev libegl-dev
+  libegl-mesa0 libgl1-mesa-dri libglx-mesa0
+  libgtest-dev
+)
+mediapipe_package="@mediapipe/face_mesh"
+mediapipe_version="0.4.1657299874"   # keep in step with core/include/shr/mediapipe_face.h
+deps_dir="${SHR_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/shr-studio}"
+
+say() { printf 'setup: %s\n' "$*"; }
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  say "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo=""
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null || { say "need root (or sudo) to install: ${missing[*]}"; exit 1; }
+    sudo=sudo
+  fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+package_json="$deps_dir/node_modules/$mediapipe_package/package.json"
+if ! grep -q "\"version\": *\"$mediapipe_version\"" "$package_json" 2>/dev/null; then
+  if ! command -v npm >/dev/null; then
+    say "npm is not installed; installing Debian's npm for the default face model"
+    DEBIAN_FRONTEND=noninteractive ${sudo:-} apt-get install -y -qq npm >/dev/null || {
+      say "cannot install npm: the default face model ($mediapipe_package@$mediapipe_version) is"
+      say "missing. Install npm, or use another model with --model FILE."
+      exit 1
+    }
+  fi
+  say "installing the default face model: $mediapipe_package@$mediapipe_version into $deps_dir"
+  mkdir -p "$deps_dir"
+  npm install --prefix "$deps_dir" --no-audit --no-fund --loglevel=error \
+    "$mediapipe_package@$mediapipe_version" >/dev/null || {
+    say "npm could not install $mediapipe_package@$mediapipe_version (is the npm registry"
+    say "reachable?). Without it only --model FILE works."
+    exit 1
+  }
+fi
+say "all dependencies present"

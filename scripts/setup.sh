@@ -19,19 +19,22 @@ deps_dir="${SHR_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/shr-studio}"
 
 say() { printf 'setup: %s\n' "$*"; }
 
+# apt-get needs root; use sudo when there is one and we are not root.
+sudo=""
+if [[ $(id -u) -ne 0 ]] && command -v sudo >/dev/null; then sudo=sudo; fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
   say "installing ${#missing[@]} Debian packages: ${missing[*]}"
-  sudo=""
-  if [[ $(id -u) -ne 0 ]]; then
-    command -v sudo >/dev/null || { say "need root (or sudo) to install: ${missing[*]}"; exit 1; }
-    sudo=sudo
+  if [[ $(id -u) -ne 0 && -z $sudo ]]; then
+    say "need root (or sudo) to install: ${missing[*]}"
+    exit 1
   fi
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
     "${missing[@]}" >/dev/null
 fi
 
@@ -39,7 +42,7 @@ package_json="$deps_dir/node_modules/$mediapipe_package/package.json"
 if ! grep -q "\"version\": *\"$mediapipe_version\"" "$package_json" 2>/dev/null; then
   if ! command -v npm >/dev/null; then
     say "npm is not installed; installing Debian's npm for the default face model"
-    DEBIAN_FRONTEND=noninteractive ${sudo:-} apt-get install -y -qq npm >/dev/null || {
+    { $sudo apt-get update -qq && $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq npm >/dev/null; } || {
       say "cannot install npm: the default face model ($mediapipe_package@$mediapipe_version) is"
       say "missing. Install npm, or use another model with --model FILE."
       exit 1

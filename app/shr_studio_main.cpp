@@ -43,9 +43,12 @@ int main(int argc, char** argv) {
   bool no_panels = false;
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
-  cli.add_option("--width", width, "Window or image width in pixels")->check(CLI::Range(1, 8192));
+  cli.add_option("--width", width, "Window or image width in pixels")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
   cli.add_option("--height", height, "Window or image height in pixels")
-      ->check(CLI::Range(1, 8192));
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
   cli.add_flag("--no-panels", no_panels, "Hide the side panel (Tab toggles it in the window)");
   CLI11_PARSE(cli, argc, argv);
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_support.h"
 
 namespace shr {
@@ -76,6 +78,54 @@ TEST(LandmarkTable, RejectsIdsOutsideTheMesh) {
   ids[20] = 100;
   EXPECT_THROW(make_landmark_table(ids, g.vertices), std::invalid_argument);
   EXPECT_THROW(make_landmark_table(std::vector<int>(67, 0), g.vertices), std::invalid_argument);
+}
+
+// A U-shaped face: the 17 contour points on a half circle of radius 50 mm in z = 0 (iBUG 1
+// at (-50, 0), the chin at (0, -50), iBUG 17 at (50, 0)), in front of them (z = 10) a 5 mm
+// grid of interior vertices. The other 51 iBUG points sit on interior vertices.
+struct UFace {
+  Eigen::Matrix3Xf vertices;
+  std::vector<int> ibug68;
+  UFace() {
+    std::vector<Eigen::Vector3f> v;
+    for (int i = 0; i < 17; ++i) {
+      const float a = static_cast<float>(M_PI) * i / 16.0f;
+      v.emplace_back(-50.0f * std::cos(a), -50.0f * std::sin(a), 0.0f);
+    }
+    for (int y = -45; y <= 0; y += 5) {
+      for (int x = -45; x <= 45; x += 5) {
+        if (x * x + y * y < 48 * 48) v.emplace_back(x, y, 10.0f);
+      }
+    }
+    vertices.resize(3, static_cast<Eigen::Index>(v.size()));
+    for (size_t i = 0; i < v.size(); ++i) vertices.col(static_cast<Eigen::Index>(i)) = v[i];
+    for (int i = 0; i < 68; ++i) ibug68.push_back(i < 17 ? i : 17 + i);
+  }
+};
+
+TEST(LandmarkTable, SteepContourPointsGetAHorizontalCandidateLine) {
+  const UFace face;
+  const LandmarkTable t = make_landmark_table(face.ibug68, face.vertices);
+  // contour_03 (iBUG 3) is at 22.5 degrees: (-46.2, -19.1). Within +-2 mm (4% of the 50 mm
+  // face) lies the interior row y = -20; from half its |x| (23.1) outwards that row holds
+  // x = -25 ... -40 (-45 is outside the circle), then comes the point itself.
+  const std::vector<int>& line = t.nfp[2];
+  ASSERT_EQ(line.size(), 5u);
+  EXPECT_EQ(line.back(), 2);
+  for (size_t k = 0; k + 1 < line.size(); ++k) {
+    EXPECT_FLOAT_EQ(face.vertices(1, line[k]), -20.0f);
+    EXPECT_FLOAT_EQ(face.vertices(0, line[k]), -25.0f - 5.0f * static_cast<float>(k));
+  }
+  // The mirror point on the subject's left takes the mirror line.
+  ASSERT_EQ(t.nfp[14].size(), 5u);
+  EXPECT_FLOAT_EQ(face.vertices(0, t.nfp[14][0]), 25.0f);
+}
+
+TEST(LandmarkTable, FlatContourPointsAndTheChinKeepTheirVertex) {
+  const UFace face;
+  const LandmarkTable t = make_landmark_table(face.ibug68, face.vertices);
+  for (int i : {6, 7, 8, 9, 10}) EXPECT_EQ(t.nfp[i], std::vector<int>{i}) << "contour " << i + 1;
+  EXPECT_EQ(t.nfp[17], std::vector<int>{face.ibug68[27]});  // nose ridge: its own vertex
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 #include <hdf5.h>
 
 #include <Eigen/Core>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>

@@ -14,6 +14,7 @@
 // along the contour itself, so those NFPs, and the chin, keep their own vertex.
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 

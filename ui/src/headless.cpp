@@ -1,10 +1,8 @@
 #include "shr/ui/headless.h"
 
-#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <opencv2/imgproc.hpp>
-#include <memory>
 #include <stdexcept>
 #include <string>
 

@@ -8,7 +8,6 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 

@@ -3,6 +3,12 @@ add_executable(shr-studio shr_studio_main.cpp)
 target_link_libraries(shr-studio PRIVATE shr_ui shr_core CLI11::CLI11)
 target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
-add_executable(shr shr_main.cpp)
-target_link_libraries(shr PRIVATE shr_core CLI11::CLI11)
+add_executable(shr
+  shr_main.cpp
+  dataset_command.cpp
+  model_info_command.cpp
+  progress.cpp
+  synth_command.cpp
+)
+target_link_libraries(shr PRIVATE shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

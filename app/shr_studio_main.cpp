@@ -1,12 +1,13 @@
-// shr-studio: the SHR Studio viewer. Opens a window on a sample, or with --render-to draws
-// the same view into a PNG with no display at all.
+// shr-studio: the SHR Studio viewer. Opens a window on a dataset folder or on the synthetic
+// world, or with --render-to draws the same view into a PNG with no display at all.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sample_options.h"
+#include "model_options.h"
 #include "shr/face_model_io.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/window.h"
@@ -22,49 +23,70 @@ void write_png(const std::string& path, const cv::Mat& rgb) {
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw std::runtime_error(path + ": cannot write the image (check the folder and the "
-                                           ".png extension)");
+  if (!ok) {
+    throw std::runtime_error(path + ": cannot write the image (check the folder and the .png extension)");
+  }
+}
+
+shr::ui::MapLayer parse_layer(const std::string& name) {
+  for (int i = 0; i < 6; ++i) {
+    const auto layer = static_cast<shr::ui::MapLayer>(i);
+    if (name == shr::ui::map_layer_name(layer)) return layer;
+  }
+  return shr::ui::MapLayer::None;  // CLI11 has checked the name
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{
-      "SHR Studio viewer: a face model rendered at a pose, its weak-perspective projection "
-      "and its 19 FPs / 21 NFPs over the image.\n"
-      "With no options it opens a window on the built-in default sample (MediaPipe's "
-      "canonical face at yaw 35, pitch -8, roll 6).",
+      "SHR Studio viewer: a face image, its confidence maps, its ground-truth landmarks and "
+      "occluders, and the face model projected over it.\n"
+      "With no DATASET it shows the synthetic world's built-in sample: the default face "
+      "(MediaPipe's canonical mesh) at yaw 35, pitch -8, roll 6, with 16% of the face occluded.",
       "shr-studio"};
-  shr::app::SampleOptions sample;
-  shr::app::add_sample_options(cli, sample);
-  std::string render_to;
-  int width = 1280, height = 720;
+  std::string dataset;
+  shr::app::ModelOptions model;
+  std::string render_to, layer = "none";
+  int width = 1280, height = 720, sample = 0, map_index = 0;
+  uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
+  cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
+  shr::app::add_model_options(cli, model);
+  cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")->capture_default_str();
+  cli.add_option("--sample", sample, "Index of the sample to show first")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cli.add_option("--map", layer, "Map layer: none, fp, nfp (one map, --map-index), fp-all, nfp-all, nfp-sum")
+      ->check(CLI::IsMember({"none", "fp", "nfp", "fp-all", "nfp-all", "nfp-sum"}))
+      ->capture_default_str();
+  cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")->check(CLI::Range(0, 20));
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
-  cli.add_option("--width", width, "Window or image width in pixels")
-      ->check(CLI::Range(1, 8192))
-      ->capture_default_str();
-  cli.add_option("--height", height, "Window or image height in pixels")
-      ->check(CLI::Range(1, 8192))
-      ->capture_default_str();
+  cli.add_option("--width", width, "Window or image width in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
+  cli.add_option("--height", height, "Window or image height in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
   cli.add_flag("--no-panels", no_panels, "Hide the side panel (Tab toggles it in the window)");
   CLI11_PARSE(cli, argc, argv);
 
   try {
-    const shr::FaceModel model = shr::load_face_model(sample.model, sample.landmarks);
+    std::unique_ptr<shr::ui::SampleSource> source;
+    if (dataset.empty()) {
+      source = std::make_unique<shr::ui::GeneratorSource>(shr::load_face_model(model.model, model.landmarks),
+                                                          model.model, shr::ui::default_generator_config(), seed);
+    } else {
+      source = std::make_unique<shr::ui::DatasetSource>(dataset);
+    }
     shr::ui::ViewState view;
     view.show_panels = !no_panels;
-    const shr::ui::Scene scene = shr::ui::make_scene(model, sample.pose());
+    view.sample_index = sample;
+    view.map_layer = parse_layer(layer);
+    view.map_index = map_index;
     if (!render_to.empty()) {
-      write_png(render_to, shr::ui::render_headless(scene, view, width, height));
+      const shr::ui::HeadlessFrame frame = shr::ui::render_headless(*source, view, width, height);
+      write_png(render_to, frame.image);
       std::printf("wrote %s (%dx%d)\n", render_to.c_str(), width, height);
+      if (!frame.error.empty()) throw std::runtime_error(frame.error);
       return 0;
     }
-    shr::ui::run_window(
-        scene, view,
-        [&model](const shr::SamplePose& pose) { return shr::ui::make_scene(model, pose); },
-        width, height);
+    shr::ui::run_window(*source, view, width, height);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shr-studio: %s\n", e.what());

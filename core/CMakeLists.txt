@@ -2,17 +2,24 @@
 add_library(shr_core
   src/bfm2009_loader.cpp
   src/bfm2017_loader.cpp
+  src/confidence_maps.cpp
   src/contour.cpp
+  src/detector_model.cpp
   src/face_model.cpp
   src/face_model_io.cpp
+  src/ibug_pts.cpp
   src/landmark_layout.cpp
   src/landmark_sidecar.cpp
   src/landmark_table.cpp
   src/mediapipe_face.cpp
   src/mesh_loader.cpp
+  src/npy.cpp
   src/projected_model.cpp
-  src/rendered_sample.cpp
+  src/sample.cpp
+  src/sample_io.cpp
   src/software_renderer.cpp
+  src/synthetic_world.cpp
+  src/visibility_features.cpp
   src/weak_perspective.cpp
 )
 target_include_directories(shr_core PUBLIC include PRIVATE src ${HDF5_C_INCLUDE_DIRS})

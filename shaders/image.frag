@@ -1,8 +1,9 @@
 #version 330 core
-uniform sampler2D u_image;
+uniform sampler2D u_texture;
 uniform float u_opacity;
 in vec2 v_uv;
 out vec4 frag_color;
 void main() {
-  frag_color = vec4(texture(u_image, v_uv).rgb, u_opacity);
+  vec4 c = texture(u_texture, v_uv);
+  frag_color = vec4(c.rgb, c.a * u_opacity);
 }

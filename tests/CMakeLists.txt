@@ -10,15 +10,20 @@ set(shr_test_definitions
 
 # Core: no GL, no ImGui.
 add_executable(shr_core_tests
-  contour_test.cpp
-  face_model_test.cpp
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
+  contour_test.cpp
+  detector_model_test.cpp
+  face_model_test.cpp
+  ibug_pts_test.cpp
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
+  npy_test.cpp
   projected_model_test.cpp
+  sample_io_test.cpp
   software_renderer_test.cpp
+  synthetic_world_test.cpp
   weak_perspective_test.cpp
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
@@ -50,4 +55,29 @@ set_tests_properties(cli.missing_model_is_one_clear_line PROPERTIES
                      PASS_REGULAR_EXPRESSION "^shr: /nonexistent/face.h5: no such file\n$")
 add_test(NAME cli.help_lists_commands COMMAND $<TARGET_FILE:shr> --help)
 set_tests_properties(cli.help_lists_commands PROPERTIES
-                     PASS_REGULAR_EXPRESSION "model-info.*render-sample")
+                     PASS_REGULAR_EXPRESSION "model-info.*synth.*dataset")
+
+# shr synth writes a dataset that validates; it will not overwrite it unasked; the viewer
+# opens it headlessly.
+set(cli_dataset ${SHR_TEST_OUTPUT_DIR}/cli_dataset)
+add_test(NAME cli.synth.writes
+         COMMAND $<TARGET_FILE:shr> synth --count 6 --occlusion 0.25
+                 --seed 4 --out ${cli_dataset} --overwrite)
+set_tests_properties(cli.synth.writes PROPERTIES FIXTURES_SETUP cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote 6 samples")
+add_test(NAME cli.synth.validates COMMAND $<TARGET_FILE:shr> dataset validate ${cli_dataset})
+set_tests_properties(cli.synth.validates PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "6 samples, 0 bad")
+add_test(NAME cli.synth.refuses_to_overwrite
+         COMMAND $<TARGET_FILE:shr> synth --count 2 --out ${cli_dataset})
+set_tests_properties(cli.synth.refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "holds samples already; pass --overwrite")
+add_test(NAME cli.studio.opens_the_dataset
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> ${cli_dataset}
+                 --sample 5 --map nfp-sum --render-to ${SHR_TEST_OUTPUT_DIR}/cli_dataset.png)
+set_tests_properties(cli.studio.opens_the_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_dataset.png")
+add_test(NAME cli.dataset.validate_reports_a_broken_entry
+         COMMAND $<TARGET_FILE:shr> dataset validate ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_dataset)
+set_tests_properties(cli.dataset.validate_reports_a_broken_entry PROPERTIES
+                     PASS_REGULAR_EXPRESSION "000001.json: field 'truth.fp' is missing.*1 bad")

@@ -11,6 +11,7 @@
 
 #include "shr/ui/headless.h"
 #include "shr/ui/overlay_renderer.h"
+#include "shr/ui/sample_source.h"
 #include "test_support.h"
 
 namespace shr {
@@ -65,35 +66,43 @@ void expect_matches_golden(const cv::Mat& rgb, const std::string& name) {
 class HeadlessRender : public ::testing::Test {
  protected:
   void SetUp() override {
-    model_ = test::default_model();
-    if (!model_) GTEST_SKIP() << "the default model (npm package) is not available here";
-    scene_ = ui::make_scene(*model_, SamplePose{});
+    auto model = test::default_model();
+    if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
+    source_.emplace(std::move(*model), "default", ui::default_generator_config(),
+                    ui::kDefaultSampleSeed);
   }
-  std::optional<FaceModel> model_;
-  ui::Scene scene_;
+  ui::HeadlessFrame render(const ui::ViewState& view, int w, int h) {
+    return ui::render_headless(*source_, view, w, h);
+  }
+  std::optional<ui::GeneratorSource> source_;
 };
 
 TEST_F(HeadlessRender, DefaultViewWithPanelsMatchesGolden) {
-  expect_matches_golden(ui::render_headless(scene_, ui::ViewState{}, 960, 540), "default_view");
+  const ui::HeadlessFrame f = render(ui::ViewState{}, 1280, 720);
+  EXPECT_EQ(f.error, "");
+  expect_matches_golden(f.image, "default_view");
 }
 
-TEST_F(HeadlessRender, DefaultViewWithoutPanelsMatchesGolden) {
+TEST_F(HeadlessRender, MapLayerWithoutPanelsMatchesGolden) {
   ui::ViewState view;
   view.show_panels = false;
-  expect_matches_golden(ui::render_headless(scene_, view, 640, 480), "default_view_no_panels");
+  view.map_layer = ui::MapLayer::FpMax;
+  expect_matches_golden(render(view, 640, 480).image, "default_view_fp_maps");
 }
 
-TEST_F(HeadlessRender, MarkersAreDrawnWhereCoreProjectedTheLandmarks) {
+TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {
   ui::ViewState view;
   view.show_panels = false;
   view.show_mesh = false;
+  view.show_occluders = false;
   const int w = 800, h = 600;
-  const cv::Mat frame = ui::render_headless(scene_, view, w, h);
-  const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene_.image.size(), view, w, h);
+  const cv::Mat frame = render(view, w, h).image;
+  const Sample s = source_->load(0).sample;
+  const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(s.image.size(), view, w, h);
   int checked = 0;
   for (int i = 0; i < kNumFPs; ++i) {
-    if (scene_.projected.fp_self_occluded[i]) continue;  // rings are hollow
-    const Eigen::Vector3f p = to_fb * scene_.projected.fps.col(i).homogeneous();
+    if (!s.truth->fp_visibility->visible(i)) continue;  // rings and squares are hollow
+    const Eigen::Vector3f p = to_fb * s.truth->fps.col(i).homogeneous();
     const cv::Vec3b c = frame.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
                                             static_cast<int>(std::lround(p.x())));
     EXPECT_NEAR(c[0], 255 * ui::kFpColor[0], 3) << fp_layout()[i].name;
@@ -101,13 +110,14 @@ TEST_F(HeadlessRender, MarkersAreDrawnWhereCoreProjectedTheLandmarks) {
     EXPECT_NEAR(c[2], 255 * ui::kFpColor[2], 3) << fp_layout()[i].name;
     ++checked;
   }
-  EXPECT_GE(checked, 15);
+  EXPECT_GE(checked, 10);
 }
 
 TEST_F(HeadlessRender, HidingLayersLeavesOnlyTheBackground) {
   ui::ViewState view;
-  view.show_panels = view.show_image = view.show_mesh = view.show_fps = view.show_nfps = false;
-  const cv::Mat frame = ui::render_headless(scene_, view, 64, 48);
+  view.show_panels = view.show_image = view.show_mesh = view.show_landmarks = false;
+  view.show_occluders = false;
+  const cv::Mat frame = render(view, 64, 48).image;
   cv::Mat grey;
   cv::cvtColor(frame, grey, cv::COLOR_RGB2GRAY);
   double lo = 0, hi = 0;
@@ -116,8 +126,25 @@ TEST_F(HeadlessRender, HidingLayersLeavesOnlyTheBackground) {
 }
 
 TEST_F(HeadlessRender, RejectsImpossibleSizes) {
-  EXPECT_THROW(ui::render_headless(scene_, ui::ViewState{}, 0, 100), std::runtime_error);
-  EXPECT_THROW(ui::render_headless(scene_, ui::ViewState{}, 100, 100000), std::runtime_error);
+  EXPECT_THROW(render(ui::ViewState{}, 0, 100), std::runtime_error);
+  EXPECT_THROW(render(ui::ViewState{}, 100, 100000), std::runtime_error);
+}
+
+TEST(HeadlessRenderDataset, ABadSampleIsReportedAndShownInThePanel) {
+  const auto dir = test::scratch_dir();
+  test::write_text(dir / "broken.json", R"({"format": "shr-sample", "version": 1})");
+  ui::DatasetSource source(dir.string());
+  const ui::HeadlessFrame f = ui::render_headless(source, ui::ViewState{}, 400, 300);
+  EXPECT_NE(f.error.find("broken.json: field 'id' is missing"), std::string::npos) << f.error;
+  // The panel shows it: pixels of the error colour in the panel's top rows.
+  int reddish = 0;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 300; ++x) {
+      const cv::Vec3b c = f.image.at<cv::Vec3b>(y, x);
+      reddish += c[0] > 200 && c[1] < 150 && c[2] < 150;
+    }
+  }
+  EXPECT_GT(reddish, 20);
 }
 
 }  // namespace

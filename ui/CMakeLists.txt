@@ -5,13 +5,15 @@ shr_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
                   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.h)
 
 add_library(shr_ui
+  src/colormap.cpp
   src/egl_context.cpp
-  src/frame.cpp
   src/headless.cpp
   src/imgui_setup.cpp
   src/overlay_renderer.cpp
   src/panels.cpp
+  src/sample_source.cpp
   src/scene.cpp
+  src/studio.cpp
   src/window.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
 )

@@ -44,4 +44,20 @@ const std::array<NfpDefinition, kNumNFPs>& nfp_layout() {
   return layout;
 }
 
+Eigen::Matrix2Xf fps_from_ibug68(const Eigen::Matrix2Xf& ibug) {
+  Eigen::Matrix2Xf fps(2, kNumFPs);
+  for (int i = 0; i < kNumFPs; ++i) {
+    Eigen::Vector2f sum = Eigen::Vector2f::Zero();
+    for (int one_based : fp_layout()[i].ibug) sum += ibug.col(one_based - 1);
+    fps.col(i) = sum / static_cast<float>(fp_layout()[i].ibug.size());
+  }
+  return fps;
+}
+
+Eigen::Matrix2Xf nfps_from_ibug68(const Eigen::Matrix2Xf& ibug) {
+  Eigen::Matrix2Xf nfps(2, kNumNFPs);
+  for (int i = 0; i < kNumNFPs; ++i) nfps.col(i) = ibug.col(nfp_layout()[i].ibug - 1);
+  return nfps;
+}
+
 }  // namespace shr

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace shr {
 
@@ -48,7 +49,13 @@ RenderedFace render_face(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3X
   out.image.create(options.size, CV_8UC3);
   out.depth.create(options.size, CV_32F);
   out.depth.setTo(-std::numeric_limits<float>::infinity());
-  fill_background(out.image, options);
+  if (options.background.empty()) {
+    fill_background(out.image, options);
+  } else if (options.background.size() == options.size && options.background.type() == CV_8UC3) {
+    options.background.copyTo(out.image);
+  } else {
+    throw std::invalid_argument("render background must be an RGB image of the render size");
+  }
 
   const Eigen::Matrix2Xf xy = pose.project(vertices);
   const Eigen::RowVectorXf z = pose.depth(vertices);

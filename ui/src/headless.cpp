@@ -7,9 +7,9 @@
 #include <string>
 
 #include "shr/ui/egl_context.h"
-#include "shr/ui/frame.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
+#include "shr/ui/studio.h"
 
 namespace shr::ui {
 
@@ -46,7 +46,7 @@ constexpr int kMaxSide = 8192;
 
 }  // namespace
 
-cv::Mat render_headless(const Scene& scene, ViewState view, int width, int height) {
+HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide) {
     throw std::runtime_error("render size must be between 1 and " + std::to_string(kMaxSide) +
                              " pixels a side, not " + std::to_string(width) + "x" +
@@ -57,11 +57,10 @@ cv::Mat render_headless(const Scene& scene, ViewState view, int width, int heigh
   ImGuiSession imgui;
   ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-  OverlayRenderer renderer;
-  renderer.upload(scene);
+  Studio studio(source, view);
   // ImGui lays a window out from the previous frame's sizes: the second frame is the one a
   // window settled into, as a person would see it.
-  for (int frame = 0; frame < 2; ++frame) render_frame(renderer, scene, view, width, height);
+  for (int frame = 0; frame < 2; ++frame) studio.frame(width, height);
   glFinish();
 
   cv::Mat rgba(height, width, CV_8UC4);
@@ -70,7 +69,7 @@ cv::Mat render_headless(const Scene& scene, ViewState view, int width, int heigh
   cv::Mat rgb;
   cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   cv::flip(rgb, rgb, 0);  // GL's first row is the bottom one
-  return rgb;
+  return {rgb, studio.view().error};
 }
 
 }  // namespace shr::ui

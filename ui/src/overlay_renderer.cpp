@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shader_sources.h"
+#include "shr/ui/colormap.h"
 
 namespace shr::ui {
 
@@ -48,6 +49,10 @@ GLuint link(const char* vertex, const char* fragment, const char* name) {
   return program;
 }
 
+void set_matrix(GLuint program, const char* name, const Eigen::Matrix3f& m) {
+  glUniformMatrix3fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
+}
+
 // Image pixels -> normalised device coordinates for the current framebuffer.
 Eigen::Matrix3f image_to_ndc(const cv::Size& image, const ViewState& view, int w, int h) {
   Eigen::Matrix3f to_ndc;
@@ -55,8 +60,23 @@ Eigen::Matrix3f image_to_ndc(const cv::Size& image, const ViewState& view, int w
   return to_ndc * image_to_framebuffer(image, view, w, h);
 }
 
-void set_transform(GLuint program, const Eigen::Matrix3f& m) {
-  glUniformMatrix3fv(glGetUniformLocation(program, "u_image_to_ndc"), 1, GL_FALSE, m.data());
+// The unit square onto a grid of `size` pixels whose centres sit at integer coordinates.
+Eigen::Matrix3f unit_to_pixels(const cv::Size& size) {
+  Eigen::Matrix3f m;
+  m << static_cast<float>(size.width), 0, -0.5f, 0, static_cast<float>(size.height), -0.5f, 0, 0, 1;
+  return m;
+}
+
+void upload_texture(GLuint texture, const cv::Mat& pixels, GLenum format, GLenum min_filter) {
+  const cv::Mat p = pixels.isContinuous() ? pixels : pixels.clone();
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, format == GL_RGB ? GL_RGB8 : GL_RGBA8, p.cols, p.rows, 0, format,
+               GL_UNSIGNED_BYTE, p.data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // zoomed pixels stay sharp
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 // Each mesh edge once (triangles share edges), as GL_LINES indices.
@@ -78,37 +98,67 @@ std::vector<GLuint> unique_edges(const Eigen::Matrix3Xi& triangles) {
 }
 
 struct Marker {
-  float x, y, r, g, b, a, size, ring;
+  float x, y, r, g, b, a, size, shape;
 };
 
+template <int N>
+MarkerShape shape_of(const std::optional<Visibility<N>>& v, int i) {
+  if (!v) return MarkerShape::Disc;
+  if (v->externally_occluded[i]) return MarkerShape::Square;
+  return v->self_occluded[i] ? MarkerShape::Ring : MarkerShape::Disc;
+}
+
+template <int N>
 void add_markers(std::vector<Marker>& out, const Eigen::Matrix2Xf& points,
-                 const bool* self_occluded, const std::array<float, 3>& rgb, float size) {
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+                 const std::optional<Visibility<N>>& visibility, const std::array<float, 3>& rgb,
+                 float size) {
+  for (int i = 0; i < points.cols(); ++i) {
     out.push_back({points(0, i), points(1, i), rgb[0], rgb[1], rgb[2], 1.0f, size,
-                   self_occluded[i] ? 1.0f : 0.0f});
+                   static_cast<float>(shape_of(visibility, i))});
   }
+}
+
+// The four edges of each occluder as GL_LINES vertices.
+std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
+  std::vector<float> v;
+  for (const Occluder& o : occluders) {
+    const float x0 = o.rect.x, y0 = o.rect.y, x1 = o.rect.x + o.rect.width, y1 = o.rect.y + o.rect.height;
+    const float corners[8] = {x0, y0, x1, y0, x1, y1, x0, y1};
+    for (int k = 0; k < 4; ++k) {
+      v.insert(v.end(), {corners[2 * k], corners[2 * k + 1], corners[(2 * k + 2) % 8], corners[(2 * k + 3) % 8]});
+    }
+  }
+  return v;
+}
+
+GLuint make_2d_vao(GLuint vbo) {
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  return vao;
 }
 
 }  // namespace
 
 OverlayRenderer::OverlayRenderer() {
-  image_program_ = link(shaders::image_vert, shaders::image_frag, "image");
+  quad_program_ = link(shaders::image_vert, shaders::image_frag, "image");
   line_program_ = link(shaders::lines_vert, shaders::lines_frag, "lines");
   marker_program_ = link(shaders::markers_vert, shaders::markers_frag, "markers");
   glGenVertexArrays(1, &empty_vao_);
-  glGenTextures(1, &texture_);
-  glGenVertexArrays(1, &mesh_vao_);
+  glGenTextures(1, &image_texture_);
+  glGenTextures(1, &map_texture_);
   glGenBuffers(1, &mesh_vbo_);
   glGenBuffers(1, &mesh_ibo_);
-  glGenVertexArrays(1, &marker_vao_);
+  glGenBuffers(1, &occluder_vbo_);
   glGenBuffers(1, &marker_vbo_);
-
-  glBindVertexArray(mesh_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  mesh_vao_ = make_2d_vao(mesh_vbo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo_);
+  occluder_vao_ = make_2d_vao(occluder_vbo_);
 
+  glGenVertexArrays(1, &marker_vao_);
   glBindVertexArray(marker_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
   const auto attribute = [](GLuint index, GLint size, size_t offset) {
@@ -123,49 +173,90 @@ OverlayRenderer::OverlayRenderer() {
 }
 
 OverlayRenderer::~OverlayRenderer() {
-  glDeleteProgram(image_program_);
+  glDeleteProgram(quad_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(marker_program_);
-  const GLuint buffers[] = {mesh_vbo_, mesh_ibo_, marker_vbo_};
-  glDeleteBuffers(3, buffers);
-  const GLuint arrays[] = {empty_vao_, mesh_vao_, marker_vao_};
-  glDeleteVertexArrays(3, arrays);
-  glDeleteTextures(1, &texture_);
+  const GLuint buffers[] = {mesh_vbo_, mesh_ibo_, occluder_vbo_, marker_vbo_};
+  glDeleteBuffers(4, buffers);
+  const GLuint arrays[] = {empty_vao_, mesh_vao_, occluder_vao_, marker_vao_};
+  glDeleteVertexArrays(4, arrays);
+  const GLuint textures[] = {image_texture_, map_texture_};
+  glDeleteTextures(2, textures);
 }
 
 void OverlayRenderer::upload(const Scene& scene) {
-  image_size_ = scene.image.size();
-  const cv::Mat rgb = scene.image.isContinuous() ? scene.image : scene.image.clone();
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-               rgb.data);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // zoomed pixels stay sharp
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  const Sample& s = scene.sample;
+  image_size_ = s.image.size();
+  upload_texture(image_texture_, s.image, GL_RGB, GL_LINEAR);
 
-  const Eigen::Matrix2Xf& v = scene.projected.vertices;
-  const std::vector<GLuint> edges = unique_edges(scene.triangles);
-  edge_index_count_ = static_cast<GLsizei>(edges.size());
-  glBindVertexArray(mesh_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
-               GL_DYNAMIC_DRAW);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
-               edges.data(), GL_DYNAMIC_DRAW);
+  edge_index_count_ = 0;
+  if (scene.mesh) {
+    const Eigen::Matrix2Xf& v = scene.mesh->projected.vertices;
+    const std::vector<GLuint> edges = unique_edges(scene.mesh->triangles);
+    edge_index_count_ = static_cast<GLsizei>(edges.size());
+    glBindVertexArray(mesh_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)), edges.data(),
+                 GL_DYNAMIC_DRAW);
+  }
 
   std::vector<Marker> markers;
-  add_markers(markers, scene.projected.nfps, scene.projected.nfp_self_occluded.data(), kNfpColor,
-              0.85f);
-  add_markers(markers, scene.projected.fps, scene.projected.fp_self_occluded.data(), kFpColor,
-              1.0f);
-  nfp_count_ = static_cast<GLint>(scene.projected.nfps.cols());
-  fp_count_ = static_cast<GLint>(scene.projected.fps.cols());
+  std::vector<float> lines;
+  fp_count_ = nfp_count_ = 0;
+  if (s.truth) {
+    add_markers(markers, s.truth->nfps, s.truth->nfp_visibility, kNfpColor, 0.85f);
+    add_markers(markers, s.truth->fps, s.truth->fp_visibility, kFpColor, 1.0f);
+    nfp_count_ = static_cast<GLint>(s.truth->nfps.cols());
+    fp_count_ = static_cast<GLint>(s.truth->fps.cols());
+    lines = occluder_lines(s.truth->occluders);
+  }
   glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markers.size() * sizeof(Marker)),
-               markers.data(), GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markers.size() * sizeof(Marker)), markers.data(),
+               GL_DYNAMIC_DRAW);
+  occluder_vertex_count_ = static_cast<GLsizei>(lines.size() / 2);
+  glBindBuffer(GL_ARRAY_BUFFER, occluder_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
+               GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
+}
+
+void OverlayRenderer::upload_map(const MapView& map) {
+  has_map_ = !map.values.empty();
+  if (!has_map_) return;
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(map.values, &lo, &hi);
+  upload_texture(map_texture_, colorize(map.values, static_cast<float>(lo), static_cast<float>(hi)), GL_RGBA,
+                 GL_LINEAR);
+  Eigen::Matrix3f to_image = Eigen::Matrix3f::Identity();
+  to_image.topRows<2>() = map.map_to_image;
+  map_quad_ = to_image * unit_to_pixels(map.values.size());
+}
+
+void OverlayRenderer::draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_image, float opacity,
+                                const Eigen::Matrix3f& to_ndc) const {
+  glUseProgram(quad_program_);
+  set_matrix(quad_program_, "u_image_to_ndc", to_ndc);
+  set_matrix(quad_program_, "u_quad_to_image", quad_to_image);
+  glUniform1f(glGetUniformLocation(quad_program_, "u_opacity"), opacity);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glUniform1i(glGetUniformLocation(quad_program_, "u_texture"), 0);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void OverlayRenderer::draw_lines(GLuint vao, GLsizei count, bool indexed, const std::array<float, 3>& rgb,
+                                 float opacity, const Eigen::Matrix3f& to_ndc) const {
+  glUseProgram(line_program_);
+  set_matrix(line_program_, "u_image_to_ndc", to_ndc);
+  glUniform4f(glGetUniformLocation(line_program_, "u_color"), rgb[0], rgb[1], rgb[2], opacity);
+  glBindVertexArray(vao);
+  if (indexed) {
+    glDrawElements(GL_LINES, count, GL_UNSIGNED_INT, nullptr);
+  } else {
+    glDrawArrays(GL_LINES, 0, count);
+  }
 }
 
 void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
@@ -176,34 +267,19 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_DEPTH_TEST);
 
-  if (view.show_image) {
-    glUseProgram(image_program_);
-    set_transform(image_program_, m);
-    glUniform2f(glGetUniformLocation(image_program_, "u_image_size"),
-                static_cast<float>(image_size_.width), static_cast<float>(image_size_.height));
-    glUniform1f(glGetUniformLocation(image_program_, "u_opacity"), view.image_opacity);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glUniform1i(glGetUniformLocation(image_program_, "u_image"), 0);
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  if (view.show_image) draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
+  if (has_map_ && view.map_layer != MapLayer::None) draw_quad(map_texture_, map_quad_, view.map_opacity, m);
+  if (view.show_mesh && edge_index_count_ > 0) draw_lines(mesh_vao_, edge_index_count_, true, kMeshColor, view.mesh_opacity, m);
+  if (view.show_occluders && occluder_vertex_count_ > 0) {
+    draw_lines(occluder_vao_, occluder_vertex_count_, false, kOccluderColor, 1.0f, m);
   }
-  if (view.show_mesh) {
-    glUseProgram(line_program_);
-    set_transform(line_program_, m);
-    glUniform4f(glGetUniformLocation(line_program_, "u_color"), kMeshColor[0], kMeshColor[1],
-                kMeshColor[2], view.mesh_opacity);
-    glBindVertexArray(mesh_vao_);
-    glDrawElements(GL_LINES, edge_index_count_, GL_UNSIGNED_INT, nullptr);
-  }
-  if (view.show_nfps || view.show_fps) {
+  if (view.show_landmarks && fp_count_ + nfp_count_ > 0) {
     glEnable(GL_PROGRAM_POINT_SIZE);
     glUseProgram(marker_program_);
-    set_transform(marker_program_, m);
+    set_matrix(marker_program_, "u_image_to_ndc", m);
     glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), view.marker_size);
     glBindVertexArray(marker_vao_);
-    if (view.show_nfps) glDrawArrays(GL_POINTS, 0, nfp_count_);
-    if (view.show_fps) glDrawArrays(GL_POINTS, nfp_count_, fp_count_);
+    glDrawArrays(GL_POINTS, 0, nfp_count_ + fp_count_);
   }
   glBindVertexArray(0);
   glUseProgram(0);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "shr/ui/colormap.h"
 #include "shr/ui/overlay_renderer.h"
 
 namespace shr::ui {
@@ -19,93 +20,183 @@ void section(const char* title) {
   ImGui::Separator();
 }
 
-// A legend entry: a disc or a ring in the layer's colour, then its label.
-void legend_marker(const std::array<float, 3>& rgb, bool ring, const char* label) {
+// A legend entry: the marker as the renderer draws it, then its label.
+void legend_marker(const std::array<float, 3>& rgb, MarkerShape shape, const char* label) {
   const ImVec2 p = ImGui::GetCursorScreenPos();
   const float r = 0.35f * ImGui::GetTextLineHeight();
   const ImVec2 c(p.x + r + 2, p.y + 0.5f * ImGui::GetTextLineHeight());
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImU32 col = ImGui::GetColorU32(color(rgb));
-  if (ring) {
-    draw->AddCircle(c, r, col, 16, 2.0f);
-  } else {
-    draw->AddCircleFilled(c, r, col, 16);
+  switch (shape) {
+    case MarkerShape::Disc: draw->AddCircleFilled(c, r, col, 16); break;
+    case MarkerShape::Ring: draw->AddCircle(c, r, col, 16, 2.0f); break;
+    case MarkerShape::Square: draw->AddRect({c.x - r, c.y - r}, {c.x + r, c.y + r}, col, 0, 0, 2.0f); break;
   }
   ImGui::Dummy(ImVec2(2 * r + 6, ImGui::GetTextLineHeight()));
   ImGui::SameLine();
   ImGui::TextUnformatted(label);
 }
 
-void model_section(const Scene& scene) {
-  section("Model");
-  ImGui::TextWrapped("%s", scene.model_name.c_str());
-  ImGui::Text("%d vertices, %d triangles", scene.vertex_count,
-              static_cast<int>(scene.triangles.cols()));
-  const auto hidden = [](const auto& flags) {
-    return static_cast<int>(std::count(flags.begin(), flags.end(), true));
-  };
-  ImGui::Text("self-occluded: %d of 19 FPs, %d of 21 NFPs",
-              hidden(scene.projected.fp_self_occluded), hidden(scene.projected.nfp_self_occluded));
+template <int N>
+void visibility_line(const char* what, const std::optional<Visibility<N>>& v) {
+  if (!v) {
+    ImGui::Text("%s: visibility unknown", what);
+    return;
+  }
+  int self = 0, external = 0;
+  for (int i = 0; i < N; ++i) self += v->self_occluded[i], external += v->externally_occluded[i];
+  ImGui::Text("%s: %d self-occluded, %d occluded of %d", what, self, external, N);
 }
 
-void pose_section(const Scene& scene, ViewState& view) {
-  section("Pose (degrees)");
-  SamplePose pose = view.pose_edited ? view.requested_pose : scene.pose;
-  bool edited = ImGui::SliderFloat("yaw", &pose.yaw, -90.0f, 90.0f, "%.0f");
-  edited |= ImGui::SliderFloat("pitch", &pose.pitch, -30.0f, 30.0f, "%.0f");
-  edited |= ImGui::SliderFloat("roll", &pose.roll, -30.0f, 30.0f, "%.0f");
-  if (edited) {
-    view.requested_pose = pose;
-    view.pose_edited = true;
+void sample_section(const PanelInput& in, const ViewState& view) {
+  section("Sample");
+  const Sample& s = in.scene.sample;
+  ImGui::TextWrapped("%s", in.source.title().c_str());
+  ImGui::Text("%d / %d  %s", view.sample_index + 1, in.source.size(), s.id.c_str());
+  if (s.image.empty()) return;
+  ImGui::Text("image %dx%d, face ROI omega %.1f px", s.image.cols, s.image.rows, s.omega());
+  if (!s.truth) return;
+  if (s.truth->pose) {
+    ImGui::Text("pose yaw %.1f  pitch %.1f  roll %.1f", s.truth->pose->yaw, s.truth->pose->pitch,
+                s.truth->pose->roll);
+  }
+  float covered = 0;
+  for (const Occluder& o : s.truth->occluders) covered += o.rect.area();
+  ImGui::Text("occluders: %zu covering %.1f%% of the ROI", s.truth->occluders.size(),
+              100.0f * covered / std::max(1.0f, s.roi.area()));
+  visibility_line("FPs", s.truth->fp_visibility);
+  visibility_line("NFPs", s.truth->nfp_visibility);
+  if (in.scene.mesh) {
+    ImGui::TextWrapped("mesh: %s, %d vertices", in.scene.mesh->model_name.c_str(),
+                       in.scene.mesh->vertex_count);
+  } else if (!in.scene.note.empty()) {
+    ImGui::TextWrapped("%s", in.scene.note.c_str());
   }
 }
 
-void layers_section(ViewState& view) {
+void browse_section(const PanelInput& in, ViewState& view) {
+  section("Browse");
+  if (ImGui::Button("< prev")) --view.sample_index;
+  ImGui::SameLine();
+  if (ImGui::Button("next >")) ++view.sample_index;
+  ImGui::SameLine();
+  int shown = view.sample_index + 1;
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputInt("##index", &shown)) view.sample_index = shown - 1;
+  if (in.source.generator_config() || !ImGui::BeginListBox("##samples", ImVec2(-1, 110))) return;
+  ImGuiListClipper clipper;
+  clipper.Begin(in.source.size());
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      if (ImGui::Selectable(in.source.label(i).c_str(), i == view.sample_index)) view.sample_index = i;
+    }
+  }
+  ImGui::EndListBox();
+}
+
+void generator_section(SynthConfig& config, ViewState& view) {
+  section("Generator");
+  bool fixed = config.pose.fixed.has_value();
+  bool edited = ImGui::Checkbox("fixed pose", &fixed);
+  if (fixed && !config.pose.fixed) config.pose.fixed = Eigen::Vector3f::Zero();
+  if (!fixed) config.pose.fixed.reset();
+  if (config.pose.fixed) {
+    Eigen::Vector3f& a = *config.pose.fixed;
+    edited |= ImGui::SliderFloat("yaw", &a[0], -90.0f, 90.0f, "%.0f");
+    edited |= ImGui::SliderFloat("pitch", &a[1], -30.0f, 30.0f, "%.0f");
+    edited |= ImGui::SliderFloat("roll", &a[2], -30.0f, 30.0f, "%.0f");
+  }
+  float level = config.occlusion_levels.front() * 100.0f;
+  if (ImGui::SliderFloat("occluded %", &level, 0.0f, 25.0f, "%.0f")) {
+    config.occlusion_levels = {level / 100.0f};
+    edited = true;
+  }
+  view.reload |= edited;
+}
+
+void map_legend(const MapView& map) {
+  if (map.values.empty()) {
+    ImGui::TextDisabled("this sample has no such maps");
+    return;
+  }
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(map.values, &lo, &hi);
+  ImGui::TextWrapped("%s", map.label.c_str());
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight();
+  constexpr int kSteps = 32;
+  for (int i = 0; i < kSteps; ++i) {
+    const auto c = colormap((i + 0.5f) / kSteps);
+    ImGui::GetWindowDrawList()->AddRectFilled({p.x + w * i / kSteps, p.y}, {p.x + w * (i + 1) / kSteps, p.y + h},
+                                              IM_COL32(c[0], c[1], c[2], 255));
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::Text("%.3f", lo);
+  ImGui::SameLine(w - ImGui::CalcTextSize("0.000").x);
+  ImGui::Text("%.3f", hi);
+}
+
+void layers_section(const PanelInput& in, ViewState& view) {
   section("Layers");
   ImGui::Checkbox("image", &view.show_image);
-  ImGui::SameLine(110);
+  ImGui::SameLine(120);
   ImGui::SliderFloat("##image_opacity", &view.image_opacity, 0.0f, 1.0f, "opacity %.2f");
   ImGui::Checkbox("mesh", &view.show_mesh);
-  ImGui::SameLine(110);
+  ImGui::SameLine(120);
   ImGui::SliderFloat("##mesh_opacity", &view.mesh_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("FPs (19)", &view.show_fps);
-  ImGui::SameLine(110);
-  ImGui::Checkbox("NFPs (21)", &view.show_nfps);
+  ImGui::Checkbox("landmarks", &view.show_landmarks);
+  ImGui::SameLine(120);
+  ImGui::Checkbox("occluders", &view.show_occluders);
   ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
+  static const char* const kLayers[] = {"none", "H_a: one FP", "H_b: one NFP", "H_a: all (max)",
+                                        "H_b: all (max)", "H_b sum"};
+  int layer = static_cast<int>(view.map_layer);
+  if (ImGui::Combo("map", &layer, kLayers, IM_ARRAYSIZE(kLayers))) view.map_layer = static_cast<MapLayer>(layer);
+  if (view.map_layer == MapLayer::Fp || view.map_layer == MapLayer::Nfp) {
+    const int count = view.map_layer == MapLayer::Fp ? kNumFPs : kNumNFPs;
+    ImGui::SliderInt("landmark", &view.map_index, 0, count - 1);
+  }
+  if (view.map_layer != MapLayer::None) {
+    ImGui::SliderFloat("map opacity", &view.map_opacity, 0.0f, 1.0f, "%.2f");
+    map_legend(in.map);
+  }
 }
 
 void legend_section() {
   section("Legend");
-  legend_marker(kFpColor, false, "FP, visible");
-  legend_marker(kFpColor, true, "FP, self-occluded");
-  legend_marker(kNfpColor, false, "NFP (contour marched for the pose)");
-  legend_marker(kNfpColor, true, "NFP, self-occluded");
+  legend_marker(kFpColor, MarkerShape::Disc, "FP, visible");
+  legend_marker(kFpColor, MarkerShape::Ring, "FP, self-occluded");
+  legend_marker(kFpColor, MarkerShape::Square, "FP, occluded by an occluder");
+  legend_marker(kNfpColor, MarkerShape::Disc, "NFP (same shapes)");
+  ImGui::TextColored(color(kOccluderColor), "[ ]");
+  ImGui::SameLine();
+  ImGui::TextUnformatted("occluder");
   ImGui::TextColored(color(kMeshColor), "---");
   ImGui::SameLine();
-  ImGui::TextUnformatted("mesh, weak-perspective projection");
+  ImGui::TextUnformatted("mesh at the true pose");
 }
 
 }  // namespace
 
-void build_panels(const Scene& scene, ViewState& view, int framebuffer_height) {
+void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth),
-                                  static_cast<float>(framebuffer_height)));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), static_cast<float>(framebuffer_height)));
   ImGui::Begin("SHR Studio", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
   if (!view.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", view.error.c_str());
     ImGui::PopStyleColor();
   }
-  model_section(scene);
-  pose_section(scene, view);
-  layers_section(view);
+  sample_section(in, view);
+  browse_section(in, view);
+  if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
+  layers_section(in, view);
   legend_section();
   section("Keys");
-  ImGui::TextWrapped("Tab panels  I image  M mesh  F FPs  N NFPs  wheel zoom  drag pan  "
-                     "R reset view  Esc quit");
+  ImGui::TextWrapped("PgUp/PgDn sample  Tab panels  I image  M mesh  L landmarks  O occluders  "
+                     "H next map layer  wheel zoom  drag pan  R reset view  Esc quit");
   ImGui::End();
 }
 

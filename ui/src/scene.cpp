@@ -4,16 +4,57 @@
 
 namespace shr::ui {
 
-Scene make_scene(const FaceModel& model, const SamplePose& pose) {
-  const RenderedSample sample = render_sample(model, pose);
+Scene make_scene(Sample sample, const FaceModel* model) {
   Scene scene;
-  scene.model_name = model.name;
-  scene.vertex_count = model.vertex_count();
-  scene.image = sample.render.image;
-  scene.triangles = model.triangles;
-  scene.projected = project_model(model, sample.vertices, sample.pose, &sample.render);
-  scene.pose = pose;
+  const auto& truth = sample.truth;
+  if (model && truth && truth->pose) {
+    MeshOverlay mesh;
+    mesh.model_name = model->name;
+    mesh.vertex_count = model->vertex_count();
+    mesh.triangles = model->triangles;
+    mesh.projected = project_model(*model, model->shape(truth->identity, truth->expression),
+                                   truth->pose->camera);
+    scene.mesh = std::move(mesh);
+  } else if (!truth || !truth->pose) {
+    scene.note = "no mesh: the sample has no true pose";
+  }
+  scene.sample = std::move(sample);
   return scene;
+}
+
+const char* map_layer_name(MapLayer layer) {
+  switch (layer) {
+    case MapLayer::None: return "none";
+    case MapLayer::Fp: return "fp";
+    case MapLayer::Nfp: return "nfp";
+    case MapLayer::FpMax: return "fp-all";
+    case MapLayer::NfpMax: return "nfp-all";
+    case MapLayer::NfpSum: return "nfp-sum";
+  }
+  return "none";
+}
+
+MapView select_map(const Sample& sample, MapLayer layer, int index) {
+  const bool fp = layer == MapLayer::Fp || layer == MapLayer::FpMax;
+  const auto& maps = fp ? sample.fp_maps : sample.nfp_maps;
+  if (layer == MapLayer::None || !maps || maps->count() == 0) return {};
+  MapView v;
+  v.map_to_image = maps->map_to_image;
+  switch (layer) {
+    case MapLayer::Fp:
+    case MapLayer::Nfp: {
+      const int k = std::clamp(index, 0, maps->count() - 1);
+      v.values = maps->maps[k];
+      v.label = std::string(fp ? "H_a " : "H_b ") + std::to_string(k) + " " +
+                std::string(fp ? fp_layout()[k].name : nfp_layout()[k].name);
+      break;
+    }
+    case MapLayer::FpMax: v.values = maps->maximum(), v.label = "H_a, all (maximum)"; break;
+    case MapLayer::NfpMax: v.values = maps->maximum(), v.label = "H_b, all (maximum)"; break;
+    case MapLayer::NfpSum: v.values = maps->sum(), v.label = "H_b sum (the paper's H_b^S)"; break;
+    case MapLayer::None: break;
+  }
+  return v;
 }
 
 Viewport image_viewport(const ViewState& view, int framebuffer_width, int framebuffer_height) {

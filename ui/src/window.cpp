@@ -11,10 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "shr/ui/frame.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
-#include "shr/ui/overlay_renderer.h"
+#include "shr/ui/studio.h"
 
 namespace shr::ui {
 
@@ -70,8 +69,15 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     case GLFW_KEY_TAB: view.show_panels = !view.show_panels; break;
     case GLFW_KEY_I: view.show_image = !view.show_image; break;
     case GLFW_KEY_M: view.show_mesh = !view.show_mesh; break;
-    case GLFW_KEY_F: view.show_fps = !view.show_fps; break;
-    case GLFW_KEY_N: view.show_nfps = !view.show_nfps; break;
+    case GLFW_KEY_L: view.show_landmarks = !view.show_landmarks; break;
+    case GLFW_KEY_O: view.show_occluders = !view.show_occluders; break;
+    case GLFW_KEY_H:
+      view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
+      break;
+    case GLFW_KEY_PAGE_DOWN:
+    case GLFW_KEY_RIGHT_BRACKET: ++view.sample_index; break;
+    case GLFW_KEY_PAGE_UP:
+    case GLFW_KEY_LEFT_BRACKET: --view.sample_index; break;
     case GLFW_KEY_R: reset_camera(view); break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
     default: break;
@@ -98,16 +104,15 @@ void handle_mouse(ViewState& view, const cv::Size& image, int fb_w, int fb_h, fl
 
 }  // namespace
 
-void run_window(Scene scene, ViewState view, const SceneBuilder& rebuild, int width,
-                int height) {
+void run_window(SampleSource& source, const ViewState& initial, int width, int height) {
   GlfwWindow window(width, height);
-  glfwSetWindowUserPointer(window.get(), &view);
-  glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
   ImGuiSession imgui;
-  ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
   {
-    OverlayRenderer renderer;
-    renderer.upload(scene);
+    Studio studio(source, initial);
+    glfwSetWindowUserPointer(window.get(), &studio.view());
+    glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
+    ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
+    const cv::Size no_image(1, 1);
     while (!glfwWindowShouldClose(window.get())) {
       glfwPollEvents();
       int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
@@ -118,23 +123,14 @@ void run_window(Scene scene, ViewState view, const SceneBuilder& rebuild, int wi
         continue;
       }
       ImGui_ImplGlfw_NewFrame();
-      handle_mouse(view, scene.image.size(), fb_w, fb_h,
+      const cv::Mat& image = studio.scene().sample.image;
+      handle_mouse(studio.view(), image.empty() ? no_image : image.size(), fb_w, fb_h,
                    static_cast<float>(fb_w) / std::max(win_w, 1));
-      render_frame(renderer, scene, view, fb_w, fb_h);
+      studio.frame(fb_w, fb_h);
       glfwSwapBuffers(window.get());
-      if (view.pose_edited) {
-        view.pose_edited = false;
-        try {
-          scene = rebuild(view.requested_pose);
-          renderer.upload(scene);
-          view.error.clear();
-        } catch (const std::exception& e) {
-          view.error = e.what();
-        }
-      }
     }
+    ImGui_ImplGlfw_Shutdown();
   }
-  ImGui_ImplGlfw_Shutdown();
 }
 
 }  // namespace shr::ui

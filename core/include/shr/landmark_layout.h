@@ -2,6 +2,7 @@
 // non-fiducial points (NFPs, H_b), defined by their 300-W (iBUG 68) correspondences.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,10 @@ struct NfpDefinition {
 const std::array<FpDefinition, kNumFPs>& fp_layout();
 // NFP-21: jaw contour 1-17, then nose ridge 28-31.
 const std::array<NfpDefinition, kNumNFPs>& nfp_layout();
+
+// The 19 FPs (2 x 19) and 21 NFPs (2 x 21) of 68 iBUG points (2 x 68, 300-W order).
+Eigen::Matrix2Xf fps_from_ibug68(const Eigen::Matrix2Xf& ibug);
+Eigen::Matrix2Xf nfps_from_ibug68(const Eigen::Matrix2Xf& ibug);
 
 // FP index of the chin and nose tip, which are also NFPs (evaluations count them once).
 inline constexpr int kChinFp = 18;

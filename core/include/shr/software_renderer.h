@@ -24,6 +24,7 @@ struct RenderOptions {
   cv::Size size{640, 480};
   cv::Vec3b background_top{54, 60, 72};     // RGB, a vertical gradient behind the face
   cv::Vec3b background_bottom{22, 24, 30};
+  cv::Mat background;  // CV_8UC3 RGB of `size`: drawn instead of the gradient when given
   Eigen::Vector3f albedo{0.86f, 0.68f, 0.58f};  // skin, used when the model has no colour
   Eigen::Vector3f light{-0.35f, 0.45f, 1.0f};   // camera space, towards the light
   float ambient = 0.28f;

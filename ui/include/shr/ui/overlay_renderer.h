@@ -1,5 +1,6 @@
-// Draws a Scene with OpenGL 3.3 core: the image, the projected mesh as a wireframe, and the
-// FP / NFP markers (discs; rings for self-occluded landmarks). It computes nothing of SHR.
+// Draws a Scene with OpenGL 3.3 core: the image, a confidence map, the projected mesh as a
+// wireframe, the occluders' outlines, and the ground-truth landmarks (discs when visible,
+// rings when self-occluded, squares when externally occluded). It computes nothing of SHR.
 #pragma once
 
 #include <array>
@@ -9,10 +10,14 @@
 
 namespace shr::ui {
 
-// Marker colours (RGB): FPs yellow and NFPs red, as in the paper's Fig. 3.
+// Colours (RGB): FPs yellow and NFPs red, as in the paper's Fig. 3.
 inline constexpr std::array<float, 3> kFpColor{1.0f, 0.86f, 0.1f};
 inline constexpr std::array<float, 3> kNfpColor{0.95f, 0.22f, 0.2f};
 inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};
+inline constexpr std::array<float, 3> kOccluderColor{1.0f, 0.3f, 1.0f};
+
+// Marker shapes, as markers.vert reads them.
+enum class MarkerShape { Disc = 0, Ring = 1, Square = 2 };
 
 class OverlayRenderer {
  public:
@@ -25,18 +30,28 @@ class OverlayRenderer {
 
   // Uploads what `scene` shows; call again whenever the scene changes.
   void upload(const Scene& scene);
+  // Uploads the map layer (empty values: none); the range is the map's own.
+  void upload_map(const MapView& map);
 
   // Draws the uploaded scene into the current framebuffer (already cleared).
   void draw(const ViewState& view, int framebuffer_width, int framebuffer_height) const;
 
  private:
-  GLuint image_program_ = 0, line_program_ = 0, marker_program_ = 0;
-  GLuint empty_vao_ = 0, texture_ = 0;
+  void draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_image, float opacity,
+                 const Eigen::Matrix3f& to_ndc) const;
+  void draw_lines(GLuint vao, GLsizei count, bool indexed, const std::array<float, 3>& rgb,
+                  float opacity, const Eigen::Matrix3f& to_ndc) const;
+
+  GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
+  GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0;
   GLuint mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ibo_ = 0;
+  GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
-  GLsizei edge_index_count_ = 0;
+  GLsizei edge_index_count_ = 0, occluder_vertex_count_ = 0;
   GLint fp_count_ = 0, nfp_count_ = 0;
   cv::Size image_size_;
+  bool has_map_ = false;
+  Eigen::Matrix3f map_quad_ = Eigen::Matrix3f::Identity();
 };
 
 }  // namespace shr::ui

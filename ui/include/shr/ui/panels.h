@@ -1,12 +1,19 @@
-// The ImGui side panel: the model, the pose, the layers and a legend.
+// The ImGui side panel: the sample, browsing, the generator, the layers and a legend.
 #pragma once
 
+#include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
 
 namespace shr::ui {
 
-// Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render). Edits go into
-// `view`; a pose edit sets view.pose_edited and view.requested_pose.
-void build_panels(const Scene& scene, ViewState& view, int framebuffer_height);
+struct PanelInput {
+  const Scene& scene;
+  const MapView& map;
+  SampleSource& source;
+};
+
+// Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render). Requests go
+// into `view` (sample_index, reload, layers); generator edits into the source's settings.
+void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height);
 
 }  // namespace shr::ui

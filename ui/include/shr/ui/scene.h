@@ -3,41 +3,64 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
+#include "shr/face_model.h"
 #include "shr/projected_model.h"
-#include "shr/rendered_sample.h"
+#include "shr/sample.h"
 
 namespace shr::ui {
 
-// One frame's content: the sample image and the model projected over it.
-struct Scene {
+// The sample's model projected at its true pose (core's projection, contour marched).
+struct MeshOverlay {
   std::string model_name;
   int vertex_count = 0;
-  cv::Mat image;  // CV_8UC3, RGB
   Eigen::Matrix3Xi triangles;
   ProjectedModel projected;
-  SamplePose pose;  // the pose the image was rendered at
 };
 
-// Asks core for everything the viewer shows of `model` rendered at `pose`.
-Scene make_scene(const FaceModel& model, const SamplePose& pose);
+// One frame's content.
+struct Scene {
+  Sample sample;
+  std::optional<MeshOverlay> mesh;
+  std::string source;  // where the sample came from, for the panel
+  std::string note;    // why there is no mesh, when there is none
+};
+
+// Projects `model` (when given and the sample has a true pose and shape) over the sample.
+Scene make_scene(Sample sample, const FaceModel* model);
+
+// Which confidence map the map layer shows.
+enum class MapLayer { None, Fp, Nfp, FpMax, NfpMax, NfpSum };
+const char* map_layer_name(MapLayer layer);
+
+// The map a layer shows (empty when the sample has no such maps), and its transform.
+struct MapView {
+  cv::Mat values;  // CV_32F
+  Eigen::Matrix<float, 2, 3> map_to_image = Eigen::Matrix<float, 2, 3>::Identity();
+  std::string label;
+};
+MapView select_map(const Sample& sample, MapLayer layer, int index);
 
 // Display choices; changing them never changes what core computed.
 struct ViewState {
   bool show_panels = true;
   bool show_image = true;
   bool show_mesh = true;
-  bool show_fps = true;
-  bool show_nfps = true;
+  bool show_landmarks = true;
+  bool show_occluders = true;
+  MapLayer map_layer = MapLayer::None;
+  int map_index = 0;
   float image_opacity = 1.0f;
-  float mesh_opacity = 0.35f;
+  float mesh_opacity = 0.3f;
+  float map_opacity = 0.85f;
   float marker_size = 9.0f;  // diameter, framebuffer pixels
   float zoom = 1.0f;         // 1 fits the image in the view
   Eigen::Vector2f pan = Eigen::Vector2f::Zero();  // framebuffer pixels
-  // Set by the panels when the user edits the pose; the owner recomputes the scene.
-  bool pose_edited = false;
-  SamplePose requested_pose;
+  // Requests from the panels and keys, served by the owner of the sample source.
+  int sample_index = 0;
+  bool reload = false;
   std::string error;  // the last thing that failed, shown in the panel; the viewer goes on
 };
 
@@ -46,7 +69,7 @@ struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;  // framebuffer pixels, y down
 };
 
-inline constexpr int kPanelWidth = 320;
+inline constexpr int kPanelWidth = 340;
 
 Viewport image_viewport(const ViewState& view, int framebuffer_width, int framebuffer_height);
 

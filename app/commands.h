@@ -1,0 +1,12 @@
+// The subcommands of `shr`, one file each; each adds itself to the command line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace shr::app {
+
+void add_model_info_command(CLI::App& cli);
+void add_synth_command(CLI::App& cli);
+void add_dataset_command(CLI::App& cli);
+
+}  // namespace shr::app

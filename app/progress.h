@@ -1,0 +1,30 @@
+// A progress bar on stderr for long commands: redrawn in place on a terminal, a line every
+// tenth of the way otherwise (logs, CI).
+#pragma once
+
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace shr::app {
+
+class Progress {
+ public:
+  Progress(std::string what, int total);
+  // Thread-safe; call once per finished item.
+  void advance();
+  // Prints the final line: count, time, rate.
+  void finish();
+
+ private:
+  void draw(int done, bool final);
+  std::string what_;
+  int total_;
+  int done_ = 0;
+  int last_tenth_ = -1;
+  bool tty_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace shr::app

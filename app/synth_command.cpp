@@ -1,0 +1,147 @@
+// shr synth: write a synthetic dataset in the sample format.
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.h"
+#include "model_options.h"
+#include "progress.h"
+#include "shr/face_model_io.h"
+#include "shr/sample_io.h"
+#include "shr/synthetic_world.h"
+
+namespace shr::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SynthOptions {
+  ModelOptions model;
+  int count = 100;
+  std::string out;
+  uint64_t seed = 1;
+  int first = 0;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool overwrite = false;
+  std::string distribution = "uniform";
+  std::string detector;  // a JSON file of detector parameters
+  std::vector<float> fixed;  // yaw pitch roll
+  int image = 256, maps = kDefaultMapSize;
+  SynthConfig config;
+};
+
+void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
+  const nlohmann::json doc = {{"format", "shr-dataset"}, {"version", kSampleFormatVersion},
+                              {"generator", "shr synth"}, {"count", o.count},
+                              {"first_index", o.first}, {"seed", o.seed},
+                              {"model", o.model.model}, {"model_name", model.name},
+                              {"config", nlohmann::json::parse(config_json(o.config))}};
+  std::ofstream(fs::path(o.out) / "dataset.json") << doc.dump(1) << '\n';
+}
+
+void synth(SynthOptions o) {
+  o.config.image = {o.image, o.image};
+  o.config.maps = {o.maps, o.maps};
+  o.config.pose.kind = o.distribution == "normal" ? PoseDistribution::Kind::Normal
+                                                  : PoseDistribution::Kind::Uniform;
+  if (!o.fixed.empty()) o.config.pose.fixed = Eigen::Vector3f(o.fixed[0], o.fixed[1], o.fixed[2]);
+  if (!o.detector.empty()) {
+    std::ifstream in(o.detector);
+    if (!in) throw std::runtime_error(o.detector + ": cannot open");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+      apply_detector_json(o.config.detector, text, o.detector);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
+  validate(o.config);
+  fs::create_directories(o.out);
+  bool has_samples = true;
+  try {
+    list_dataset(o.out);
+  } catch (const std::runtime_error&) {
+    has_samples = false;
+  }
+  if (has_samples && !o.overwrite) {
+    throw std::runtime_error(o.out + ": holds samples already; pass --overwrite to replace them");
+  }
+  const FaceModel model = load_face_model(o.model.model, o.model.landmarks);
+  write_dataset_document(o, model);
+
+  Progress progress("synth", o.count);
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  std::string error;
+  const auto work = [&] {
+    for (int i = next++; i < o.count; i = next++) {
+      try {
+        write_sample(o.out, synthesize(model, o.model.model, o.config, o.seed, o.first + i));
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (error.empty()) error = e.what();
+        next = o.count;  // stop every worker
+        return;
+      }
+      progress.advance();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 0; t < std::min(o.threads, o.count); ++t) workers.emplace_back(work);
+  for (std::thread& w : workers) w.join();
+  progress.finish();
+  if (!error.empty()) throw std::runtime_error(error);
+  std::printf("wrote %d samples to %s\n", o.count, o.out.c_str());
+}
+
+}  // namespace
+
+void add_synth_command(CLI::App& cli) {
+  auto o = std::make_shared<SynthOptions>();
+  SynthConfig& c = o->config;
+  CLI::App* s = cli.add_subcommand(
+      "synth",
+      "Write a synthetic dataset: faces of a model at random poses and shapes, occluded by "
+      "patches, with simulated FP-net / NFP-net confidence maps and full ground truth");
+  s->add_option("--out", o->out, "Dataset folder to write (created if missing)")->required();
+  s->add_option("--count", o->count, "Number of samples")->check(CLI::Range(1, 10000000))->capture_default_str();
+  s->add_option("--seed", o->seed, "Random seed: the same seed gives the same samples")->capture_default_str();
+  s->add_option("--first", o->first, "Index of the first sample (ids and random streams)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  s->add_option("--occlusion", c.occlusion_levels,
+                "Occluded fraction of the face ROI; several values: each sample draws one "
+                "(the paper: 0.01 0.04 0.09 0.16 0.25)")
+      ->check(CLI::Range(0.0f, 1.0f))->capture_default_str();
+  s->add_option("--occluders", c.occluders, "Patches per occluded sample (sharing the area)")
+      ->check(CLI::Range(0, 16))->capture_default_str();
+  s->add_option("--occluder-aspect", c.occluder_aspect_max, "Largest patch aspect ratio (1: squares)")
+      ->check(CLI::Range(1.0f, 10.0f))->capture_default_str();
+  add_model_options(*s, o->model);
+  s->add_option("--pose-distribution", o->distribution,
+                "uniform: angles ~ U(-max, max); normal: ~ N(0, (max/2)^2) truncated")
+      ->check(CLI::IsMember({"uniform", "normal"}))->capture_default_str();
+  s->add_option("--yaw-max", c.pose.yaw_max, "Largest |yaw| in degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
+  s->add_option("--pitch-max", c.pose.pitch_max, "Largest |pitch| in degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
+  s->add_option("--roll-max", c.pose.roll_max, "Largest |roll| in degrees")->check(CLI::Range(0.0f, 180.0f))->capture_default_str();
+  s->add_option("--pose", o->fixed, "Fix every sample at YAW PITCH ROLL degrees instead")->expected(3);
+  s->add_option("--shape-truncation", c.shape_truncation,
+                "Identity coefficients ~ N(0, 1) truncated at this; 0: the mean (generic) shape")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  s->add_option("--expression-sigma", c.expression_sigma, "Expression coefficients' sigma; 0: none")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  s->add_option("--image-size", o->image, "Image side in pixels")->check(CLI::Range(16, 4096))->capture_default_str();
+  s->add_option("--map-size", o->maps, "Confidence map side (the paper: 80)")->check(CLI::Range(4, 1024))->capture_default_str();
+  s->add_option("--detector", o->detector,
+                "JSON file of detector-model parameters to change (names as in a sample's "
+                "provenance.config.detector; see core/include/shr/detector_model.h)");
+  s->add_option("--threads", o->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  s->add_flag("--overwrite", o->overwrite, "Replace the samples of an existing dataset");
+  s->callback([o] { synth(*o); });
+}
+
+}  // namespace shr::app

@@ -1,0 +1,58 @@
+#include "shr/confidence_maps.h"
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace shr {
+
+Eigen::Vector2f ConfidenceMaps::to_image(const Eigen::Vector2f& map_point) const {
+  return map_to_image.leftCols<2>() * map_point + map_to_image.col(2);
+}
+
+Eigen::Vector2f ConfidenceMaps::to_map(const Eigen::Vector2f& image_point) const {
+  return map_to_image.leftCols<2>().inverse() * (image_point - map_to_image.col(2));
+}
+
+cv::Mat ConfidenceMaps::sum() const {
+  cv::Mat total = cv::Mat::zeros(size(), CV_32F);
+  for (const cv::Mat& m : maps) total += m;
+  return total;
+}
+
+cv::Mat ConfidenceMaps::maximum() const {
+  if (maps.empty()) return {};
+  cv::Mat top = maps.front().clone();
+  for (const cv::Mat& m : maps) top = cv::max(top, m);
+  return top;
+}
+
+void ConfidenceMaps::validate(const std::string& what, int expected_count) const {
+  if (count() != expected_count) {
+    throw std::invalid_argument(what + ": " + std::to_string(count()) + " maps, expected " +
+                                std::to_string(expected_count));
+  }
+  for (int k = 0; k < count(); ++k) {
+    const cv::Mat& m = maps[k];
+    if (m.type() != CV_32F || m.size() != size() || m.empty()) {
+      throw std::invalid_argument(what + ": map " + std::to_string(k) +
+                                  " is not a float map of the others' size");
+    }
+    if (!cv::checkRange(m)) {
+      throw std::invalid_argument(what + ": map " + std::to_string(k) + " holds NaN or Inf");
+    }
+  }
+  if (!map_to_image.allFinite() || std::abs(map_to_image.leftCols<2>().determinant()) < 1e-9f) {
+    throw std::invalid_argument(what + ": the map-to-image transform is singular or not finite");
+  }
+}
+
+Eigen::Matrix<float, 2, 3> covering_transform(const cv::Size& map, const cv::Size& image) {
+  // Map pixel edges [-0.5, W - 0.5] onto image pixel edges [-0.5, w - 0.5].
+  const float sx = static_cast<float>(image.width) / map.width;
+  const float sy = static_cast<float>(image.height) / map.height;
+  Eigen::Matrix<float, 2, 3> a;
+  a << sx, 0, 0.5f * (sx - 1), 0, sy, 0.5f * (sy - 1);
+  return a;
+}
+
+}  // namespace shr

@@ -1,0 +1,69 @@
+// Where the viewer's samples come from: a dataset folder, or the synthetic world directly.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shr/face_model.h"
+#include "shr/synthetic_world.h"
+#include "shr/ui/scene.h"
+
+namespace shr::ui {
+
+class SampleSource {
+ public:
+  virtual ~SampleSource() = default;
+  virtual std::string title() const = 0;
+  virtual int size() const = 0;
+  virtual std::string label(int index) const = 0;
+  // Throws std::runtime_error (naming the file) when the sample cannot be read.
+  virtual Scene load(int index) = 0;
+  // The generator's settings, for sources that generate (the panel edits them).
+  virtual SynthConfig* generator_config() { return nullptr; }
+};
+
+// The entries of a dataset folder (sample_io.h). Models named by the samples are loaded once
+// each; a model that does not load leaves its samples without a mesh, with a note.
+class DatasetSource : public SampleSource {
+ public:
+  explicit DatasetSource(std::string dir);  // throws when the folder holds no samples
+  std::string title() const override { return dir_; }
+  int size() const override { return static_cast<int>(entries_.size()); }
+  std::string label(int index) const override;
+  Scene load(int index) override;
+
+ private:
+  const FaceModel* model(const std::string& ref, std::string& note);
+  std::string dir_;
+  std::vector<std::string> entries_;
+  std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
+  std::map<std::string, std::string> model_errors_;
+};
+
+// Samples made on demand by the synthetic world, sample i with (seed, i).
+class GeneratorSource : public SampleSource {
+ public:
+  GeneratorSource(FaceModel model, std::string model_ref, SynthConfig config, uint64_t seed);
+  std::string title() const override { return "synthetic world (" + model_.name + ")"; }
+  int size() const override { return kSize; }
+  std::string label(int index) const override { return "synthetic " + std::to_string(index); }
+  Scene load(int index) override;
+  SynthConfig* generator_config() override { return &config_; }
+
+ private:
+  static constexpr int kSize = 1000000;
+  FaceModel model_;
+  std::string model_ref_;
+  SynthConfig config_;
+  uint64_t seed_;
+};
+
+// The viewer's built-in default: an occluded, non-frontal synthetic face of the default model
+// (yaw 35, pitch -8, roll 6, 16% of the face ROI occluded). With this seed, its first sample's
+// patch hides four FPs, so the default view shows every kind of landmark.
+SynthConfig default_generator_config();
+inline constexpr uint64_t kDefaultSampleSeed = 15;
+
+}  // namespace shr::ui

@@ -1,0 +1,37 @@
+// The viewer's state machine, the same in the window and headless: a sample source, the
+// scene of the current sample, the map layer, the renderer, and the view. Each frame serves
+// the requests the panels and keys left in the view (another sample, another map), then
+// draws.
+#pragma once
+
+#include "shr/ui/overlay_renderer.h"
+#include "shr/ui/sample_source.h"
+#include "shr/ui/scene.h"
+
+namespace shr::ui {
+
+class Studio {
+ public:
+  // Needs a current OpenGL 3.3 core context and an ImGui context with its OpenGL3 backend.
+  Studio(SampleSource& source, ViewState view);
+
+  // One frame into the current framebuffer: serve requests, clear, draw, panels on top.
+  // Call after the platform backend's NewFrame (GLFW) or after setting io.DisplaySize.
+  void frame(int framebuffer_width, int framebuffer_height);
+
+  ViewState& view() { return view_; }
+  const Scene& scene() const { return scene_; }
+
+ private:
+  void serve_requests();
+  SampleSource& source_;
+  ViewState view_;
+  Scene scene_;
+  MapView map_;
+  OverlayRenderer renderer_;
+  int loaded_index_ = -1;
+  MapLayer loaded_layer_ = MapLayer::None;
+  int loaded_map_index_ = -1;
+};
+
+}  // namespace shr::ui

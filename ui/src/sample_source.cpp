@@ -1,0 +1,59 @@
+#include "shr/ui/sample_source.h"
+
+#include <filesystem>
+
+#include "shr/face_model_io.h"
+#include "shr/sample_io.h"
+
+namespace shr::ui {
+
+DatasetSource::DatasetSource(std::string dir) : dir_(std::move(dir)), entries_(list_dataset(dir_)) {}
+
+std::string DatasetSource::label(int index) const {
+  return std::filesystem::path(entries_.at(index)).stem().string();
+}
+
+const FaceModel* DatasetSource::model(const std::string& ref, std::string& note) {
+  if (ref.empty()) {
+    note = "no mesh: the sample names no model";
+    return nullptr;
+  }
+  if (!models_.count(ref)) {
+    try {
+      models_[ref] = std::make_shared<FaceModel>(load_face_model(ref));
+    } catch (const std::exception& e) {
+      models_[ref] = nullptr;
+      model_errors_[ref] = e.what();
+    }
+  }
+  if (!models_[ref]) note = "no mesh: " + model_errors_[ref];
+  return models_[ref].get();
+}
+
+Scene DatasetSource::load(int index) {
+  Sample sample = read_dataset_entry(entries_.at(index));
+  std::string note;
+  const FaceModel* m = sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
+  Scene scene = make_scene(std::move(sample), m);
+  scene.source = dir_;
+  if (!note.empty()) scene.note = note;
+  return scene;
+}
+
+GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthConfig config, uint64_t seed)
+    : model_(std::move(model)), model_ref_(std::move(model_ref)), config_(std::move(config)), seed_(seed) {}
+
+Scene GeneratorSource::load(int index) {
+  Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_);
+  scene.source = title();
+  return scene;
+}
+
+SynthConfig default_generator_config() {
+  SynthConfig c;
+  c.pose.fixed = Eigen::Vector3f(35.0f, -8.0f, 6.0f);
+  c.occlusion_levels = {0.16f};
+  return c;
+}
+
+}  // namespace shr::ui

@@ -1,0 +1,60 @@
+#include "shr/ui/studio.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "shr/ui/panels.h"
+
+namespace shr::ui {
+
+namespace {
+
+constexpr float kClearColor[3] = {0.09f, 0.09f, 0.11f};
+
+}  // namespace
+
+Studio::Studio(SampleSource& source, ViewState view) : source_(source), view_(std::move(view)) {
+  serve_requests();
+}
+
+void Studio::serve_requests() {
+  view_.sample_index = std::clamp(view_.sample_index, 0, std::max(0, source_.size() - 1));
+  if (view_.sample_index != loaded_index_ || view_.reload) {
+    view_.reload = false;
+    loaded_index_ = view_.sample_index;
+    loaded_layer_ = MapLayer::None;
+    loaded_map_index_ = -1;
+    try {
+      scene_ = source_.load(loaded_index_);
+      view_.error.clear();
+    } catch (const std::exception& e) {
+      scene_ = Scene{};  // show nothing of the old sample under the new one's name
+      view_.error = e.what();
+    }
+    renderer_.upload(scene_);
+  }
+  if (view_.map_layer != loaded_layer_ || view_.map_index != loaded_map_index_) {
+    loaded_layer_ = view_.map_layer;
+    loaded_map_index_ = view_.map_index;
+    map_ = select_map(scene_.sample, view_.map_layer, view_.map_index);
+    renderer_.upload_map(map_);
+  }
+}
+
+void Studio::frame(int w, int h) {
+  serve_requests();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  if (view_.show_panels) build_panels({scene_, map_, source_}, view_, h);
+  ImGui::Render();
+
+  glViewport(0, 0, w, h);
+  glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  renderer_.draw(view_, w, h);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace shr::ui

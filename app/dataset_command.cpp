@@ -20,26 +20,28 @@ std::string maps_text(const Sample& s) {
   if (!s.fp_maps && !s.nfp_maps) return "-";
   const cv::Size size = s.fp_maps ? s.fp_maps->size() : s.nfp_maps->size();
   return std::to_string(s.fp_maps ? s.fp_maps->count() : 0) + "+" +
-         std::to_string(s.nfp_maps ? s.nfp_maps->count() : 0) + "@" +
-         std::to_string(size.width) + "x" + std::to_string(size.height);
+         std::to_string(s.nfp_maps ? s.nfp_maps->count() : 0) + "@" + std::to_string(size.width) +
+         "x" + std::to_string(size.height);
 }
 
 void list(const std::string& dir) {
   const std::vector<std::string> entries = list_dataset(dir);
-  std::printf("%-14s %-9s %-12s %6s %6s %6s %8s %8s %7s\n", "id", "image", "maps", "yaw",
-              "pitch", "roll", "FP self", "FP ext", "occl.%");
+  std::printf("%-14s %-9s %-12s %6s %6s %6s %8s %8s %7s\n", "id", "image", "maps", "yaw", "pitch",
+              "roll", "FP self", "FP ext", "occl.%");
   for (const std::string& path : entries) {
     const Sample s = read_dataset_entry(path);
     const auto& t = s.truth;
     char pose[32] = "     -      -      -";
-    if (t && t->pose) std::snprintf(pose, sizeof pose, "%6.1f %6.1f %6.1f", t->pose->yaw, t->pose->pitch, t->pose->roll);
+    if (t && t->pose)
+      std::snprintf(pose, sizeof pose, "%6.1f %6.1f %6.1f", t->pose->yaw, t->pose->pitch,
+                    t->pose->roll);
     float covered = 0;
     if (t) {
       for (const Occluder& o : t->occluders) covered += o.rect.area();
     }
     const std::string image = std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows);
-    std::printf("%-14s %-9s %-12s %s %8d %8d %7.1f\n", s.id.c_str(), image.c_str(), maps_text(s).c_str(),
-                pose, t ? count_hidden(t->fp_visibility, false) : 0,
+    std::printf("%-14s %-9s %-12s %s %8d %8d %7.1f\n", s.id.c_str(), image.c_str(),
+                maps_text(s).c_str(), pose, t ? count_hidden(t->fp_visibility, false) : 0,
                 t ? count_hidden(t->fp_visibility, true) : 0, 100.0f * covered / s.roi.area());
   }
   std::printf("%zu samples in %s\n", entries.size(), dir.c_str());
@@ -66,7 +68,8 @@ void validate_dataset(const std::string& dir) {
     try {
       const Sample s = read_dataset_entry(path);
       if (const int n = landmarks_outside(s)) {
-        std::fprintf(stderr, "warning: %s: %d ground-truth landmarks outside the image\n", path.c_str(), n);
+        std::fprintf(stderr, "warning: %s: %d ground-truth landmarks outside the image\n",
+                     path.c_str(), n);
         ++warned;
       }
     } catch (const std::exception& e) {
@@ -77,19 +80,23 @@ void validate_dataset(const std::string& dir) {
   }
   progress.finish();
   std::printf("%zu samples, %d bad, %d with warnings\n", entries.size(), bad, warned);
-  if (bad) throw std::runtime_error(dir + ": " + std::to_string(bad) + " of " + std::to_string(entries.size()) + " samples do not read");
+  if (bad)
+    throw std::runtime_error(dir + ": " + std::to_string(bad) + " of " +
+                             std::to_string(entries.size()) + " samples do not read");
 }
 
 }  // namespace
 
 void add_dataset_command(CLI::App& cli) {
   auto dir = std::make_shared<std::string>();
-  CLI::App* d = cli.add_subcommand("dataset", "Inspect a dataset folder (the sample format, or 300-W .pts files)");
+  CLI::App* d = cli.add_subcommand(
+      "dataset", "Inspect a dataset folder (the sample format, or 300-W .pts files)");
   d->require_subcommand(1);
   CLI::App* l = d->add_subcommand("list", "One line per sample: image, maps, pose, occlusion");
   l->add_option("DIR", *dir, "Dataset folder")->required();
   l->callback([dir] { list(*dir); });
-  CLI::App* v = d->add_subcommand("validate", "Read every sample fully; report each that is malformed");
+  CLI::App* v =
+      d->add_subcommand("validate", "Read every sample fully; report each that is malformed");
   v->add_option("DIR", *dir, "Dataset folder")->required();
   v->callback([dir] { validate_dataset(*dir); });
 }

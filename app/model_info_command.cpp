@@ -39,9 +39,10 @@ void model_info(const std::string& path, const std::string& landmarks, bool tabl
   print_basis("expression", model.expression);
   std::printf("color        %s\n", model.color ? "per vertex" : "none");
   if (!table) return;
-  print_table("FP", fp_layout(), [](const FaceModel& m, int i) { return &m.landmarks.fp[i]; }, model);
-  print_table("NFP", nfp_layout(), [](const FaceModel& m, int i) { return &m.landmarks.nfp[i]; },
-              model);
+  print_table(
+      "FP", fp_layout(), [](const FaceModel& m, int i) { return &m.landmarks.fp[i]; }, model);
+  print_table(
+      "NFP", nfp_layout(), [](const FaceModel& m, int i) { return &m.landmarks.nfp[i]; }, model);
 }
 
 }  // namespace

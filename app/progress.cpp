@@ -7,7 +7,9 @@
 namespace shr::app {
 
 Progress::Progress(std::string what, int total)
-    : what_(std::move(what)), total_(total), tty_(isatty(STDERR_FILENO) != 0),
+    : what_(std::move(what)),
+      total_(total),
+      tty_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 void Progress::advance() {

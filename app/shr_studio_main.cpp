@@ -24,7 +24,8 @@ void write_png(const std::string& path, const cv::Mat& rgb) {
     ok = false;
   }
   if (!ok) {
-    throw std::runtime_error(path + ": cannot write the image (check the folder and the .png extension)");
+    throw std::runtime_error(path +
+                             ": cannot write the image (check the folder and the .png extension)");
   }
 }
 
@@ -53,24 +54,34 @@ int main(int argc, char** argv) {
   bool no_panels = false;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
   shr::app::add_model_options(cli, model);
-  cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")->capture_default_str();
-  cli.add_option("--sample", sample, "Index of the sample to show first")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cli.add_option("--map", layer, "Map layer: none, fp, nfp (one map, --map-index), fp-all, nfp-all, nfp-sum")
+  cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")
+      ->capture_default_str();
+  cli.add_option("--sample", sample, "Index of the sample to show first")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cli.add_option("--map", layer,
+                 "Map layer: none, fp, nfp (one map, --map-index), fp-all, nfp-all, nfp-sum")
       ->check(CLI::IsMember({"none", "fp", "nfp", "fp-all", "nfp-all", "nfp-sum"}))
       ->capture_default_str();
-  cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")->check(CLI::Range(0, 20));
+  cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
+      ->check(CLI::Range(0, 20));
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
-  cli.add_option("--width", width, "Window or image width in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
-  cli.add_option("--height", height, "Window or image height in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
+  cli.add_option("--width", width, "Window or image width in pixels")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  cli.add_option("--height", height, "Window or image height in pixels")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
   cli.add_flag("--no-panels", no_panels, "Hide the side panel (Tab toggles it in the window)");
   CLI11_PARSE(cli, argc, argv);
 
   try {
     std::unique_ptr<shr::ui::SampleSource> source;
     if (dataset.empty()) {
-      source = std::make_unique<shr::ui::GeneratorSource>(shr::load_face_model(model.model, model.landmarks),
-                                                          model.model, shr::ui::default_generator_config(), seed);
+      source = std::make_unique<shr::ui::GeneratorSource>(
+          shr::load_face_model(model.model, model.landmarks), model.model,
+          shr::ui::default_generator_config(), seed);
     } else {
       source = std::make_unique<shr::ui::DatasetSource>(dataset);
     }

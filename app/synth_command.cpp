@@ -29,17 +29,21 @@ struct SynthOptions {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool overwrite = false;
   std::string distribution = "uniform";
-  std::string detector;  // a JSON file of detector parameters
+  std::string detector;      // a JSON file of detector parameters
   std::vector<float> fixed;  // yaw pitch roll
   int image = 256, maps = kDefaultMapSize;
   SynthConfig config;
 };
 
 void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
-  const nlohmann::json doc = {{"format", "shr-dataset"}, {"version", kSampleFormatVersion},
-                              {"generator", "shr synth"}, {"count", o.count},
-                              {"first_index", o.first}, {"seed", o.seed},
-                              {"model", o.model.model}, {"model_name", model.name},
+  const nlohmann::json doc = {{"format", "shr-dataset"},
+                              {"version", kSampleFormatVersion},
+                              {"generator", "shr synth"},
+                              {"count", o.count},
+                              {"first_index", o.first},
+                              {"seed", o.seed},
+                              {"model", o.model.model},
+                              {"model_name", model.name},
                               {"config", nlohmann::json::parse(config_json(o.config))}};
   std::ofstream(fs::path(o.out) / "dataset.json") << doc.dump(1) << '\n';
 }
@@ -47,8 +51,8 @@ void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
 void synth(SynthOptions o) {
   o.config.image = {o.image, o.image};
   o.config.maps = {o.maps, o.maps};
-  o.config.pose.kind = o.distribution == "normal" ? PoseDistribution::Kind::Normal
-                                                  : PoseDistribution::Kind::Uniform;
+  o.config.pose.kind =
+      o.distribution == "normal" ? PoseDistribution::Kind::Normal : PoseDistribution::Kind::Uniform;
   if (!o.fixed.empty()) o.config.pose.fixed = Eigen::Vector3f(o.fixed[0], o.fixed[1], o.fixed[2]);
   if (!o.detector.empty()) {
     std::ifstream in(o.detector);
@@ -109,37 +113,61 @@ void add_synth_command(CLI::App& cli) {
       "Write a synthetic dataset: faces of a model at random poses and shapes, occluded by "
       "patches, with simulated FP-net / NFP-net confidence maps and full ground truth");
   s->add_option("--out", o->out, "Dataset folder to write (created if missing)")->required();
-  s->add_option("--count", o->count, "Number of samples")->check(CLI::Range(1, 10000000))->capture_default_str();
-  s->add_option("--seed", o->seed, "Random seed: the same seed gives the same samples")->capture_default_str();
+  s->add_option("--count", o->count, "Number of samples")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  s->add_option("--seed", o->seed, "Random seed: the same seed gives the same samples")
+      ->capture_default_str();
   s->add_option("--first", o->first, "Index of the first sample (ids and random streams)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   s->add_option("--occlusion", c.occlusion_levels,
                 "Occluded fraction of the face ROI; several values: each sample draws one "
                 "(the paper: 0.01 0.04 0.09 0.16 0.25)")
-      ->check(CLI::Range(0.0f, 1.0f))->capture_default_str();
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   s->add_option("--occluders", c.occluders, "Patches per occluded sample (sharing the area)")
-      ->check(CLI::Range(0, 16))->capture_default_str();
-  s->add_option("--occluder-aspect", c.occluder_aspect_max, "Largest patch aspect ratio (1: squares)")
-      ->check(CLI::Range(1.0f, 10.0f))->capture_default_str();
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  s->add_option("--occluder-aspect", c.occluder_aspect_max,
+                "Largest patch aspect ratio (1: squares)")
+      ->check(CLI::Range(1.0f, 10.0f))
+      ->capture_default_str();
   add_model_options(*s, o->model);
   s->add_option("--pose-distribution", o->distribution,
                 "uniform: angles ~ U(-max, max); normal: ~ N(0, (max/2)^2) truncated")
-      ->check(CLI::IsMember({"uniform", "normal"}))->capture_default_str();
-  s->add_option("--yaw-max", c.pose.yaw_max, "Largest |yaw| in degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
-  s->add_option("--pitch-max", c.pose.pitch_max, "Largest |pitch| in degrees")->check(CLI::Range(0.0f, 90.0f))->capture_default_str();
-  s->add_option("--roll-max", c.pose.roll_max, "Largest |roll| in degrees")->check(CLI::Range(0.0f, 180.0f))->capture_default_str();
-  s->add_option("--pose", o->fixed, "Fix every sample at YAW PITCH ROLL degrees instead")->expected(3);
+      ->check(CLI::IsMember({"uniform", "normal"}))
+      ->capture_default_str();
+  s->add_option("--yaw-max", c.pose.yaw_max, "Largest |yaw| in degrees")
+      ->check(CLI::Range(0.0f, 90.0f))
+      ->capture_default_str();
+  s->add_option("--pitch-max", c.pose.pitch_max, "Largest |pitch| in degrees")
+      ->check(CLI::Range(0.0f, 90.0f))
+      ->capture_default_str();
+  s->add_option("--roll-max", c.pose.roll_max, "Largest |roll| in degrees")
+      ->check(CLI::Range(0.0f, 180.0f))
+      ->capture_default_str();
+  s->add_option("--pose", o->fixed, "Fix every sample at YAW PITCH ROLL degrees instead")
+      ->expected(3);
   s->add_option("--shape-truncation", c.shape_truncation,
                 "Identity coefficients ~ N(0, 1) truncated at this; 0: the mean (generic) shape")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   s->add_option("--expression-sigma", c.expression_sigma, "Expression coefficients' sigma; 0: none")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  s->add_option("--image-size", o->image, "Image side in pixels")->check(CLI::Range(16, 4096))->capture_default_str();
-  s->add_option("--map-size", o->maps, "Confidence map side (the paper: 80)")->check(CLI::Range(4, 1024))->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  s->add_option("--image-size", o->image, "Image side in pixels")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
+  s->add_option("--map-size", o->maps, "Confidence map side (the paper: 80)")
+      ->check(CLI::Range(4, 1024))
+      ->capture_default_str();
   s->add_option("--detector", o->detector,
                 "JSON file of detector-model parameters to change (names as in a sample's "
                 "provenance.config.detector; see core/include/shr/detector_model.h)");
-  s->add_option("--threads", o->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  s->add_option("--threads", o->threads, "Worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   s->add_flag("--overwrite", o->overwrite, "Replace the samples of an existing dataset");
   s->callback([o] { synth(*o); });
 }

@@ -19,8 +19,8 @@ void write_variable(mat_t* mat, const char* name, std::vector<double> data, size
 
 struct Layout {
   bool with_tl = true;
-  bool zero_index = false;   // a 0 in tl (it is 1-based)
-  size_t pc_rows_less = 0;   // a shapePC with the wrong number of rows
+  bool zero_index = false;  // a 0 in tl (it is 1-based)
+  size_t pc_rows_less = 0;  // a shapePC with the wrong number of rows
 };
 
 // The BFM2009 layout: shapeMU 3N x 1, shapePC 3N x K, shapeEV K x 1 (standard deviations),
@@ -29,10 +29,10 @@ void write_bfm2009(const std::string& path, const Layout& layout) {
   const test::GridMesh g = test::grid_mesh();
   const size_t n3 = 3 * g.vertices.cols(), m = g.triangles.cols();
   mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
-  write_variable(mat, "shapeMU", std::vector<double>(g.vertices.data(), g.vertices.data() + n3),
-                 n3, 1);
+  write_variable(mat, "shapeMU", std::vector<double>(g.vertices.data(), g.vertices.data() + n3), n3,
+                 1);
   std::vector<double> pc((n3 - layout.pc_rows_less) * 2, 0.0);
-  pc[3] = 1.0;                              // component 0: vertex 1's x
+  pc[3] = 1.0;                               // component 0: vertex 1's x
   pc[(n3 - layout.pc_rows_less) + 5] = 1.0;  // component 1: vertex 1's z
   write_variable(mat, "shapePC", pc, n3 - layout.pc_rows_less, 2);
   write_variable(mat, "shapeEV", {3.0, 0.5}, 2, 1);
@@ -59,7 +59,7 @@ TEST(Bfm2009Loader, RoundTripsAFileWrittenInItsLayout) {
   EXPECT_LT((m.mean - g.vertices).cwiseAbs().maxCoeff(), 1e-6f);
   EXPECT_EQ(m.triangles, g.triangles);  // 1-based on disk, 0-based in memory
   ASSERT_TRUE(m.identity.has_value());
-  EXPECT_FLOAT_EQ(m.identity->variance[0], 9.0f);   // shapeEV is a standard deviation
+  EXPECT_FLOAT_EQ(m.identity->variance[0], 9.0f);  // shapeEV is a standard deviation
   EXPECT_FLOAT_EQ(m.identity->variance[1], 0.25f);
   const Eigen::Matrix3Xf s = m.shape(Eigen::Vector2f(1.0f, 2.0f));
   EXPECT_FLOAT_EQ(s(0, 1) - g.vertices(0, 1), 3.0f);
@@ -77,13 +77,15 @@ TEST(Bfm2009Loader, BadFilesNameTheFileAndTheField) {
 
   const std::string zero = (dir / "zero.mat").string();
   write_bfm2009(zero, {true, true});
-  EXPECT_NE(test::load_error(zero).find("'tl' holds a vertex index outside [1, 100] (it is 1-based)"),
-            std::string::npos)
+  EXPECT_NE(
+      test::load_error(zero).find("'tl' holds a vertex index outside [1, 100] (it is 1-based)"),
+      std::string::npos)
       << test::load_error(zero);
 
   const std::string pc = (dir / "pc.mat").string();
   write_bfm2009(pc, {true, false, 3});
-  EXPECT_NE(test::load_error(pc).find("'shapePC' is 297x2"), std::string::npos) << test::load_error(pc);
+  EXPECT_NE(test::load_error(pc).find("'shapePC' is 297x2"), std::string::npos)
+      << test::load_error(pc);
 
   const std::string text = (dir / "text.mat").string();
   test::write_text(text, "MATLAB? no");

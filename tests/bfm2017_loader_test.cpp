@@ -16,7 +16,9 @@ class Bfm2017Writer {
       : file_(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)) {}
   ~Bfm2017Writer() { H5Fclose(file_); }
 
-  void group(const char* name) { H5Gclose(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)); }
+  void group(const char* name) {
+    H5Gclose(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  }
 
   template <typename T>
   void dataset(const char* name, std::vector<hsize_t> dims, const T* data) {
@@ -116,7 +118,8 @@ TEST(Bfm2017Loader, BadFilesNameTheFileAndTheField) {
 
   const std::string bad_cells = (dir / "bad_cells.h5").string();
   write_bfm2017(bad_cells, {true, true, true, 17});
-  EXPECT_NE(test::load_error(bad_cells).find("triangle index is outside [0, 100)"), std::string::npos)
+  EXPECT_NE(test::load_error(bad_cells).find("triangle index is outside [0, 100)"),
+            std::string::npos)
       << test::load_error(bad_cells);
 
   const std::string text = (dir / "text.h5").string();

@@ -24,8 +24,8 @@ FaceModel cylinder_model() {
     m.mean.col(k) << 80.0f * std::sin(phi), 0.0f, 80.0f * std::cos(phi);
   }
   for (auto& nfp : m.landmarks.nfp) nfp = {180};
-  for (int k = 0; k <= 180; ++k) m.landmarks.nfp[2].push_back(k);        // phi in [-180, 0]
-  for (int k = 180; k <= 360; ++k) m.landmarks.nfp[14].push_back(k);     // phi in [0, 180]
+  for (int k = 0; k <= 180; ++k) m.landmarks.nfp[2].push_back(k);     // phi in [-180, 0]
+  for (int k = 180; k <= 360; ++k) m.landmarks.nfp[14].push_back(k);  // phi in [0, 180]
   return m;
 }
 
@@ -74,8 +74,10 @@ TEST(Contour, IctFarSideMovesOntoTheCheekAndNearSideStaysOnTheJaw) {
 TEST(Contour, DefaultModelFarSideMovesOntoTheCheek) {
   const auto model = test::default_model();
   SHR_SKIP_WITHOUT(model, "the default model");
-  const auto frontal = march_contour(*model, model->mean, WeakPerspective::from_angles(1, 0, 0, 0, {}));
-  const auto turned = march_contour(*model, model->mean, WeakPerspective::from_angles(1, 40, 0, 0, {}));
+  const auto frontal =
+      march_contour(*model, model->mean, WeakPerspective::from_angles(1, 0, 0, 0, {}));
+  const auto turned =
+      march_contour(*model, model->mean, WeakPerspective::from_angles(1, 40, 0, 0, {}));
   EXPECT_LT(std::abs(model->mean(0, turned[14])), std::abs(model->mean(0, frontal[14])));
 }
 

@@ -62,7 +62,7 @@ TEST(DetectorModel, OccludedResponseIsWeakBroadAndLongTailed) {
     cv::minMaxLoc(o, nullptr, &ho);
     visible_max += static_cast<float>(hv), occluded_max += static_cast<float>(ho);
   }
-  EXPECT_GT(occluded_f1, 5 * visible_f1);  // a much larger response region
+  EXPECT_GT(occluded_f1, 5 * visible_f1);       // a much larger response region
   EXPECT_LT(occluded_max, 0.6f * visible_max);  // lower contrast
 }
 
@@ -113,7 +113,7 @@ TEST(DetectorModel, ParametersReadAndWriteByName) {
 
 TEST(VisibilityFeatures, MatchThePapersDefinitions) {
   cv::Mat m = cv::Mat::zeros(10, 10, CV_32F);
-  m.at<float>(2, 2) = 1.0f;   // theta_a = 1: t1 = 0.1
+  m.at<float>(2, 2) = 1.0f;  // theta_a = 1: t1 = 0.1
   m.at<float>(5, 5) = 0.5f;
   m.at<float>(7, 1) = 0.05f;  // below t1
   const VisibilityFeatures f = visibility_features(m, 0.4f);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -58,9 +57,9 @@ void expect_matches_golden(const cv::Mat& rgb, const std::string& name) {
     marked.setTo(cv::Scalar(0, 0, 255), differing);
     cv::imwrite((out / (name + ".diff.png")).string(), marked);
   }
-  EXPECT_LE(fraction, kPixelBudget) << count << " pixels differ from " << golden
-                                    << "; see " << name << ".actual.png and " << name
-                                    << ".diff.png in " << SHR_TEST_OUTPUT_DIR;
+  EXPECT_LE(fraction, kPixelBudget)
+      << count << " pixels differ from " << golden << "; see " << name << ".actual.png and " << name
+      << ".diff.png in " << SHR_TEST_OUTPUT_DIR;
 }
 
 class HeadlessRender : public ::testing::Test {

@@ -10,7 +10,8 @@ namespace {
 
 std::string pts_body(float offset = 0) {
   std::string s;
-  for (int i = 0; i < 68; ++i) s += std::to_string(10.0f + i + offset) + " " + std::to_string(100.0f + 2 * i) + "\n";
+  for (int i = 0; i < 68; ++i)
+    s += std::to_string(10.0f + i + offset) + " " + std::to_string(100.0f + 2 * i) + "\n";
   return s;
 }
 
@@ -21,7 +22,7 @@ TEST(IbugPts, ReadsFilesWithAndWithoutTheHeader) {
   for (const char* name : {"with.pts", "without.pts"}) {
     const Eigen::Matrix2Xf p = read_pts((dir / name).string());
     ASSERT_EQ(p.cols(), 68);
-    EXPECT_FLOAT_EQ(p(0, 0), 9.0f);    // 1-based to 0-based pixel centres
+    EXPECT_FLOAT_EQ(p(0, 0), 9.0f);     // 1-based to 0-based pixel centres
     EXPECT_FLOAT_EQ(p(1, 67), 233.0f);  // 100 + 2 * 67 - 1
   }
 }
@@ -42,19 +43,17 @@ TEST(IbugPts, MalformedFilesNameTheLine) {
   const auto dir = test::scratch_dir();
   const auto error = [&](const std::string& name, const std::string& text) {
     test::write_text(dir / name, text);
-    try {
-      read_pts((dir / name).string());
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(read)");
+    return test::error_message([&] { read_pts((dir / name).string()); });
   };
   EXPECT_NE(error("few.pts", "1 2\n3 4\n").find("2 points, expected the 68"), std::string::npos);
-  EXPECT_NE(error("bad.pts", "version: 1\nn_points: 68\n{\n1 2\nx y\n").find("bad.pts:5: expected two numbers"),
+  EXPECT_NE(error("bad.pts", "version: 1\nn_points: 68\n{\n1 2\nx y\n")
+                .find("bad.pts:5: expected two numbers"),
             std::string::npos);
-  EXPECT_NE(error("count.pts", "n_points: 67\n" + pts_body()).find("n_points says 67, the file has 68"),
+  EXPECT_NE(
+      error("count.pts", "n_points: 67\n" + pts_body()).find("n_points says 67, the file has 68"),
+      std::string::npos);
+  EXPECT_NE(error("nan.pts", "nan 3\n" + pts_body()).find("expected two numbers"),
             std::string::npos);
-  EXPECT_NE(error("nan.pts", "nan 3\n" + pts_body()).find("expected two numbers"), std::string::npos);
 }
 
 TEST(IbugPts, ReadsTheShared300wData) {

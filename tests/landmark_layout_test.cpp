@@ -16,9 +16,25 @@ TEST(LandmarkLayout, HasThePapersCounts) {
 TEST(LandmarkLayout, FpsFollowDesignOrderAndIbugIndices) {
   // DESIGN.md: 18 20 22 | 23 25 27 | 37 (38 39 41 42) 40 | 43 (44 45 47 48) 46 | 32 31 36 |
   // 49 (63 67) 55 | 9
-  const std::vector<std::vector<int>> expected{
-      {18}, {20}, {22}, {23}, {25}, {27}, {37}, {38, 39, 41, 42}, {40}, {43},
-      {44, 45, 47, 48}, {46}, {32}, {31}, {36}, {49}, {63, 67}, {55}, {9}};
+  const std::vector<std::vector<int>> expected{{18},
+                                               {20},
+                                               {22},
+                                               {23},
+                                               {25},
+                                               {27},
+                                               {37},
+                                               {38, 39, 41, 42},
+                                               {40},
+                                               {43},
+                                               {44, 45, 47, 48},
+                                               {46},
+                                               {32},
+                                               {31},
+                                               {36},
+                                               {49},
+                                               {63, 67},
+                                               {55},
+                                               {9}};
   for (int i = 0; i < kNumFPs; ++i) EXPECT_EQ(fp_layout()[i].ibug, expected[i]) << "FP " << i;
 }
 

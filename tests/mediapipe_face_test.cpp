@@ -49,7 +49,8 @@ std::string metadata(bool packed) {
 }
 
 // A package folder as npm installs it: the loader script's metadata names the byte range.
-void write_package(const std::filesystem::path& dir, const std::string& blob, size_t claimed_end = 0) {
+void write_package(const std::filesystem::path& dir, const std::string& blob,
+                   size_t claimed_end = 0) {
   const std::string prefix(17, 'x');  // another packed file before ours
   test::write_text(dir / "face_mesh_solution_packed_assets.data", prefix + blob);
   const size_t end = claimed_end ? claimed_end : prefix.size() + blob.size();
@@ -62,12 +63,7 @@ void write_package(const std::filesystem::path& dir, const std::string& blob, si
 }
 
 std::string error_of(const std::filesystem::path& dir) {
-  try {
-    read_mediapipe_mesh(dir.string());
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(decoded)";
+  return test::error_message([&] { read_mediapipe_mesh(dir.string()); });
 }
 
 TEST(MediaPipeFace, DecodesPackedAndUnpackedMeshes) {
@@ -156,10 +152,10 @@ TEST(MediaPipeFace, IbugTableIsMirrorSymmetric) {
   // 300-W mirror pairs (1-based, the subject's right first); the canonical mesh is
   // symmetric about x = 0.
   const std::vector<std::pair<int, int>> pairs{
-      {1, 17}, {2, 16}, {3, 15}, {4, 14}, {5, 13}, {6, 12}, {7, 11}, {8, 10}, {18, 27},
-      {19, 26}, {20, 25}, {21, 24}, {22, 23}, {32, 36}, {33, 35}, {37, 46}, {38, 45}, {39, 44},
-      {40, 43}, {41, 48}, {42, 47}, {49, 55}, {50, 54}, {51, 53}, {60, 56}, {59, 57}, {61, 65},
-      {62, 64}, {68, 66}};
+      {1, 17},  {2, 16},  {3, 15},  {4, 14},  {5, 13},  {6, 12},  {7, 11},  {8, 10},
+      {18, 27}, {19, 26}, {20, 25}, {21, 24}, {22, 23}, {32, 36}, {33, 35}, {37, 46},
+      {38, 45}, {39, 44}, {40, 43}, {41, 48}, {42, 47}, {49, 55}, {50, 54}, {51, 53},
+      {60, 56}, {59, 57}, {61, 65}, {62, 64}, {68, 66}};
   const auto& ids = model->landmarks.ibug68;
   for (const auto& [a, b] : pairs) {
     const Eigen::Vector3f pa = model->mean.col(ids[a - 1]), pb = model->mean.col(ids[b - 1]);

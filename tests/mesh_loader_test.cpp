@@ -10,8 +10,8 @@ std::string grid_obj() {
   const test::GridMesh g = test::grid_mesh();
   std::string obj = "# a 10x10 grid\n";
   for (Eigen::Index i = 0; i < g.vertices.cols(); ++i) {
-    obj += "v " + std::to_string(g.vertices(0, i)) + " " + std::to_string(g.vertices(1, i)) +
-           " " + std::to_string(g.vertices(2, i)) + "\n";
+    obj += "v " + std::to_string(g.vertices(0, i)) + " " + std::to_string(g.vertices(1, i)) + " " +
+           std::to_string(g.vertices(2, i)) + "\n";
   }
   for (Eigen::Index t = 0; t < g.triangles.cols(); ++t) {
     obj += "f " + std::to_string(g.triangles(0, t) + 1) + " " +
@@ -30,7 +30,7 @@ TEST(MeshLoader, ReadsAnObjWithItsSidecarAndUnits) {
   ASSERT_EQ(m.vertex_count(), 100);
   EXPECT_EQ(m.triangle_count(), 162);
   EXPECT_LT((m.mean - 10.0f * g.vertices).cwiseAbs().maxCoeff(), 1e-3f);  // cm -> mm
-  EXPECT_EQ(m.landmarks.fp[kChinFp], std::vector<int>{18});  // iBUG 9 -> vertex 10 + 8
+  EXPECT_EQ(m.landmarks.fp[kChinFp], std::vector<int>{18});               // iBUG 9 -> vertex 10 + 8
   EXPECT_FALSE(m.identity.has_value());
 }
 
@@ -47,7 +47,8 @@ TEST(MeshLoader, BadInputsNameTheFileAndTheProblem) {
   const auto dir = test::scratch_dir();
   const std::string obj = (dir / "grid.obj").string();
   test::write_text(obj, grid_obj());
-  EXPECT_NE(test::load_error(obj).find("no landmark file"), std::string::npos) << test::load_error(obj);
+  EXPECT_NE(test::load_error(obj).find("no landmark file"), std::string::npos)
+      << test::load_error(obj);
 
   const std::string bad_json = (dir / "bad.json").string();
   test::write_text(bad_json, "{\"ibug68\": [1, 2,");
@@ -72,7 +73,8 @@ TEST(MeshLoader, BadInputsNameTheFileAndTheProblem) {
   EXPECT_NE(test::load_error(garbage, units).find("assimp cannot read it"), std::string::npos)
       << test::load_error(garbage, units);
 
-  EXPECT_NE(test::load_error((dir / "missing.obj").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(test::load_error((dir / "missing.obj").string()).find("no such file"),
+            std::string::npos);
 }
 
 }  // namespace

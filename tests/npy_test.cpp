@@ -10,7 +10,8 @@ namespace shr {
 namespace {
 
 // A .npy file with a hand-written header and raw payload.
-void write_raw_npy(const std::filesystem::path& path, const std::string& header, const std::string& payload) {
+void write_raw_npy(const std::filesystem::path& path, const std::string& header,
+                   const std::string& payload) {
   std::string h = header;
   while ((10 + h.size() + 1) % 64) h.push_back(' ');
   h.push_back('\n');
@@ -33,12 +34,7 @@ std::string bytes(std::initializer_list<T> values, bool big_endian = false) {
 }
 
 std::string error_of(const std::filesystem::path& path) {
-  try {
-    read_npy(path.string());
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(read)";
+  return test::error_message([&] { read_npy(path.string()); });
 }
 
 TEST(Npy, RoundTripsFloat32) {
@@ -54,7 +50,8 @@ TEST(Npy, RoundTripsFloat32) {
   std::ifstream in(dir / "a.npy", std::ios::binary);
   std::string head(256, '\0');
   in.read(head.data(), 256);
-  const size_t preamble = 10 + static_cast<unsigned char>(head[8]) + 256 * static_cast<unsigned char>(head[9]);
+  const size_t preamble =
+      10 + static_cast<unsigned char>(head[8]) + 256 * static_cast<unsigned char>(head[9]);
   EXPECT_EQ(preamble % 64, 0u);
   EXPECT_EQ(head[preamble - 1], '\n');
   EXPECT_NE(head.find("'shape': (2, 3, 4), }"), std::string::npos);
@@ -79,12 +76,17 @@ TEST(Npy, ReadsWhatNumpyWritesInOtherDtypesAndOrders) {
 
 TEST(Npy, RejectsWhatItCannotReadWithTheReason) {
   const auto dir = test::scratch_dir();
-  write_raw_npy(dir / "int.npy", "{'descr': '<i4', 'fortran_order': False, 'shape': (2,), }", bytes<int>({1, 2}));
-  EXPECT_NE(error_of(dir / "int.npy").find("is not float32 or float64"), std::string::npos) << error_of(dir / "int.npy");
-  write_raw_npy(dir / "f.npy", "{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }", bytes<float>({1, 2, 3, 4}));
+  write_raw_npy(dir / "int.npy", "{'descr': '<i4', 'fortran_order': False, 'shape': (2,), }",
+                bytes<int>({1, 2}));
+  EXPECT_NE(error_of(dir / "int.npy").find("is not float32 or float64"), std::string::npos)
+      << error_of(dir / "int.npy");
+  write_raw_npy(dir / "f.npy", "{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }",
+                bytes<float>({1, 2, 3, 4}));
   EXPECT_NE(error_of(dir / "f.npy").find("Fortran order"), std::string::npos);
-  write_raw_npy(dir / "short.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }", bytes<float>({1, 2}));
-  EXPECT_NE(error_of(dir / "short.npy").find("truncated (8 of 16 bytes)"), std::string::npos) << error_of(dir / "short.npy");
+  write_raw_npy(dir / "short.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }",
+                bytes<float>({1, 2}));
+  EXPECT_NE(error_of(dir / "short.npy").find("truncated (8 of 16 bytes)"), std::string::npos)
+      << error_of(dir / "short.npy");
   test::write_text(dir / "text.npy", "hello");
   EXPECT_NE(error_of(dir / "text.npy").find("not a NumPy .npy file"), std::string::npos);
   EXPECT_NE(error_of(dir / "missing.npy").find("cannot open"), std::string::npos);

@@ -39,7 +39,8 @@ TEST(ProjectedModel, FrontalFaceHidesNoFp) {
 TEST(ProjectedModel, TurnedFaceHidesTheFarEyeCorner) {
   const auto model = test::default_model();
   SHR_SKIP_WITHOUT(model, "the default model (npm package)");
-  const Posed p(*model, 70);  // turns to the subject's left: the left eye's outer corner goes behind
+  const Posed p(*model,
+                70);  // turns to the subject's left: the left eye's outer corner goes behind
   EXPECT_TRUE(p.projected.fp_self_occluded[11]) << "l_eye_outer";
   EXPECT_FALSE(p.projected.fp_self_occluded[6]) << "r_eye_outer";
   EXPECT_FALSE(p.projected.fp_self_occluded[kNoseTipFp]);

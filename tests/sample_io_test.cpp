@@ -23,12 +23,14 @@ Sample small_sample() {
   return synthesize(*model, "default", c, 5, 3);
 }
 
-void expect_same_maps(const std::optional<ConfidenceMaps>& a, const std::optional<ConfidenceMaps>& b) {
+void expect_same_maps(const std::optional<ConfidenceMaps>& a,
+                      const std::optional<ConfidenceMaps>& b) {
   ASSERT_EQ(a.has_value(), b.has_value());
   if (!a) return;
   ASSERT_EQ(a->count(), b->count());
   EXPECT_EQ(a->map_to_image, b->map_to_image);
-  for (int k = 0; k < a->count(); ++k) EXPECT_EQ(cv::norm(a->maps[k], b->maps[k], cv::NORM_INF), 0.0) << k;
+  for (int k = 0; k < a->count(); ++k)
+    EXPECT_EQ(cv::norm(a->maps[k], b->maps[k], cv::NORM_INF), 0.0) << k;
 }
 
 TEST(SampleIo, RoundTripsASyntheticSample) {
@@ -47,8 +49,10 @@ TEST(SampleIo, RoundTripsASyntheticSample) {
   EXPECT_EQ(r.truth->fps, s.truth->fps);
   EXPECT_EQ(r.truth->nfps, s.truth->nfps);
   EXPECT_EQ(r.truth->fp_visibility->self_occluded, s.truth->fp_visibility->self_occluded);
-  EXPECT_EQ(r.truth->fp_visibility->externally_occluded, s.truth->fp_visibility->externally_occluded);
-  EXPECT_EQ(r.truth->nfp_visibility->externally_occluded, s.truth->nfp_visibility->externally_occluded);
+  EXPECT_EQ(r.truth->fp_visibility->externally_occluded,
+            s.truth->fp_visibility->externally_occluded);
+  EXPECT_EQ(r.truth->nfp_visibility->externally_occluded,
+            s.truth->nfp_visibility->externally_occluded);
   ASSERT_EQ(r.truth->occluders.size(), s.truth->occluders.size());
   EXPECT_EQ(r.truth->occluders[0].rect, s.truth->occluders[0].rect);
   EXPECT_EQ(r.truth->occluders[0].texture, s.truth->occluders[0].texture);
@@ -67,7 +71,8 @@ TEST(SampleIo, MapsAreWhatNumpyLoadsAsKxHxW) {
   write_sample(dir.string(), s);
   const NpyArray a = read_npy((dir / "000003.fp.npy").string());
   EXPECT_EQ(a.shape, (std::vector<size_t>{19, 24, 24}));
-  EXPECT_FLOAT_EQ(a.data[2 * 24 * 24 + 5 * 24 + 7], s.fp_maps->maps[2].at<float>(5, 7));  // [k, y, x]
+  EXPECT_FLOAT_EQ(a.data[2 * 24 * 24 + 5 * 24 + 7],
+                  s.fp_maps->maps[2].at<float>(5, 7));  // [k, y, x]
 }
 
 // Writes the sample, edits its JSON document, and returns what reading it says.
@@ -78,49 +83,55 @@ std::string error_after(const std::function<void(json&)>& edit) {
   json doc = json::parse(std::ifstream(path));
   edit(doc);
   std::ofstream(path) << doc.dump();
-  try {
-    read_sample(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(read)";
+  return test::error_message([&] { read_sample(path); });
 }
 
 TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
-  if (small_sample().image.empty()) GTEST_SKIP() << "the default model (npm package) is not available here";
+  if (small_sample().image.empty())
+    GTEST_SKIP() << "the default model (npm package) is not available here";
   const std::pair<std::function<void(json&)>, std::string> cases[] = {
       {[](json& d) { d["truth"].erase("fp"); }, "000003.json: field 'truth.fp' is missing"},
-      {[](json& d) { d["truth"]["fp"][4] = {1, "x"}; }, "field 'truth.fp[4]' is not an [x, y] pair"},
-      {[](json& d) { d["truth"]["nfp"].erase(3); }, "field 'truth.nfp' must be a list of 21 [x, y] points"},
+      {[](json& d) {
+         d["truth"]["fp"][4] = {1, "x"};
+       },
+       "field 'truth.fp[4]' is not an [x, y] pair"},
+      {[](json& d) { d["truth"]["nfp"].erase(3); },
+       "field 'truth.nfp' must be a list of 21 [x, y] points"},
       {[](json& d) { d["version"] = 2; }, "field 'version' is 2; this build reads versions 1 to 1"},
       {[](json& d) { d["format"] = "other"; }, "field 'format' is not \"shr-sample\""},
-      {[](json& d) { d["roi"]["width"] = -3; }, "field 'roi' must have a positive width and height"},
+      {[](json& d) { d["roi"]["width"] = -3; },
+       "field 'roi' must have a positive width and height"},
       {[](json& d) { d["image"]["width"] = 95; }, "field 'image' says 95x96, the file is 96x96"},
       {[](json& d) { d["image"]["file"] = "nothere.png"; }, "field 'image.file' names"},
       {[](json& d) { d["maps"]["fp"]["file"] = "000003.nfp.npy"; },
        "field 'maps.fp.file' holds an array of shape [21, 24, 24], expected [19, H, W]"},
-      {[](json& d) { d["maps"]["fp"]["map_to_image"] = {{0, 0, 1}, {0, 0, 1}}; },
+      {[](json& d) {
+         d["maps"]["fp"]["map_to_image"] = {{0, 0, 1}, {0, 0, 1}};
+       },
        "the map-to-image transform is singular"},
-      {[](json& d) { d["truth"]["pose"]["rotation"][0] = {2, 0, 0}; }, "field 'truth.pose.rotation' is not a rotation"},
+      {[](json& d) {
+         d["truth"]["pose"]["rotation"][0] = {2, 0, 0};
+       },
+       "field 'truth.pose.rotation' is not a rotation"},
       {[](json& d) { d["truth"]["fp_visibility"]["self_occluded"][0] = 1; },
        "field 'truth.fp_visibility.self_occluded' must be a list of 19 booleans"},
-      {[](json& d) { d["truth"]["occluders"][0].erase("width"); }, "field 'truth.occluders[0].width' is missing"},
+      {[](json& d) { d["truth"]["occluders"][0].erase("width"); },
+       "field 'truth.occluders[0].width' is missing"},
   };
   for (const auto& [edit, expected] : cases) {
     const std::string error = error_after(edit);
-    EXPECT_NE(error.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << error;
+    EXPECT_NE(error.find(expected), std::string::npos)
+        << "expected: " << expected << "\n     got: " << error;
   }
 }
 
 TEST(SampleIo, NotJsonAndEmptyFolders) {
   const auto dir = test::scratch_dir();
   test::write_text(dir / "x.json", "{\"format\": \"shr-sample\", ");
-  try {
-    read_sample((dir / "x.json").string());
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("x.json: not valid JSON"), std::string::npos);
-  }
+  EXPECT_NE(test::error_message([&] {
+              read_sample((dir / "x.json").string());
+            }).find("x.json: not valid JSON"),
+            std::string::npos);
   const auto empty = dir / "empty";
   std::filesystem::create_directories(empty);
   test::write_text(empty / "notes.json", "{\"other\": 1}");

@@ -74,9 +74,10 @@ TEST_F(SyntheticWorld, OccludedFpsAreUnderAPatchOrBehindTheFace) {
     cv::Mat diff;
     cv::absdiff(s.image, c.image, diff);
     cv::Mat outside = diff.clone();
-    cv::rectangle(outside, cv::Point(static_cast<int>(std::floor(r.x)), static_cast<int>(std::floor(r.y))),
-                  cv::Point(static_cast<int>(std::ceil(r.br().x)), static_cast<int>(std::ceil(r.br().y))),
-                  cv::Scalar::all(0), cv::FILLED);
+    cv::rectangle(
+        outside, cv::Point(static_cast<int>(std::floor(r.x)), static_cast<int>(std::floor(r.y))),
+        cv::Point(static_cast<int>(std::ceil(r.br().x)), static_cast<int>(std::ceil(r.br().y))),
+        cv::Scalar::all(0), cv::FILLED);
     EXPECT_EQ(cv::norm(outside, cv::NORM_INF), 0.0) << "sample " << i;
     for (int k = 0; k < kNumFPs; ++k) {
       EXPECT_EQ(s.truth->fp_visibility->externally_occluded[k], inside(r, s.truth->fps.col(k)));
@@ -91,7 +92,8 @@ TEST_F(SyntheticWorld, SelfOcclusionFollowsThePose) {
   c.occlusion_levels = {0.0f};
   c.pose.fixed = Eigen::Vector3f(0, 0, 0);
   const Sample frontal = make(c, 3, 0);
-  for (int k = 0; k < kNumFPs; ++k) EXPECT_FALSE(frontal.truth->fp_visibility->self_occluded[k]) << k;
+  for (int k = 0; k < kNumFPs; ++k)
+    EXPECT_FALSE(frontal.truth->fp_visibility->self_occluded[k]) << k;
   c.pose.fixed = Eigen::Vector3f(70, 0, 0);
   const Sample turned = make(c, 3, 0);
   EXPECT_TRUE(turned.truth->fp_visibility->self_occluded[11]) << "l_eye_outer, turned away";

@@ -46,14 +46,20 @@ inline std::optional<FaceModel> default_model() {
   }
 }
 
-// What load_face_model says about a file it refuses ("(loaded)" when it does not refuse).
-inline std::string load_error(const std::string& path, const std::string& landmarks = {}) {
+// The message of the std::runtime_error that `f` throws, or "(no error)".
+template <typename F>
+std::string error_message(F&& f) {
   try {
-    load_face_model(path, landmarks);
+    f();
   } catch (const std::runtime_error& e) {
     return e.what();
   }
-  return "(loaded)";
+  return "(no error)";
+}
+
+// What load_face_model says about a file it refuses.
+inline std::string load_error(const std::string& path, const std::string& landmarks = {}) {
+  return error_message([&] { load_face_model(path, landmarks); });
 }
 
 // A sidecar mapping the 68 iBUG points onto vertices first + 0..67.
@@ -93,5 +99,5 @@ inline GridMesh grid_mesh() {
 
 }  // namespace shr::test
 
-#define SHR_SKIP_WITHOUT(optional_value, what)                     \
+#define SHR_SKIP_WITHOUT(optional_value, what) \
   if (!(optional_value)) GTEST_SKIP() << what << " is not available here"

@@ -32,12 +32,14 @@ TEST_P(KnownPoses, ProjectAsTheConventionsSay) {
 INSTANTIATE_TEST_SUITE_P(
     WeakPerspective, KnownPoses,
     ::testing::Values(
-        Case{"x_is_image_right", 0, 0, 0, {10, 0, 0}, {120, 50}},    // subject's left is the image's right
-        Case{"y_is_image_up", 0, 0, 0, {0, 10, 0}, {100, 30}},    // model up is image up (y down)
-        Case{"depth_is_dropped", 0, 0, 0, {0, 0, 10}, {100, 50}},    // depth does not move a point
-        Case{"yaw90", 90, 0, 0, {0, 0, 10}, {120, 50}},   // yaw > 0: the nose turns image-right
-        Case{"pitch90", 0, 90, 0, {0, 0, 10}, {100, 70}},   // pitch > 0: the nose turns down
-        Case{"roll90", 0, 0, 90, {10, 0, 0}, {100, 30}},   // roll > 0: counter-clockwise in the image
+        Case{"x_is_image_right", 0, 0, 0, {10, 0, 0}, {120, 50}},  // subject's left is the image's
+                                                                   // right
+        Case{"y_is_image_up", 0, 0, 0, {0, 10, 0}, {100, 30}},     // model up is image up (y down)
+        Case{"depth_is_dropped", 0, 0, 0, {0, 0, 10}, {100, 50}},  // depth does not move a point
+        Case{"yaw90", 90, 0, 0, {0, 0, 10}, {120, 50}},    // yaw > 0: the nose turns image-right
+        Case{"pitch90", 0, 90, 0, {0, 0, 10}, {100, 70}},  // pitch > 0: the nose turns down
+        Case{
+            "roll90", 0, 0, 90, {10, 0, 0}, {100, 30}},  // roll > 0: counter-clockwise in the image
         Case{"yaw30", 30, 0, 0, {0, 0, 10}, {110, 50}}),  // 2 * 10 * sin 30
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 

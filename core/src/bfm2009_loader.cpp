@@ -16,8 +16,7 @@ using MatFile = std::unique_ptr<mat_t, decltype(&Mat_Close)>;
 using MatVar = std::unique_ptr<matvar_t, decltype(&Mat_VarFree)>;
 
 // A numeric 2-D variable as a column-major double matrix (MATLAB's own order).
-Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* name,
-                            bool required) {
+Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* name, bool required) {
   MatVar var(Mat_VarRead(mat, name), Mat_VarFree);
   if (!var) {
     if (required) throw std::runtime_error(path + ": missing variable '" + name + "'");
@@ -34,13 +33,27 @@ Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* nam
     for (Eigen::Index i = 0; i < rows * cols; ++i) m.data()[i] = static_cast<double>(data[i]);
   };
   switch (var->class_type) {
-    case MAT_C_DOUBLE: copy(static_cast<const double*>(var->data)); break;
-    case MAT_C_SINGLE: copy(static_cast<const float*>(var->data)); break;
-    case MAT_C_INT32: copy(static_cast<const int32_t*>(var->data)); break;
-    case MAT_C_UINT32: copy(static_cast<const uint32_t*>(var->data)); break;
-    case MAT_C_INT16: copy(static_cast<const int16_t*>(var->data)); break;
-    case MAT_C_UINT16: copy(static_cast<const uint16_t*>(var->data)); break;
-    case MAT_C_UINT8: copy(static_cast<const uint8_t*>(var->data)); break;
+    case MAT_C_DOUBLE:
+      copy(static_cast<const double*>(var->data));
+      break;
+    case MAT_C_SINGLE:
+      copy(static_cast<const float*>(var->data));
+      break;
+    case MAT_C_INT32:
+      copy(static_cast<const int32_t*>(var->data));
+      break;
+    case MAT_C_UINT32:
+      copy(static_cast<const uint32_t*>(var->data));
+      break;
+    case MAT_C_INT16:
+      copy(static_cast<const int16_t*>(var->data));
+      break;
+    case MAT_C_UINT16:
+      copy(static_cast<const uint16_t*>(var->data));
+      break;
+    case MAT_C_UINT8:
+      copy(static_cast<const uint8_t*>(var->data));
+      break;
     default:
       throw std::runtime_error(path + ": variable '" + name + "' has an unsupported type");
   }
@@ -74,8 +87,8 @@ FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
     throw std::runtime_error(path + ": 'tl' is " + shape_text(tl) + ", expected Mx3");
   }
   if (tl.minCoeff() < 1 || tl.maxCoeff() > static_cast<double>(n)) {
-    throw std::runtime_error(path + ": 'tl' holds a vertex index outside [1, " +
-                             std::to_string(n) + "] (it is 1-based)");
+    throw std::runtime_error(path + ": 'tl' holds a vertex index outside [1, " + std::to_string(n) +
+                             "] (it is 1-based)");
   }
 
   FaceModel model;

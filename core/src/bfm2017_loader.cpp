@@ -59,8 +59,8 @@ class H5Reader {
     Handle space{H5Dget_space(set.id), H5Sclose};
     const int rank = H5Sget_simple_extent_ndims(space.id);
     if (rank < 0 || rank > 2) {
-      throw std::runtime_error(path_ + ": dataset '" + name + "' has rank " +
-                               std::to_string(rank) + ", expected 0, 1 or 2");
+      throw std::runtime_error(path_ + ": dataset '" + name + "' has rank " + std::to_string(rank) +
+                               ", expected 0, 1 or 2");
     }
     dims.assign(rank, 0);
     H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
@@ -68,8 +68,7 @@ class H5Reader {
     for (hsize_t d : dims) count *= d;
     std::vector<T> values(count);
     const hid_t type = std::is_same_v<T, float> ? H5T_NATIVE_FLOAT : H5T_NATIVE_INT;
-    if (count > 0 &&
-        H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
       throw std::runtime_error(path_ + ": dataset '" + name + "' is not numeric or is corrupt");
     }
     return values;
@@ -124,8 +123,8 @@ LinearBasis read_basis(const H5Reader& h5, const std::string& group, int n,
                              ", expected " + std::to_string(rows) + " values");
   }
   if (db.size() != 2 || db[0] != rows || db[1] != variance.size()) {
-    throw std::runtime_error(h5.path() + ": '" + group + "/model/pcaBasis' is " +
-                             dims_text(db) + ", expected " + std::to_string(rows) + "x" +
+    throw std::runtime_error(h5.path() + ": '" + group + "/model/pcaBasis' is " + dims_text(db) +
+                             ", expected " + std::to_string(rows) + "x" +
                              std::to_string(variance.size()));
   }
   LinearBasis out;
@@ -160,15 +159,14 @@ FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
     throw std::runtime_error(path + ": 'shape/representer/cells' is " + dims_text(dc) +
                              ", expected 3xM");
   }
-  model.triangles = Eigen::Map<Eigen::Matrix<int, 3, Eigen::Dynamic, Eigen::RowMajor>>(
-      cells.data(), 3, dc[1]);
+  model.triangles =
+      Eigen::Map<Eigen::Matrix<int, 3, Eigen::Dynamic, Eigen::RowMajor>>(cells.data(), 3, dc[1]);
 
   std::vector<hsize_t> dm;
   const auto mean_values = h5.read<float>("shape/model/mean", dm);
   if (mean_values.empty() || mean_values.size() % 3 != 0) {
     throw std::runtime_error(path + ": 'shape/model/mean' has " +
-                             std::to_string(mean_values.size()) +
-                             " values, not a multiple of 3");
+                             std::to_string(mean_values.size()) + " values, not a multiple of 3");
   }
   const int n = static_cast<int>(mean_values.size() / 3);
   Eigen::VectorXf mean;
@@ -183,8 +181,8 @@ FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
     std::vector<hsize_t> dcol;
     auto color = h5.read<float>("color/model/mean", dcol);
     if (color.size() != mean_values.size()) {
-      throw std::runtime_error(path + ": 'color/model/mean' is " + dims_text(dcol) +
-                               ", expected " + std::to_string(mean_values.size()) + " values");
+      throw std::runtime_error(path + ": 'color/model/mean' is " + dims_text(dcol) + ", expected " +
+                               std::to_string(mean_values.size()) + " values");
     }
     model.color = Eigen::Map<Eigen::Matrix3Xf>(color.data(), 3, n);
   }

@@ -26,9 +26,13 @@ template <typename F>
 void add_response(cv::Mat& map, const Eigen::Vector2f& centre, float amplitude, F&& shape,
                   float radius = std::numeric_limits<float>::infinity()) {
   const auto lo = [&](float c) { return std::max(0, static_cast<int>(std::floor(c - radius))); };
-  const auto hi = [&](float c, int n) { return std::min(n - 1, static_cast<int>(std::ceil(c + radius))); };
-  const int x0 = std::isfinite(radius) ? lo(centre.x()) : 0, x1 = std::isfinite(radius) ? hi(centre.x(), map.cols) : map.cols - 1;
-  const int y0 = std::isfinite(radius) ? lo(centre.y()) : 0, y1 = std::isfinite(radius) ? hi(centre.y(), map.rows) : map.rows - 1;
+  const auto hi = [&](float c, int n) {
+    return std::min(n - 1, static_cast<int>(std::ceil(c + radius)));
+  };
+  const int x0 = std::isfinite(radius) ? lo(centre.x()) : 0,
+            x1 = std::isfinite(radius) ? hi(centre.x(), map.cols) : map.cols - 1;
+  const int y0 = std::isfinite(radius) ? lo(centre.y()) : 0,
+            y1 = std::isfinite(radius) ? hi(centre.y(), map.rows) : map.rows - 1;
   for (int y = y0; y <= y1; ++y) {
     float* row = map.ptr<float>(y);
     for (int x = x0; x <= x1; ++x) {
@@ -40,8 +44,9 @@ void add_response(cv::Mat& map, const Eigen::Vector2f& centre, float amplitude, 
 void add_gaussian(cv::Mat& map, const Eigen::Vector2f& centre, float amplitude, float sigma) {
   const float k = -0.5f / (sigma * sigma);
   // Beyond 4 sigma a Gaussian is below 3.4e-4 of its peak: not worth computing.
-  add_response(map, centre, amplitude, [k](const Eigen::Vector2f& d) { return std::exp(k * d.squaredNorm()); },
-               4.0f * sigma);
+  add_response(
+      map, centre, amplitude,
+      [k](const Eigen::Vector2f& d) { return std::exp(k * d.squaredNorm()); }, 4.0f * sigma);
 }
 
 // Faint blobs and pixel noise, then clipped to [0, 1] as a sigmoid output would be.
@@ -54,11 +59,13 @@ void add_clutter_and_clip(const DetectorModel& m, cv::Mat& map, std::mt19937_64&
   std::normal_distribution<float> noise(0.0f, m.pixel_noise);
   for (int y = 0; y < map.rows; ++y) {
     float* row = map.ptr<float>(y);
-    for (int x = 0; x < map.cols; ++x) row[x] = std::clamp(row[x] + std::abs(noise(rng)), 0.0f, 1.0f);
+    for (int x = 0; x < map.cols; ++x)
+      row[x] = std::clamp(row[x] + std::abs(noise(rng)), 0.0f, 1.0f);
   }
 }
 
-ConfidenceMaps empty_maps(int count, const cv::Size& size, const Eigen::Matrix<float, 2, 3>& map_to_image) {
+ConfidenceMaps empty_maps(int count, const cv::Size& size,
+                          const Eigen::Matrix<float, 2, 3>& map_to_image) {
   ConfidenceMaps maps;
   maps.map_to_image = map_to_image;
   for (int k = 0; k < count; ++k) maps.maps.push_back(cv::Mat::zeros(size, CV_32F));
@@ -108,7 +115,8 @@ std::string detector_json(const DetectorModel& model) {
   return j.dump();
 }
 
-void apply_detector_json(DetectorModel& model, const std::string& json_text, const std::string& where) {
+void apply_detector_json(DetectorModel& model, const std::string& json_text,
+                         const std::string& where) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
@@ -133,8 +141,10 @@ void apply_detector_json(DetectorModel& model, const std::string& json_text, con
   }
 }
 
-ConfidenceMaps simulate_fp_maps(const DetectorModel& m, const DetectorInput& input, const cv::Size& size,
-                                const Eigen::Matrix<float, 2, 3>& map_to_image, std::mt19937_64& rng) {
+ConfidenceMaps simulate_fp_maps(const DetectorModel& m, const DetectorInput& input,
+                                const cv::Size& size,
+                                const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                std::mt19937_64& rng) {
   ConfidenceMaps maps = empty_maps(static_cast<int>(input.points.cols()), size, map_to_image);
   for (int k = 0; k < maps.count(); ++k) {
     cv::Mat& map = maps.maps[k];
@@ -160,7 +170,8 @@ ConfidenceMaps simulate_fp_maps(const DetectorModel& m, const DetectorInput& inp
       const float inv_gamma2 = 1.0f / (m.occluded_tail_gamma * m.occluded_tail_gamma);
       add_response(map, mode, amplitude, [&](const Eigen::Vector2f& d) {
         const float r2 = d.squaredNorm();
-        return (1 - m.occluded_tail) * std::exp(k_core * r2) + m.occluded_tail / (1 + r2 * inv_gamma2);
+        return (1 - m.occluded_tail) * std::exp(k_core * r2) +
+               m.occluded_tail / (1 + r2 * inv_gamma2);
       });
     }
     add_clutter_and_clip(m, map, rng);
@@ -168,24 +179,32 @@ ConfidenceMaps simulate_fp_maps(const DetectorModel& m, const DetectorInput& inp
   return maps;
 }
 
-ConfidenceMaps simulate_nfp_maps(const DetectorModel& m, const DetectorInput& input, const cv::Size& size,
-                                 const Eigen::Matrix<float, 2, 3>& map_to_image, std::mt19937_64& rng) {
+ConfidenceMaps simulate_nfp_maps(const DetectorModel& m, const DetectorInput& input,
+                                 const cv::Size& size,
+                                 const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                 std::mt19937_64& rng) {
   ConfidenceMaps maps = empty_maps(static_cast<int>(input.points.cols()), size, map_to_image);
   for (int k = 0; k < maps.count(); ++k) {
     const bool hidden = input.hidden[k];
-    const Eigen::Vector2f t = (map_to_image.leftCols<2>().inverse() * input.tangents.col(k)).normalized();
+    const Eigen::Vector2f t =
+        (map_to_image.leftCols<2>().inverse() * input.tangents.col(k)).normalized();
     const Eigen::Vector2f n(-t.y(), t.x());
     const float spread = hidden ? m.nfp_hidden_spread : 1.0f;
     const float along = m.nfp_sigma_along * spread, across = m.nfp_sigma_across * spread;
-    float amplitude = uniform(rng, m.nfp_amplitude - m.nfp_amplitude_jitter, m.nfp_amplitude + m.nfp_amplitude_jitter);
+    float amplitude = uniform(rng, m.nfp_amplitude - m.nfp_amplitude_jitter,
+                              m.nfp_amplitude + m.nfp_amplitude_jitter);
     if (hidden) amplitude *= m.nfp_hidden_fade;
-    const Eigen::Vector2f centre = maps.to_map(input.points.col(k)) +
-                                   gaussian2(rng, hidden ? m.nfp_hidden_displacement : m.nfp_localisation_noise);
+    const Eigen::Vector2f centre =
+        maps.to_map(input.points.col(k)) +
+        gaussian2(rng, hidden ? m.nfp_hidden_displacement : m.nfp_localisation_noise);
     const float ka = -0.5f / (along * along), kc = -0.5f / (across * across);
-    add_response(maps.maps[k], centre, amplitude, [&](const Eigen::Vector2f& d) {
-      const float a = d.dot(t), c = d.dot(n);
-      return std::exp(ka * a * a + kc * c * c);
-    }, 4.0f * along);
+    add_response(
+        maps.maps[k], centre, amplitude,
+        [&](const Eigen::Vector2f& d) {
+          const float a = d.dot(t), c = d.dot(n);
+          return std::exp(ka * a * a + kc * c * c);
+        },
+        4.0f * along);
     add_clutter_and_clip(m, maps.maps[k], rng);
   }
   return maps;
@@ -195,7 +214,8 @@ Eigen::Matrix2Xf polyline_tangents(const Eigen::Matrix2Xf& points) {
   const Eigen::Index n = points.cols();
   Eigen::Matrix2Xf t(2, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector2f d = points.col(std::min(i + 1, n - 1)) - points.col(std::max<Eigen::Index>(i - 1, 0));
+    const Eigen::Vector2f d =
+        points.col(std::min(i + 1, n - 1)) - points.col(std::max<Eigen::Index>(i - 1, 0));
     t.col(i) = d.norm() > 1e-6f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f::UnitX();
   }
   return t;

@@ -10,14 +10,13 @@ void add_basis(Eigen::Matrix3Xf& vertices, const std::optional<LinearBasis>& bas
                const Eigen::VectorXf& coefficients, const char* what) {
   if (coefficients.size() == 0) return;
   if (!basis || coefficients.size() > basis->size()) {
-    throw std::invalid_argument(std::string(what) + " coefficients: " +
-                                std::to_string(coefficients.size()) + " given, the model has " +
-                                std::to_string(basis ? basis->size() : 0));
+    throw std::invalid_argument(
+        std::string(what) + " coefficients: " + std::to_string(coefficients.size()) +
+        " given, the model has " + std::to_string(basis ? basis->size() : 0));
   }
   const auto k = coefficients.size();
   const Eigen::VectorXf offset =
-      basis->basis.leftCols(k) *
-      (basis->variance.head(k).cwiseSqrt().cwiseProduct(coefficients));
+      basis->basis.leftCols(k) * (basis->variance.head(k).cwiseSqrt().cwiseProduct(coefficients));
   vertices += Eigen::Map<const Eigen::Matrix3Xf>(offset.data(), 3, vertices.cols());
 }
 
@@ -25,11 +24,10 @@ void check_basis(const std::optional<LinearBasis>& basis, int vertex_count, cons
                  const std::string& source) {
   if (!basis) return;
   if (basis->basis.rows() != 3 * vertex_count || basis->basis.cols() != basis->size()) {
-    throw std::invalid_argument(source + ": " + what + " basis is " +
-                                std::to_string(basis->basis.rows()) + "x" +
-                                std::to_string(basis->basis.cols()) + ", expected " +
-                                std::to_string(3 * vertex_count) + "x" +
-                                std::to_string(basis->size()));
+    throw std::invalid_argument(
+        source + ": " + what + " basis is " + std::to_string(basis->basis.rows()) + "x" +
+        std::to_string(basis->basis.cols()) + ", expected " + std::to_string(3 * vertex_count) +
+        "x" + std::to_string(basis->size()));
   }
   if (!basis->basis.allFinite() || !basis->variance.allFinite() ||
       (basis->variance.array() < 0).any()) {
@@ -43,8 +41,7 @@ void check_basis(const std::optional<LinearBasis>& basis, int vertex_count, cons
 void LandmarkTable::validate(int vertex_count, const std::string& where) const {
   auto check = [&](const std::vector<int>& ids, std::string_view name) {
     if (ids.empty()) {
-      throw std::invalid_argument(where + ": landmark '" + std::string(name) +
-                                  "' has no vertex");
+      throw std::invalid_argument(where + ": landmark '" + std::string(name) + "' has no vertex");
     }
     for (int id : ids) {
       if (id < 0 || id >= vertex_count) {
@@ -58,8 +55,7 @@ void LandmarkTable::validate(int vertex_count, const std::string& where) const {
   for (int i = 0; i < kNumNFPs; ++i) check(nfp[i], nfp_layout()[i].name);
 }
 
-Eigen::Matrix3Xf FaceModel::shape(const Eigen::VectorXf& alpha,
-                                  const Eigen::VectorXf& beta) const {
+Eigen::Matrix3Xf FaceModel::shape(const Eigen::VectorXf& alpha, const Eigen::VectorXf& beta) const {
   Eigen::Matrix3Xf vertices = mean;
   add_basis(vertices, identity, alpha, "identity");
   add_basis(vertices, expression, beta, "expression");
@@ -82,8 +78,8 @@ void FaceModel::validate() const {
   if (!mean.allFinite()) throw std::invalid_argument(source + ": mean shape has NaN or Inf");
   if (triangles.cols() == 0) throw std::invalid_argument(source + ": the model has no triangles");
   if (triangles.minCoeff() < 0 || triangles.maxCoeff() >= n) {
-    throw std::invalid_argument(source + ": a triangle index is outside [0, " +
-                                std::to_string(n) + ")");
+    throw std::invalid_argument(source + ": a triangle index is outside [0, " + std::to_string(n) +
+                                ")");
   }
   check_basis(identity, n, "identity", source);
   check_basis(expression, n, "expression", source);

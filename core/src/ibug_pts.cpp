@@ -47,8 +47,8 @@ Eigen::Matrix2Xf read_pts(const std::string& path) {
     points.emplace_back(p - Eigen::Vector2f::Ones());  // 1-based pixel centres
   }
   if (declared >= 0 && declared != static_cast<int>(points.size())) {
-    throw std::runtime_error(path + ": n_points says " + std::to_string(declared) + ", the file has " +
-                             std::to_string(points.size()));
+    throw std::runtime_error(path + ": n_points says " + std::to_string(declared) +
+                             ", the file has " + std::to_string(points.size()));
   }
   if (points.size() != kNumIbug) {
     throw std::runtime_error(path + ": " + std::to_string(points.size()) +

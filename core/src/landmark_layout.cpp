@@ -31,9 +31,9 @@ const std::array<NfpDefinition, kNumNFPs>& nfp_layout() {
   static const std::array<NfpDefinition, kNumNFPs> layout = [] {
     std::array<NfpDefinition, kNumNFPs> l{};
     static const char* const contour_names[17] = {
-        "contour_01", "contour_02", "contour_03", "contour_04", "contour_05", "contour_06",
-        "contour_07", "contour_08", "contour_09_chin", "contour_10", "contour_11",
-        "contour_12", "contour_13", "contour_14", "contour_15", "contour_16", "contour_17"};
+        "contour_01", "contour_02", "contour_03",      "contour_04", "contour_05", "contour_06",
+        "contour_07", "contour_08", "contour_09_chin", "contour_10", "contour_11", "contour_12",
+        "contour_13", "contour_14", "contour_15",      "contour_16", "contour_17"};
     for (int i = 0; i < 17; ++i) l[i] = {contour_names[i], i + 1, NfpKind::Contour};
     l[17] = {"nose_ridge_top", 28, NfpKind::NoseRidge};
     l[18] = {"nose_ridge_upper", 29, NfpKind::NoseRidge};

@@ -67,9 +67,8 @@ LandmarkSidecar read_landmark_sidecar(const std::string& path) {
 std::string find_landmark_sidecar(const std::string& model_path) {
   namespace fs = std::filesystem;
   const fs::path model(model_path);
-  for (const fs::path& candidate :
-       {fs::path(model).replace_extension(".landmarks.json"),
-        model.parent_path() / "landmarks.json"}) {
+  for (const fs::path& candidate : {fs::path(model).replace_extension(".landmarks.json"),
+                                    model.parent_path() / "landmarks.json"}) {
     if (fs::is_regular_file(candidate)) return candidate.string();
   }
   return {};

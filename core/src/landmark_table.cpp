@@ -24,7 +24,7 @@ namespace shr {
 
 namespace {
 
-constexpr float kSlab = 0.04f;        // half-height of a line, as a fraction of the face
+constexpr float kSlab = 0.04f;         // half-height of a line, as a fraction of the face
 constexpr float kDepthMargin = 0.02f;  // how far behind the limit a candidate may be, likewise
 
 int nearest_in_height(const Eigen::Matrix3Xf& vertices, const std::vector<int>& line, float y) {
@@ -66,8 +66,7 @@ std::vector<int> candidate_line(const Eigen::Matrix3Xf& vertices, const std::vec
 
 }  // namespace
 
-LandmarkTable make_landmark_table(const std::vector<int>& ibug68,
-                                  const Eigen::Matrix3Xf& mean,
+LandmarkTable make_landmark_table(const std::vector<int>& ibug68, const Eigen::Matrix3Xf& mean,
                                   const std::vector<int>& jaw_right,
                                   const std::vector<int>& jaw_left) {
   if (ibug68.size() != kNumIbug) {

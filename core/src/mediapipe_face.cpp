@@ -79,11 +79,22 @@ class WireReader {
 
   void skip(int wire_type) {
     switch (wire_type) {
-      case 0: varint(); break;
-      case 1: need(8); p_ += 8; break;
-      case 2: submessage(); break;
-      case 5: need(4); p_ += 4; break;
-      default: fail("unknown wire type " + std::to_string(wire_type));
+      case 0:
+        varint();
+        break;
+      case 1:
+        need(8);
+        p_ += 8;
+        break;
+      case 2:
+        submessage();
+        break;
+      case 5:
+        need(4);
+        p_ += 4;
+        break;
+      default:
+        fail("unknown wire type " + std::to_string(wire_type));
     }
   }
 
@@ -206,8 +217,7 @@ FaceModel load_mediapipe_face(const std::string& package_dir) {
         static_cast<int>(mesh.indices[i]);
   }
   detail::finish_model(
-      model, (fs::path(asset_dir()) / "models" / "mediapipe_face.landmarks.json").string(),
-      false);
+      model, (fs::path(asset_dir()) / "models" / "mediapipe_face.landmarks.json").string(), false);
   return model;
 }
 
@@ -218,12 +228,11 @@ FaceModel load_default_face() {
   std::string where;
   for (const std::string& dir : mediapipe_search_paths()) where += "\n  " + dir;
   throw std::runtime_error(
-      std::string("the default face model is not installed: the npm package ") +
-      kMediaPipePackage + "@" + kMediaPipeVersion + " was not found in any of:" + where +
+      std::string("the default face model is not installed: the npm package ") + kMediaPipePackage +
+      "@" + kMediaPipeVersion + " was not found in any of:" + where +
       "\nInstall it with scripts/setup.sh (it needs npm and the npm registry), or run\n  npm "
       "install --prefix ~/.cache/shr-studio " +
-      kMediaPipePackage + "@" + kMediaPipeVersion +
-      "\nor load another model with --model FILE.");
+      kMediaPipePackage + "@" + kMediaPipeVersion + "\nor load another model with --model FILE.");
 }
 
 }  // namespace shr

@@ -44,7 +44,8 @@ std::vector<size_t> parse_shape(const std::string& text, const std::string& path
 template <typename T>
 void read_values(std::ifstream& in, NpyArray& out, bool swap, const std::string& path) {
   std::vector<T> raw(out.data.size());
-  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size() * sizeof(T)));
+  in.read(reinterpret_cast<char*>(raw.data()),
+          static_cast<std::streamsize>(raw.size() * sizeof(T)));
   if (static_cast<size_t>(in.gcount()) != raw.size() * sizeof(T)) {
     throw std::runtime_error(path + ": .npy data is truncated (" + std::to_string(in.gcount()) +
                              " of " + std::to_string(raw.size() * sizeof(T)) + " bytes)");
@@ -61,7 +62,8 @@ void write_npy(const std::string& path, const NpyArray& array) {
     throw std::invalid_argument(path + ": array shape does not match its data");
   }
   std::string shape;
-  for (size_t i = 0; i < array.shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(array.shape[i]);
+  for (size_t i = 0; i < array.shape.size(); ++i)
+    shape += (i ? ", " : "") + std::to_string(array.shape[i]);
   if (array.shape.size() == 1) shape += ",";  // Python's one-element tuple: "(3,)"
   std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + shape + "), }";
   // Pad with spaces so that magic + version + length + header is a multiple of 64.

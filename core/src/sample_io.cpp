@@ -28,7 +28,9 @@ json points_json(const Eigen::Matrix2Xf& p) {
   return a;
 }
 
-json vector_json(const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); }
+json vector_json(const Eigen::VectorXf& v) {
+  return std::vector<float>(v.data(), v.data() + v.size());
+}
 
 template <int N>
 json visibility_json(const Visibility<N>& v) {
@@ -38,7 +40,8 @@ json visibility_json(const Visibility<N>& v) {
 json pose_json(const PoseTruth& p) {
   const Eigen::Matrix<float, 2, 4> m = p.camera.matrix();
   json rotation = json::array();
-  for (int r = 0; r < 3; ++r) rotation.push_back({p.camera.rotation(r, 0), p.camera.rotation(r, 1), p.camera.rotation(r, 2)});
+  for (int r = 0; r < 3; ++r)
+    rotation.push_back({p.camera.rotation(r, 0), p.camera.rotation(r, 1), p.camera.rotation(r, 2)});
   return {{"yaw", p.yaw},
           {"pitch", p.pitch},
           {"roll", p.roll},
@@ -57,8 +60,11 @@ json truth_json(const GroundTruth& t) {
   if (t.nfp_visibility) j["nfp_visibility"] = visibility_json(*t.nfp_visibility);
   json occluders = json::array();
   for (const Occluder& o : t.occluders) {
-    occluders.push_back({{"x", o.rect.x}, {"y", o.rect.y}, {"width", o.rect.width},
-                         {"height", o.rect.height}, {"texture", o.texture}});
+    occluders.push_back({{"x", o.rect.x},
+                         {"y", o.rect.y},
+                         {"width", o.rect.width},
+                         {"height", o.rect.height},
+                         {"texture", o.texture}});
   }
   j["occluders"] = occluders;
   return j;
@@ -156,7 +162,8 @@ class Reader {
   template <int N>
   std::array<bool, N> flags(const std::string& field) const {
     const json& v = *find(field);
-    if (!v.is_array() || v.size() != N) fail(field, "must be a list of " + std::to_string(N) + " booleans");
+    if (!v.is_array() || v.size() != N)
+      fail(field, "must be a list of " + std::to_string(N) + " booleans");
     std::array<bool, N> out{};
     for (int i = 0; i < N; ++i) {
       if (!v[i].is_boolean()) fail(field, "must be a list of " + std::to_string(N) + " booleans");
@@ -168,16 +175,19 @@ class Reader {
   template <int N>
   std::optional<Visibility<N>> visibility(const std::string& field) const {
     if (!find(field, false)) return std::nullopt;
-    return Visibility<N>{flags<N>(field + ".self_occluded"), flags<N>(field + ".externally_occluded")};
+    return Visibility<N>{flags<N>(field + ".self_occluded"),
+                         flags<N>(field + ".externally_occluded")};
   }
 
   template <int R, int C>
   Eigen::Matrix<float, R, C> matrix(const std::string& field) const {
     const json& v = *find(field);
     Eigen::Matrix<float, R, C> m;
-    if (!v.is_array() || v.size() != R) fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
+    if (!v.is_array() || v.size() != R)
+      fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
     for (int r = 0; r < R; ++r) {
-      if (!v[r].is_array() || v[r].size() != C) fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
+      if (!v[r].is_array() || v[r].size() != C)
+        fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
       for (int c = 0; c < C; ++c) {
         if (!v[r][c].is_number()) fail(field, "holds something other than a number");
         m(r, c) = v[r][c].get<float>();
@@ -213,7 +223,8 @@ ConfidenceMaps read_maps(const Reader& r, const std::string& field, int count,
   ConfidenceMaps maps;
   const int h = static_cast<int>(a.shape[1]), w = static_cast<int>(a.shape[2]);
   for (int k = 0; k < count; ++k) {
-    maps.maps.push_back(cv::Mat(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w).clone());
+    maps.maps.push_back(
+        cv::Mat(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w).clone());
   }
   maps.map_to_image = r.matrix<2, 3>(field + ".map_to_image");
   try {
@@ -241,7 +252,8 @@ std::vector<Occluder> read_occluders(const Reader& r) {
       v[k] = o[keys[k]].get<float>();
     }
     if (!(v[2] >= 0 && v[3] >= 0)) r.fail(field, "has a negative size");
-    const std::string texture = o.contains("texture") && o["texture"].is_string() ? o["texture"].get<std::string>() : "";
+    const std::string texture =
+        o.contains("texture") && o["texture"].is_string() ? o["texture"].get<std::string>() : "";
     out.push_back({cv::Rect2f(v[0], v[1], v[2], v[3]), texture});
   }
   return out;
@@ -258,8 +270,11 @@ PoseTruth read_pose(const Reader& r) {
   if (t.size() != 2) r.fail("truth.pose.translation", "must be [x, y]");
   p.camera.translation = t;
   if (!(p.camera.scale > 0)) r.fail("truth.pose.scale", "must be positive");
-  const float err = (p.camera.rotation * p.camera.rotation.transpose() - Eigen::Matrix3f::Identity()).norm();
-  if (err > 1e-3f) r.fail("truth.pose.rotation", "is not a rotation (R R^T differs from I by " + std::to_string(err) + ")");
+  const float err =
+      (p.camera.rotation * p.camera.rotation.transpose() - Eigen::Matrix3f::Identity()).norm();
+  if (err > 1e-3f)
+    r.fail("truth.pose.rotation",
+           "is not a rotation (R R^T differs from I by " + std::to_string(err) + ")");
   return p;
 }
 
@@ -277,9 +292,14 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   if (!cv::imwrite((fs::path(dir) / image_file).string(), bgr)) {
     throw std::runtime_error((fs::path(dir) / image_file).string() + ": cannot write the image");
   }
-  doc["image"] = {{"file", image_file}, {"width", sample.image.cols}, {"height", sample.image.rows}};
-  doc["roi"] = {{"x", sample.roi.x}, {"y", sample.roi.y}, {"width", sample.roi.width}, {"height", sample.roi.height}};
-  const auto add_maps = [&](const std::optional<ConfidenceMaps>& maps, const char* key, const char* suffix) {
+  doc["image"] = {
+      {"file", image_file}, {"width", sample.image.cols}, {"height", sample.image.rows}};
+  doc["roi"] = {{"x", sample.roi.x},
+                {"y", sample.roi.y},
+                {"width", sample.roi.width},
+                {"height", sample.roi.height}};
+  const auto add_maps = [&](const std::optional<ConfidenceMaps>& maps, const char* key,
+                            const char* suffix) {
     if (!maps) return;
     const std::string file = sample.id + suffix;
     write_maps(*maps, fs::path(dir) / file);
@@ -308,7 +328,8 @@ Sample read_sample(const std::string& json_path) {
   const Reader r(doc, json_path);
   if (r.text("format") != kFormat) r.fail("format", "is not \"" + std::string(kFormat) + "\"");
   const json& version = *r.find("version");
-  if (!version.is_number_integer() || version.get<int>() < 1 || version.get<int>() > kSampleFormatVersion) {
+  if (!version.is_number_integer() || version.get<int>() < 1 ||
+      version.get<int>() > kSampleFormatVersion) {
     r.fail("version", "is " + version.dump() + "; this build reads versions 1 to " +
                           std::to_string(kSampleFormatVersion));
   }
@@ -317,15 +338,18 @@ Sample read_sample(const std::string& json_path) {
   s.id = r.text("id");
   const fs::path image_path = dir / r.text("image.file");
   const cv::Mat bgr = cv::imread(image_path.string(), cv::IMREAD_COLOR);
-  if (bgr.empty()) r.fail("image.file", "names " + image_path.string() + ", which is not a readable image");
+  if (bgr.empty())
+    r.fail("image.file", "names " + image_path.string() + ", which is not a readable image");
   cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
   if (r.number("image.width") != s.image.cols || r.number("image.height") != s.image.rows) {
     r.fail("image", "says " + std::to_string(static_cast<int>(r.number("image.width"))) + "x" +
-                        std::to_string(static_cast<int>(r.number("image.height"))) + ", the file is " +
-                        std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows));
+                        std::to_string(static_cast<int>(r.number("image.height"))) +
+                        ", the file is " + std::to_string(s.image.cols) + "x" +
+                        std::to_string(s.image.rows));
   }
   s.roi = {r.number("roi.x"), r.number("roi.y"), r.number("roi.width"), r.number("roi.height")};
-  if (!(s.roi.width > 0 && s.roi.height > 0)) r.fail("roi", "must have a positive width and height");
+  if (!(s.roi.width > 0 && s.roi.height > 0))
+    r.fail("roi", "must have a positive width and height");
   if (r.find("maps.fp", false)) s.fp_maps = read_maps(r, "maps.fp", kNumFPs, dir);
   if (r.find("maps.nfp", false)) s.nfp_maps = read_maps(r, "maps.nfp", kNumNFPs, dir);
   if (r.find("truth", false)) {
@@ -359,11 +383,13 @@ std::vector<std::string> list_dataset(const std::string& dir) {
     std::ifstream in(p);
     std::string head(256, '\0');
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    if (head.find(std::string("\"") + kFormat + "\"") != std::string::npos) samples.push_back(p.string());
+    if (head.find(std::string("\"") + kFormat + "\"") != std::string::npos)
+      samples.push_back(p.string());
   }
   std::vector<std::string>& found = samples.empty() ? pts : samples;
   if (found.empty()) {
-    throw std::runtime_error(dir + ": holds no samples (no " + kFormat + " .json documents, no .pts files)");
+    throw std::runtime_error(dir + ": holds no samples (no " + kFormat +
+                             " .json documents, no .pts files)");
   }
   std::sort(found.begin(), found.end());
   return found;

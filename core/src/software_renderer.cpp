@@ -43,8 +43,8 @@ bool RenderedFace::visible(const Eigen::Vector2f& p, float d, float tolerance) c
 }
 
 RenderedFace render_face(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xi& triangles,
-                         const std::optional<Eigen::Matrix3Xf>& color,
-                         const WeakPerspective& pose, const RenderOptions& options) {
+                         const std::optional<Eigen::Matrix3Xf>& color, const WeakPerspective& pose,
+                         const RenderOptions& options) {
   RenderedFace out;
   out.image.create(options.size, CV_8UC3);
   out.depth.create(options.size, CV_32F);

@@ -26,7 +26,9 @@ uint64_t sample_seed(uint64_t seed, int index) {
   return z ^ (z >> 31);
 }
 
-float uniform(Rng& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+float uniform(Rng& rng, float lo, float hi) {
+  return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
 
 float truncated_normal(Rng& rng, float sigma, float limit) {
   std::normal_distribution<float> n(0.0f, sigma);
@@ -38,10 +40,12 @@ float truncated_normal(Rng& rng, float sigma, float limit) {
 
 float draw_angle(Rng& rng, PoseDistribution::Kind kind, float max) {
   if (max <= 0) return 0.0f;
-  return kind == PoseDistribution::Kind::Uniform ? uniform(rng, -max, max) : truncated_normal(rng, 0.5f * max, max);
+  return kind == PoseDistribution::Kind::Uniform ? uniform(rng, -max, max)
+                                                 : truncated_normal(rng, 0.5f * max, max);
 }
 
-Eigen::VectorXf draw_coefficients(Rng& rng, const std::optional<LinearBasis>& basis, float sigma, float limit) {
+Eigen::VectorXf draw_coefficients(Rng& rng, const std::optional<LinearBasis>& basis, float sigma,
+                                  float limit) {
   if (!basis || sigma <= 0 || limit <= 0) return {};
   Eigen::VectorXf c(basis->size());
   for (Eigen::Index i = 0; i < c.size(); ++i) c[i] = truncated_normal(rng, sigma, limit);
@@ -60,8 +64,9 @@ cv::Mat make_background(const cv::Size& size, Rng& rng) {
   cv::Mat coarse(6, 6, CV_32FC3);
   for (int y = 0; y < coarse.rows; ++y)
     for (int x = 0; x < coarse.cols; ++x)
-      coarse.at<cv::Vec3f>(y, x) = cv::Vec3f::all(uniform(rng, -30, 30)) +
-                                   cv::Vec3f(uniform(rng, -8, 8), uniform(rng, -8, 8), uniform(rng, -8, 8));
+      coarse.at<cv::Vec3f>(y, x) =
+          cv::Vec3f::all(uniform(rng, -30, 30)) +
+          cv::Vec3f(uniform(rng, -8, 8), uniform(rng, -8, 8), uniform(rng, -8, 8));
   cv::Mat blotches;
   cv::resize(coarse, blotches, size, 0, 0, cv::INTER_CUBIC);
   cv::Mat out(size, CV_8UC3);
@@ -69,17 +74,19 @@ cv::Mat make_background(const cv::Size& size, Rng& rng) {
     const float a = size.height > 1 ? static_cast<float>(y) / (size.height - 1) : 0.0f;
     for (int x = 0; x < size.width; ++x) {
       const cv::Vec3f c = (1 - a) * top + a * bottom + blotches.at<cv::Vec3f>(y, x);
-      out.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
-                                          cv::saturate_cast<uchar>(c[2]));
+      out.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
+                    cv::saturate_cast<uchar>(c[2]));
     }
   }
   return out;
 }
 
 // The camera for the drawn angles: landmarks' box framed as the config asks, with jitter.
-WeakPerspective frame_camera(const FaceModel& model, const Eigen::Matrix3Xf& vertices, const Eigen::Vector3f& angles,
-                             const SynthConfig& c, Rng& rng) {
-  WeakPerspective p = WeakPerspective::from_angles(1.0f, angles[0], angles[1], angles[2], Eigen::Vector2f::Zero());
+WeakPerspective frame_camera(const FaceModel& model, const Eigen::Matrix3Xf& vertices,
+                             const Eigen::Vector3f& angles, const SynthConfig& c, Rng& rng) {
+  WeakPerspective p =
+      WeakPerspective::from_angles(1.0f, angles[0], angles[1], angles[2], Eigen::Vector2f::Zero());
   const ProjectedModel unit = project_model(model, vertices, p);
   const cv::Rect2f box = landmark_roi(unit.fps, unit.nfps);
   const float side = static_cast<float>(std::min(c.image.width, c.image.height));
@@ -94,17 +101,20 @@ WeakPerspective frame_camera(const FaceModel& model, const Eigen::Matrix3Xf& ver
 }
 
 // Patches of equal area, level * ROI area in all, each inside the ROI.
-std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level, const SynthConfig& c, Rng& rng) {
+std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level, const SynthConfig& c,
+                                      Rng& rng) {
   std::vector<Occluder> out;
   if (level <= 0 || c.occluders <= 0) return out;
   static const char* const kTextures[] = {"solid", "noise", "crop"};
   const float area = level * roi.area() / static_cast<float>(c.occluders);
   for (int i = 0; i < c.occluders; ++i) {
-    const float aspect = std::exp(uniform(rng, -std::log(c.occluder_aspect_max), std::log(c.occluder_aspect_max) + 1e-9f));
+    const float aspect = std::exp(
+        uniform(rng, -std::log(c.occluder_aspect_max), std::log(c.occluder_aspect_max) + 1e-9f));
     float w = std::sqrt(area * aspect), h = std::sqrt(area / aspect);
     if (w > roi.width) w = roi.width, h = area / w;  // keep the area: the ROI bounds one side
     if (h > roi.height) h = roi.height, w = std::min(roi.width, area / h);
-    const cv::Rect2f rect(roi.x + uniform(rng, 0, roi.width - w), roi.y + uniform(rng, 0, roi.height - h), w, h);
+    const cv::Rect2f rect(roi.x + uniform(rng, 0, roi.width - w),
+                          roi.y + uniform(rng, 0, roi.height - h), w, h);
     out.push_back({rect, kTextures[std::uniform_int_distribution<int>(0, 2)(rng)]});
   }
   return out;
@@ -113,13 +123,16 @@ std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level, const 
 // The patch's pixels: a solid colour, coloured noise, or a crop of the face image itself
 // from elsewhere (the hardest kind: it looks like face).
 void draw_occluder(cv::Mat& image, const cv::Mat& clean, const Occluder& o, Rng& rng) {
-  const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::round(o.rect.x)), static_cast<int>(std::round(o.rect.y))),
-                              cv::Point(static_cast<int>(std::round(o.rect.br().x)), static_cast<int>(std::round(o.rect.br().y)))) &
+  const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::round(o.rect.x)),
+                                        static_cast<int>(std::round(o.rect.y))),
+                              cv::Point(static_cast<int>(std::round(o.rect.br().x)),
+                                        static_cast<int>(std::round(o.rect.br().y)))) &
                      cv::Rect(0, 0, image.cols, image.rows);
   if (r.empty()) return;
   cv::Mat patch(r.size(), CV_8UC3);
   if (o.texture == "solid") {
-    patch.setTo(cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)), static_cast<uchar>(uniform(rng, 0, 255)),
+    patch.setTo(cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)),
+                          static_cast<uchar>(uniform(rng, 0, 255)),
                           static_cast<uchar>(uniform(rng, 0, 255))));
   } else if (o.texture == "noise") {
     cv::Mat coarse(std::max(2, r.height / 6), std::max(2, r.width / 6), CV_8UC3);
@@ -130,8 +143,10 @@ void draw_occluder(cv::Mat& image, const cv::Mat& clean, const Occluder& o, Rng&
                                                static_cast<uchar>(uniform(rng, 0, 255)));
     cv::resize(coarse, patch, r.size(), 0, 0, cv::INTER_NEAREST);
   } else {
-    const int x = static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.cols - r.width))));
-    const int y = static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.rows - r.height))));
+    const int x =
+        static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.cols - r.width))));
+    const int y =
+        static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.rows - r.height))));
     clean(cv::Rect(x, y, r.width, r.height) & cv::Rect(0, 0, clean.cols, clean.rows)).copyTo(patch);
     if (patch.size() != r.size()) cv::resize(patch, patch, r.size());
   }
@@ -139,13 +154,14 @@ void draw_occluder(cv::Mat& image, const cv::Mat& clean, const Occluder& o, Rng&
 }
 
 template <int N>
-std::array<bool, N> under_occluders(const Eigen::Matrix2Xf& points, const std::vector<Occluder>& occluders) {
+std::array<bool, N> under_occluders(const Eigen::Matrix2Xf& points,
+                                    const std::vector<Occluder>& occluders) {
   std::array<bool, N> out{};
   for (int i = 0; i < N; ++i) {
     for (const Occluder& o : occluders) {
       const cv::Rect2f& r = o.rect;
-      out[i] = out[i] || (points(0, i) >= r.x && points(0, i) <= r.x + r.width && points(1, i) >= r.y &&
-                          points(1, i) <= r.y + r.height);
+      out[i] = out[i] || (points(0, i) >= r.x && points(0, i) <= r.x + r.width &&
+                          points(1, i) >= r.y && points(1, i) <= r.y + r.height);
     }
   }
   return out;
@@ -186,26 +202,31 @@ void validate(const SynthConfig& c) {
   require(!c.pose.fixed || c.pose.fixed->allFinite(), "the fixed pose must be finite");
   require(c.face_fraction > 0 && c.face_fraction <= 1.5f, "face_fraction must be in (0, 1.5]");
   require(c.scale_jitter >= 0 && c.scale_jitter < 1, "scale_jitter must be in [0, 1)");
-  require(c.translation_jitter >= 0 && c.translation_jitter < 0.5f, "translation_jitter must be in [0, 0.5)");
+  require(c.translation_jitter >= 0 && c.translation_jitter < 0.5f,
+          "translation_jitter must be in [0, 0.5)");
   require(!c.occlusion_levels.empty(), "give at least one occlusion level");
-  for (float l : c.occlusion_levels) require(l >= 0 && l <= 1, "occlusion levels must be in [0, 1]");
+  for (float l : c.occlusion_levels)
+    require(l >= 0 && l <= 1, "occlusion levels must be in [0, 1]");
   require(c.occluders >= 0 && c.occluders <= 16, "occluders must be in [0, 16]");
   require(c.occluder_aspect_max >= 1, "occluder_aspect_max must be at least 1");
-  require(c.shape_truncation >= 0 && c.expression_sigma >= 0, "shape_truncation and expression_sigma must be >= 0");
+  require(c.shape_truncation >= 0 && c.expression_sigma >= 0,
+          "shape_truncation and expression_sigma must be >= 0");
 }
 
-Sample synthesize(const FaceModel& model, const std::string& model_ref, const SynthConfig& c, uint64_t seed,
-                  int index) {
+Sample synthesize(const FaceModel& model, const std::string& model_ref, const SynthConfig& c,
+                  uint64_t seed, int index) {
   validate(c);
   Rng rng(sample_seed(seed, index));
   const Eigen::Vector3f angles =
       c.pose.fixed ? *c.pose.fixed
-                   : Eigen::Vector3f(draw_angle(rng, c.pose.kind, c.pose.yaw_max), draw_angle(rng, c.pose.kind, c.pose.pitch_max),
+                   : Eigen::Vector3f(draw_angle(rng, c.pose.kind, c.pose.yaw_max),
+                                     draw_angle(rng, c.pose.kind, c.pose.pitch_max),
                                      draw_angle(rng, c.pose.kind, c.pose.roll_max));
   GroundTruth truth;
   truth.model = model_ref;
   truth.identity = draw_coefficients(rng, model.identity, 1.0f, c.shape_truncation);
-  truth.expression = draw_coefficients(rng, model.expression, c.expression_sigma, 2 * c.expression_sigma);
+  truth.expression =
+      draw_coefficients(rng, model.expression, c.expression_sigma, 2 * c.expression_sigma);
   const Eigen::Matrix3Xf vertices = model.shape(truth.identity, truth.expression);
   const WeakPerspective camera = frame_camera(model, vertices, angles, c, rng);
   truth.pose = PoseTruth{camera, angles[0], angles[1], angles[2]};
@@ -214,7 +235,8 @@ Sample synthesize(const FaceModel& model, const std::string& model_ref, const Sy
   ro.size = c.image;
   ro.background = make_background(c.image, rng);
   const float tone = uniform(rng, 0, 1);  // light to dark skin
-  ro.albedo = (1 - tone) * Eigen::Vector3f(0.93f, 0.78f, 0.68f) + tone * Eigen::Vector3f(0.42f, 0.28f, 0.2f);
+  ro.albedo = (1 - tone) * Eigen::Vector3f(0.93f, 0.78f, 0.68f) +
+              tone * Eigen::Vector3f(0.42f, 0.28f, 0.2f);
   ro.light = Eigen::Vector3f(uniform(rng, -0.6f, 0.6f), uniform(rng, -0.2f, 0.7f), 1.0f);
   const RenderedFace render = render_face(vertices, model.triangles, model.color, camera, ro);
   const ProjectedModel projected = project_model(model, vertices, camera, &render);
@@ -226,20 +248,26 @@ Sample synthesize(const FaceModel& model, const std::string& model_ref, const Sy
   std::snprintf(id, sizeof id, "%06d", index);
   s.id = id;
   s.roi = landmark_roi(truth.fps, truth.nfps);
-  const float level = c.occlusion_levels[std::uniform_int_distribution<size_t>(0, c.occlusion_levels.size() - 1)(rng)];
+  const float level = c.occlusion_levels[std::uniform_int_distribution<size_t>(
+      0, c.occlusion_levels.size() - 1)(rng)];
   truth.occluders = place_occluders(s.roi, level, c, rng);
   s.image = render.image.clone();
   for (const Occluder& o : truth.occluders) draw_occluder(s.image, render.image, o, rng);
   truth.fp_visibility = visibility<kNumFPs>(projected.fp_self_occluded, truth.fps, truth.occluders);
-  truth.nfp_visibility = visibility<kNumNFPs>(projected.nfp_self_occluded, truth.nfps, truth.occluders);
+  truth.nfp_visibility =
+      visibility<kNumNFPs>(projected.nfp_self_occluded, truth.nfps, truth.occluders);
 
   const Eigen::Matrix<float, 2, 3> to_image = covering_transform(c.maps, c.image);
-  s.fp_maps = simulate_fp_maps(c.detector, {truth.fps, hidden(*truth.fp_visibility), {}}, c.maps, to_image, rng);
-  s.nfp_maps = simulate_nfp_maps(c.detector, {truth.nfps, hidden(*truth.nfp_visibility), nfp_tangents(truth.nfps)},
-                                 c.maps, to_image, rng);
+  s.fp_maps = simulate_fp_maps(c.detector, {truth.fps, hidden(*truth.fp_visibility), {}}, c.maps,
+                               to_image, rng);
+  s.nfp_maps = simulate_nfp_maps(
+      c.detector, {truth.nfps, hidden(*truth.nfp_visibility), nfp_tangents(truth.nfps)}, c.maps,
+      to_image, rng);
   s.truth = std::move(truth);
-  nlohmann::json provenance = {{"generator", "shr synth"}, {"seed", seed}, {"index", index}, {"model", model_ref},
-                               {"occlusion_level", level}, {"config", nlohmann::json::parse(config_json(c))}};
+  nlohmann::json provenance = {
+      {"generator", "shr synth"}, {"seed", seed},
+      {"index", index},           {"model", model_ref},
+      {"occlusion_level", level}, {"config", nlohmann::json::parse(config_json(c))}};
   s.provenance = provenance.dump();
   return s;
 }
@@ -262,7 +290,8 @@ std::string config_json(const SynthConfig& c) {
       {"occluders", c.occluders},
       {"occluder_aspect_max", c.occluder_aspect_max},
       {"detector", nlohmann::json::parse(detector_json(c.detector))}};
-  if (c.pose.fixed) j["pose"]["fixed"] = {(*c.pose.fixed)[0], (*c.pose.fixed)[1], (*c.pose.fixed)[2]};
+  if (c.pose.fixed)
+    j["pose"]["fixed"] = {(*c.pose.fixed)[0], (*c.pose.fixed)[1], (*c.pose.fixed)[2]};
   return j.dump();
 }
 

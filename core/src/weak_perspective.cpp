@@ -6,8 +6,7 @@
 namespace shr {
 
 WeakPerspective WeakPerspective::from_angles(float scale, float yaw_deg, float pitch_deg,
-                                             float roll_deg,
-                                             const Eigen::Vector2f& translation) {
+                                             float roll_deg, const Eigen::Vector2f& translation) {
   const float to_rad = static_cast<float>(M_PI) / 180.0f;
   WeakPerspective p;
   p.scale = scale;

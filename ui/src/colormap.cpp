@@ -26,7 +26,8 @@ std::array<uint8_t, 3> colormap(float t) {
   const float a = t - static_cast<float>(i);
   std::array<uint8_t, 3> rgb{};
   for (int k = 0; k < 3; ++k) {
-    rgb[k] = static_cast<uint8_t>(std::lround(255 * ((1 - a) * kStops[i][k] + a * kStops[i + 1][k])));
+    rgb[k] =
+        static_cast<uint8_t>(std::lround(255 * ((1 - a) * kStops[i][k] + a * kStops[i + 1][k])));
   }
   return rgb;
 }
@@ -38,7 +39,8 @@ cv::Mat colorize(const cv::Mat& map, float lo, float hi) {
     for (int x = 0; x < map.cols; ++x) {
       const float t = std::clamp((map.at<float>(y, x) - lo) / range, 0.0f, 1.0f);
       const auto c = colormap(t);
-      rgba.at<cv::Vec4b>(y, x) = {c[0], c[1], c[2], static_cast<uint8_t>(std::lround(255 * std::sqrt(t)))};
+      rgba.at<cv::Vec4b>(y, x) = {c[0], c[1], c[2],
+                                  static_cast<uint8_t>(std::lround(255 * std::sqrt(t)))};
     }
   }
   return rgba;

@@ -122,10 +122,12 @@ void add_markers(std::vector<Marker>& out, const Eigen::Matrix2Xf& points,
 std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
   std::vector<float> v;
   for (const Occluder& o : occluders) {
-    const float x0 = o.rect.x, y0 = o.rect.y, x1 = o.rect.x + o.rect.width, y1 = o.rect.y + o.rect.height;
+    const float x0 = o.rect.x, y0 = o.rect.y, x1 = o.rect.x + o.rect.width,
+                y1 = o.rect.y + o.rect.height;
     const float corners[8] = {x0, y0, x1, y0, x1, y1, x0, y1};
     for (int k = 0; k < 4; ++k) {
-      v.insert(v.end(), {corners[2 * k], corners[2 * k + 1], corners[(2 * k + 2) % 8], corners[(2 * k + 3) % 8]});
+      v.insert(v.end(), {corners[2 * k], corners[2 * k + 1], corners[(2 * k + 2) % 8],
+                         corners[(2 * k + 3) % 8]});
     }
   }
   return v;
@@ -196,9 +198,10 @@ void OverlayRenderer::upload(const Scene& scene) {
     edge_index_count_ = static_cast<GLsizei>(edges.size());
     glBindVertexArray(mesh_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_DYNAMIC_DRAW);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)), edges.data(),
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
                  GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
+                 edges.data(), GL_DYNAMIC_DRAW);
   }
 
   std::vector<Marker> markers;
@@ -212,8 +215,8 @@ void OverlayRenderer::upload(const Scene& scene) {
     lines = occluder_lines(s.truth->occluders);
   }
   glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markers.size() * sizeof(Marker)), markers.data(),
-               GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markers.size() * sizeof(Marker)),
+               markers.data(), GL_DYNAMIC_DRAW);
   occluder_vertex_count_ = static_cast<GLsizei>(lines.size() / 2);
   glBindBuffer(GL_ARRAY_BUFFER, occluder_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
@@ -226,8 +229,8 @@ void OverlayRenderer::upload_map(const MapView& map) {
   if (!has_map_) return;
   double lo = 0, hi = 0;
   cv::minMaxLoc(map.values, &lo, &hi);
-  upload_texture(map_texture_, colorize(map.values, static_cast<float>(lo), static_cast<float>(hi)), GL_RGBA,
-                 GL_LINEAR);
+  upload_texture(map_texture_, colorize(map.values, static_cast<float>(lo), static_cast<float>(hi)),
+                 GL_RGBA, GL_LINEAR);
   Eigen::Matrix3f to_image = Eigen::Matrix3f::Identity();
   to_image.topRows<2>() = map.map_to_image;
   map_quad_ = to_image * unit_to_pixels(map.values.size());
@@ -246,8 +249,9 @@ void OverlayRenderer::draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_i
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
-void OverlayRenderer::draw_lines(GLuint vao, GLsizei count, bool indexed, const std::array<float, 3>& rgb,
-                                 float opacity, const Eigen::Matrix3f& to_ndc) const {
+void OverlayRenderer::draw_lines(GLuint vao, GLsizei count, bool indexed,
+                                 const std::array<float, 3>& rgb, float opacity,
+                                 const Eigen::Matrix3f& to_ndc) const {
   glUseProgram(line_program_);
   set_matrix(line_program_, "u_image_to_ndc", to_ndc);
   glUniform4f(glGetUniformLocation(line_program_, "u_color"), rgb[0], rgb[1], rgb[2], opacity);
@@ -267,9 +271,12 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_DEPTH_TEST);
 
-  if (view.show_image) draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
-  if (has_map_ && view.map_layer != MapLayer::None) draw_quad(map_texture_, map_quad_, view.map_opacity, m);
-  if (view.show_mesh && edge_index_count_ > 0) draw_lines(mesh_vao_, edge_index_count_, true, kMeshColor, view.mesh_opacity, m);
+  if (view.show_image)
+    draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
+  if (has_map_ && view.map_layer != MapLayer::None)
+    draw_quad(map_texture_, map_quad_, view.map_opacity, m);
+  if (view.show_mesh && edge_index_count_ > 0)
+    draw_lines(mesh_vao_, edge_index_count_, true, kMeshColor, view.mesh_opacity, m);
   if (view.show_occluders && occluder_vertex_count_ > 0) {
     draw_lines(occluder_vao_, occluder_vertex_count_, false, kOccluderColor, 1.0f, m);
   }

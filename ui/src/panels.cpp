@@ -28,9 +28,15 @@ void legend_marker(const std::array<float, 3>& rgb, MarkerShape shape, const cha
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImU32 col = ImGui::GetColorU32(color(rgb));
   switch (shape) {
-    case MarkerShape::Disc: draw->AddCircleFilled(c, r, col, 16); break;
-    case MarkerShape::Ring: draw->AddCircle(c, r, col, 16, 2.0f); break;
-    case MarkerShape::Square: draw->AddRect({c.x - r, c.y - r}, {c.x + r, c.y + r}, col, 0, 0, 2.0f); break;
+    case MarkerShape::Disc:
+      draw->AddCircleFilled(c, r, col, 16);
+      break;
+    case MarkerShape::Ring:
+      draw->AddCircle(c, r, col, 16, 2.0f);
+      break;
+    case MarkerShape::Square:
+      draw->AddRect({c.x - r, c.y - r}, {c.x + r, c.y + r}, col, 0, 0, 2.0f);
+      break;
   }
   ImGui::Dummy(ImVec2(2 * r + 6, ImGui::GetTextLineHeight()));
   ImGui::SameLine();
@@ -88,7 +94,8 @@ void browse_section(const PanelInput& in, ViewState& view) {
   clipper.Begin(in.source.size());
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-      if (ImGui::Selectable(in.source.label(i).c_str(), i == view.sample_index)) view.sample_index = i;
+      if (ImGui::Selectable(in.source.label(i).c_str(), i == view.sample_index))
+        view.sample_index = i;
     }
   }
   ImGui::EndListBox();
@@ -127,7 +134,8 @@ void map_legend(const MapView& map) {
   constexpr int kSteps = 32;
   for (int i = 0; i < kSteps; ++i) {
     const auto c = colormap((i + 0.5f) / kSteps);
-    ImGui::GetWindowDrawList()->AddRectFilled({p.x + w * i / kSteps, p.y}, {p.x + w * (i + 1) / kSteps, p.y + h},
+    ImGui::GetWindowDrawList()->AddRectFilled({p.x + w * i / kSteps, p.y},
+                                              {p.x + w * (i + 1) / kSteps, p.y + h},
                                               IM_COL32(c[0], c[1], c[2], 255));
   }
   ImGui::Dummy(ImVec2(w, h));
@@ -148,10 +156,11 @@ void layers_section(const PanelInput& in, ViewState& view) {
   ImGui::SameLine(120);
   ImGui::Checkbox("occluders", &view.show_occluders);
   ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
-  static const char* const kLayers[] = {"none", "H_a: one FP", "H_b: one NFP", "H_a: all (max)",
-                                        "H_b: all (max)", "H_b sum"};
+  static const char* const kLayers[] = {"none",           "H_a: one FP",    "H_b: one NFP",
+                                        "H_a: all (max)", "H_b: all (max)", "H_b sum"};
   int layer = static_cast<int>(view.map_layer);
-  if (ImGui::Combo("map", &layer, kLayers, IM_ARRAYSIZE(kLayers))) view.map_layer = static_cast<MapLayer>(layer);
+  if (ImGui::Combo("map", &layer, kLayers, IM_ARRAYSIZE(kLayers)))
+    view.map_layer = static_cast<MapLayer>(layer);
   if (view.map_layer == MapLayer::Fp || view.map_layer == MapLayer::Nfp) {
     const int count = view.map_layer == MapLayer::Fp ? kNumFPs : kNumNFPs;
     ImGui::SliderInt("landmark", &view.map_index, 0, count - 1);
@@ -180,7 +189,8 @@ void legend_section() {
 
 void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), static_cast<float>(framebuffer_height)));
+  ImGui::SetNextWindowSize(
+      ImVec2(static_cast<float>(kPanelWidth), static_cast<float>(framebuffer_height)));
   ImGui::Begin("SHR Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
@@ -195,8 +205,9 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   layers_section(in, view);
   legend_section();
   section("Keys");
-  ImGui::TextWrapped("PgUp/PgDn sample  Tab panels  I image  M mesh  L landmarks  O occluders  "
-                     "H next map layer  wheel zoom  drag pan  R reset view  Esc quit");
+  ImGui::TextWrapped(
+      "PgUp/PgDn sample  Tab panels  I image  M mesh  L landmarks  O occluders  "
+      "H next map layer  wheel zoom  drag pan  R reset view  Esc quit");
   ImGui::End();
 }
 

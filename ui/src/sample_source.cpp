@@ -7,7 +7,8 @@
 
 namespace shr::ui {
 
-DatasetSource::DatasetSource(std::string dir) : dir_(std::move(dir)), entries_(list_dataset(dir_)) {}
+DatasetSource::DatasetSource(std::string dir)
+    : dir_(std::move(dir)), entries_(list_dataset(dir_)) {}
 
 std::string DatasetSource::label(int index) const {
   return std::filesystem::path(entries_.at(index)).stem().string();
@@ -33,15 +34,20 @@ const FaceModel* DatasetSource::model(const std::string& ref, std::string& note)
 Scene DatasetSource::load(int index) {
   Sample sample = read_dataset_entry(entries_.at(index));
   std::string note;
-  const FaceModel* m = sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
+  const FaceModel* m =
+      sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
   Scene scene = make_scene(std::move(sample), m);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;
   return scene;
 }
 
-GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthConfig config, uint64_t seed)
-    : model_(std::move(model)), model_ref_(std::move(model_ref)), config_(std::move(config)), seed_(seed) {}
+GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthConfig config,
+                                 uint64_t seed)
+    : model_(std::move(model)),
+      model_ref_(std::move(model_ref)),
+      config_(std::move(config)),
+      seed_(seed) {}
 
 Scene GeneratorSource::load(int index) {
   Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_);

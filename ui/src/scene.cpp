@@ -24,12 +24,18 @@ Scene make_scene(Sample sample, const FaceModel* model) {
 
 const char* map_layer_name(MapLayer layer) {
   switch (layer) {
-    case MapLayer::None: return "none";
-    case MapLayer::Fp: return "fp";
-    case MapLayer::Nfp: return "nfp";
-    case MapLayer::FpMax: return "fp-all";
-    case MapLayer::NfpMax: return "nfp-all";
-    case MapLayer::NfpSum: return "nfp-sum";
+    case MapLayer::None:
+      return "none";
+    case MapLayer::Fp:
+      return "fp";
+    case MapLayer::Nfp:
+      return "nfp";
+    case MapLayer::FpMax:
+      return "fp-all";
+    case MapLayer::NfpMax:
+      return "nfp-all";
+    case MapLayer::NfpSum:
+      return "nfp-sum";
   }
   return "none";
 }
@@ -49,10 +55,17 @@ MapView select_map(const Sample& sample, MapLayer layer, int index) {
                 std::string(fp ? fp_layout()[k].name : nfp_layout()[k].name);
       break;
     }
-    case MapLayer::FpMax: v.values = maps->maximum(), v.label = "H_a, all (maximum)"; break;
-    case MapLayer::NfpMax: v.values = maps->maximum(), v.label = "H_b, all (maximum)"; break;
-    case MapLayer::NfpSum: v.values = maps->sum(), v.label = "H_b sum (the paper's H_b^S)"; break;
-    case MapLayer::None: break;
+    case MapLayer::FpMax:
+      v.values = maps->maximum(), v.label = "H_a, all (maximum)";
+      break;
+    case MapLayer::NfpMax:
+      v.values = maps->maximum(), v.label = "H_b, all (maximum)";
+      break;
+    case MapLayer::NfpSum:
+      v.values = maps->sum(), v.label = "H_b sum (the paper's H_b^S)";
+      break;
+    case MapLayer::None:
+      break;
   }
   return v;
 }

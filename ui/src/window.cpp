@@ -66,21 +66,40 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
   auto& view = *static_cast<ViewState*>(glfwGetWindowUserPointer(window));
   switch (key) {
-    case GLFW_KEY_TAB: view.show_panels = !view.show_panels; break;
-    case GLFW_KEY_I: view.show_image = !view.show_image; break;
-    case GLFW_KEY_M: view.show_mesh = !view.show_mesh; break;
-    case GLFW_KEY_L: view.show_landmarks = !view.show_landmarks; break;
-    case GLFW_KEY_O: view.show_occluders = !view.show_occluders; break;
+    case GLFW_KEY_TAB:
+      view.show_panels = !view.show_panels;
+      break;
+    case GLFW_KEY_I:
+      view.show_image = !view.show_image;
+      break;
+    case GLFW_KEY_M:
+      view.show_mesh = !view.show_mesh;
+      break;
+    case GLFW_KEY_L:
+      view.show_landmarks = !view.show_landmarks;
+      break;
+    case GLFW_KEY_O:
+      view.show_occluders = !view.show_occluders;
+      break;
     case GLFW_KEY_H:
       view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
       break;
     case GLFW_KEY_PAGE_DOWN:
-    case GLFW_KEY_RIGHT_BRACKET: ++view.sample_index; break;
+    case GLFW_KEY_RIGHT_BRACKET:
+      ++view.sample_index;
+      break;
     case GLFW_KEY_PAGE_UP:
-    case GLFW_KEY_LEFT_BRACKET: --view.sample_index; break;
-    case GLFW_KEY_R: reset_camera(view); break;
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    default: break;
+    case GLFW_KEY_LEFT_BRACKET:
+      --view.sample_index;
+      break;
+    case GLFW_KEY_R:
+      reset_camera(view);
+      break;
+    case GLFW_KEY_ESCAPE:
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+      break;
+    default:
+      break;
   }
 }
 
@@ -91,8 +110,8 @@ void handle_mouse(ViewState& view, const cv::Size& image, int fb_w, int fb_h, fl
   if (io.MouseWheel != 0.0f) {
     const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
     const Eigen::Matrix3f before = image_to_framebuffer(image, view, fb_w, fb_h);
-    const Eigen::Vector2f under = before.topLeftCorner<2, 2>().inverse() *
-                                  (cursor - before.topRightCorner<2, 1>());
+    const Eigen::Vector2f under =
+        before.topLeftCorner<2, 2>().inverse() * (cursor - before.topRightCorner<2, 1>());
     view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
     const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
     view.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());

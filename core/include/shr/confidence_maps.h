@@ -12,7 +12,7 @@ namespace shr {
 inline constexpr int kDefaultMapSize = 80;  // the paper's 80x80
 
 struct ConfidenceMaps {
-  std::vector<cv::Mat> maps;                      // CV_32F, all of one size
+  std::vector<cv::Mat> maps;  // CV_32F, all of one size
   Eigen::Matrix<float, 2, 3> map_to_image = Eigen::Matrix<float, 2, 3>::Identity();
 
   int count() const { return static_cast<int>(maps.size()); }

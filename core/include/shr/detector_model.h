@@ -68,7 +68,8 @@ std::string detector_json(const DetectorModel& model);
 
 // Sets the parameters a JSON object names (any subset); throws std::invalid_argument naming
 // `where` and the key when a key is unknown or a value is not a non-negative number.
-void apply_detector_json(DetectorModel& model, const std::string& json_text, const std::string& where);
+void apply_detector_json(DetectorModel& model, const std::string& json_text,
+                         const std::string& where);
 
 // What the detector looks at: landmarks in image pixels, whether each is hidden, and for
 // NFPs the direction of the contour through it.
@@ -80,12 +81,14 @@ struct DetectorInput {
 
 // H_a: one map per FP, of `size`, covering the image by `map_to_image`.
 ConfidenceMaps simulate_fp_maps(const DetectorModel& model, const DetectorInput& input,
-                                const cv::Size& size, const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                const cv::Size& size,
+                                const Eigen::Matrix<float, 2, 3>& map_to_image,
                                 std::mt19937_64& rng);
 
 // H_b: one map per NFP, elongated along the tangents.
 ConfidenceMaps simulate_nfp_maps(const DetectorModel& model, const DetectorInput& input,
-                                 const cv::Size& size, const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                 const cv::Size& size,
+                                 const Eigen::Matrix<float, 2, 3>& map_to_image,
                                  std::mt19937_64& rng);
 
 // Unit tangents of an ordered polyline (central differences, one-sided at the ends).

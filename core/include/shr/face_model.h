@@ -20,8 +20,8 @@ namespace shr {
 // stored as given by the source (unit norm for BFM2017, for BFM2009 too once its standard
 // deviations are squared into variances).
 struct LinearBasis {
-  Eigen::MatrixXf basis;     // 3N x K, vertex-major (x0 y0 z0 x1 ...)
-  Eigen::VectorXf variance;  // K
+  Eigen::MatrixXf basis;           // 3N x K, vertex-major (x0 y0 z0 x1 ...)
+  Eigen::VectorXf variance;        // K
   std::vector<std::string> names;  // optional (expression blendshape names)
   int size() const { return static_cast<int>(variance.size()); }
 };
@@ -41,9 +41,9 @@ struct LandmarkTable {
 
 struct FaceModel {
   std::string name;
-  std::string source;            // the file it was loaded from
-  Eigen::Matrix3Xf mean;         // 3 x N, millimetres
-  Eigen::Matrix3Xi triangles;    // 3 x M, 0-based, winding as in the source
+  std::string source;          // the file it was loaded from
+  Eigen::Matrix3Xf mean;       // 3 x N, millimetres
+  Eigen::Matrix3Xi triangles;  // 3 x M, 0-based, winding as in the source
   std::optional<LinearBasis> identity;
   std::optional<LinearBasis> expression;
   std::optional<Eigen::Matrix3Xf> color;  // per-vertex RGB in [0, 1], when the source has it
@@ -54,8 +54,7 @@ struct FaceModel {
 
   // mean + identity(alpha) + expression(beta); empty coefficient vectors mean zero.
   // Throws std::invalid_argument when a vector is longer than its basis.
-  Eigen::Matrix3Xf shape(const Eigen::VectorXf& alpha = {},
-                         const Eigen::VectorXf& beta = {}) const;
+  Eigen::Matrix3Xf shape(const Eigen::VectorXf& alpha = {}, const Eigen::VectorXf& beta = {}) const;
 
   // The 3D FPs (the paper's y_a) of a shape: 3 x 19.
   Eigen::Matrix3Xf fp_points(const Eigen::Matrix3Xf& vertices) const;

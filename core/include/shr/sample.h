@@ -49,7 +49,7 @@ struct GroundTruth {
 
 struct Sample {
   std::string id;
-  cv::Mat image;  // CV_8UC3, RGB
+  cv::Mat image;                           // CV_8UC3, RGB
   std::optional<ConfidenceMaps> fp_maps;   // H_a
   std::optional<ConfidenceMaps> nfp_maps;  // H_b
   cv::Rect2f roi;  // the face ROI: the bounding box of the ground-truth FPs and NFPs

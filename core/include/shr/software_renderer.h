@@ -22,7 +22,7 @@ struct RenderedFace {
 
 struct RenderOptions {
   cv::Size size{640, 480};
-  cv::Vec3b background_top{54, 60, 72};     // RGB, a vertical gradient behind the face
+  cv::Vec3b background_top{54, 60, 72};  // RGB, a vertical gradient behind the face
   cv::Vec3b background_bottom{22, 24, 30};
   cv::Mat background;  // CV_8UC3 RGB of `size`: drawn instead of the gradient when given
   Eigen::Vector3f albedo{0.86f, 0.68f, 0.58f};  // skin, used when the model has no colour
@@ -33,7 +33,7 @@ struct RenderOptions {
 // Renders the triangles of `vertices` (3 x N, model space) seen through `pose`, Gouraud
 // shaded with Lambert lighting lit from both sides (winding varies between sources).
 RenderedFace render_face(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xi& triangles,
-                         const std::optional<Eigen::Matrix3Xf>& color,
-                         const WeakPerspective& pose, const RenderOptions& options = {});
+                         const std::optional<Eigen::Matrix3Xf>& color, const WeakPerspective& pose,
+                         const RenderOptions& options = {});
 
 }  // namespace shr

@@ -14,12 +14,12 @@
 namespace shr {
 
 struct WeakPerspective {
-  float scale = 1.0f;                             // pixels per millimetre
+  float scale = 1.0f;  // pixels per millimetre
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
   Eigen::Vector2f translation = Eigen::Vector2f::Zero();  // pixels
 
-  static WeakPerspective from_angles(float scale, float yaw_deg, float pitch_deg,
-                                     float roll_deg, const Eigen::Vector2f& translation);
+  static WeakPerspective from_angles(float scale, float yaw_deg, float pitch_deg, float roll_deg,
+                                     const Eigen::Vector2f& translation);
 
   // The 2x4 matrix P.
   Eigen::Matrix<float, 2, 4> matrix() const;

@@ -55,8 +55,8 @@ struct ViewState {
   float image_opacity = 1.0f;
   float mesh_opacity = 0.3f;
   float map_opacity = 0.85f;
-  float marker_size = 9.0f;  // diameter, framebuffer pixels
-  float zoom = 1.0f;         // 1 fits the image in the view
+  float marker_size = 9.0f;                       // diameter, framebuffer pixels
+  float zoom = 1.0f;                              // 1 fits the image in the view
   Eigen::Vector2f pan = Eigen::Vector2f::Zero();  // framebuffer pixels
   // Requests from the panels and keys, served by the owner of the sample source.
   int sample_index = 0;

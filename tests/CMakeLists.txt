@@ -81,3 +81,15 @@ add_test(NAME cli.dataset.validate_reports_a_broken_entry
          COMMAND $<TARGET_FILE:shr> dataset validate ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_dataset)
 set_tests_properties(cli.dataset.validate_reports_a_broken_entry PROPERTIES
                      PASS_REGULAR_EXPRESSION "000001.json: field 'truth.fp' is missing.*1 bad")
+# The same seed gives the same files whatever the number of threads.
+set(cli_dataset_1t ${SHR_TEST_OUTPUT_DIR}/cli_dataset_one_thread)
+add_test(NAME cli.synth.one_thread
+         COMMAND $<TARGET_FILE:shr> synth --count 3 --occlusion 0.25 --seed 4 --threads 1
+                 --out ${cli_dataset_1t} --overwrite)
+set_tests_properties(cli.synth.one_thread PROPERTIES FIXTURES_SETUP cli_dataset_1t)
+foreach(file 000002.json 000002.png 000002.fp.npy 000002.nfp.npy)
+  add_test(NAME cli.synth.deterministic.${file}
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_dataset}/${file} ${cli_dataset_1t}/${file})
+  set_tests_properties(cli.synth.deterministic.${file} PROPERTIES
+                       FIXTURES_REQUIRED "cli_dataset;cli_dataset_1t")
+endforeach()

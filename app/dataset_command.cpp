@@ -28,8 +28,17 @@ void list(const std::string& dir) {
   const std::vector<std::string> entries = list_dataset(dir);
   std::printf("%-14s %-9s %-12s %6s %6s %6s %8s %8s %7s\n", "id", "image", "maps", "yaw", "pitch",
               "roll", "FP self", "FP ext", "occl.%");
+  int bad = 0;
   for (const std::string& path : entries) {
-    const Sample s = read_dataset_entry(path);
+    Sample s;
+    try {
+      s = read_dataset_entry(path);
+    } catch (const std::exception& e) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "error: %s\n", e.what());
+      ++bad;
+      continue;
+    }
     const auto& t = s.truth;
     char pose[32] = "     -      -      -";
     if (t && t->pose)
@@ -45,6 +54,7 @@ void list(const std::string& dir) {
                 t ? count_hidden(t->fp_visibility, true) : 0, 100.0f * covered / s.roi.area());
   }
   std::printf("%zu samples in %s\n", entries.size(), dir.c_str());
+  if (bad) throw std::runtime_error(std::to_string(bad) + " samples do not read (see above)");
 }
 
 // Outside the image is legal (a cropped face), but worth a warning: most tools will clip.
@@ -73,6 +83,7 @@ void validate_dataset(const std::string& dir) {
         ++warned;
       }
     } catch (const std::exception& e) {
+      std::fflush(stdout);
       std::fprintf(stderr, "error: %s\n", e.what());
       ++bad;
     }

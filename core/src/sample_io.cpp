@@ -308,7 +308,10 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   add_maps(sample.fp_maps, "fp", ".fp.npy");
   add_maps(sample.nfp_maps, "nfp", ".nfp.npy");
   if (sample.truth) doc["truth"] = truth_json(*sample.truth);
-  if (!sample.provenance.empty()) doc["provenance"] = json::parse(sample.provenance);
+  if (!sample.provenance.empty()) {
+    const json provenance = json::parse(sample.provenance, nullptr, false);
+    doc["provenance"] = provenance.is_discarded() ? json(sample.provenance) : provenance;
+  }
   const std::string json_path = base.string() + ".json";
   std::ofstream out(json_path);
   out << doc.dump(1) << '\n';
@@ -379,12 +382,13 @@ std::vector<std::string> list_dataset(const std::string& dir) {
     const fs::path& p = entry.path();
     if (p.extension() == ".pts") pts.push_back(p.string());
     if (p.extension() != ".json") continue;
-    // An entry is a JSON document that says it is a sample; other JSON files are not ours.
+    // Sample documents say so; other JSON documents (dataset.json, notes) are not entries.
+    // A file that is not JSON at all is listed, so that reading it reports the problem.
     std::ifstream in(p);
-    std::string head(256, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    if (head.find(std::string("\"") + kFormat + "\"") != std::string::npos)
+    const json doc = json::parse(in, nullptr, false);
+    if (doc.is_discarded() || (doc.is_object() && doc.value("format", "") == kFormat)) {
       samples.push_back(p.string());
+    }
   }
   std::vector<std::string>& found = samples.empty() ? pts : samples;
   if (found.empty()) {

@@ -25,8 +25,9 @@ std::string write_sample(const std::string& dir, const Sample& sample);
 // Reads one entry from its JSON document (and the files it names).
 Sample read_sample(const std::string& json_path);
 
-// The entries of a dataset folder, sorted: the shr-sample JSON documents, else the .pts files.
-// Throws when the folder does not exist or holds neither.
+// The entries of a dataset folder, sorted: the JSON documents whose "format" is "shr-sample"
+// (and any .json that is not valid JSON, so that reading it reports why), else the .pts
+// files. Throws when the folder does not exist or holds neither.
 std::vector<std::string> list_dataset(const std::string& dir);
 
 // Reads an entry listed by list_dataset (a .json or a .pts path).

@@ -5,10 +5,14 @@ target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
 add_executable(shr
   shr_main.cpp
+  bench_command.cpp
+  build_reference_command.cpp
   dataset_command.cpp
   model_info_command.cpp
   progress.cpp
+  register_command.cpp
   synth_command.cpp
+  train_visibility_command.cpp
 )
 target_link_libraries(shr PRIVATE shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

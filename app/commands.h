@@ -8,5 +8,9 @@ namespace shr::app {
 void add_model_info_command(CLI::App& cli);
 void add_synth_command(CLI::App& cli);
 void add_dataset_command(CLI::App& cli);
+void add_train_visibility_command(CLI::App& cli);
+void add_build_reference_command(CLI::App& cli);
+void add_register_command(CLI::App& cli);
+void add_bench_command(CLI::App& cli);
 
 }  // namespace shr::app

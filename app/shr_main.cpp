@@ -6,11 +6,15 @@
 #include "commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App cli{"SHR Studio command line: face models, synthetic datasets, datasets.", "shr"};
+  CLI::App cli{"SHR Studio command line: face models, synthetic datasets, visibility, registration.", "shr"};
   cli.require_subcommand(1);
   shr::app::add_model_info_command(cli);
   shr::app::add_synth_command(cli);
   shr::app::add_dataset_command(cli);
+  shr::app::add_train_visibility_command(cli);
+  shr::app::add_build_reference_command(cli);
+  shr::app::add_register_command(cli);
+  shr::app::add_bench_command(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 # shr_core: the SHR engine. No OpenGL, no ImGui, no windowing.
 add_library(shr_core
+  src/alignment_score.cpp
   src/bfm2009_loader.cpp
   src/bfm2017_loader.cpp
   src/confidence_maps.cpp
@@ -7,18 +8,26 @@ add_library(shr_core
   src/detector_model.cpp
   src/face_model.cpp
   src/face_model_io.cpp
+  src/hypothesis.cpp
   src/ibug_pts.cpp
   src/landmark_layout.cpp
   src/landmark_sidecar.cpp
   src/landmark_table.cpp
   src/mediapipe_face.cpp
   src/mesh_loader.cpp
+  src/metrics.cpp
   src/npy.cpp
+  src/policy.cpp
   src/projected_model.cpp
+  src/refinement.cpp
   src/sample.cpp
   src/sample_io.cpp
+  src/sensible_points.cpp
   src/software_renderer.cpp
+  src/state_descriptor.cpp
   src/synthetic_world.cpp
+  src/trace_io.cpp
+  src/visibility.cpp
   src/visibility_features.cpp
   src/weak_perspective.cpp
 )

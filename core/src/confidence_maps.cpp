@@ -1,6 +1,9 @@
 #include "shr/confidence_maps.h"
 
 #include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace shr {
@@ -44,6 +47,48 @@ void ConfidenceMaps::validate(const std::string& what, int expected_count) const
   if (!map_to_image.allFinite() || std::abs(map_to_image.leftCols<2>().determinant()) < 1e-9f) {
     throw std::invalid_argument(what + ": the map-to-image transform is singular or not finite");
   }
+}
+
+ConfidenceMaps ConfidenceMaps::blurred(float sigma) const {
+  ConfidenceMaps out;
+  out.map_to_image = map_to_image;
+  for (const cv::Mat& m : maps) {
+    cv::Mat b;
+    if (sigma > 0) {
+      cv::GaussianBlur(m, b, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
+    } else {
+      b = m.clone();
+    }
+    out.maps.push_back(b);
+  }
+  return out;
+}
+
+float sample_bilinear(const cv::Mat& map, const Eigen::Vector2f& p) {
+  if (!(p.x() > -1.0f && p.y() > -1.0f && p.x() < map.cols && p.y() < map.rows)) return 0.0f;
+  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+  const float ax = p.x() - x0, ay = p.y() - y0;
+  const auto at = [&](int x, int y) {
+    return x < 0 || y < 0 || x >= map.cols || y >= map.rows ? 0.0f : map.at<float>(y, x);
+  };
+  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
+         ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+}
+
+PolylineSamples sample_polyline(const cv::Mat& map, const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                const Eigen::Matrix2Xf& image_polyline, float step) {
+  if (image_polyline.cols() == 0) return {};
+  const Eigen::Matrix2f to_map = map_to_image.leftCols<2>().inverse();
+  const Eigen::Matrix2Xf pts = to_map * (image_polyline.colwise() - map_to_image.col(2));
+  double sum = sample_bilinear(map, pts.col(0));
+  int count = 1;
+  for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
+    const Eigen::Vector2f a = pts.col(i), b = pts.col(i + 1);
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / std::max(step, 1e-3f))));
+    for (int k = 1; k <= n; ++k) sum += sample_bilinear(map, a + (b - a) * (static_cast<float>(k) / n));
+    count += n;
+  }
+  return {sum, count};
 }
 
 Eigen::Matrix<float, 2, 3> covering_transform(const cv::Size& map, const cv::Size& image) {

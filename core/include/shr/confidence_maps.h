@@ -24,10 +24,26 @@ struct ConfidenceMaps {
   cv::Mat sum() const;      // H^Σ: the pixel-wise sum of all maps
   cv::Mat maximum() const;  // the pixel-wise maximum (a view of all maps at once)
 
+  // Every map blurred by a Gaussian of `sigma` map pixels (the score's tolerance).
+  ConfidenceMaps blurred(float sigma) const;
+
   // Throws std::invalid_argument naming `what` when the count is not `expected_count`, the
   // maps differ in size or type, hold NaN/Inf, or the transform is singular.
   void validate(const std::string& what, int expected_count) const;
 };
+
+// Bilinear sample of a CV_32F map at a point in map pixels; 0 outside the map.
+float sample_bilinear(const cv::Mat& map, const Eigen::Vector2f& map_point);
+
+// Bilinear samples of `map` along a polyline given in image pixels, taken every `step` map
+// pixels (and at every vertex): their sum and count.
+struct PolylineSamples {
+  double sum = 0;
+  int count = 0;
+  float mean() const { return count ? static_cast<float>(sum / count) : 0.0f; }
+};
+PolylineSamples sample_polyline(const cv::Mat& map, const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                const Eigen::Matrix2Xf& image_polyline, float step = 1.0f);
 
 // The transform of maps of `map` size covering an image of `image` size edge to edge.
 Eigen::Matrix<float, 2, 3> covering_transform(const cv::Size& map, const cv::Size& image);

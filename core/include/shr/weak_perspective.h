@@ -29,6 +29,18 @@ struct WeakPerspective {
 
   // Camera-space depth of each point (larger is nearer the camera), for z-buffering.
   Eigen::RowVectorXf depth(const Eigen::Matrix3Xf& points) const;
+
+  // The rotation as yaw, pitch, roll in degrees (from_angles' inverse; pitch in [-90, 90]).
+  Eigen::Vector3f angles() const;
 };
+
+// The weak-perspective camera that best maps 3D points `model` (3 x N) onto image points
+// `image` (2 x N): the affine least-squares fit of P, then the nearest scaled rotation (by
+// SVD, determinant fixed to +1), optionally weighted per point (weights >= 0).
+// Throws std::invalid_argument for fewer than 4 points (of positive weight), mismatched
+// sizes, non-finite input, or a degenerate configuration (points nearly coplanar or
+// collinear in 3D, or all at one image point).
+WeakPerspective fit_weak_perspective(const Eigen::Matrix2Xf& image, const Eigen::Matrix3Xf& model,
+                                     const Eigen::VectorXf& weights = {});
 
 }  // namespace shr

@@ -1,0 +1,22 @@
+// Errors against ground truth, normalised by ω (the square root of the face ROI's area).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "shr/hypothesis.h"
+#include "shr/sample.h"
+
+namespace shr {
+
+// Mean point-to-point distance over ω (NME).
+float nme(const Eigen::Matrix2Xf& predicted, const Eigen::Matrix2Xf& truth, float omega);
+
+// The paper's NRME: the mean distance between the 38 projected model landmarks (19 FPs and
+// 21 NFPs, the chin and nose tip counted once) and their ground truth, over ω.
+float nrme(const RegistrationModel& model, const WeakPerspective& pose, const GroundTruth& truth,
+           float omega);
+
+// The fraction of errors above a threshold (a failure rate).
+float failure_rate(const std::vector<float>& errors, float threshold);
+
+}  // namespace shr

@@ -1,0 +1,36 @@
+// The state τ of a hypothesis (Section 3.4): how its projected landmarks sit on the maps.
+//   - per FP, 20 bits on a 14x14 map-pixel neighbourhood of blurred H_a (its own map): bit i
+//     is 0 when the centre's value exceeds sample i's, else 1 — all zeros on a peak, and all
+//     zeros for an occluded FP (its map is not to be trusted);
+//   - per NFP, 6 bits on blurred H_b^Σ, three samples on each side of the NFP along the
+//     normal of its sampling line (Θ1 or Θ2), 2, 4 and 6 map pixels out, same comparison;
+//   - the z-scores of the projected FPs' x and y (pose and non-rigid shape).
+// U·20 + V·6 + U·2 = 544 values, in that order; z-scores interleaved (x0, y0, x1, ...).
+//
+// The FP pattern (Fig. 3b leaves it open): 8 samples on a ring of radius 3 map pixels at
+// 0°, 45°, ..., then 12 on a ring of radius 6.5 at 15°, 45°, ..., all inside the 14x14
+// neighbourhood; the inner ring senses small offsets, the outer ring the side of the peak
+// a far-off FP lies on. The paper lets the NFP spacing vary by a pixel with the line's
+// local gradient; we keep it at 2 map pixels exactly.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "shr/alignment_score.h"
+#include "shr/hypothesis.h"
+
+namespace shr {
+
+inline constexpr int kFpDescriptorBits = 20;
+inline constexpr int kNfpDescriptorBits = 6;
+inline constexpr int kStateSize = kNumFPs * kFpDescriptorBits + kNumNFPs * kNfpDescriptorBits + kNumFPs * 2;
+static_assert(kStateSize == 544, "the paper's state has 544 values");
+
+// The 20 offsets of the FP pattern, in map pixels.
+const std::array<Eigen::Vector2f, kFpDescriptorBits>& fp_pattern();
+
+Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
+                                 const std::array<bool, kNumFPs>& visible);
+
+}  // namespace shr

@@ -10,6 +10,7 @@ set(shr_test_definitions
 
 # Core: no GL, no ImGui.
 add_executable(shr_core_tests
+  alignment_score_test.cpp
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
   contour_test.cpp
@@ -21,9 +22,11 @@ add_executable(shr_core_tests
   mesh_loader_test.cpp
   npy_test.cpp
   projected_model_test.cpp
+  refinement_test.cpp
   sample_io_test.cpp
   software_renderer_test.cpp
   synthetic_world_test.cpp
+  weak_perspective_fit_test.cpp
   weak_perspective_test.cpp
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
@@ -93,3 +96,24 @@ foreach(file 000002.json 000002.png 000002.fp.npy 000002.nfp.npy)
   set_tests_properties(cli.synth.deterministic.${file} PROPERTIES
                        FIXTURES_REQUIRED "cli_dataset;cli_dataset_1t")
 endforeach()
+
+# The engine from the command line, on the dataset above.
+add_test(NAME cli.register.sample
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --trace ${SHR_TEST_OUTPUT_DIR}/cli_traces)
+set_tests_properties(cli.register.sample PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "FP\\(Vis\\)\\+SHR .*NRME.*360 hypotheses.*wrote .*000001.trace.json")
+add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
+set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "25%        6")
+add_test(NAME cli.train_visibility
+         COMMAND $<TARGET_FILE:shr> train-visibility ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_visibility.json)
+set_tests_properties(cli.train_visibility PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "held out: 19 maps, accuracy")
+add_test(NAME cli.build_reference
+         COMMAND $<TARGET_FILE:shr> build-reference ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_references.json)
+set_tests_properties(cli.build_reference PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote 6 references")
+add_test(NAME cli.bench COMMAND $<TARGET_FILE:shr> bench --count 1)
+set_tests_properties(cli.bench PROPERTIES PASS_REGULAR_EXPRESSION "registration: .* ms per image.*ratio:")
+add_test(NAME cli.register.missing_sample COMMAND $<TARGET_FILE:shr> register /nonexistent/000001.json)
+set_tests_properties(cli.register.missing_sample PROPERTIES PASS_REGULAR_EXPRESSION "shr: /nonexistent/000001.json: cannot open")

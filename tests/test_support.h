@@ -46,12 +46,12 @@ inline std::optional<FaceModel> default_model() {
   }
 }
 
-// The message of the std::runtime_error that `f` throws, or "(no error)".
+// The message of the exception that `f` throws, or "(no error)".
 template <typename F>
 std::string error_message(F&& f) {
   try {
     f();
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     return e.what();
   }
   return "(no error)";

@@ -1,0 +1,202 @@
+#include "shr/refinement.h"
+
+#include <gtest/gtest.h>
+
+#include "shr/metrics.h"
+#include "shr/synthetic_world.h"
+#include "shr/trace_io.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+class Refinement : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = test::default_model();
+    if (!model_) GTEST_SKIP() << "the default model (npm package) is not available here";
+    visibility_ = default_visibility_model();
+  }
+  Sample sample(uint64_t seed, int index, float occlusion = 0.16f) const {
+    SynthConfig c;
+    c.occlusion_levels = {occlusion};
+    c.pose.yaw_max = 45;
+    return synthesize(*model_, "default", c, seed, index);
+  }
+  RegistrationModel registration_model(const Sample& s) const {
+    return RegistrationModel(*model_, model_->shape(s.truth->identity, s.truth->expression));
+  }
+  std::optional<FaceModel> model_;
+  VisibilityModel visibility_;
+};
+
+TEST_F(Refinement, VisitsNT1T2HypothesesAndReturnsTheBest) {
+  const Sample s = sample(1, 0);
+  const RegistrationModel m = registration_model(s);
+  GreedyPolicy greedy;
+  RefinementParams p;
+  const Trace t = refine({s, m, visibility_}, greedy, p);
+  ASSERT_EQ(t.moves.size(), 3u * 30u * 4u);
+  float best = t.initial.score.s;
+  int best_index = -1;
+  for (size_t i = 0; i < t.moves.size(); ++i) {
+    const Move& mv = t.moves[i];
+    EXPECT_EQ(mv.iteration, static_cast<int>(i / 90));
+    EXPECT_EQ(mv.sp, static_cast<int>(i / 30 % 3));
+    EXPECT_EQ(mv.step, static_cast<int>(i % 30 + 1));
+    EXPECT_EQ(mv.state.size(), 544);
+    if (mv.score.s > best) best = mv.score.s, best_index = static_cast<int>(i);
+  }
+  EXPECT_EQ(t.best_move, best_index);
+  EXPECT_FLOAT_EQ(t.best.score.s, best);
+  EXPECT_GE(t.best.score.s, t.initial.score.s);  // never below the start
+}
+
+TEST_F(Refinement, GreedyNeverEndsBelowItsStartAndImprovesOnAverage) {
+  GreedyPolicy greedy;
+  double gain = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Sample s = sample(2, i, 0.25f);
+    const RegistrationModel m = registration_model(s);
+    const Trace t = refine({s, m, visibility_}, greedy);
+    EXPECT_GE(t.best.score.s, t.initial.score.s);
+    gain += t.best.score.s - t.initial.score.s;
+    // Moves are ε2 · ω pixels.
+    const Eigen::Vector2f d = t.moves[0].sp_positions.col(0) - t.init.positions.col(0);
+    EXPECT_NEAR(d.norm(), 0.01f * s.omega(), 1e-3f);
+  }
+  EXPECT_GT(gain, 0.0);
+}
+
+TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
+  const Sample s = sample(3, 1);
+  const RegistrationModel m = registration_model(s);
+  RandomPolicy random;
+  RefinementParams p;
+  p.seed = 9;
+  p.iterations = 2;
+  const Trace a = refine({s, m, visibility_}, random, p), b = refine({s, m, visibility_}, random, p);
+  ASSERT_EQ(a.moves.size(), b.moves.size());
+  for (size_t i = 0; i < a.moves.size(); ++i) {
+    EXPECT_EQ(a.moves[i].action, b.moves[i].action);
+    EXPECT_EQ(a.moves[i].score.s, b.moves[i].score.s);
+  }
+  const auto dir = test::scratch_dir();
+  write_trace((dir / "t.json").string(), a);
+  const Trace r = read_trace((dir / "t.json").string());
+  EXPECT_EQ(r.moves.size(), a.moves.size());
+  EXPECT_EQ(r.best_move, a.best_move);
+  EXPECT_EQ(r.moves[17].action, a.moves[17].action);
+  EXPECT_NEAR(r.moves[17].score.s, a.moves[17].score.s, 1e-6f);
+  EXPECT_EQ(r.moves[17].state, a.moves[17].state);
+  EXPECT_EQ(r.visible, a.visible);
+  EXPECT_EQ(r.init.method, a.init.method);
+  EXPECT_LT((r.best.pose.rotation - a.best.pose.rotation).norm(), 1e-5f);
+  test::write_text(dir / "bad.json", R"({"format": "shr-trace", "sample": 3})");
+  EXPECT_NE(test::error_message([&] { read_trace((dir / "bad.json").string()); }).find("malformed trace"),
+            std::string::npos);
+}
+
+TEST_F(Refinement, RejectsBadInput) {
+  const Sample s = sample(4, 0);
+  const RegistrationModel m = registration_model(s);
+  GreedyPolicy greedy;
+  RefinementParams p;
+  p.steps = 0;
+  EXPECT_THROW(refine({s, m, visibility_}, greedy, p), std::invalid_argument);
+  p = RefinementParams{};
+  p.sp_fps = {25};
+  EXPECT_THROW(refine({s, m, visibility_}, greedy, p), std::invalid_argument);
+  Sample no_maps = s;
+  no_maps.fp_maps.reset();
+  EXPECT_THROW(refine({no_maps, m, visibility_}, greedy), std::invalid_argument);
+  Sample nan_maps = s;
+  nan_maps.fp_maps->maps[3].at<float>(2, 2) = std::nanf("");
+  EXPECT_THROW(refine({nan_maps, m, visibility_}, greedy), std::invalid_argument);
+}
+
+TEST_F(Refinement, NrmeIsZeroAtTheTruePoseAndGrowsAway) {
+  const Sample s = sample(5, 0);
+  const RegistrationModel m = registration_model(s);
+  EXPECT_NEAR(nrme(m, s.truth->pose->camera, *s.truth, s.omega()), 0.0f, 1e-5f);
+  WeakPerspective off = s.truth->pose->camera;
+  off.translation.x() += 0.05f * s.omega();
+  EXPECT_NEAR(nrme(m, off, *s.truth, s.omega()), 0.05f, 1e-4f);  // every point moved by 0.05 ω
+  Eigen::Matrix2Xf a(2, 2), b(2, 2);
+  a << 0, 0, 0, 0;
+  b << 3, 0, 4, 10;
+  EXPECT_FLOAT_EQ(nme(a, b, 5.0f), (5.0f + 10.0f) / 2 / 5.0f);
+  EXPECT_FLOAT_EQ(failure_rate({0.01f, 0.05f, 0.02f, 0.3f}, 0.04f), 0.5f);
+}
+
+TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
+  std::vector<Sample> refs;
+  for (int i = 0; i < 30; ++i) refs.push_back(sample(6, i));
+  const ReferenceDatabase db = build_reference_database(refs);
+  EXPECT_EQ(db.size(), 30);
+  SynthConfig c;
+  c.pose.fixed = Eigen::Vector3f(60, 0, 0);
+  c.occlusion_levels = {0.0f};
+  const Sample s = synthesize(*model_, "default", c, 7, 0);
+  const RegistrationModel m = registration_model(s);
+  GreedyPolicy greedy;
+  RefinementParams p;
+  p.iterations = 1;
+  const Trace t = refine({s, m, visibility_, &db}, greedy, p);
+  EXPECT_EQ(t.init.method, "retrieval");
+  EXPECT_EQ(t.init.retrieved.size(), 5u);
+  EXPECT_GT(std::abs(t.init.yaw), 30.0f);
+  // The database round trips.
+  const auto dir = test::scratch_dir();
+  save_reference_database(db, (dir / "refs.json").string());
+  const ReferenceDatabase back = load_reference_database((dir / "refs.json").string());
+  EXPECT_EQ(back.size(), 30);
+  EXPECT_LT((back.features[4] - db.features[4]).norm(), 1e-4f);
+}
+
+TEST(SensiblePoints, SimilarityAlignmentRecoversAKnownTransform) {
+  Eigen::Matrix2Xf a(2, 4);
+  a << 0, 10, 10, 0, 0, 0, 5, 5;
+  const float c = std::cos(0.3f), s = std::sin(0.3f);
+  Eigen::Matrix2f r;
+  r << c, -s, s, c;
+  const Eigen::Matrix2Xf b = ((2.5f * r) * a).colwise() + Eigen::Vector2f(7, -3);
+  EXPECT_LT((align_similarity(a, b, a) - b).norm(), 1e-4f);
+}
+
+TEST(VisibilityModelFile, RoundTripsAndRejectsMalformedFiles) {
+  VisibilityModel m;
+  m.t2 = 0.35f;
+  m.zeta[4] = 2.5f;
+  m.occluded.mean = Eigen::Vector2f(0.1f, 0.02f);
+  const auto dir = test::scratch_dir();
+  save_visibility_model(m, (dir / "v.json").string());
+  const VisibilityModel r = load_visibility_model((dir / "v.json").string());
+  EXPECT_FLOAT_EQ(r.t2, 0.35f);
+  EXPECT_FLOAT_EQ(r.zeta[4], 2.5f);
+  EXPECT_FLOAT_EQ(r.occluded.mean.y(), 0.02f);
+  test::write_text(dir / "bad.json", R"({"format": "shr-visibility", "t2": 0.3})");
+  EXPECT_NE(test::error_message([&] { load_visibility_model((dir / "bad.json").string()); })
+                .find("malformed visibility model"),
+            std::string::npos);
+}
+
+TEST_F(Refinement, VisibilityIsLearnedWellAboveChance) {
+  std::vector<Sample> samples;
+  for (int i = 0; i < 60; ++i) samples.push_back(sample(8, i, 0.16f));
+  VisibilityReport report;
+  train_visibility(samples, 0.25f, &report);
+  const float chance = std::max(report.occluded_fraction, 1 - report.occluded_fraction);
+  EXPECT_GT(report.test_accuracy, chance + 0.1f) << "chance " << chance;
+  EXPECT_GT(report.test_maps, 200);
+  // The shipped default model does as well on these.
+  int right = 0, total = 0;
+  for (const Sample& s : samples) {
+    const VisibilityResult v = infer_visibility(visibility_, *s.fp_maps);
+    for (int k = 0; k < kNumFPs; ++k, ++total) right += v.visible[k] == s.truth->fp_visibility->visible(k);
+  }
+  EXPECT_GT(static_cast<float>(right) / total, chance + 0.1f);
+}
+
+}  // namespace
+}  // namespace shr

@@ -41,18 +41,21 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count)
     float sink = 0;
     t0 = Clock::now();
     for (int h = 0; h < hypotheses; ++h) {
-      const WeakPerspective pose = fit_hypothesis(m, p.sp_fps, t.init.positions, t.detected_fps, t.visible);
+      const WeakPerspective pose =
+          fit_hypothesis(m, p.sp_fps, t.init.positions, t.detected_fps, t.visible);
       sink += alignment_score(maps, project_hypothesis(m, pose), t.visible, p.weights).s;
     }
     score_ms += ms_since(t0);
     if (sink == 12345.0f) std::printf(" ");  // keep the loop
   }
-  std::printf("model %s, %d samples, %d hypotheses each, %s policy, one thread\n", model.name.c_str(), count,
-              hypotheses, ctx.options().policy.c_str());
+  std::printf("model %s, %d samples, %d hypotheses each, %s policy, one thread\n",
+              model.name.c_str(), count, hypotheses, ctx.options().policy.c_str());
   std::printf("registration:            %8.2f ms per image\n", register_ms / count);
   std::printf("%d bare score evaluations: %8.2f ms per image\n", hypotheses, score_ms / count);
-  std::printf("ratio:                   %8.2f (the greedy policy scores 5 hypotheses a move)\n",
-              register_ms / std::max(1e-9, score_ms));
+  std::printf(
+      "ratio:                   %8.2f (greedy scores 4 look-ahead hypotheses a move, and computes "
+      "the state)\n",
+      register_ms / std::max(1e-9, score_ms));
 }
 
 }  // namespace
@@ -62,9 +65,12 @@ void add_bench_command(CLI::App& cli) {
   auto model = std::make_shared<std::string>("default");
   auto count = std::make_shared<int>(10);
   CLI::App* c = cli.add_subcommand(
-      "bench", "Time one full registration (N*T1*T2 hypotheses) on synthetic samples, on one thread, "
-               "against the same number of bare score evaluations measured in the same run");
-  c->add_option("--count", *count, "Samples to time")->check(CLI::Range(1, 10000))->capture_default_str();
+      "bench",
+      "Time one full registration (N*T1*T2 hypotheses) on synthetic samples, on one thread, "
+      "against the same number of bare score evaluations measured in the same run");
+  c->add_option("--count", *count, "Samples to time")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   add_registration_options(*c, *options);
   c->remove_option(c->get_option("--model"));
   c->add_option("--model", *model, "Face model")->capture_default_str();

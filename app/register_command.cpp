@@ -48,8 +48,8 @@ void print_pose(const char* what, const ScoredPose& p, float nrme_value) {
     return;
   }
   const Eigen::Vector3f a = p.pose.angles();
-  std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what, a[0], a[1], a[2],
-              p.score.s, p.score.s1, p.score.s2, p.score.s3);
+  std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
+              a[0], a[1], a[2], p.score.s, p.score.s1, p.score.s2, p.score.s3);
   if (nrme_value >= 0) std::printf("  NRME %.4f", nrme_value);
   std::printf("\n");
 }
@@ -61,8 +61,8 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
   const Trace t = refine(ctx.input_for(s, model), *policy, ctx.options().params);
   const Result r = evaluate(s, model, t);
   const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
-  std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n", s.id.c_str(), visible,
-              t.init.method.c_str(), t.init.yaw);
+  std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n", s.id.c_str(),
+              visible, t.init.method.c_str(), t.init.yaw);
   if (s.truth && s.truth->fp_visibility) {
     int right = 0;
     for (int k = 0; k < kNumFPs; ++k) right += t.visible[k] == s.truth->fp_visibility->visible(k);
@@ -72,11 +72,12 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
   print_pose("FP(Vis)", t.fp_vis, r.nrme_vis);
   print_pose("FP(Vis)+SHR", t.best, r.nrme_shr);
   if (s.truth && s.truth->pose) {
-    std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw, s.truth->pose->pitch,
-                s.truth->pose->roll);
+    std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw,
+                s.truth->pose->pitch, s.truth->pose->roll);
   }
-  std::printf("%zu hypotheses; the best is %s\n", t.moves.size(),
-              t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str());
+  std::printf(
+      "%zu hypotheses; the best is %s\n", t.moves.size(),
+      t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str());
   if (!trace_dir.empty()) {
     fs::create_directories(trace_dir);
     const std::string out = (fs::path(trace_dir) / (s.id + ".trace.json")).string();
@@ -85,7 +86,8 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
   }
 }
 
-void register_dataset(RegistrationContext& ctx, const std::string& dir, const std::string& trace_dir) {
+void register_dataset(RegistrationContext& ctx, const std::string& dir,
+                      const std::string& trace_dir) {
   const std::vector<std::string> entries = list_dataset(dir);
   Progress progress("register", static_cast<int>(entries.size()));
   std::map<int, std::vector<Result>> by_level;  // occlusion in whole percent
@@ -99,7 +101,8 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir, const st
       const Trace t = refine(ctx.input_for(s, model), *policy, ctx.options().params);
       const Result r = evaluate(s, model, t);
       by_level[static_cast<int>(std::lround(100 * r.occlusion))].push_back(r);
-      if (!trace_dir.empty()) write_trace((fs::path(trace_dir) / (s.id + ".trace.json")).string(), t);
+      if (!trace_dir.empty())
+        write_trace((fs::path(trace_dir) / (s.id + ".trace.json")).string(), t);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       ++failed;
@@ -108,7 +111,8 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir, const st
   }
   progress.finish();
   std::printf("\n%-9s %7s  %-26s  %-26s\n", "occluded", "samples", "mean score s", "mean NRME");
-  std::printf("%-9s %7s  %8s %8s %8s  %8s %8s %8s\n", "", "", "FP(All)", "FP(Vis)", "+SHR", "FP(All)", "FP(Vis)", "+SHR");
+  std::printf("%-9s %7s  %8s %8s %8s  %8s %8s %8s\n", "", "", "FP(All)", "FP(Vis)", "+SHR",
+              "FP(All)", "FP(Vis)", "+SHR");
   for (const auto& [level, results] : by_level) {
     double s[3] = {}, e[3] = {};
     int ne[3] = {};
@@ -120,7 +124,8 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir, const st
       }
     }
     const double c = static_cast<double>(results.size());
-    std::printf("%7d%%  %7zu  %8.4f %8.4f %8.4f", level, results.size(), s[0] / c, s[1] / c, s[2] / c);
+    std::printf("%7d%%  %7zu  %8.4f %8.4f %8.4f", level, results.size(), s[0] / c, s[1] / c,
+                s[2] / c);
     for (int k = 0; k < 3; ++k) {
       if (ne[k]) {
         std::printf(" %8.4f", e[k] / ne[k]);

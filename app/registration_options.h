@@ -23,15 +23,28 @@ struct RegistrationOptions {
 inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
   c.add_option("--model", o.model, "Face model to register (default: the one each sample names)");
   c.add_flag("--generic", o.generic, "Register the mean shape even when a sample knows its own");
-  c.add_option("--visibility", o.visibility, "Visibility model (default: assets/visibility/default.json)");
-  c.add_option("--references", o.references, "Reference database for SP retrieval (shr build-reference); without one SPs start by reprojection");
-  c.add_option("--policy", o.policy, "greedy or random")->check(CLI::IsMember({"greedy", "random"}))->capture_default_str();
-  c.add_option("--iterations", o.params.iterations, "T2")->check(CLI::Range(1, 100))->capture_default_str();
+  c.add_option("--visibility", o.visibility,
+               "Visibility model (default: assets/visibility/default.json)");
+  c.add_option("--references", o.references,
+               "Reference database for SP retrieval (shr build-reference); without one SPs start "
+               "by reprojection");
+  c.add_option("--policy", o.policy, "greedy or random")
+      ->check(CLI::IsMember({"greedy", "random"}))
+      ->capture_default_str();
+  c.add_option("--iterations", o.params.iterations, "T2")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   c.add_option("--steps", o.params.steps, "T1")->check(CLI::Range(1, 1000))->capture_default_str();
-  c.add_option("--step", o.params.step_fraction, "epsilon2: a move is this times omega")->check(CLI::Range(1e-4f, 0.5f))->capture_default_str();
-  c.add_option("--lambda", o.lambda, "lambda1 lambda2 lambda3 (default 0.21 0.60 0.19)")->expected(3);
-  c.add_option("--blur", o.params.blur, "Score blur, map pixels")->check(CLI::Range(0.0f, 20.0f))->capture_default_str();
-  c.add_option("--sps", o.params.sp_fps, "FP indices of the SensiblePoints (default 6 11 18)")->check(CLI::Range(0, 18));
+  c.add_option("--step", o.params.step_fraction, "epsilon2: a move is this times omega")
+      ->check(CLI::Range(1e-4f, 0.5f))
+      ->capture_default_str();
+  c.add_option("--lambda", o.lambda, "lambda1 lambda2 lambda3 (default 0.21 0.60 0.19)")
+      ->expected(3);
+  c.add_option("--blur", o.params.blur, "Score blur, map pixels")
+      ->check(CLI::Range(0.0f, 20.0f))
+      ->capture_default_str();
+  c.add_option("--sps", o.params.sp_fps, "FP indices of the SensiblePoints (default 6 11 18)")
+      ->check(CLI::Range(0, 18));
   c.add_option("--seed", o.params.seed, "Seed for the random policy")->capture_default_str();
 }
 
@@ -58,12 +71,15 @@ inline RegistrationContext::RegistrationContext(RegistrationOptions o) : options
   if (!options_.lambda.empty()) {
     options_.params.weights = {options_.lambda[0], options_.lambda[1], options_.lambda[2]};
   }
-  visibility_ = options_.visibility.empty() ? default_visibility_model() : load_visibility_model(options_.visibility);
+  visibility_ = options_.visibility.empty() ? default_visibility_model()
+                                            : load_visibility_model(options_.visibility);
   if (!options_.references.empty()) references_ = load_reference_database(options_.references);
 }
 
 inline RegistrationModel RegistrationContext::model_for(const Sample& s) {
-  const std::string ref = !options_.model.empty() ? options_.model : (s.truth && !s.truth->model.empty() ? s.truth->model : "default");
+  const std::string ref = !options_.model.empty()
+                              ? options_.model
+                              : (s.truth && !s.truth->model.empty() ? s.truth->model : "default");
   auto& m = models_[ref];
   if (!m) m = std::make_shared<FaceModel>(load_face_model(ref));
   const bool own = !options_.generic && options_.model.empty() && s.truth;

@@ -6,7 +6,8 @@
 #include "commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App cli{"SHR Studio command line: face models, synthetic datasets, visibility, registration.", "shr"};
+  CLI::App cli{
+      "SHR Studio command line: face models, synthetic datasets, visibility, registration.", "shr"};
   cli.require_subcommand(1);
   shr::app::add_model_info_command(cli);
   shr::app::add_synth_command(cli);

@@ -29,9 +29,11 @@ void add_train_visibility_command(CLI::App& cli) {
     save_visibility_model(m, o->out);
     std::printf("t2 = %.2f\n", m.t2);
     std::printf("training: %d maps, accuracy %.3f\n", r.training_maps, r.training_accuracy);
-    std::printf("held out: %d maps, accuracy %.3f (plain ML classifier %.3f; %.1f%% occluded, chance %.3f)\n",
-                r.test_maps, r.test_accuracy, r.test_accuracy_ml, 100 * r.occluded_fraction,
-                std::max(r.occluded_fraction, 1 - r.occluded_fraction));
+    std::printf(
+        "held out: %d maps, accuracy %.3f (plain ML classifier %.3f; %.1f%% occluded, chance "
+        "%.3f)\n",
+        r.test_maps, r.test_accuracy, r.test_accuracy_ml, 100 * r.occluded_fraction,
+        std::max(r.occluded_fraction, 1 - r.occluded_fraction));
     std::printf("wrote %s\n", o->out.c_str());
   });
 }

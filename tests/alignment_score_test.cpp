@@ -55,14 +55,17 @@ TEST_F(OnGeneratedMaps, ScoreIsHighestAtTheTruePose) {
   // 0.85 * 1.3^2 / (1.3^2 + 1.5^2) = 0.36; localisation noise lowers it a little.
   EXPECT_GT(at_truth.s1, 0.25f);
   EXPECT_LT(at_truth.s1, 0.37f);
-  for (const Eigen::Vector2f shift : {Eigen::Vector2f(4, 0), Eigen::Vector2f(0, -4), Eigen::Vector2f(10, 10)}) {
+  for (const Eigen::Vector2f shift :
+       {Eigen::Vector2f(4, 0), Eigen::Vector2f(0, -4), Eigen::Vector2f(10, 10)}) {
     WeakPerspective p = truth;
     p.translation += shift;
     EXPECT_LT(score_at(p).s, at_truth.s) << shift.transpose();
   }
-  for (const Eigen::Vector3f d : {Eigen::Vector3f(8, 0, 0), Eigen::Vector3f(0, 8, 0), Eigen::Vector3f(0, 0, 6)}) {
+  for (const Eigen::Vector3f d :
+       {Eigen::Vector3f(8, 0, 0), Eigen::Vector3f(0, 8, 0), Eigen::Vector3f(0, 0, 6)}) {
     const Eigen::Vector3f a = truth.angles() + d;
-    const WeakPerspective p = WeakPerspective::from_angles(truth.scale, a[0], a[1], a[2], truth.translation);
+    const WeakPerspective p =
+        WeakPerspective::from_angles(truth.scale, a[0], a[1], a[2], truth.translation);
     EXPECT_LT(score_at(p).s, at_truth.s) << d.transpose();
   }
   WeakPerspective bigger = truth;
@@ -84,7 +87,8 @@ TEST_F(OnGeneratedMaps, ScoreRisesAsTheModelMovesOntoTheMaps) {
 
 TEST_F(OnGeneratedMaps, StateHasThePapersSizeAndSensesMisalignment) {
   const WeakPerspective truth = sample_.truth->pose->camera;
-  const Eigen::VectorXf aligned = state_descriptor(maps_, project_hypothesis(*reg_, truth), visible_);
+  const Eigen::VectorXf aligned =
+      state_descriptor(maps_, project_hypothesis(*reg_, truth), visible_);
   ASSERT_EQ(aligned.size(), 544);
   WeakPerspective shifted = truth;
   shifted.translation += Eigen::Vector2f(9, 0);
@@ -94,7 +98,8 @@ TEST_F(OnGeneratedMaps, StateHasThePapersSizeAndSensesMisalignment) {
   EXPECT_GT(off_bits, aligned_bits + 20) << "a 9 px shift sets many FP bits";
   // Occluded FPs contribute zeros, whatever the maps say.
   for (int k = 0; k < kNumFPs; ++k) {
-    if (!visible_[k]) EXPECT_EQ(off.segment(k * kFpDescriptorBits, kFpDescriptorBits).sum(), 0.0f) << k;
+    if (!visible_[k])
+      EXPECT_EQ(off.segment(k * kFpDescriptorBits, kFpDescriptorBits).sum(), 0.0f) << k;
   }
   // The z-scores are centred and unit.
   const Eigen::VectorXf z = aligned.tail(2 * kNumFPs);

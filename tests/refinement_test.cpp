@@ -75,7 +75,8 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
   RefinementParams p;
   p.seed = 9;
   p.iterations = 2;
-  const Trace a = refine({s, m, visibility_}, random, p), b = refine({s, m, visibility_}, random, p);
+  const Trace a = refine({s, m, visibility_}, random, p),
+              b = refine({s, m, visibility_}, random, p);
   ASSERT_EQ(a.moves.size(), b.moves.size());
   for (size_t i = 0; i < a.moves.size(); ++i) {
     EXPECT_EQ(a.moves[i].action, b.moves[i].action);
@@ -93,8 +94,9 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
   EXPECT_EQ(r.init.method, a.init.method);
   EXPECT_LT((r.best.pose.rotation - a.best.pose.rotation).norm(), 1e-5f);
   test::write_text(dir / "bad.json", R"({"format": "shr-trace", "sample": 3})");
-  EXPECT_NE(test::error_message([&] { read_trace((dir / "bad.json").string()); }).find("malformed trace"),
-            std::string::npos);
+  EXPECT_NE(
+      test::error_message([&] { read_trace((dir / "bad.json").string()); }).find("malformed trace"),
+      std::string::npos);
 }
 
 TEST_F(Refinement, RejectsBadInput) {
@@ -146,6 +148,16 @@ TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
   EXPECT_EQ(t.init.method, "retrieval");
   EXPECT_EQ(t.init.retrieved.size(), 5u);
   EXPECT_GT(std::abs(t.init.yaw), 30.0f);
+  // The feature is pluggable: retrieval asks the one it is given.
+  int calls = 0;
+  const RetrievalFeature counting = [&](const Sample& x) {
+    ++calls;
+    return map_window_feature(x);
+  };
+  const ReferenceDatabase counted = build_reference_database(refs, counting);
+  EXPECT_EQ(calls, 30);
+  refine({s, m, visibility_, &counted, counting}, greedy, p);
+  EXPECT_EQ(calls, 31);
   // The database round trips.
   const auto dir = test::scratch_dir();
   save_reference_database(db, (dir / "refs.json").string());
@@ -176,8 +188,9 @@ TEST(VisibilityModelFile, RoundTripsAndRejectsMalformedFiles) {
   EXPECT_FLOAT_EQ(r.zeta[4], 2.5f);
   EXPECT_FLOAT_EQ(r.occluded.mean.y(), 0.02f);
   test::write_text(dir / "bad.json", R"({"format": "shr-visibility", "t2": 0.3})");
-  EXPECT_NE(test::error_message([&] { load_visibility_model((dir / "bad.json").string()); })
-                .find("malformed visibility model"),
+  EXPECT_NE(test::error_message([&] {
+              load_visibility_model((dir / "bad.json").string());
+            }).find("malformed visibility model"),
             std::string::npos);
 }
 
@@ -193,7 +206,8 @@ TEST_F(Refinement, VisibilityIsLearnedWellAboveChance) {
   int right = 0, total = 0;
   for (const Sample& s : samples) {
     const VisibilityResult v = infer_visibility(visibility_, *s.fp_maps);
-    for (int k = 0; k < kNumFPs; ++k, ++total) right += v.visible[k] == s.truth->fp_visibility->visible(k);
+    for (int k = 0; k < kNumFPs; ++k, ++total)
+      right += v.visible[k] == s.truth->fp_visibility->visible(k);
   }
   EXPECT_GT(static_cast<float>(right) / total, chance + 0.1f);
 }

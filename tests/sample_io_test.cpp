@@ -149,7 +149,8 @@ TEST(SampleIo, ListsOnlySampleDocumentsSorted) {
   write_sample(dir.string(), b);
   test::write_text(dir / "dataset.json", "{\"format\": \"shr-dataset\"}");
   test::write_text(dir / "notes.json", "{\"note\": \"not a sample\"}");
-  test::write_text(dir / "000009.json", "{\"format\": \"shr-sam");  // broken: listed, to be reported
+  test::write_text(dir / "000009.json",
+                   "{\"format\": \"shr-sam");  // broken: listed, to be reported
   const auto entries = list_dataset(dir.string());
   ASSERT_EQ(entries.size(), 3u);
   EXPECT_EQ(std::filesystem::path(entries[0]).filename(), "000001.json");

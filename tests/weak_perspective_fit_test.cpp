@@ -12,7 +12,7 @@ namespace {
 // Twelve points spread in 3D like a face's landmarks (mm).
 Eigen::Matrix3Xf face_like_points() {
   Eigen::Matrix3Xf p(3, 12);
-  p << -45, -20, 20, 45, -30, 30, 0, 0, -25, 25, 0, 0,   //
+  p << -45, -20, 20, 45, -30, 30, 0, 0, -25, 25, 0, 0,     //
       35, 38, 38, 35, 30, 30, 5, -10, -35, -35, -40, -75,  //
       80, 100, 100, 80, 90, 90, 130, 110, 100, 100, 105, 100;
   return p;
@@ -20,9 +20,11 @@ Eigen::Matrix3Xf face_like_points() {
 
 TEST(WeakPerspectiveFit, RecoversAKnownPoseExactly) {
   const Eigen::Matrix3Xf y = face_like_points();
-  for (const Eigen::Vector3f angles : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(35, -8, 6),
-                                       Eigen::Vector3f(-70, 20, -25), Eigen::Vector3f(85, -30, 30)}) {
-    const auto truth = WeakPerspective::from_angles(1.7f, angles[0], angles[1], angles[2], {128, 120});
+  for (const Eigen::Vector3f angles :
+       {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(35, -8, 6), Eigen::Vector3f(-70, 20, -25),
+        Eigen::Vector3f(85, -30, 30)}) {
+    const auto truth =
+        WeakPerspective::from_angles(1.7f, angles[0], angles[1], angles[2], {128, 120});
     const WeakPerspective fit = fit_weak_perspective(truth.project(y), y);
     EXPECT_NEAR(fit.scale, 1.7f, 1e-4f);
     EXPECT_LT((fit.rotation - truth.rotation).norm(), 1e-4f);
@@ -62,8 +64,9 @@ TEST(WeakPerspectiveFit, ZeroWeightsIgnoreOutliers) {
 TEST(WeakPerspectiveFit, RefusesWhatCannotDetermineAPose) {
   const Eigen::Matrix3Xf y = face_like_points();
   const Eigen::Matrix2Xf x = WeakPerspective::from_angles(1, 0, 0, 0, {}).project(y);
-  EXPECT_NE(test::error_message([&] { fit_weak_perspective(x.leftCols(3), y.leftCols(3)); })
-                .find("3 points, at least 4 are needed"),
+  EXPECT_NE(test::error_message([&] {
+              fit_weak_perspective(x.leftCols(3), y.leftCols(3));
+            }).find("3 points, at least 4 are needed"),
             std::string::npos);
   Eigen::Matrix3Xf flat = y;
   flat.row(2).setConstant(100);  // coplanar
@@ -72,7 +75,8 @@ TEST(WeakPerspectiveFit, RefusesWhatCannotDetermineAPose) {
   bad(0, 2) = std::nanf("");
   EXPECT_THROW(fit_weak_perspective(bad, y), std::invalid_argument);
   EXPECT_THROW(fit_weak_perspective(x, y.leftCols(5)), std::invalid_argument);
-  EXPECT_THROW(fit_weak_perspective(Eigen::Matrix2Xf::Constant(2, 12, 7.0f), y), std::invalid_argument);
+  EXPECT_THROW(fit_weak_perspective(Eigen::Matrix2Xf::Constant(2, 12, 7.0f), y),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -6,7 +6,8 @@ namespace shr {
 
 ScoreMaps ScoreMaps::from(const Sample& sample, float blur_sigma) {
   if (!sample.fp_maps || !sample.nfp_maps) {
-    throw std::invalid_argument("sample " + sample.id + ": the alignment score needs both H_a and H_b");
+    throw std::invalid_argument("sample " + sample.id +
+                                ": the alignment score needs both H_a and H_b");
   }
   sample.fp_maps->validate("sample " + sample.id + " H_a", kNumFPs);
   sample.nfp_maps->validate("sample " + sample.id + " H_b", kNumNFPs);
@@ -33,7 +34,8 @@ AlignmentScore alignment_score(const ScoreMaps& maps, const Hypothesis& h,
     ++(visible[k] ? visible_count : occluded_count);
   }
   const PolylineSamples a = sample_polyline(maps.nfp_sum, maps.nfp_to_image, contour_line(h.nfps));
-  const PolylineSamples b = sample_polyline(maps.nfp_sum, maps.nfp_to_image, nose_ridge_line(h.nfps));
+  const PolylineSamples b =
+      sample_polyline(maps.nfp_sum, maps.nfp_to_image, nose_ridge_line(h.nfps));
   AlignmentScore s;
   s.s1 = visible_count ? static_cast<float>(visible_sum / visible_count) : 0.0f;
   s.s2 = occluded_count ? static_cast<float>(occluded_sum / occluded_count) : 0.0f;

@@ -85,7 +85,8 @@ PolylineSamples sample_polyline(const cv::Mat& map, const Eigen::Matrix<float, 2
   for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
     const Eigen::Vector2f a = pts.col(i), b = pts.col(i + 1);
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / std::max(step, 1e-3f))));
-    for (int k = 1; k <= n; ++k) sum += sample_bilinear(map, a + (b - a) * (static_cast<float>(k) / n));
+    for (int k = 1; k <= n; ++k)
+      sum += sample_bilinear(map, a + (b - a) * (static_cast<float>(k) / n));
     count += n;
   }
   return {sum, count};

@@ -24,7 +24,8 @@ float nrme(const RegistrationModel& model, const WeakPerspective& pose, const Gr
 
 float failure_rate(const std::vector<float>& errors, float threshold) {
   if (errors.empty()) return 0.0f;
-  const auto failed = std::count_if(errors.begin(), errors.end(), [&](float e) { return e > threshold; });
+  const auto failed =
+      std::count_if(errors.begin(), errors.end(), [&](float e) { return e > threshold; });
   return static_cast<float>(failed) / static_cast<float>(errors.size());
 }
 

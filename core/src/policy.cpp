@@ -9,10 +9,14 @@ const char* action_name(Action a) {
 
 Eigen::Vector2f action_offset(Action a, float step) {
   switch (a) {
-    case Action::Up: return {0, -step};
-    case Action::Down: return {0, step};
-    case Action::Left: return {-step, 0};
-    case Action::Right: return {step, 0};
+    case Action::Up:
+      return {0, -step};
+    case Action::Down:
+      return {0, step};
+    case Action::Left:
+      return {-step, 0};
+    case Action::Right:
+      return {step, 0};
   }
   return {0, 0};
 }

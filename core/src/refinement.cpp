@@ -1,6 +1,7 @@
 #include "shr/refinement.h"
 
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "shr/state_descriptor.h"
@@ -12,7 +13,8 @@ namespace {
 // Fits and scores a hypothesis; invalid (score -inf) when too few points remain.
 class Scorer {
  public:
-  Scorer(const RegistrationInput& in, const ScoreMaps& maps, const Trace& trace, const RefinementParams& p)
+  Scorer(const RegistrationInput& in, const ScoreMaps& maps, const Trace& trace,
+         const RefinementParams& p)
       : in_(in), maps_(maps), trace_(trace), params_(p) {}
 
   ScoredPose score(const Eigen::Matrix2Xf& sps) const {
@@ -23,7 +25,8 @@ class Scorer {
       r.score.s = -std::numeric_limits<float>::infinity();
       return r;
     }
-    r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible, params_.weights);
+    r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible,
+                              params_.weights);
     r.valid = true;
     return r;
   }
@@ -32,7 +35,8 @@ class Scorer {
     ScoredPose r;
     try {
       r.pose = fit_hypothesis(in_.model, {}, Eigen::Matrix2Xf(2, 0), trace_.detected_fps, use);
-      r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible, params_.weights);
+      r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible,
+                                params_.weights);
       r.valid = true;
     } catch (const std::invalid_argument&) {
       r.score.s = -std::numeric_limits<float>::infinity();
@@ -57,7 +61,8 @@ void check(const RefinementParams& p) {
     throw std::invalid_argument("refinement: T1, T2, ε2 must be positive and there must be SPs");
   }
   for (int k : p.sp_fps) {
-    if (k < 0 || k >= kNumFPs) throw std::invalid_argument("refinement: SP FP " + std::to_string(k) + " is not an FP");
+    if (k < 0 || k >= kNumFPs)
+      throw std::invalid_argument("refinement: SP FP " + std::to_string(k) + " is not an FP");
   }
 }
 
@@ -80,8 +85,8 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
   all.fill(true);
   trace.fp_all = scorer.baseline(all);
   trace.fp_vis = scorer.baseline(trace.visible);
-  trace.init = initialise_sps({in.model, trace.detected_fps, trace.visible, params.sp_fps, *in.sample.fp_maps,
-                               *in.sample.nfp_maps, in.references, params.retrieval_yaw});
+  trace.init = initialise_sps({in.model, trace.detected_fps, trace.visible, params.sp_fps,
+                               in.sample, in.references, params.retrieval_yaw, in.feature});
   trace.initial = scorer.score(trace.init.positions);
   trace.best = trace.initial;
 
@@ -100,16 +105,20 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
         Move m;
         m.iteration = it, m.sp = j, m.step = t;
         m.state = scorer.state(current);
+        // What the policy looked ahead at is kept: the move it picks is not scored twice.
+        std::array<std::optional<ScoredPose>, kNumActions> looked_at;
         const std::function<float(Action)> score_after = [&](Action a) {
           Eigen::Matrix2Xf moved = sps;
           moved.col(j) += action_offset(a, step);
-          return scorer.score(moved).score.s;
+          looked_at[static_cast<int>(a)] = scorer.score(moved);
+          return looked_at[static_cast<int>(a)]->score.s;
         };
         const PolicyDecision d = policy.decide({m.state, score_after}, rng);
         m.probabilities = d.probabilities;
         m.action = d.action;
         sps.col(j) += action_offset(d.action, step);
-        current = scorer.score(sps);
+        const auto& seen = looked_at[static_cast<int>(d.action)];
+        current = seen ? *seen : scorer.score(sps);
         m.sp_positions = sps;
         m.pose = current.pose;
         m.score = current.score;
@@ -123,7 +132,8 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
     }
     if (trace.best_move >= 0) seed_positions = trace.moves[trace.best_move].sp_positions;
   }
-  if (!trace.best.valid) throw std::invalid_argument("sample " + in.sample.id + ": no pose could be fitted");
+  if (!trace.best.valid)
+    throw std::invalid_argument("sample " + in.sample.id + ": no pose could be fitted");
   return trace;
 }
 

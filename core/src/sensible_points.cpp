@@ -25,8 +25,9 @@ void add_window(Eigen::VectorXf& f, int& at, const cv::Mat& map, const Eigen::Ve
       float sum = 0;
       for (int sy = 0; sy < 2; ++sy) {
         for (int sx = 0; sx < 2; ++sx) {
-          const Eigen::Vector2f p = centre + Eigen::Vector2f(-half + (cx + 0.25f + 0.5f * sx) * cell,
-                                                             -half + (cy + 0.25f + 0.5f * sy) * cell);
+          const Eigen::Vector2f p =
+              centre + Eigen::Vector2f(-half + (cx + 0.25f + 0.5f * sx) * cell,
+                                       -half + (cy + 0.25f + 0.5f * sy) * cell);
           sum += sample_bilinear(map, p);
         }
       }
@@ -37,13 +38,20 @@ void add_window(Eigen::VectorXf& f, int& at, const cv::Mat& map, const Eigen::Ve
 
 Eigen::Matrix2Xf shape_from_json(const nlohmann::json& j) {
   Eigen::Matrix2Xf s(2, kNumFPs);
-  for (int k = 0; k < kNumFPs; ++k) s.col(k) << j.at(k).at(0).get<float>(), j.at(k).at(1).get<float>();
+  for (int k = 0; k < kNumFPs; ++k)
+    s.col(k) << j.at(k).at(0).get<float>(), j.at(k).at(1).get<float>();
   return s;
 }
 
 }  // namespace
 
-Eigen::VectorXf retrieval_feature(const ConfidenceMaps& fp_maps, const ConfidenceMaps& nfp_maps) {
+Eigen::VectorXf map_window_feature(const Sample& sample) {
+  if (!sample.fp_maps || !sample.nfp_maps) {
+    throw std::invalid_argument("sample " + sample.id +
+                                ": the retrieval feature needs H_a and H_b");
+  }
+  const ConfidenceMaps& fp_maps = *sample.fp_maps;
+  const ConfidenceMaps& nfp_maps = *sample.nfp_maps;
   const cv::Mat fp_max = fp_maps.maximum(), nfp_sum = nfp_maps.sum();
   const Eigen::Matrix2Xf detected = detected_fps(fp_maps);
   Eigen::VectorXf f(static_cast<Eigen::Index>(std::size(kAxisFps)) * 2 * kCells * kCells);
@@ -55,14 +63,16 @@ Eigen::VectorXf retrieval_feature(const ConfidenceMaps& fp_maps, const Confidenc
   return f;
 }
 
-ReferenceDatabase build_reference_database(const std::vector<Sample>& samples) {
+ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
+                                           const RetrievalFeature& feature) {
   ReferenceDatabase db;
   for (const Sample& s : samples) {
     if (!s.fp_maps || !s.nfp_maps || !s.truth) continue;
-    db.features.push_back(retrieval_feature(*s.fp_maps, *s.nfp_maps));
+    db.features.push_back(feature(s));
     db.shapes.push_back(s.truth->fps);
   }
-  if (db.shapes.empty()) throw std::invalid_argument("reference database: no sample has maps and true FPs");
+  if (db.shapes.empty())
+    throw std::invalid_argument("reference database: no sample has maps and true FPs");
   return db;
 }
 
@@ -71,11 +81,13 @@ void save_reference_database(const ReferenceDatabase& db, const std::string& pat
   for (int i = 0; i < db.size(); ++i) {
     nlohmann::json shape = nlohmann::json::array();
     for (int k = 0; k < kNumFPs; ++k) shape.push_back({db.shapes[i](0, k), db.shapes[i](1, k)});
-    refs.push_back({{"feature", std::vector<float>(db.features[i].data(), db.features[i].data() + db.features[i].size())},
+    refs.push_back({{"feature", std::vector<float>(db.features[i].data(),
+                                                   db.features[i].data() + db.features[i].size())},
                     {"fp", shape}});
   }
   std::ofstream out(path);
-  out << nlohmann::json{{"format", "shr-references"}, {"version", 1}, {"references", refs}}.dump() << '\n';
+  out << nlohmann::json{{"format", "shr-references"}, {"version", 1}, {"references", refs}}.dump()
+      << '\n';
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
@@ -90,7 +102,8 @@ ReferenceDatabase load_reference_database(const std::string& path) {
   try {
     for (const auto& r : doc.at("references")) {
       const auto f = r.at("feature").get<std::vector<float>>();
-      db.features.push_back(Eigen::Map<const Eigen::VectorXf>(f.data(), static_cast<Eigen::Index>(f.size())));
+      db.features.push_back(
+          Eigen::Map<const Eigen::VectorXf>(f.data(), static_cast<Eigen::Index>(f.size())));
       db.shapes.push_back(shape_from_json(r.at("fp")));
     }
   } catch (const nlohmann::json::exception& e) {
@@ -104,7 +117,8 @@ Eigen::Matrix2Xf align_similarity(const Eigen::Matrix2Xf& from, const Eigen::Mat
                                   const Eigen::Matrix2Xf& points) {
   const Eigen::Vector2f mf = from.rowwise().mean(), mt = to.rowwise().mean();
   const Eigen::Matrix2Xf a = from.colwise() - mf, b = to.colwise() - mt;
-  const Eigen::JacobiSVD<Eigen::Matrix2f> svd(b * a.transpose(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix2f> svd(b * a.transpose(),
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix2f d = Eigen::Matrix2f::Identity();
   if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(1, 1) = -1;  // no mirror
   const Eigen::Matrix2f r = svd.matrixU() * d * svd.matrixV().transpose();
@@ -118,32 +132,38 @@ SpInitialisation initialise_sps(const SpInitInput& in) {
   std::array<bool, kNumFPs> all;
   all.fill(true);
   const std::array<bool, kNumFPs>& pose_fps = n_visible >= 4 ? in.visible : all;
-  const WeakPerspective head = fit_hypothesis(in.model, {}, Eigen::Matrix2Xf(2, 0), in.detected, pose_fps);
+  const WeakPerspective head =
+      fit_hypothesis(in.model, {}, Eigen::Matrix2Xf(2, 0), in.detected, pose_fps);
   SpInitialisation init;
   init.yaw = head.angles()[0];
   init.positions.resize(2, static_cast<Eigen::Index>(in.sp_fps.size()));
-  const bool retrieve = in.references && in.references->size() > 0 && std::abs(init.yaw) > in.retrieval_yaw && n_visible >= 2;
+  const bool retrieve = in.references && in.references->size() > 0 &&
+                        std::abs(init.yaw) > in.retrieval_yaw && n_visible >= 2;
   if (!retrieve) {
     init.method = n_visible >= 4 ? "reprojection" : "reprojection of all detections";
     const Eigen::Matrix2Xf projected = head.project(in.model.fps);
-    for (size_t j = 0; j < in.sp_fps.size(); ++j) init.positions.col(static_cast<Eigen::Index>(j)) = projected.col(in.sp_fps[j]);
+    for (size_t j = 0; j < in.sp_fps.size(); ++j)
+      init.positions.col(static_cast<Eigen::Index>(j)) = projected.col(in.sp_fps[j]);
     return init;
   }
   init.method = "retrieval";
-  const Eigen::VectorXf f = retrieval_feature(in.fp_maps, in.nfp_maps);
+  const Eigen::VectorXf f = in.feature(in.sample);
   std::vector<std::pair<float, int>> nearest;
-  for (int i = 0; i < in.references->size(); ++i) nearest.emplace_back((in.references->features[i] - f).squaredNorm(), i);
+  for (int i = 0; i < in.references->size(); ++i)
+    nearest.emplace_back((in.references->features[i] - f).squaredNorm(), i);
   const int k = std::min(kRetrievedShapes, in.references->size());
   std::partial_sort(nearest.begin(), nearest.begin() + k, nearest.end());
   Eigen::Matrix2Xf to(2, n_visible);
   std::vector<int> vis;
   for (int i = 0; i < kNumFPs; ++i) {
-    if (in.visible[i]) to.col(static_cast<Eigen::Index>(vis.size())) = in.detected.col(i), vis.push_back(i);
+    if (in.visible[i])
+      to.col(static_cast<Eigen::Index>(vis.size())) = in.detected.col(i), vis.push_back(i);
   }
   for (int r = 0; r < k; ++r) {
     const Eigen::Matrix2Xf& shape = in.references->shapes[nearest[r].second];
     Eigen::Matrix2Xf from(2, n_visible);
-    for (size_t i = 0; i < vis.size(); ++i) from.col(static_cast<Eigen::Index>(i)) = shape.col(vis[i]);
+    for (size_t i = 0; i < vis.size(); ++i)
+      from.col(static_cast<Eigen::Index>(i)) = shape.col(vis[i]);
     init.retrieved.push_back(align_similarity(from, to, shape));
   }
   init.median.resize(2, kNumFPs);
@@ -155,7 +175,8 @@ SpInitialisation initialise_sps(const SpInitInput& in) {
       init.median(c, p) = values[k / 2];
     }
   }
-  for (size_t j = 0; j < in.sp_fps.size(); ++j) init.positions.col(static_cast<Eigen::Index>(j)) = init.median.col(in.sp_fps[j]);
+  for (size_t j = 0; j < in.sp_fps.size(); ++j)
+    init.positions.col(static_cast<Eigen::Index>(j)) = init.median.col(in.sp_fps[j]);
   return init;
 }
 

@@ -19,7 +19,8 @@ const std::array<Eigen::Vector2f, kFpDescriptorBits>& fp_pattern() {
   static const std::array<Eigen::Vector2f, kFpDescriptorBits> pattern = [] {
     std::array<Eigen::Vector2f, kFpDescriptorBits> p{};
     const float deg = static_cast<float>(M_PI) / 180.0f;
-    for (int i = 0; i < 8; ++i) p[i] = 3.0f * Eigen::Vector2f(std::cos(45.0f * i * deg), std::sin(45.0f * i * deg));
+    for (int i = 0; i < 8; ++i)
+      p[i] = 3.0f * Eigen::Vector2f(std::cos(45.0f * i * deg), std::sin(45.0f * i * deg));
     for (int i = 0; i < 12; ++i) {
       const float a = (15.0f + 30.0f * i) * deg;
       p[8 + i] = 6.5f * Eigen::Vector2f(std::cos(a), std::sin(a));
@@ -38,7 +39,8 @@ Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
     const cv::Mat& map = maps.fp.maps[k];
     const Eigen::Vector2f c = maps.fp.to_map(h.fps.col(k));
     const float centre = sample_bilinear(map, c);
-    for (int i = 0; i < kFpDescriptorBits; ++i) tau[at + i] = bit(centre, sample_bilinear(map, c + fp_pattern()[i]));
+    for (int i = 0; i < kFpDescriptorBits; ++i)
+      tau[at + i] = bit(centre, sample_bilinear(map, c + fp_pattern()[i]));
   }
   // NFP normals from the sampling lines' tangents, in map pixels.
   const Eigen::Matrix2f to_map = maps.nfp_to_image.leftCols<2>().inverse();
@@ -56,7 +58,8 @@ Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
     }
   }
   const Eigen::Vector2f mean = h.fps.rowwise().mean();
-  const Eigen::Array2f sd = ((h.fps.colwise() - mean).array().square().rowwise().mean()).sqrt().max(1e-6f);
+  const Eigen::Array2f sd =
+      ((h.fps.colwise() - mean).array().square().rowwise().mean()).sqrt().max(1e-6f);
   for (int k = 0; k < kNumFPs; ++k) {
     tau[at++] = (h.fps(0, k) - mean.x()) / sd.x();
     tau[at++] = (h.fps(1, k) - mean.y()) / sd.y();

@@ -18,7 +18,8 @@ json points(const Eigen::Matrix2Xf& p) {
 
 Eigen::Matrix2Xf points(const json& j) {
   Eigen::Matrix2Xf p(2, static_cast<Eigen::Index>(j.size()));
-  for (size_t i = 0; i < j.size(); ++i) p.col(static_cast<Eigen::Index>(i)) << j[i].at(0).get<float>(), j[i].at(1).get<float>();
+  for (size_t i = 0; i < j.size(); ++i)
+    p.col(static_cast<Eigen::Index>(i)) << j[i].at(0).get<float>(), j[i].at(1).get<float>();
   return p;
 }
 
@@ -26,8 +27,9 @@ json pose(const WeakPerspective& p) {
   const Eigen::Vector3f a = p.angles();
   json r = json::array();
   for (int i = 0; i < 3; ++i) r.push_back({p.rotation(i, 0), p.rotation(i, 1), p.rotation(i, 2)});
-  return {{"scale", p.scale}, {"rotation", r}, {"translation", {p.translation.x(), p.translation.y()}},
-          {"yaw", a[0]}, {"pitch", a[1]}, {"roll", a[2]}};
+  return {
+      {"scale", p.scale}, {"rotation", r}, {"translation", {p.translation.x(), p.translation.y()}},
+      {"yaw", a[0]},      {"pitch", a[1]}, {"roll", a[2]}};
 }
 
 WeakPerspective pose(const json& j) {
@@ -39,10 +41,13 @@ WeakPerspective pose(const json& j) {
   return p;
 }
 
-json score(const AlignmentScore& s) { return {{"s1", s.s1}, {"s2", s.s2}, {"s3", s.s3}, {"s", s.s}}; }
+json score(const AlignmentScore& s) {
+  return {{"s1", s.s1}, {"s2", s.s2}, {"s3", s.s3}, {"s", s.s}};
+}
 
 AlignmentScore score(const json& j) {
-  return {j.at("s1").get<float>(), j.at("s2").get<float>(), j.at("s3").get<float>(), j.at("s").get<float>()};
+  return {j.at("s1").get<float>(), j.at("s2").get<float>(), j.at("s3").get<float>(),
+          j.at("s").get<float>()};
 }
 
 json scored(const ScoredPose& p) {
@@ -62,22 +67,39 @@ ScoredPose scored(const json& j) {
 void write_trace(const std::string& path, const Trace& t) {
   json moves = json::array();
   for (const Move& m : t.moves) {
-    moves.push_back({{"iteration", m.iteration}, {"sp", m.sp}, {"step", m.step},
+    moves.push_back({{"iteration", m.iteration},
+                     {"sp", m.sp},
+                     {"step", m.step},
                      {"state", std::vector<float>(m.state.data(), m.state.data() + m.state.size())},
-                     {"probabilities", m.probabilities}, {"action", action_name(m.action)},
-                     {"sp_positions", points(m.sp_positions)}, {"pose", pose(m.pose)}, {"score", score(m.score)},
+                     {"probabilities", m.probabilities},
+                     {"action", action_name(m.action)},
+                     {"sp_positions", points(m.sp_positions)},
+                     {"pose", pose(m.pose)},
+                     {"score", score(m.score)},
                      {"reward", m.reward}});
   }
   json retrieved = json::array();
   for (const auto& r : t.init.retrieved) retrieved.push_back(points(r));
-  const json doc = {
-      {"format", "shr-trace"}, {"version", 1}, {"sample", t.sample_id}, {"policy", t.policy},
-      {"sp_fps", t.sp_fps}, {"detected_fps", points(t.detected_fps)}, {"visible", t.visible},
-      {"occlusion_ratio", t.occlusion_ratio},
-      {"init", {{"method", t.init.method}, {"positions", points(t.init.positions)}, {"yaw", t.init.yaw},
-                {"retrieved", retrieved}, {"median", points(t.init.median)}}},
-      {"fp_all", scored(t.fp_all)}, {"fp_vis", scored(t.fp_vis)}, {"initial", scored(t.initial)},
-      {"moves", moves}, {"best_move", t.best_move}, {"best", scored(t.best)}};
+  const json doc = {{"format", "shr-trace"},
+                    {"version", 1},
+                    {"sample", t.sample_id},
+                    {"policy", t.policy},
+                    {"sp_fps", t.sp_fps},
+                    {"detected_fps", points(t.detected_fps)},
+                    {"visible", t.visible},
+                    {"occlusion_ratio", t.occlusion_ratio},
+                    {"init",
+                     {{"method", t.init.method},
+                      {"positions", points(t.init.positions)},
+                      {"yaw", t.init.yaw},
+                      {"retrieved", retrieved},
+                      {"median", points(t.init.median)}}},
+                    {"fp_all", scored(t.fp_all)},
+                    {"fp_vis", scored(t.fp_vis)},
+                    {"initial", scored(t.initial)},
+                    {"moves", moves},
+                    {"best_move", t.best_move},
+                    {"best", scored(t.best)}};
   std::ofstream out(path);
   out << doc.dump() << '\n';
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -113,7 +135,8 @@ Trace read_trace(const std::string& path) {
       m.sp = j.at("sp").get<int>();
       m.step = j.at("step").get<int>();
       const auto state = j.at("state").get<std::vector<float>>();
-      m.state = Eigen::Map<const Eigen::VectorXf>(state.data(), static_cast<Eigen::Index>(state.size()));
+      m.state =
+          Eigen::Map<const Eigen::VectorXf>(state.data(), static_cast<Eigen::Index>(state.size()));
       m.probabilities = j.at("probabilities").get<std::array<float, kNumActions>>();
       const std::string a = j.at("action").get<std::string>();
       for (int k = 0; k < kNumActions; ++k) {

@@ -57,14 +57,16 @@ std::vector<Observation> observe(const std::vector<Sample>& samples, size_t begi
       o.nme = (predicted.col(k) - s.truth->fps.col(k)).norm() / std::max(1e-6f, s.omega());
       const cv::Mat& map = s.fp_maps->maps[k];
       o.f1 = visibility_features(map, 1.0f).f1;
-      for (int t = 0; t < kT2Steps; ++t) o.f2.push_back(visibility_features(map, t2_candidate(t)).f2);
+      for (int t = 0; t < kT2Steps; ++t)
+        o.f2.push_back(visibility_features(map, t2_candidate(t)).f2);
       out.push_back(std::move(o));
     }
   }
   return out;
 }
 
-float accuracy(const VisibilityModel& m, const std::vector<Observation>& obs, int t, bool use_zeta) {
+float accuracy(const VisibilityModel& m, const std::vector<Observation>& obs, int t,
+               bool use_zeta) {
   int right = 0;
   for (const Observation& o : obs) {
     const float r = ratio(m, {o.f1, o.f2[t]});
@@ -81,7 +83,8 @@ void fit_classes(VisibilityModel& m, const std::vector<Observation>& obs, int t)
 }
 
 // ζ_k maximising φ_ṽ − φ_v over 10^[-2, 2].
-float line_search_zeta(const VisibilityModel& m, const std::vector<Observation>& obs, int k, int t) {
+float line_search_zeta(const VisibilityModel& m, const std::vector<Observation>& obs, int k,
+                       int t) {
   float best_zeta = 1.0f, best_gap = -std::numeric_limits<float>::infinity();
   for (int step = 0; step <= 40; ++step) {
     const float zeta = std::pow(10.0f, -2.0f + 0.1f * step);
@@ -106,7 +109,8 @@ float line_search_zeta(const VisibilityModel& m, const std::vector<Observation>&
 
 float Gaussian2::log_density(const Eigen::Vector2f& x) const {
   const Eigen::Vector2f d = x - mean;
-  return -0.5f * (d.dot(covariance.inverse() * d) + std::log(std::max(1e-30f, covariance.determinant()))) -
+  return -0.5f * (d.dot(covariance.inverse() * d) +
+                  std::log(std::max(1e-30f, covariance.determinant()))) -
          std::log(2.0f * static_cast<float>(M_PI));
 }
 
@@ -115,7 +119,8 @@ Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps) {
   for (int k = 0; k < fp_maps.count(); ++k) {
     cv::Point p;
     cv::minMaxLoc(fp_maps.maps[k], nullptr, nullptr, nullptr, &p);
-    out.col(k) = fp_maps.to_image(Eigen::Vector2f(static_cast<float>(p.x), static_cast<float>(p.y)));
+    out.col(k) =
+        fp_maps.to_image(Eigen::Vector2f(static_cast<float>(p.x), static_cast<float>(p.y)));
   }
   return out;
 }
@@ -138,12 +143,15 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_
     if (s.fp_maps && s.truth && s.truth->fp_visibility) usable.push_back(s);
   }
   if (usable.size() < 2) {
-    throw std::invalid_argument("visibility training needs samples with H_a and visibility ground truth");
+    throw std::invalid_argument(
+        "visibility training needs samples with H_a and visibility ground truth");
   }
   const size_t split = std::clamp<size_t>(
       static_cast<size_t>(std::lround((1.0f - test_fraction) * usable.size())), 1, usable.size());
-  const std::vector<Observation> train = observe(usable, 0, split), test = observe(usable, split, usable.size());
-  const auto occluded = std::count_if(train.begin(), train.end(), [](const Observation& o) { return o.occluded; });
+  const std::vector<Observation> train = observe(usable, 0, split),
+                                 test = observe(usable, split, usable.size());
+  const auto occluded =
+      std::count_if(train.begin(), train.end(), [](const Observation& o) { return o.occluded; });
   if (occluded == 0 || occluded == static_cast<long>(train.size())) {
     throw std::invalid_argument("visibility training: the training maps are all of one class");
   }
@@ -164,20 +172,29 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_
     report->training_accuracy = accuracy(best, train, best_t, true);
     report->test_accuracy = accuracy(best, test, best_t, true);
     report->test_accuracy_ml = accuracy(best, test, best_t, false);
-    const auto test_occluded = std::count_if(test.begin(), test.end(), [](const Observation& o) { return o.occluded; });
-    report->occluded_fraction = test.empty() ? 0.0f : static_cast<float>(test_occluded) / static_cast<float>(test.size());
+    const auto test_occluded =
+        std::count_if(test.begin(), test.end(), [](const Observation& o) { return o.occluded; });
+    report->occluded_fraction =
+        test.empty() ? 0.0f : static_cast<float>(test_occluded) / static_cast<float>(test.size());
   }
   return best;
 }
 
 void save_visibility_model(const VisibilityModel& m, const std::string& path) {
   const auto gaussian = [](const Gaussian2& g) {
-    return json{{"mean", {g.mean.x(), g.mean.y()}},
-                {"covariance", {{g.covariance(0, 0), g.covariance(0, 1)}, {g.covariance(1, 0), g.covariance(1, 1)}}}};
+    return json{
+        {"mean", {g.mean.x(), g.mean.y()}},
+        {"covariance",
+         {{g.covariance(0, 0), g.covariance(0, 1)}, {g.covariance(1, 0), g.covariance(1, 1)}}}};
   };
-  const json doc = {{"format", "shr-visibility"}, {"version", 1}, {"features", "f1, f2 (paper Section 3.2)"},
-                    {"epsilon1", m.epsilon1}, {"t2", m.t2}, {"visible", gaussian(m.visible)},
-                    {"occluded", gaussian(m.occluded)}, {"zeta", m.zeta}};
+  const json doc = {{"format", "shr-visibility"},
+                    {"version", 1},
+                    {"features", "f1, f2 (paper Section 3.2)"},
+                    {"epsilon1", m.epsilon1},
+                    {"t2", m.t2},
+                    {"visible", gaussian(m.visible)},
+                    {"occluded", gaussian(m.occluded)},
+                    {"zeta", m.zeta}};
   std::ofstream out(path);
   out << doc.dump(1) << '\n';
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -200,8 +217,10 @@ VisibilityModel load_visibility_model(const std::string& path) {
       const json& j = doc.at(name);
       g->mean = {j.at("mean").at(0).get<float>(), j.at("mean").at(1).get<float>()};
       for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c) g->covariance(r, c) = j.at("covariance").at(r).at(c).get<float>();
-      if (!(g->covariance.determinant() > 0)) fail(std::string(name) + ".covariance", "is not positive definite");
+        for (int c = 0; c < 2; ++c)
+          g->covariance(r, c) = j.at("covariance").at(r).at(c).get<float>();
+      if (!(g->covariance.determinant() > 0))
+        fail(std::string(name) + ".covariance", "is not positive definite");
     }
     const auto zeta = doc.at("zeta").get<std::vector<float>>();
     if (zeta.size() != kNumFPs) fail("zeta", "must hold 19 values");
@@ -213,7 +232,8 @@ VisibilityModel load_visibility_model(const std::string& path) {
 }
 
 VisibilityModel default_visibility_model() {
-  return load_visibility_model((std::filesystem::path(asset_dir()) / "visibility" / "default.json").string());
+  return load_visibility_model(
+      (std::filesystem::path(asset_dir()) / "visibility" / "default.json").string());
 }
 
 }  // namespace shr

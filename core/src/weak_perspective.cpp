@@ -2,8 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <algorithm>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -76,16 +76,19 @@ WeakPerspective fit_weak_perspective(const Eigen::Matrix2Xf& image, const Eigen:
   const Eigen::JacobiSVD<Eigen::Matrix3f> conditioning(yy);
   const Eigen::Vector3f sv = conditioning.singularValues();
   if (!(sv[2] > 1e-6f * sv[0])) {
-    throw std::invalid_argument("weak-perspective fit: degenerate configuration (the model "
-                                "points are nearly coplanar or collinear)");
+    throw std::invalid_argument(
+        "weak-perspective fit: degenerate configuration (the model "
+        "points are nearly coplanar or collinear)");
   }
   // The affine least-squares fit x = A y, then its nearest scaled rotation.
   const Eigen::Matrix<float, 2, 3> a = (x * w.asDiagonal() * y.transpose()) * yy.inverse();
-  const Eigen::JacobiSVD<Eigen::Matrix<float, 2, 3>> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix<float, 2, 3>> svd(a,
+                                                         Eigen::ComputeFullU | Eigen::ComputeFullV);
   const float scale = 0.5f * (svd.singularValues()[0] + svd.singularValues()[1]);
   if (!(scale > 0) || !std::isfinite(scale)) {
-    throw std::invalid_argument("weak-perspective fit: degenerate configuration (all image "
-                                "points coincide)");
+    throw std::invalid_argument(
+        "weak-perspective fit: degenerate configuration (all image "
+        "points coincide)");
   }
   const Eigen::Matrix<float, 2, 3> rows =
       svd.matrixU() * Eigen::Matrix<float, 2, 3>::Identity() * svd.matrixV().transpose();

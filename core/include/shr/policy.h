@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
-#include <random>
 #include <limits>
+#include <random>
 #include <string>
 
 namespace shr {
@@ -20,7 +20,7 @@ const char* action_name(Action a);
 Eigen::Vector2f action_offset(Action a, float step);
 
 struct PolicyInput {
-  const Eigen::VectorXf& state;                   // τ, 544 values
+  const Eigen::VectorXf& state;                     // τ, 544 values
   const std::function<float(Action)>& score_after;  // s after taking the action (for greedy)
 };
 

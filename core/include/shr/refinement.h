@@ -20,8 +20,8 @@
 namespace shr {
 
 struct RefinementParams {
-  int iterations = 4;          // T2
-  int steps = 30;              // T1
+  int iterations = 4;           // T2
+  int steps = 30;               // T1
   float step_fraction = 0.01f;  // ε2: a move is ε2 · ω pixels
   ScoreWeights weights;
   float blur = kDefaultScoreBlur;
@@ -35,6 +35,7 @@ struct RegistrationInput {
   const RegistrationModel& model;
   const VisibilityModel& visibility;
   const ReferenceDatabase* references = nullptr;
+  RetrievalFeature feature = map_window_feature;  // the one `references` was built with
 };
 
 // Throws std::invalid_argument for a sample without maps, bad parameters, or maps from

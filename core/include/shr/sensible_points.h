@@ -3,19 +3,24 @@
 // head is turned more than 30°.
 //
 // The default SPs are the outer eye corners and the chin (N = 3). The paper defines SPs as
-// FPs whose probability of being occluded (by out-of-plane rotation or by hair, masks,
-// glasses) is higher than the others'; on the synthetic world at yaw up to ±90° the outer eye
-// corners are the FPs most often self-occluded after the brow ends, and the chin is hidden
-// by masks and hands; the three also span the face, so moving them constrains all of the
-// pose (brow ends would leave the lower face to the other FPs).
+// FPs more likely than the others to be occluded (by out-of-plane rotation, hair, masks,
+// glasses). In the synthetic world (yaw up to ±90°, 0-25 % patches) the outer eye corners are
+// hidden in 32-37 % of samples (22-23 % self-occluded), among the FPs most often hidden
+// that also lie far apart; the chin completes a triangle spanning the face, so moving the
+// three constrains the whole pose. Measured against 7 other triples (brow ends, nostrils,
+// inner eye corners, mouth corners, with the mouth centre, chin or nose tip) on 150
+// synthetic samples at 9-25 % occlusion, it gave the lowest NRME after SHR (0.0126 against
+// 0.0128-0.0140; FP(Vis) 0.0143).
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "shr/confidence_maps.h"
 #include "shr/hypothesis.h"
+#include "shr/sample.h"
 #include "shr/trace.h"
 
 namespace shr {
@@ -25,12 +30,16 @@ inline const std::vector<int>& default_sp_fps() {
   return fps;
 }
 
-// The retrieval feature f_M. The paper cuts it from an intermediate layer of FP-net; until a
-// CNN detector exists we cut it from the confidence maps themselves: around each of the
-// M = 3 FPs nearest the face's symmetry axis (nose tip, mouth centre, chin), at FP-net's
-// prediction for it, a window of a quarter of the map's side (the paper's 1/4² response
-// region) of the maximum of H_a and of H_b^Σ, averaged down to 5x5: 150 values.
-Eigen::VectorXf retrieval_feature(const ConfidenceMaps& fp_maps, const ConfidenceMaps& nfp_maps);
+// A retrieval feature f_M: what describes a face for finding reference faces of a similar
+// shape. Pluggable: the paper cuts it from an intermediate layer of FP-net.
+using RetrievalFeature = std::function<Eigen::VectorXf(const Sample& sample)>;
+
+// The default feature, until a CNN detector exists, is cut from the confidence maps: around
+// each of the M = 3 FPs nearest the face's symmetry axis (nose tip, mouth centre, chin), at
+// FP-net's prediction for it, a window of a quarter of the map's side (the paper's 1/4²
+// response region) of the maximum of H_a and of H_b^Σ, averaged down to 5x5: 150 values.
+// Throws std::invalid_argument for a sample without maps.
+Eigen::VectorXf map_window_feature(const Sample& sample);
 
 // Reference shapes for retrieval: a feature and the true 19 FPs of each reference sample.
 struct ReferenceDatabase {
@@ -40,23 +49,24 @@ struct ReferenceDatabase {
 };
 
 // From samples with maps and true FPs; throws std::invalid_argument when there are none.
-ReferenceDatabase build_reference_database(const std::vector<Sample>& samples);
+ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
+                                           const RetrievalFeature& feature = map_window_feature);
 void save_reference_database(const ReferenceDatabase& db, const std::string& path);
 // Throws std::runtime_error naming the file and what is wrong.
 ReferenceDatabase load_reference_database(const std::string& path);
 
-inline constexpr int kRetrievedShapes = 5;          // the paper's 5 nearest
-inline constexpr float kRetrievalYaw = 30.0f;       // retrieval beyond this |yaw|
+inline constexpr int kRetrievedShapes = 5;     // the paper's 5 nearest
+inline constexpr float kRetrievalYaw = 30.0f;  // retrieval beyond this |yaw|
 
 struct SpInitInput {
   const RegistrationModel& model;
-  const Eigen::Matrix2Xf& detected;             // x_a
+  const Eigen::Matrix2Xf& detected;  // x_a
   const std::array<bool, kNumFPs>& visible;
   const std::vector<int>& sp_fps;
-  const ConfidenceMaps& fp_maps;
-  const ConfidenceMaps& nfp_maps;
+  const Sample& sample;
   const ReferenceDatabase* references = nullptr;  // no retrieval without one
   float retrieval_yaw = kRetrievalYaw;
+  RetrievalFeature feature = map_window_feature;  // the one the references were built with
 };
 
 // The head pose comes from x_v (all of x_a when fewer than 4 FPs are visible). Near frontal,

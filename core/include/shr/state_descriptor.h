@@ -24,7 +24,8 @@ namespace shr {
 
 inline constexpr int kFpDescriptorBits = 20;
 inline constexpr int kNfpDescriptorBits = 6;
-inline constexpr int kStateSize = kNumFPs * kFpDescriptorBits + kNumNFPs * kNfpDescriptorBits + kNumFPs * 2;
+inline constexpr int kStateSize =
+    kNumFPs * kFpDescriptorBits + kNumNFPs * kNfpDescriptorBits + kNumFPs * 2;
 static_assert(kStateSize == 544, "the paper's state has 544 values");
 
 // The 20 offsets of the FP pattern, in map pixels.

@@ -31,18 +31,18 @@ struct ScoredPose {
 };
 
 struct SpInitialisation {
-  std::string method;             // "reprojection", "retrieval" or "detections"
-  Eigen::Matrix2Xf positions;     // 2 x N, x_c^0
+  std::string method;                       // "reprojection", "retrieval" or "detections"
+  Eigen::Matrix2Xf positions;               // 2 x N, x_c^0
   std::vector<Eigen::Matrix2Xf> retrieved;  // the retrieved shapes aligned to x_v (2 x 19 each)
-  Eigen::Matrix2Xf median;        // their median (retrieval only)
-  float yaw = 0;                  // the head pose estimate that chose the method
+  Eigen::Matrix2Xf median;                  // their median (retrieval only)
+  float yaw = 0;                            // the head pose estimate that chose the method
 };
 
 struct Trace {
   std::string sample_id, policy;
-  std::vector<int> sp_fps;         // which FPs the SPs stand for
-  Eigen::Matrix2Xf detected_fps;   // x_a: FP-net's prediction (each map's maximum), 2 x 19
-  std::array<bool, kNumFPs> visible{};        // the visibility decisions
+  std::vector<int> sp_fps;              // which FPs the SPs stand for
+  Eigen::Matrix2Xf detected_fps;        // x_a: FP-net's prediction (each map's maximum), 2 x 19
+  std::array<bool, kNumFPs> visible{};  // the visibility decisions
   std::array<float, kNumFPs> occlusion_ratio{};  // p(occluded) / p(visible) per FP
   SpInitialisation init;
   ScoredPose fp_all, fp_vis;  // the baselines: P from all detected FPs, from the visible ones

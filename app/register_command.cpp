@@ -20,6 +20,7 @@ struct Result {
   float occlusion = 0;  // the occluded fraction of the ROI
   float s_all = 0, s_vis = 0, s_shr = 0;
   float nrme_all = -1, nrme_vis = -1, nrme_shr = -1;  // -1: no ground truth
+  float nme_all = -1, nme_vis = -1, nme_shr = -1;     // of the 19 projected FPs
 };
 
 float occluded_fraction(const Sample& s) {
@@ -35,14 +36,20 @@ Result evaluate(const Sample& s, const RegistrationModel& model, const Trace& t)
   r.s_all = t.fp_all.score.s, r.s_vis = t.fp_vis.score.s, r.s_shr = t.best.score.s;
   if (s.truth && s.truth->pose) {
     const float w = s.omega();
-    if (t.fp_all.valid) r.nrme_all = nrme(model, t.fp_all.pose, *s.truth, w);
-    if (t.fp_vis.valid) r.nrme_vis = nrme(model, t.fp_vis.pose, *s.truth, w);
+    const auto fp_nme = [&](const WeakPerspective& p) {
+      return nme(p.project(model.fps), s.truth->fps, w);
+    };
+    if (t.fp_all.valid)
+      r.nrme_all = nrme(model, t.fp_all.pose, *s.truth, w), r.nme_all = fp_nme(t.fp_all.pose);
+    if (t.fp_vis.valid)
+      r.nrme_vis = nrme(model, t.fp_vis.pose, *s.truth, w), r.nme_vis = fp_nme(t.fp_vis.pose);
     r.nrme_shr = nrme(model, t.best.pose, *s.truth, w);
+    r.nme_shr = fp_nme(t.best.pose);
   }
   return r;
 }
 
-void print_pose(const char* what, const ScoredPose& p, float nrme_value) {
+void print_pose(const char* what, const ScoredPose& p, float nrme_value, float nme_value) {
   if (!p.valid) {
     std::printf("%-14s (too few points)\n", what);
     return;
@@ -50,7 +57,7 @@ void print_pose(const char* what, const ScoredPose& p, float nrme_value) {
   const Eigen::Vector3f a = p.pose.angles();
   std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
               a[0], a[1], a[2], p.score.s, p.score.s1, p.score.s2, p.score.s3);
-  if (nrme_value >= 0) std::printf("  NRME %.4f", nrme_value);
+  if (nrme_value >= 0) std::printf("  NRME %.4f  NME(19 FPs) %.4f", nrme_value, nme_value);
   std::printf("\n");
 }
 
@@ -68,9 +75,9 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
     for (int k = 0; k < kNumFPs; ++k) right += t.visible[k] == s.truth->fp_visibility->visible(k);
     std::printf("visibility: %d of 19 decisions agree with the ground truth\n", right);
   }
-  print_pose("FP(All)", t.fp_all, r.nrme_all);
-  print_pose("FP(Vis)", t.fp_vis, r.nrme_vis);
-  print_pose("FP(Vis)+SHR", t.best, r.nrme_shr);
+  print_pose("FP(All)", t.fp_all, r.nrme_all, r.nme_all);
+  print_pose("FP(Vis)", t.fp_vis, r.nrme_vis, r.nme_vis);
+  print_pose("FP(Vis)+SHR", t.best, r.nrme_shr, r.nme_shr);
   if (s.truth && s.truth->pose) {
     std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw,
                 s.truth->pose->pitch, s.truth->pose->roll);

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   shr::app::ModelOptions model;
   std::string render_to, layer = "none";
   int width = 1280, height = 720, sample = 0, map_index = 0;
+  std::string move = "initial";
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
@@ -65,6 +67,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
       ->check(CLI::Range(0, 20));
+  cli.add_option("--move", move,
+                 "The hypothesis to show: initial, best, or a move number of the registration "
+                 "(1 to N*T1*T2)")
+      ->capture_default_str();
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
   cli.add_option("--width", width, "Window or image width in pixels")
@@ -90,6 +96,15 @@ int main(int argc, char** argv) {
     view.sample_index = sample;
     view.map_layer = parse_layer(layer);
     view.map_index = map_index;
+    if (move == "best") {
+      view.move = std::numeric_limits<int>::max();
+    } else if (move != "initial") {
+      try {
+        view.move = std::stoi(move) - 1;
+      } catch (const std::exception&) {
+        throw std::runtime_error("--move takes initial, best or a move number, not '" + move + "'");
+      }
+    }
     if (!render_to.empty()) {
       const shr::ui::HeadlessFrame frame = shr::ui::render_headless(*source, view, width, height);
       write_png(render_to, frame.image);

@@ -117,3 +117,10 @@ add_test(NAME cli.bench COMMAND $<TARGET_FILE:shr> bench --count 1)
 set_tests_properties(cli.bench PROPERTIES PASS_REGULAR_EXPRESSION "registration: .* ms per image.*ratio:")
 add_test(NAME cli.register.missing_sample COMMAND $<TARGET_FILE:shr> register /nonexistent/000001.json)
 set_tests_properties(cli.register.missing_sample PROPERTIES PASS_REGULAR_EXPRESSION "shr: /nonexistent/000001.json: cannot open")
+add_test(NAME cli.studio.shows_the_best_hypothesis
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --move best
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_best.png)
+set_tests_properties(cli.studio.shows_the_best_hypothesis PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cli_best.png")
+add_test(NAME cli.studio.rejects_a_bad_move COMMAND $<TARGET_FILE:shr-studio> --move twelve --render-to x.png)
+set_tests_properties(cli.studio.rejects_a_bad_move PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--move takes initial, best or a move number, not 'twelve'")

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -86,6 +87,7 @@ TEST_F(HeadlessRender, MapLayerWithoutPanelsMatchesGolden) {
   ui::ViewState view;
   view.show_panels = false;
   view.map_layer = ui::MapLayer::FpMax;
+  view.move = std::numeric_limits<int>::max();  // the best hypothesis
   expect_matches_golden(render(view, 640, 480).image, "default_view_fp_maps");
 }
 
@@ -94,6 +96,7 @@ TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {
   view.show_panels = false;
   view.show_mesh = false;
   view.show_occluders = false;
+  view.show_hypothesis = false;
   const int w = 800, h = 600;
   const cv::Mat frame = render(view, w, h).image;
   const Sample s = source_->load(0).sample;
@@ -112,10 +115,39 @@ TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {
   EXPECT_GE(checked, 10);
 }
 
+TEST_F(HeadlessRender, TheSampleIsRegisteredAndItsSpsAreDrawn) {
+  const ui::Scene scene = source_->load(0);
+  ASSERT_TRUE(scene.registration.has_value()) << scene.note;
+  const Trace& t = scene.registration->trace;
+  EXPECT_EQ(t.moves.size(), 360u);
+  // Move -1 is the initial hypothesis; the best move is the trace's best.
+  const ui::HypothesisOverlay initial = ui::hypothesis_at(*scene.registration, -1);
+  EXPECT_EQ(initial.sps, t.init.positions);
+  EXPECT_FLOAT_EQ(initial.score.s, t.initial.score.s);
+  if (t.best_move >= 0) {
+    const ui::HypothesisOverlay best = ui::hypothesis_at(*scene.registration, t.best_move);
+    EXPECT_FLOAT_EQ(best.score.s, t.best.score.s);
+    EXPECT_EQ(best.sp_path.cols(), t.moves[t.best_move].step);
+  }
+  // The SPs are drawn in their colour where the trace put them.
+  ui::ViewState view;
+  view.show_panels = view.show_mesh = view.show_landmarks = view.show_occluders = false;
+  const int w = 800, h = 600;
+  const cv::Mat frame = render(view, w, h).image;
+  const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene.sample.image.size(), view, w, h);
+  for (int j = 0; j < initial.sps.cols(); ++j) {
+    const Eigen::Vector3f p = to_fb * initial.sps.col(j).homogeneous();
+    const cv::Vec3b c = frame.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
+                                            static_cast<int>(std::lround(p.x())));
+    EXPECT_NEAR(c[2], 255 * ui::kSpColor[2], 3) << "SP " << j;
+    EXPECT_NEAR(c[0], 255 * ui::kSpColor[0], 3) << "SP " << j;
+  }
+}
+
 TEST_F(HeadlessRender, HidingLayersLeavesOnlyTheBackground) {
   ui::ViewState view;
   view.show_panels = view.show_image = view.show_mesh = view.show_landmarks = false;
-  view.show_occluders = false;
+  view.show_occluders = view.show_hypothesis = false;
   const cv::Mat frame = render(view, 64, 48).image;
   cv::Mat grey;
   cv::cvtColor(frame, grey, cv::COLOR_RGB2GRAY);

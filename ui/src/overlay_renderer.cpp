@@ -143,6 +143,27 @@ GLuint make_2d_vao(GLuint vbo) {
   return vao;
 }
 
+GLuint make_marker_vao(GLuint vbo) {
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  const auto attribute = [](GLuint index, GLint size, size_t offset) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, sizeof(Marker),
+                          reinterpret_cast<const void*>(offset));
+  };
+  attribute(0, 2, offsetof(Marker, x));
+  attribute(1, 4, offsetof(Marker, r));
+  attribute(2, 2, offsetof(Marker, size));
+  return vao;
+}
+
+void upload_buffer(GLuint vbo, const void* data, size_t bytes) {
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_DYNAMIC_DRAW);
+}
+
 }  // namespace
 
 OverlayRenderer::OverlayRenderer() {
@@ -160,17 +181,11 @@ OverlayRenderer::OverlayRenderer() {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo_);
   occluder_vao_ = make_2d_vao(occluder_vbo_);
 
-  glGenVertexArrays(1, &marker_vao_);
-  glBindVertexArray(marker_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
-  const auto attribute = [](GLuint index, GLint size, size_t offset) {
-    glEnableVertexAttribArray(index);
-    glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, sizeof(Marker),
-                          reinterpret_cast<const void*>(offset));
-  };
-  attribute(0, 2, offsetof(Marker, x));
-  attribute(1, 4, offsetof(Marker, r));
-  attribute(2, 2, offsetof(Marker, size));
+  glGenBuffers(1, &hypothesis_vbo_);
+  glGenBuffers(1, &path_vbo_);
+  marker_vao_ = make_marker_vao(marker_vbo_);
+  hypothesis_vao_ = make_marker_vao(hypothesis_vbo_);
+  path_vao_ = make_2d_vao(path_vbo_);
   glBindVertexArray(0);
 }
 
@@ -178,10 +193,12 @@ OverlayRenderer::~OverlayRenderer() {
   glDeleteProgram(quad_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(marker_program_);
-  const GLuint buffers[] = {mesh_vbo_, mesh_ibo_, occluder_vbo_, marker_vbo_};
-  glDeleteBuffers(4, buffers);
-  const GLuint arrays[] = {empty_vao_, mesh_vao_, occluder_vao_, marker_vao_};
-  glDeleteVertexArrays(4, arrays);
+  const GLuint buffers[] = {mesh_vbo_,   mesh_ibo_,       occluder_vbo_,
+                            marker_vbo_, hypothesis_vbo_, path_vbo_};
+  glDeleteBuffers(6, buffers);
+  const GLuint arrays[] = {empty_vao_,  mesh_vao_,       occluder_vao_,
+                           marker_vao_, hypothesis_vao_, path_vao_};
+  glDeleteVertexArrays(6, arrays);
   const GLuint textures[] = {image_texture_, map_texture_};
   glDeleteTextures(2, textures);
 }
@@ -192,17 +209,17 @@ void OverlayRenderer::upload(const Scene& scene) {
   upload_texture(image_texture_, s.image, GL_RGB, GL_LINEAR);
 
   edge_index_count_ = 0;
+  true_mesh_.resize(2, 0);
   if (scene.mesh) {
-    const Eigen::Matrix2Xf& v = scene.mesh->projected.vertices;
+    true_mesh_ = scene.mesh->projected.vertices;
     const std::vector<GLuint> edges = unique_edges(scene.mesh->triangles);
     edge_index_count_ = static_cast<GLsizei>(edges.size());
     glBindVertexArray(mesh_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
-                 GL_DYNAMIC_DRAW);
+    set_mesh_positions(true_mesh_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
                  edges.data(), GL_DYNAMIC_DRAW);
   }
+  upload_hypothesis(nullptr);
 
   std::vector<Marker> markers;
   std::vector<float> lines;
@@ -222,6 +239,33 @@ void OverlayRenderer::upload(const Scene& scene) {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
                GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
+}
+
+void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {
+  upload_buffer(mesh_vbo_, v.data(), static_cast<size_t>(v.size()) * sizeof(float));
+}
+
+void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
+  hypothesis_marker_count_ = 0;
+  path_vertex_count_ = 0;
+  if (!h) {
+    if (true_mesh_.cols() > 0) set_mesh_positions(true_mesh_);
+    return;
+  }
+  if (h->projected.vertices.cols() == true_mesh_.cols()) set_mesh_positions(h->projected.vertices);
+  std::vector<Marker> markers;
+  add_markers<kNumFPs>(markers, h->projected.fps, std::nullopt, kHypothesisFpColor, 0.6f);
+  add_markers<kNumFPs>(markers, h->sps, std::nullopt, kSpColor, 1.4f);
+  hypothesis_marker_count_ = static_cast<GLint>(markers.size());
+  upload_buffer(hypothesis_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  // The SP's path as GL_LINES segments.
+  std::vector<float> path;
+  for (Eigen::Index i = 0; i + 1 < h->sp_path.cols(); ++i) {
+    path.insert(path.end(),
+                {h->sp_path(0, i), h->sp_path(1, i), h->sp_path(0, i + 1), h->sp_path(1, i + 1)});
+  }
+  path_vertex_count_ = static_cast<GLsizei>(path.size() / 2);
+  upload_buffer(path_vbo_, path.data(), path.size() * sizeof(float));
 }
 
 void OverlayRenderer::upload_map(const MapView& map) {
@@ -263,6 +307,17 @@ void OverlayRenderer::draw_lines(GLuint vao, GLsizei count, bool indexed,
   }
 }
 
+void OverlayRenderer::draw_markers(GLuint vao, GLint count, const ViewState& view,
+                                   const Eigen::Matrix3f& to_ndc) const {
+  if (count <= 0) return;
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glUseProgram(marker_program_);
+  set_matrix(marker_program_, "u_image_to_ndc", to_ndc);
+  glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), view.marker_size);
+  glBindVertexArray(vao);
+  glDrawArrays(GL_POINTS, 0, count);
+}
+
 void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
   if (image_size_.empty()) return;
   const Eigen::Matrix3f m = image_to_ndc(image_size_, view, w, h);
@@ -280,13 +335,10 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
   if (view.show_occluders && occluder_vertex_count_ > 0) {
     draw_lines(occluder_vao_, occluder_vertex_count_, false, kOccluderColor, 1.0f, m);
   }
-  if (view.show_landmarks && fp_count_ + nfp_count_ > 0) {
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    glUseProgram(marker_program_);
-    set_matrix(marker_program_, "u_image_to_ndc", m);
-    glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), view.marker_size);
-    glBindVertexArray(marker_vao_);
-    glDrawArrays(GL_POINTS, 0, nfp_count_ + fp_count_);
+  if (view.show_landmarks) draw_markers(marker_vao_, nfp_count_ + fp_count_, view, m);
+  if (view.show_hypothesis) {
+    if (path_vertex_count_ > 0) draw_lines(path_vao_, path_vertex_count_, false, kSpColor, 1.0f, m);
+    draw_markers(hypothesis_vao_, hypothesis_marker_count_, view, m);
   }
   glBindVertexArray(0);
   glUseProgram(0);

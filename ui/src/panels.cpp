@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
+#include <vector>
 
 #include "shr/ui/colormap.h"
 #include "shr/ui/overlay_renderer.h"
@@ -144,6 +146,49 @@ void map_legend(const MapView& map) {
   ImGui::Text("%.3f", hi);
 }
 
+void registration_section(const Registration& r, ViewState& view) {
+  section("Registration (SHR, greedy)");
+  const Trace& t = r.trace;
+  const int n = static_cast<int>(t.moves.size());
+  const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
+  ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());
+  ImGui::Text("s: FP(All) %.3f  FP(Vis) %.3f  best %.3f", t.fp_all.score.s, t.fp_vis.score.s,
+              t.best.score.s);
+  if (ImGui::Button("|<")) view.move = -1;
+  ImGui::SameLine();
+  if (ImGui::Button("<")) view.move = std::max(-1, view.move - 1);
+  ImGui::SameLine();
+  if (ImGui::Button(">")) ++view.move;
+  ImGui::SameLine();
+  if (ImGui::Button("best")) view.move = std::max(t.best_move, -1);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderInt("##move", &view.move, -1, n - 1, view.move < 0 ? "initial" : "move %d");
+  // s over the moves, the current one marked.
+  std::vector<float> s(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
+  const ImVec2 plot_at = ImGui::GetCursorScreenPos();
+  const ImVec2 plot_size(ImGui::GetContentRegionAvail().x, 50);
+  ImGui::PlotLines("##s", s.data(), n, 0, nullptr, FLT_MAX, FLT_MAX, plot_size);
+  if (view.move >= 0 && n > 1) {
+    const float x =
+        plot_at.x + plot_size.x * static_cast<float>(view.move) / static_cast<float>(n - 1);
+    ImGui::GetWindowDrawList()->AddLine({x, plot_at.y}, {x, plot_at.y + plot_size.y},
+                                        IM_COL32(80, 160, 255, 255));
+  }
+  if (view.move < 0) {
+    ImGui::Text("initial: s %.4f", t.initial.score.s);
+    return;
+  }
+  const Move& m = t.moves[static_cast<size_t>(view.move)];
+  ImGui::Text("iteration %d, SP %d (FP %d), step %d: %s", m.iteration + 1, m.sp + 1,
+              t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
+  ImGui::Text("p(up down left right) %.2f %.2f %.2f %.2f", m.probabilities[0], m.probabilities[1],
+              m.probabilities[2], m.probabilities[3]);
+  ImGui::Text("s %.4f (s1 %.3f s2 %.3f s3 %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2,
+              m.score.s3, m.reward);
+}
+
 void layers_section(const PanelInput& in, ViewState& view) {
   section("Layers");
   ImGui::Checkbox("image", &view.show_image);
@@ -155,6 +200,8 @@ void layers_section(const PanelInput& in, ViewState& view) {
   ImGui::Checkbox("landmarks", &view.show_landmarks);
   ImGui::SameLine(120);
   ImGui::Checkbox("occluders", &view.show_occluders);
+  ImGui::SameLine(230);
+  ImGui::Checkbox("SPs", &view.show_hypothesis);
   ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
   static const char* const kLayers[] = {"none",           "H_a: one FP",    "H_b: one NFP",
                                         "H_a: all (max)", "H_b: all (max)", "H_b sum"};
@@ -177,12 +224,14 @@ void legend_section() {
   legend_marker(kFpColor, MarkerShape::Ring, "FP, self-occluded");
   legend_marker(kFpColor, MarkerShape::Square, "FP, occluded by an occluder");
   legend_marker(kNfpColor, MarkerShape::Disc, "NFP (same shapes)");
+  legend_marker(kHypothesisFpColor, MarkerShape::Disc, "FP of the hypothesis");
+  legend_marker(kSpColor, MarkerShape::Disc, "SensiblePoint (and its path)");
   ImGui::TextColored(color(kOccluderColor), "[ ]");
   ImGui::SameLine();
   ImGui::TextUnformatted("occluder");
   ImGui::TextColored(color(kMeshColor), "---");
   ImGui::SameLine();
-  ImGui::TextUnformatted("mesh at the true pose");
+  ImGui::TextUnformatted("mesh at the hypothesis (else true) pose");
 }
 
 }  // namespace
@@ -202,12 +251,14 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   sample_section(in, view);
   browse_section(in, view);
   if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
+  if (in.scene.registration) registration_section(*in.scene.registration, view);
   layers_section(in, view);
   legend_section();
   section("Keys");
   ImGui::TextWrapped(
-      "PgUp/PgDn sample  Tab panels  I image  M mesh  L landmarks  O occluders  "
-      "H next map layer  wheel zoom  drag pan  R reset view  Esc quit");
+      "Left/Right move (Shift: 30)  Home initial  B best  PgUp/PgDn sample  Tab panels  "
+      "I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
+      "drag pan  R reset view  Esc quit");
   ImGui::End();
 }
 

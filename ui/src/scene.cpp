@@ -2,11 +2,25 @@
 
 #include <algorithm>
 
+#include "shr/refinement.h"
+
 namespace shr::ui {
 
-Scene make_scene(Sample sample, const FaceModel* model) {
+Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility) {
   Scene scene;
   const auto& truth = sample.truth;
+  if (model && visibility && sample.fp_maps && sample.nfp_maps) {
+    Registration r;
+    r.model = model;
+    r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
+    try {
+      GreedyPolicy greedy;
+      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *visibility}, greedy);
+      scene.registration = std::move(r);
+    } catch (const std::exception& e) {
+      scene.note = std::string("no registration: ") + e.what();
+    }
+  }
   if (model && truth && truth->pose) {
     MeshOverlay mesh;
     mesh.model_name = model->name;
@@ -18,8 +32,27 @@ Scene make_scene(Sample sample, const FaceModel* model) {
   } else if (!truth || !truth->pose) {
     scene.note = "no mesh: the sample has no true pose";
   }
+  if (!scene.registration && scene.note.empty())
+    scene.note = "no registration: the sample has no maps";
   scene.sample = std::move(sample);
   return scene;
+}
+
+HypothesisOverlay hypothesis_at(const Registration& r, int move) {
+  const Trace& t = r.trace;
+  move = std::clamp(move, -1, static_cast<int>(t.moves.size()) - 1);
+  HypothesisOverlay h;
+  const bool initial = move < 0;
+  const WeakPerspective& pose = initial ? t.initial.pose : t.moves[move].pose;
+  h.projected = project_model(*r.model, r.vertices, pose);
+  h.sps = initial ? t.init.positions : t.moves[move].sp_positions;
+  h.score = initial ? t.initial.score : t.moves[move].score;
+  if (!initial) {
+    const int sp = t.moves[move].sp, first = move - (t.moves[move].step - 1);
+    h.sp_path.resize(2, move - first + 1);
+    for (int i = first; i <= move; ++i) h.sp_path.col(i - first) = t.moves[i].sp_positions.col(sp);
+  }
+  return h;
 }
 
 const char* map_layer_name(MapLayer layer) {

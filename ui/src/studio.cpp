@@ -26,6 +26,7 @@ void Studio::serve_requests() {
     loaded_index_ = view_.sample_index;
     loaded_layer_ = MapLayer::None;
     loaded_map_index_ = -1;
+    loaded_move_ = -2;
     try {
       scene_ = source_.load(loaded_index_);
       view_.error.clear();
@@ -34,6 +35,17 @@ void Studio::serve_requests() {
       view_.error = e.what();
     }
     renderer_.upload(scene_);
+  }
+  if (scene_.registration) {
+    // -1 is the initial hypothesis; past the last move means the best one.
+    const int moves = static_cast<int>(scene_.registration->trace.moves.size());
+    if (view_.move >= moves) view_.move = scene_.registration->trace.best_move;
+    view_.move = std::clamp(view_.move, -1, moves - 1);
+    if (view_.move != loaded_move_) {
+      loaded_move_ = view_.move;
+      const HypothesisOverlay h = hypothesis_at(*scene_.registration, view_.move);
+      renderer_.upload_hypothesis(&h);
+    }
   }
   if (view_.map_layer != loaded_layer_ || view_.map_index != loaded_map_index_) {
     loaded_layer_ = view_.map_layer;

@@ -8,6 +8,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -62,8 +63,8 @@ void reset_camera(ViewState& view) {
 }
 
 // Keys the panel does not take: layer toggles and the camera.
-void on_key(GLFWwindow* window, int key, int, int action, int) {
-  if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
   auto& view = *static_cast<ViewState*>(glfwGetWindowUserPointer(window));
   switch (key) {
     case GLFW_KEY_TAB:
@@ -87,6 +88,22 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     case GLFW_KEY_PAGE_DOWN:
     case GLFW_KEY_RIGHT_BRACKET:
       ++view.sample_index;
+      break;
+    case GLFW_KEY_RIGHT:
+      view.move += (mods & GLFW_MOD_SHIFT) ? 30 : 1;
+      break;
+    case GLFW_KEY_LEFT:
+      view.move = std::max(-1, view.move - ((mods & GLFW_MOD_SHIFT) ? 30 : 1));
+      break;
+    case GLFW_KEY_HOME:
+      view.move = -1;
+      break;
+    case GLFW_KEY_END:
+    case GLFW_KEY_B:
+      view.move = std::numeric_limits<int>::max();
+      break;  // the best
+    case GLFW_KEY_S:
+      view.show_hypothesis = !view.show_hypothesis;
       break;
     case GLFW_KEY_PAGE_UP:
     case GLFW_KEY_LEFT_BRACKET:

@@ -15,6 +15,8 @@ inline constexpr std::array<float, 3> kFpColor{1.0f, 0.86f, 0.1f};
 inline constexpr std::array<float, 3> kNfpColor{0.95f, 0.22f, 0.2f};
 inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};
 inline constexpr std::array<float, 3> kOccluderColor{1.0f, 0.3f, 1.0f};
+inline constexpr std::array<float, 3> kHypothesisFpColor{1.0f, 1.0f, 1.0f};
+inline constexpr std::array<float, 3> kSpColor{0.2f, 0.55f, 1.0f};  // the paper's blue SPs
 
 // Marker shapes, as markers.vert reads them.
 enum class MarkerShape { Disc = 0, Ring = 1, Square = 2 };
@@ -32,6 +34,9 @@ class OverlayRenderer {
   void upload(const Scene& scene);
   // Uploads the map layer (empty values: none); the range is the map's own.
   void upload_map(const MapView& map);
+  // Uploads a hypothesis: its mesh replaces the true-pose mesh, its FPs, SPs and the SP's
+  // path are drawn over the ground truth. nullptr: none.
+  void upload_hypothesis(const HypothesisOverlay* hypothesis);
 
   // Draws the uploaded scene into the current framebuffer (already cleared).
   void draw(const ViewState& view, int framebuffer_width, int framebuffer_height) const;
@@ -41,12 +46,19 @@ class OverlayRenderer {
                  const Eigen::Matrix3f& to_ndc) const;
   void draw_lines(GLuint vao, GLsizei count, bool indexed, const std::array<float, 3>& rgb,
                   float opacity, const Eigen::Matrix3f& to_ndc) const;
+  void draw_markers(GLuint vao, GLint count, const ViewState& view,
+                    const Eigen::Matrix3f& to_ndc) const;
+  void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
 
   GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
   GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0;
   GLuint mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ibo_ = 0;
   GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
+  GLuint hypothesis_vao_ = 0, hypothesis_vbo_ = 0, path_vao_ = 0, path_vbo_ = 0;
+  GLint hypothesis_marker_count_ = 0;
+  GLsizei path_vertex_count_ = 0;
+  Eigen::Matrix2Xf true_mesh_;  // restored when there is no hypothesis
   GLsizei edge_index_count_ = 0, occluder_vertex_count_ = 0;
   GLint fp_count_ = 0, nfp_count_ = 0;
   cv::Size image_size_;

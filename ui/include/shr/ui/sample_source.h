@@ -40,7 +40,11 @@ class DatasetSource : public SampleSource {
   std::vector<std::string> entries_;
   std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
   std::map<std::string, std::string> model_errors_;
+  std::optional<VisibilityModel> visibility_;
 };
+
+// The shipped visibility model, or none (the viewer then shows no registration).
+std::optional<VisibilityModel> try_default_visibility_model();
 
 // Samples made on demand by the synthetic world, sample i with (seed, i).
 class GeneratorSource : public SampleSource {
@@ -58,6 +62,7 @@ class GeneratorSource : public SampleSource {
   std::string model_ref_;
   SynthConfig config_;
   uint64_t seed_;
+  std::optional<VisibilityModel> visibility_;
 };
 
 // The viewer's built-in default: an occluded, non-frontal synthetic face of the default model

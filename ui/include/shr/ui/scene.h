@@ -9,6 +9,8 @@
 #include "shr/face_model.h"
 #include "shr/projected_model.h"
 #include "shr/sample.h"
+#include "shr/trace.h"
+#include "shr/visibility.h"
 
 namespace shr::ui {
 
@@ -20,16 +22,34 @@ struct MeshOverlay {
   ProjectedModel projected;
 };
 
+// SHR run on the sample by core (greedy policy), to be replayed move by move.
+struct Registration {
+  Trace trace;
+  const FaceModel* model = nullptr;  // owned by the sample source
+  Eigen::Matrix3Xf vertices;         // the registered shape
+};
+
 // One frame's content.
 struct Scene {
   Sample sample;
-  std::optional<MeshOverlay> mesh;
+  std::optional<MeshOverlay> mesh;  // the model at the true pose
+  std::optional<Registration> registration;
   std::string source;  // where the sample came from, for the panel
-  std::string note;    // why there is no mesh, when there is none
+  std::string note;    // why there is no mesh or registration, when there is none
 };
 
-// Projects `model` (when given and the sample has a true pose and shape) over the sample.
-Scene make_scene(Sample sample, const FaceModel* model);
+// Projects `model` (when given and the sample has a true pose and shape) over the sample and,
+// when the sample has maps and a visibility model is given, registers it with SHR.
+Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility);
+
+// What the viewer draws of one hypothesis: move -1 is the initial hypothesis, 0..n-1 the moves.
+struct HypothesisOverlay {
+  ProjectedModel projected;  // the mesh at the move's pose
+  Eigen::Matrix2Xf sps;      // the SPs after the move
+  Eigen::Matrix2Xf sp_path;  // the moved SP's positions after each move of its run so far
+  AlignmentScore score;
+};
+HypothesisOverlay hypothesis_at(const Registration& r, int move);
 
 // Which confidence map the map layer shows.
 enum class MapLayer { None, Fp, Nfp, FpMax, NfpMax, NfpSum };
@@ -61,6 +81,8 @@ struct ViewState {
   // Requests from the panels and keys, served by the owner of the sample source.
   int sample_index = 0;
   bool reload = false;
+  int move = -1;  // the hypothesis shown: -1 the initial one, else a move of the trace
+  bool show_hypothesis = true;
   std::string error;  // the last thing that failed, shown in the panel; the viewer goes on
 };
 

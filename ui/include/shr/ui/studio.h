@@ -32,6 +32,7 @@ class Studio {
   int loaded_index_ = -1;
   MapLayer loaded_layer_ = MapLayer::None;
   int loaded_map_index_ = -1;
+  int loaded_move_ = -2;
 };
 
 }  // namespace shr::ui

@@ -163,7 +163,8 @@ void registration_section(const Registration& r, ViewState& view) {
   if (ImGui::Button("best")) view.move = std::max(t.best_move, -1);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
-  ImGui::SliderInt("##move", &view.move, -1, n - 1, view.move < 0 ? "initial" : "move %d");
+  int shown = view.move + 1;  // 0 the initial hypothesis, then moves 1..n as --move counts
+  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d")) view.move = shown - 1;
   // s over the moves, the current one marked.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
@@ -185,7 +186,7 @@ void registration_section(const Registration& r, ViewState& view) {
               t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
   ImGui::Text("p(up down left right) %.2f %.2f %.2f %.2f", m.probabilities[0], m.probabilities[1],
               m.probabilities[2], m.probabilities[3]);
-  ImGui::Text("s %.4f (s1 %.3f s2 %.3f s3 %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2,
+  ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2,
               m.score.s3, m.reward);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shr/ui/colormap.h"
+#include "shr/ui/commands.h"
 #include "shr/ui/overlay_renderer.h"
 
 namespace shr::ui {
@@ -84,9 +85,9 @@ void sample_section(const PanelInput& in, const ViewState& view) {
 
 void browse_section(const PanelInput& in, ViewState& view) {
   section("Browse");
-  if (ImGui::Button("< prev")) --view.sample_index;
+  if (ImGui::Button("< prev")) apply(Command::PreviousSample, view, in.scene);
   ImGui::SameLine();
-  if (ImGui::Button("next >")) ++view.sample_index;
+  if (ImGui::Button("next >")) apply(Command::NextSample, view, in.scene);
   ImGui::SameLine();
   int shown = view.sample_index + 1;
   ImGui::SetNextItemWidth(110);
@@ -146,7 +147,8 @@ void map_legend(const MapView& map) {
   ImGui::Text("%.3f", hi);
 }
 
-void registration_section(const Registration& r, ViewState& view) {
+void registration_section(const Scene& scene, ViewState& view) {
+  const Registration& r = *scene.registration;
   section("Registration (SHR, greedy)");
   const Trace& t = r.trace;
   const int n = static_cast<int>(t.moves.size());
@@ -154,17 +156,18 @@ void registration_section(const Registration& r, ViewState& view) {
   ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());
   ImGui::Text("s: FP(All) %.3f  FP(Vis) %.3f  best %.3f", t.fp_all.score.s, t.fp_vis.score.s,
               t.best.score.s);
-  if (ImGui::Button("|<")) view.move = -1;
+  if (ImGui::Button("|<")) apply(Command::InitialHypothesis, view, scene);
   ImGui::SameLine();
-  if (ImGui::Button("<")) view.move = std::max(-1, view.move - 1);
+  if (ImGui::Button("<")) apply(Command::PreviousMove, view, scene);
   ImGui::SameLine();
-  if (ImGui::Button(">")) ++view.move;
+  if (ImGui::Button(">")) apply(Command::NextMove, view, scene);
   ImGui::SameLine();
-  if (ImGui::Button("best")) view.move = std::max(t.best_move, -1);
+  if (ImGui::Button("best")) apply(Command::BestHypothesis, view, scene);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   int shown = view.move + 1;  // 0 the initial hypothesis, then moves 1..n as --move counts
-  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d")) view.move = shown - 1;
+  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d"))
+    view.move = shown - 1;
   // s over the moves, the current one marked.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
@@ -186,8 +189,8 @@ void registration_section(const Registration& r, ViewState& view) {
               t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
   ImGui::Text("p(up down left right) %.2f %.2f %.2f %.2f", m.probabilities[0], m.probabilities[1],
               m.probabilities[2], m.probabilities[3]);
-  ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2,
-              m.score.s3, m.reward);
+  ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
+              m.reward);
 }
 
 void layers_section(const PanelInput& in, ViewState& view) {
@@ -252,12 +255,13 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   sample_section(in, view);
   browse_section(in, view);
   if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
-  if (in.scene.registration) registration_section(*in.scene.registration, view);
+  if (in.scene.registration) registration_section(in.scene, view);
   layers_section(in, view);
   legend_section();
   section("Keys");
   ImGui::TextWrapped(
-      "Left/Right move (Shift: 30)  Home initial  B best  PgUp/PgDn sample  Tab panels  "
+      "Left/Right move  Shift+Left/Right SP run  Up/Down iteration  Home initial  B best  "
+      "PgUp/PgDn sample  Tab panels  "
       "I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
       "drag pan  R reset view  Esc quit");
   ImGui::End();

@@ -9,9 +9,11 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "shr/ui/commands.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
 #include "shr/ui/studio.h"
@@ -57,67 +59,58 @@ class GlfwWindow {
   GLFWwindow* window_ = nullptr;
 };
 
-void reset_camera(ViewState& view) {
-  view.zoom = 1.0f;
-  view.pan = Eigen::Vector2f::Zero();
-}
-
-// Keys the panel does not take: layer toggles and the camera.
-void on_key(GLFWwindow* window, int key, int, int action, int mods) {
-  if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
-  auto& view = *static_cast<ViewState*>(glfwGetWindowUserPointer(window));
+// Keys the panel does not take, as commands (commands.h); Esc closes the window.
+std::optional<Command> command_for(int key, int mods) {
+  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
   switch (key) {
-    case GLFW_KEY_TAB:
-      view.show_panels = !view.show_panels;
-      break;
-    case GLFW_KEY_I:
-      view.show_image = !view.show_image;
-      break;
-    case GLFW_KEY_M:
-      view.show_mesh = !view.show_mesh;
-      break;
-    case GLFW_KEY_L:
-      view.show_landmarks = !view.show_landmarks;
-      break;
-    case GLFW_KEY_O:
-      view.show_occluders = !view.show_occluders;
-      break;
-    case GLFW_KEY_H:
-      view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
-      break;
-    case GLFW_KEY_PAGE_DOWN:
-    case GLFW_KEY_RIGHT_BRACKET:
-      ++view.sample_index;
-      break;
     case GLFW_KEY_RIGHT:
-      view.move += (mods & GLFW_MOD_SHIFT) ? 30 : 1;
-      break;
+      return shift ? Command::NextRun : Command::NextMove;
     case GLFW_KEY_LEFT:
-      view.move = std::max(-1, view.move - ((mods & GLFW_MOD_SHIFT) ? 30 : 1));
-      break;
+      return shift ? Command::PreviousRun : Command::PreviousMove;
+    case GLFW_KEY_UP:
+      return Command::NextIteration;
+    case GLFW_KEY_DOWN:
+      return Command::PreviousIteration;
     case GLFW_KEY_HOME:
-      view.move = -1;
-      break;
+      return Command::InitialHypothesis;
     case GLFW_KEY_END:
     case GLFW_KEY_B:
-      view.move = std::numeric_limits<int>::max();
-      break;  // the best
-    case GLFW_KEY_S:
-      view.show_hypothesis = !view.show_hypothesis;
-      break;
+      return Command::BestHypothesis;
+    case GLFW_KEY_PAGE_DOWN:
+    case GLFW_KEY_RIGHT_BRACKET:
+      return Command::NextSample;
     case GLFW_KEY_PAGE_UP:
     case GLFW_KEY_LEFT_BRACKET:
-      --view.sample_index;
-      break;
+      return Command::PreviousSample;
+    case GLFW_KEY_TAB:
+      return Command::TogglePanels;
+    case GLFW_KEY_I:
+      return Command::ToggleImage;
+    case GLFW_KEY_M:
+      return Command::ToggleMesh;
+    case GLFW_KEY_L:
+      return Command::ToggleLandmarks;
+    case GLFW_KEY_S:
+      return Command::ToggleSensiblePoints;
+    case GLFW_KEY_O:
+      return Command::ToggleOccluders;
+    case GLFW_KEY_H:
+      return Command::NextMapLayer;
     case GLFW_KEY_R:
-      reset_camera(view);
-      break;
-    case GLFW_KEY_ESCAPE:
-      glfwSetWindowShouldClose(window, GLFW_TRUE);
-      break;
+      return Command::ResetView;
     default:
-      break;
+      return std::nullopt;
   }
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
+  if (key == GLFW_KEY_ESCAPE) {
+    glfwSetWindowShouldClose(window, GLFW_TRUE);
+    return;
+  }
+  auto& studio = *static_cast<Studio*>(glfwGetWindowUserPointer(window));
+  if (const auto command = command_for(key, mods)) apply(*command, studio.view(), studio.scene());
 }
 
 // Wheel zooms about the cursor; a left drag pans. Only where the panel is not.
@@ -145,7 +138,7 @@ void run_window(SampleSource& source, const ViewState& initial, int width, int h
   ImGuiSession imgui;
   {
     Studio studio(source, initial);
-    glfwSetWindowUserPointer(window.get(), &studio.view());
+    glfwSetWindowUserPointer(window.get(), &studio);
     glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
     ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
     const cv::Size no_image(1, 1);

@@ -1,0 +1,84 @@
+// The viewer's command layer, without rendering: step and jump semantics and their bounds.
+#include "shr/ui/commands.h"
+
+#include <gtest/gtest.h>
+
+namespace shr {
+namespace {
+
+// A scene with a registration of 2 iterations x 3 SPs x 4 steps = 24 moves, best at 10.
+ui::Scene scene_with_moves() {
+  ui::Scene s;
+  ui::Registration r;
+  r.trace.sp_fps = {6, 11, 18};
+  for (int it = 0; it < 2; ++it) {
+    for (int sp = 0; sp < 3; ++sp) {
+      for (int step = 1; step <= 4; ++step) {
+        Move m;
+        m.iteration = it, m.sp = sp, m.step = step;
+        r.trace.moves.push_back(m);
+      }
+    }
+  }
+  r.trace.best_move = 10;
+  s.registration = r;
+  return s;
+}
+
+int after(std::initializer_list<ui::Command> commands, int start = -1) {
+  const ui::Scene s = scene_with_moves();
+  ui::ViewState v;
+  v.move = start;
+  for (ui::Command c : commands) apply(c, v, s);
+  return v.move;
+}
+
+TEST(Commands, StepWithinBounds) {
+  using C = ui::Command;
+  EXPECT_EQ(after({C::NextMove}), 0);
+  EXPECT_EQ(after({C::PreviousMove}), -1);  // the initial hypothesis is the floor
+  EXPECT_EQ(after({C::NextMove}, 23), 23);  // the last move is the ceiling
+  EXPECT_EQ(after({C::BestHypothesis}), 10);
+  EXPECT_EQ(after({C::InitialHypothesis}, 17), -1);
+}
+
+TEST(Commands, JumpBySpRunsAndIterations) {
+  using C = ui::Command;
+  EXPECT_EQ(after({C::NextRun}), 0);
+  EXPECT_EQ(after({C::NextRun}, 0), 4);
+  EXPECT_EQ(after({C::NextRun}, 5), 8);
+  EXPECT_EQ(after({C::NextRun, C::NextRun}, 17), 23);  // clamped to the last move
+  EXPECT_EQ(after({C::PreviousRun}, 6), 4);            // to this run's first move
+  EXPECT_EQ(after({C::PreviousRun}, 4), 0);            // already there: the previous run
+  EXPECT_EQ(after({C::PreviousRun}, 0), -1);
+  EXPECT_EQ(after({C::NextIteration}, 3), 12);
+  EXPECT_EQ(after({C::PreviousIteration}, 15), 12);
+  EXPECT_EQ(after({C::PreviousIteration}, 12), 0);
+}
+
+TEST(Commands, WithoutARegistrationMovesDoNothing) {
+  ui::ViewState v;
+  v.move = -1;
+  apply(ui::Command::NextMove, v, ui::Scene{});
+  apply(ui::Command::BestHypothesis, v, ui::Scene{});
+  EXPECT_EQ(v.move, -1);
+}
+
+TEST(Commands, TogglesAndSamples) {
+  ui::ViewState v;
+  const ui::Scene s;
+  apply(ui::Command::ToggleMesh, v, s);
+  EXPECT_FALSE(v.show_mesh);
+  apply(ui::Command::PreviousSample, v, s);
+  EXPECT_EQ(v.sample_index, 0);
+  apply(ui::Command::NextSample, v, s);
+  EXPECT_EQ(v.sample_index, 1);
+  for (int i = 0; i < 6; ++i) apply(ui::Command::NextMapLayer, v, s);
+  EXPECT_EQ(v.map_layer, ui::MapLayer::None);  // six layers, round and back
+  v.zoom = 3;
+  apply(ui::Command::ResetView, v, s);
+  EXPECT_EQ(v.zoom, 1.0f);
+}
+
+}  // namespace
+}  // namespace shr

@@ -1,0 +1,38 @@
+// Time control and display toggles as one set of commands, used alike by the keyboard, the
+// panel's buttons and the command line, so that all three mean the same thing and the
+// semantics can be tested without rendering.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "shr/ui/scene.h"
+
+namespace shr::ui {
+
+enum class Command {
+  NextMove,           // one move on (past the last: stays)
+  PreviousMove,       // one move back (before the first: the initial hypothesis)
+  NextRun,            // to the first move of the next SP's run
+  PreviousRun,        // to the first move of this run, or of the previous one when there
+  NextIteration,      // to the first move of the next iteration
+  PreviousIteration,  // likewise back
+  InitialHypothesis,
+  BestHypothesis,
+  NextSample,
+  PreviousSample,
+  TogglePanels,
+  ToggleImage,
+  ToggleMesh,
+  ToggleLandmarks,
+  ToggleSensiblePoints,
+  ToggleOccluders,
+  NextMapLayer,
+  ResetView,
+};
+
+// Applies a command to the view. Moves are bounded by the scene's registration (none: move
+// commands do nothing); sample bounds are the source's (Studio clamps them).
+void apply(Command command, ViewState& view, const Scene& scene);
+
+}  // namespace shr::ui

@@ -1,0 +1,88 @@
+#include "shr/ui/commands.h"
+
+#include <algorithm>
+
+namespace shr::ui {
+
+namespace {
+
+// Jumps by blocks of `length` moves (an SP's run, or an iteration): forward to the first
+// move of the next block; back to the first move of this block, or of the previous one when
+// already there, and from the first block to the initial hypothesis (-1).
+int jump(int move, int length, bool forward) {
+  if (forward) return move < 0 ? 0 : (move / length + 1) * length;
+  if (move <= 0) return -1;
+  const int start = move / length * length;
+  return start == move ? start - length : start;
+}
+
+}  // namespace
+
+void apply(Command command, ViewState& view, const Scene& scene) {
+  const Trace* t = scene.registration ? &scene.registration->trace : nullptr;
+  const int last = t ? static_cast<int>(t->moves.size()) - 1 : -1;
+  const int steps = t && !t->moves.empty() ? std::max(1, t->moves.back().step) : 1;
+  const int per_iteration = t ? steps * static_cast<int>(std::max<size_t>(1, t->sp_fps.size())) : 1;
+  const auto set_move = [&](int m) {
+    if (t) view.move = std::clamp(m, -1, last);
+  };
+  switch (command) {
+    case Command::NextMove:
+      set_move(view.move + 1);
+      break;
+    case Command::PreviousMove:
+      set_move(view.move - 1);
+      break;
+    case Command::NextRun:
+      set_move(jump(view.move, steps, true));
+      break;
+    case Command::PreviousRun:
+      set_move(std::max(-1, jump(view.move, steps, false)));
+      break;
+    case Command::NextIteration:
+      set_move(jump(view.move, per_iteration, true));
+      break;
+    case Command::PreviousIteration:
+      set_move(std::max(-1, jump(view.move, per_iteration, false)));
+      break;
+    case Command::InitialHypothesis:
+      set_move(-1);
+      break;
+    case Command::BestHypothesis:
+      if (t) set_move(t->best_move);
+      break;
+    case Command::NextSample:
+      ++view.sample_index;
+      break;
+    case Command::PreviousSample:
+      view.sample_index = std::max(0, view.sample_index - 1);
+      break;
+    case Command::TogglePanels:
+      view.show_panels = !view.show_panels;
+      break;
+    case Command::ToggleImage:
+      view.show_image = !view.show_image;
+      break;
+    case Command::ToggleMesh:
+      view.show_mesh = !view.show_mesh;
+      break;
+    case Command::ToggleLandmarks:
+      view.show_landmarks = !view.show_landmarks;
+      break;
+    case Command::ToggleSensiblePoints:
+      view.show_hypothesis = !view.show_hypothesis;
+      break;
+    case Command::ToggleOccluders:
+      view.show_occluders = !view.show_occluders;
+      break;
+    case Command::NextMapLayer:
+      view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
+      break;
+    case Command::ResetView:
+      view.zoom = 1.0f;
+      view.pan = Eigen::Vector2f::Zero();
+      break;
+  }
+}
+
+}  // namespace shr::ui

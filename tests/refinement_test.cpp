@@ -91,6 +91,8 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
   EXPECT_NEAR(r.moves[17].score.s, a.moves[17].score.s, 1e-6f);
   EXPECT_EQ(r.moves[17].state, a.moves[17].state);
   EXPECT_EQ(r.visible, a.visible);
+  EXPECT_EQ(r.f1, a.f1);
+  EXPECT_EQ(r.f2, a.f2);
   EXPECT_EQ(r.init.method, a.init.method);
   EXPECT_LT((r.best.pose.rotation - a.best.pose.rotation).norm(), 1e-5f);
   test::write_text(dir / "bad.json", R"({"format": "shr-trace", "sample": 3})");

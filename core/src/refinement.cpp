@@ -79,6 +79,8 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
   const VisibilityResult vis = infer_visibility(in.visibility, *in.sample.fp_maps);
   trace.visible = vis.visible;
   trace.occlusion_ratio = vis.occlusion_ratio;
+  for (int k = 0; k < kNumFPs; ++k)
+    trace.f1[k] = vis.features[k].f1, trace.f2[k] = vis.features[k].f2;
 
   const Scorer scorer(in, maps, trace, params);
   std::array<bool, kNumFPs> all;

@@ -88,6 +88,8 @@ void write_trace(const std::string& path, const Trace& t) {
                     {"detected_fps", points(t.detected_fps)},
                     {"visible", t.visible},
                     {"occlusion_ratio", t.occlusion_ratio},
+                    {"f1", t.f1},
+                    {"f2", t.f2},
                     {"init",
                      {{"method", t.init.method},
                       {"positions", points(t.init.positions)},
@@ -120,6 +122,8 @@ Trace read_trace(const std::string& path) {
     t.detected_fps = points(doc.at("detected_fps"));
     t.visible = doc.at("visible").get<std::array<bool, kNumFPs>>();
     t.occlusion_ratio = doc.at("occlusion_ratio").get<std::array<float, kNumFPs>>();
+    t.f1 = doc.at("f1").get<std::array<float, kNumFPs>>();
+    t.f2 = doc.at("f2").get<std::array<float, kNumFPs>>();
     const json& init = doc.at("init");
     t.init.method = init.at("method").get<std::string>();
     t.init.positions = points(init.at("positions"));

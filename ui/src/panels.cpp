@@ -193,6 +193,47 @@ void registration_section(const Scene& scene, ViewState& view) {
               m.reward);
 }
 
+// Each FP's visibility features, the classifier's ratio p(occluded) / p(visible), what it
+// says, and the truth where known (visible, self-occluded, under a patch); disagreements red.
+void visibility_section(const Scene& scene) {
+  if (!ImGui::CollapsingHeader("Visibility per FP")) return;
+  const Trace& t = scene.registration->trace;
+  const auto& truth = scene.sample.truth;
+  const bool known = truth && truth->fp_visibility;
+  if (!ImGui::BeginTable("visibility", known ? 6 : 5,
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    return;
+  }
+  for (const char* h : {"FP", "f1", "f2", "po/pv", "says"}) ImGui::TableSetupColumn(h);
+  if (known) ImGui::TableSetupColumn("truth");
+  ImGui::TableHeadersRow();
+  for (int k = 0; k < kNumFPs; ++k) {
+    const bool visible_truth = known && truth->fp_visibility->visible(k);
+    const bool wrong = known && visible_truth != t.visible[k];
+    ImGui::TableNextRow();
+    if (wrong) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(std::string(fp_layout()[k].name).c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f", t.f1[k]);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f", t.f2[k]);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.0e", t.occlusion_ratio[k]);
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(t.visible[k] ? "vis" : "occ");
+    if (known) {
+      ImGui::TableNextColumn();
+      const auto& v = *truth->fp_visibility;
+      ImGui::TextUnformatted(v.externally_occluded[k] ? "patch"
+                             : v.self_occluded[k]     ? "self"
+                                                      : "vis");
+    }
+    if (wrong) ImGui::PopStyleColor();
+  }
+  ImGui::EndTable();
+}
+
 void layers_section(const PanelInput& in, ViewState& view) {
   section("Layers");
   ImGui::Checkbox("image", &view.show_image);
@@ -255,7 +296,10 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   sample_section(in, view);
   browse_section(in, view);
   if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
-  if (in.scene.registration) registration_section(in.scene, view);
+  if (in.scene.registration) {
+    registration_section(in.scene, view);
+    visibility_section(in.scene);
+  }
   layers_section(in, view);
   legend_section();
   section("Keys");

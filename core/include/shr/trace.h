@@ -44,6 +44,7 @@ struct Trace {
   Eigen::Matrix2Xf detected_fps;        // x_a: FP-net's prediction (each map's maximum), 2 x 19
   std::array<bool, kNumFPs> visible{};  // the visibility decisions
   std::array<float, kNumFPs> occlusion_ratio{};  // p(occluded) / p(visible) per FP
+  std::array<float, kNumFPs> f1{}, f2{};          // the visibility features per FP
   SpInitialisation init;
   ScoredPose fp_all, fp_vis;  // the baselines: P from all detected FPs, from the visible ones
   ScoredPose initial;         // x_h with the initial SPs

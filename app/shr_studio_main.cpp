@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   std::string move = "initial";
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
+  int timed_frames = 0;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
   shr::app::add_model_options(cli, model);
   cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")
@@ -80,6 +81,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 8192))
       ->capture_default_str();
   cli.add_flag("--no-panels", no_panels, "Hide the side panel (Tab toggles it in the window)");
+  cli.add_option("--time-frames", timed_frames,
+                 "With --render-to: also draw this many more frames and print the mean frame time")
+      ->check(CLI::Range(0, 10000));
   CLI11_PARSE(cli, argc, argv);
 
   try {
@@ -106,9 +110,14 @@ int main(int argc, char** argv) {
       }
     }
     if (!render_to.empty()) {
-      const shr::ui::HeadlessFrame frame = shr::ui::render_headless(*source, view, width, height);
+      const shr::ui::HeadlessFrame frame =
+          shr::ui::render_headless(*source, view, width, height, timed_frames);
       write_png(render_to, frame.image);
       std::printf("wrote %s (%dx%d)\n", render_to.c_str(), width, height);
+      if (timed_frames > 0) {
+        std::printf("%d frames: %.2f ms a frame (%.0f frames per second)\n", timed_frames,
+                    frame.frame_ms, 1000.0 / frame.frame_ms);
+      }
       if (!frame.error.empty()) throw std::runtime_error(frame.error);
       return 0;
     }

@@ -124,3 +124,7 @@ set_tests_properties(cli.studio.shows_the_best_hypothesis PROPERTIES PASS_REGULA
 add_test(NAME cli.studio.rejects_a_bad_move COMMAND $<TARGET_FILE:shr-studio> --move twelve --render-to x.png)
 set_tests_properties(cli.studio.rejects_a_bad_move PROPERTIES
                      PASS_REGULAR_EXPRESSION "--move takes initial, best or a move number, not 'twelve'")
+add_test(NAME cli.studio.times_frames
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --map nfp-sum
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_timed.png --time-frames 3)
+set_tests_properties(cli.studio.times_frames PROPERTIES PASS_REGULAR_EXPRESSION "3 frames: [0-9.]+ ms a frame")

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -46,7 +47,8 @@ constexpr int kMaxSide = 8192;
 
 }  // namespace
 
-HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height) {
+HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height,
+                              int timed_frames) {
   if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide) {
     throw std::runtime_error("render size must be between 1 and " + std::to_string(kMaxSide) +
                              " pixels a side, not " + std::to_string(width) + "x" +
@@ -62,6 +64,17 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   // window settled into, as a person would see it.
   for (int frame = 0; frame < 2; ++frame) studio.frame(width, height);
   glFinish();
+  double frame_ms = 0;
+  if (timed_frames > 0) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int frame = 0; frame < timed_frames; ++frame) {
+      studio.frame(width, height);
+      glFinish();
+    }
+    frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                   .count() /
+               timed_frames;
+  }
 
   cv::Mat rgba(height, width, CV_8UC4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -69,7 +82,7 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   cv::Mat rgb;
   cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   cv::flip(rgb, rgb, 0);  // GL's first row is the bottom one
-  return {rgb, studio.view().error};
+  return {rgb, studio.view().error, frame_ms};
 }
 
 }  // namespace shr::ui

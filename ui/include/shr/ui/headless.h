@@ -11,11 +11,15 @@
 namespace shr::ui {
 
 struct HeadlessFrame {
-  cv::Mat image;      // CV_8UC3 RGB, top row first
-  std::string error;  // what the viewer reported (a sample that did not load), if anything
+  cv::Mat image;        // CV_8UC3 RGB, top row first
+  std::string error;    // what the viewer reported (a sample that did not load), if anything
+  double frame_ms = 0;  // the mean time of the timed frames (finished with glFinish), if any
 };
 
-// Throws std::runtime_error when no headless OpenGL is available or the size is not positive.
-HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height);
+// Renders the view (two frames: ImGui settles its layout in the first), then `timed_frames`
+// more to measure the frame time. Throws std::runtime_error when no headless OpenGL is
+// available or the size is not positive.
+HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height,
+                              int timed_frames = 0);
 
 }  // namespace shr::ui

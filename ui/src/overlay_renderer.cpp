@@ -118,36 +118,45 @@ void add_markers(std::vector<Marker>& out, const Eigen::Matrix2Xf& points,
   }
 }
 
+// The segments of a polyline (closed: back to its first point) as GL_LINES vertices.
+void add_segments(std::vector<float>& out, const Eigen::Matrix2Xf& p, bool closed) {
+  const Eigen::Index n = p.cols(), segments = closed ? n : n - 1;
+  for (Eigen::Index i = 0; i < segments; ++i) {
+    const Eigen::Index next = (i + 1) % n;
+    out.insert(out.end(), {p(0, i), p(1, i), p(0, next), p(1, next)});
+  }
+}
+
 // The four edges of each occluder as GL_LINES vertices.
 std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
   std::vector<float> v;
   for (const Occluder& o : occluders) {
-    const float x0 = o.rect.x, y0 = o.rect.y, x1 = o.rect.x + o.rect.width,
-                y1 = o.rect.y + o.rect.height;
-    const float corners[8] = {x0, y0, x1, y0, x1, y1, x0, y1};
-    for (int k = 0; k < 4; ++k) {
-      v.insert(v.end(), {corners[2 * k], corners[2 * k + 1], corners[(2 * k + 2) % 8],
-                         corners[(2 * k + 3) % 8]});
-    }
+    Eigen::Matrix2Xf corners(2, 4);
+    corners << o.rect.x, o.rect.br().x, o.rect.br().x, o.rect.x, o.rect.y, o.rect.y, o.rect.br().y,
+        o.rect.br().y;
+    add_segments(v, corners, true);
   }
   return v;
 }
 
-GLuint make_2d_vao(GLuint vbo) {
+// A new vertex array reading `vbo`, left bound.
+GLuint new_vao(GLuint vbo) {
   GLuint vao = 0;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  return vao;
+}
+
+GLuint make_2d_vao(GLuint vbo) {
+  const GLuint vao = new_vao(vbo);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   return vao;
 }
 
 GLuint make_marker_vao(GLuint vbo) {
-  GLuint vao = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  const GLuint vao = new_vao(vbo);
   const auto attribute = [](GLuint index, GLint size, size_t offset) {
     glEnableVertexAttribArray(index);
     glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, sizeof(Marker),
@@ -231,13 +240,9 @@ void OverlayRenderer::upload(const Scene& scene) {
     fp_count_ = static_cast<GLint>(s.truth->fps.cols());
     lines = occluder_lines(s.truth->occluders);
   }
-  glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markers.size() * sizeof(Marker)),
-               markers.data(), GL_DYNAMIC_DRAW);
+  upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
   occluder_vertex_count_ = static_cast<GLsizei>(lines.size() / 2);
-  glBindBuffer(GL_ARRAY_BUFFER, occluder_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
-               GL_DYNAMIC_DRAW);
+  upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
   glBindVertexArray(0);
 }
 
@@ -260,10 +265,7 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   upload_buffer(hypothesis_vbo_, markers.data(), markers.size() * sizeof(Marker));
   // The SP's path as GL_LINES segments.
   std::vector<float> path;
-  for (Eigen::Index i = 0; i + 1 < h->sp_path.cols(); ++i) {
-    path.insert(path.end(),
-                {h->sp_path(0, i), h->sp_path(1, i), h->sp_path(0, i + 1), h->sp_path(1, i + 1)});
-  }
+  add_segments(path, h->sp_path, false);
   path_vertex_count_ = static_cast<GLsizei>(path.size() / 2);
   upload_buffer(path_vbo_, path.data(), path.size() * sizeof(float));
 }

@@ -7,12 +7,14 @@ add_executable(shr
   shr_main.cpp
   bench_command.cpp
   build_reference_command.cpp
+  command_line.cpp
   dataset_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp
   synth_command.cpp
+  train_policy_command.cpp
   train_visibility_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(shr PRIVATE shr_learn shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

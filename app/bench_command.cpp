@@ -49,7 +49,7 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count)
     if (sink == 12345.0f) std::printf(" ");  // keep the loop
   }
   std::printf("model %s, %d samples, %d hypotheses each, %s policy, one thread\n",
-              model.name.c_str(), count, hypotheses, ctx.options().policy.c_str());
+              model.name.c_str(), count, hypotheses, ctx.options().policies.front().c_str());
   std::printf("registration:            %8.2f ms per image\n", register_ms / count);
   std::printf("%d bare score evaluations: %8.2f ms per image\n", hypotheses, score_ms / count);
   std::printf(

@@ -17,6 +17,16 @@ void Progress::advance() {
   draw(++done_, false);
 }
 
+void Progress::advance_to(int done) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  draw(done_ = done, false);
+}
+
+void Progress::set_note(std::string note) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  note_ = std::move(note);
+}
+
 void Progress::finish() {
   const std::lock_guard<std::mutex> lock(mutex_);
   draw(done_, true);
@@ -33,8 +43,9 @@ void Progress::draw(int done, bool final) {
   const int filled = total_ > 0 ? kWidth * done / total_ : kWidth;
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "%s%s [%s] %d/%d  %.1f s  %.1f/s%s", tty_ ? "\r" : "", what_.c_str(),
-               bar.c_str(), done, total_, seconds, rate, tty_ && !final ? "" : "\n");
+  std::fprintf(stderr, "%s%s [%s] %d/%d  %.1f s  %.1f/s%s%s", tty_ ? "\r" : "", what_.c_str(),
+               bar.c_str(), done, total_, seconds, rate, note_.c_str(),
+               tty_ && !final ? "" : "\n");
   std::fflush(stderr);
 }
 

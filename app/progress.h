@@ -13,12 +13,16 @@ class Progress {
   Progress(std::string what, int total);
   // Thread-safe; call once per finished item.
   void advance();
+  // Thread-safe: sets the count of finished items (when they finish in batches).
+  void advance_to(int done);
+  // A short text shown after the bar (a running figure), from the next redraw on.
+  void set_note(std::string note);
   // Prints the final line: count, time, rate.
   void finish();
 
  private:
   void draw(int done, bool final);
-  std::string what_;
+  std::string what_, note_;
   int total_;
   int done_ = 0;
   int last_tenth_ = -1;

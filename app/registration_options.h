@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shr/face_model_io.h"
+#include "shr/policy_network.h"
 #include "shr/refinement.h"
 
 namespace shr::app {
@@ -15,7 +16,9 @@ struct RegistrationOptions {
   std::string model;  // empty: the model each sample names
   std::string visibility, references;
   bool generic = false;
-  std::string policy = "greedy";
+  std::vector<std::string> policies{"greedy"};  // the first is the one a run uses
+  std::string policy_file;                      // empty: assets/policy/default.json
+  std::string policy_mode = "argmax";
   RefinementParams params;
   std::vector<float> lambda;
 };
@@ -28,8 +31,17 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
   c.add_option("--references", o.references,
                "Reference database for SP retrieval (shr build-reference); without one SPs start "
                "by reprojection");
-  c.add_option("--policy", o.policy, "greedy or random")
-      ->check(CLI::IsMember({"greedy", "random"}))
+  c.add_option("--policy", o.policies,
+               "network (the trained policy networks), greedy (the best of the four moves by "
+               "score) or random; several: one registration with each, side by side")
+      ->check(CLI::IsMember({"network", "greedy", "random"}))
+      ->capture_default_str();
+  c.add_option("--policy-file", o.policy_file,
+               "Policy networks (shr train-policy's policy.json; default: "
+               "assets/policy/default.json)");
+  c.add_option("--policy-mode", o.policy_mode,
+               "How the networks act: argmax (the most likely action) or sample (as in training)")
+      ->check(CLI::IsMember({"argmax", "sample"}))
       ->capture_default_str();
   c.add_option("--iterations", o.params.iterations, "T2")
       ->check(CLI::Range(1, 100))
@@ -57,13 +69,15 @@ class RegistrationContext {
   RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const {
     return {sample, model, visibility_, references_ ? &*references_ : nullptr};
   }
-  std::unique_ptr<Policy> make_policy() const;
+  // A fresh policy of the given name (default: the first of --policy).
+  std::unique_ptr<Policy> make_policy(const std::string& name = {}) const;
   const RegistrationOptions& options() const { return options_; }
 
  private:
   RegistrationOptions options_;
   VisibilityModel visibility_;
   std::optional<ReferenceDatabase> references_;
+  std::optional<PolicySet> networks_;
   std::map<std::string, std::shared_ptr<FaceModel>> models_;
 };
 
@@ -74,6 +88,12 @@ inline RegistrationContext::RegistrationContext(RegistrationOptions o) : options
   visibility_ = options_.visibility.empty() ? default_visibility_model()
                                             : load_visibility_model(options_.visibility);
   if (!options_.references.empty()) references_ = load_reference_database(options_.references);
+  const auto& p = options_.policies;
+  if (std::find(p.begin(), p.end(), "network") != p.end()) {
+    networks_ = load_policy_set(options_.policy_file.empty() ? default_policy_path()
+                                                             : options_.policy_file);
+    NetworkPolicy(*networks_, options_.params.sp_fps);  // fails here if an SP has no network
+  }
 }
 
 inline RegistrationModel RegistrationContext::model_for(const Sample& s) {
@@ -86,8 +106,16 @@ inline RegistrationModel RegistrationContext::model_for(const Sample& s) {
   return RegistrationModel(*m, own ? m->shape(s.truth->identity, s.truth->expression) : m->mean);
 }
 
-inline std::unique_ptr<Policy> RegistrationContext::make_policy() const {
-  if (options_.policy == "random") return std::make_unique<RandomPolicy>();
+inline std::unique_ptr<Policy> RegistrationContext::make_policy(const std::string& name) const {
+  const std::string& which = name.empty() ? options_.policies.front() : name;
+  if (which == "random") return std::make_unique<RandomPolicy>();
+  if (which == "network") {
+    if (!networks_) throw std::logic_error("no policy networks loaded");
+    return std::make_unique<NetworkPolicy>(*networks_, options_.params.sp_fps,
+                                           options_.policy_mode == "sample"
+                                               ? NetworkPolicy::Mode::Sample
+                                               : NetworkPolicy::Mode::Argmax);
+  }
   return std::make_unique<GreedyPolicy>();
 }
 

@@ -3,11 +3,12 @@
 #include <cstdio>
 #include <exception>
 
+#include "command_line.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{
-      "SHR Studio command line: face models, synthetic datasets, visibility, registration.", "shr"};
+      "SHR Studio command line: face models, synthetic datasets, visibility, policy networks, registration.", "shr"};
   cli.require_subcommand(1);
   shr::app::add_model_info_command(cli);
   shr::app::add_synth_command(cli);
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   shr::app::add_build_reference_command(cli);
   shr::app::add_register_command(cli);
   shr::app::add_bench_command(cli);
+  shr::app::add_train_policy_command(cli);
+  shr::app::set_command_line(argc, argv);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

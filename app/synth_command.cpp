@@ -1,9 +1,7 @@
 // shr synth: write a synthetic dataset in the sample format.
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -11,6 +9,7 @@
 #include "model_options.h"
 #include "progress.h"
 #include "shr/face_model_io.h"
+#include "shr/parallel.h"
 #include "shr/sample_io.h"
 #include "shr/synthetic_world.h"
 
@@ -79,27 +78,11 @@ void synth(SynthOptions o) {
   write_dataset_document(o, model);
 
   Progress progress("synth", o.count);
-  std::atomic<int> next{0};
-  std::mutex error_mutex;
-  std::string error;
-  const auto work = [&] {
-    for (int i = next++; i < o.count; i = next++) {
-      try {
-        write_sample(o.out, synthesize(model, o.model.model, o.config, o.seed, o.first + i));
-      } catch (const std::exception& e) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty()) error = e.what();
-        next = o.count;  // stop every worker
-        return;
-      }
-      progress.advance();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 0; t < std::min(o.threads, o.count); ++t) workers.emplace_back(work);
-  for (std::thread& w : workers) w.join();
+  parallel_for(o.count, o.threads, [&](int i) {
+    write_sample(o.out, synthesize(model, o.model.model, o.config, o.seed, o.first + i));
+    progress.advance();
+  });
   progress.finish();
-  if (!error.empty()) throw std::runtime_error(error);
   std::printf("wrote %d samples to %s\n", o.count, o.out.c_str());
 }
 

@@ -17,7 +17,9 @@ add_library(shr_core
   src/mesh_loader.cpp
   src/metrics.cpp
   src/npy.cpp
+  src/parallel.cpp
   src/policy.cpp
+  src/policy_network.cpp
   src/projected_model.cpp
   src/refinement.cpp
   src/sample.cpp
@@ -37,6 +39,12 @@ target_compile_definitions(shr_core PRIVATE
 target_compile_options(shr_core PRIVATE -Wall -Wextra)
 target_link_libraries(shr_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
-# libtorch is found at configure time (cmake/ShrDependencies.cmake) and linked by the first
-# translation unit that uses tensors: linking it unused costs every process ~0.7 s to start.
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO
+          Threads::Threads)
+
+# shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
+# process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
+add_library(shr_learn src/policy_training.cpp)
+target_include_directories(shr_learn PUBLIC include)
+target_compile_options(shr_learn PRIVATE -Wall -Wextra)
+target_link_libraries(shr_learn PUBLIC shr_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

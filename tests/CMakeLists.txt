@@ -21,6 +21,7 @@ add_executable(shr_core_tests
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
   npy_test.cpp
+  policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp
   sample_io_test.cpp
@@ -34,6 +35,12 @@ target_include_directories(shr_core_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(shr_core_tests PRIVATE shr_core GTest::gtest_main ${HDF5_C_LIBRARIES}
                       PkgConfig::MATIO nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
+
+# What trains in libtorch (a test binary of its own: libtorch is slow to load).
+add_executable(shr_learn_tests policy_training_test.cpp)
+target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
+target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main)
+gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp)

@@ -1,0 +1,20 @@
+#include "command_line.h"
+
+namespace shr::app {
+
+namespace {
+std::string& stored() {
+  static std::string line;
+  return line;
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) {
+  std::string& line = stored();
+  line.clear();
+  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
+}
+
+const std::string& command_line() { return stored(); }
+
+}  // namespace shr::app

@@ -1,0 +1,249 @@
+// shr train-policy: the recurrent policy networks trained with REINFORCE (Section 3.4).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "command_line.h"
+#include "commands.h"
+#include "dataset_loading.h"
+#include "progress.h"
+#include "registration_options.h"
+#include "shr/parallel.h"
+#include "shr/policy_training.h"
+#include "shr/synthetic_world.h"
+
+namespace shr::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrainPolicyOptions {
+  RegistrationOptions registration;
+  std::vector<std::string> data;
+  int synthetic = 0, validation_count = 0;
+  std::string validation;
+  std::string synth_model = "default";
+  std::vector<float> occlusion{0.0f, 0.01f, 0.04f, 0.09f, 0.16f, 0.25f};
+  uint64_t synth_seed = 1;
+  int epochs = 3;
+  std::string out, init;
+  bool resume = false;
+  ReinforceParams reinforce;
+};
+
+// Samples held for a run, and the models registered to them: inputs point into these.
+struct Episodes {
+  std::vector<Sample> samples;
+  std::vector<RegistrationModel> models;
+  std::vector<RegistrationInput> inputs;
+};
+
+std::vector<Sample> synthesize_set(const std::string& model_ref, const SynthConfig& config,
+                                   uint64_t seed, int count, int threads, const char* what) {
+  const FaceModel model = load_face_model(model_ref);
+  std::vector<Sample> samples(count);
+  Progress progress(what, count);
+  parallel_for(count, threads, [&](int i) {
+    samples[i] = synthesize(model, model_ref, config, seed, i);
+    progress.advance();
+  });
+  progress.finish();
+  return samples;
+}
+
+Episodes make_episodes(RegistrationContext& ctx, std::vector<Sample> samples) {
+  Episodes e;
+  e.samples = std::move(samples);
+  e.models.reserve(e.samples.size());
+  for (const Sample& s : e.samples) e.models.push_back(ctx.model_for(s));
+  for (size_t i = 0; i < e.samples.size(); ++i)
+    e.inputs.push_back(ctx.input_for(e.samples[i], e.models[i]));
+  return e;
+}
+
+std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& ctx, int epochs) {
+  const RefinementParams& p = ctx.options().params;
+  nlohmann::json doc = {
+      {"trained_by", "shr train-policy"},
+      {"command", command_line()},
+      {"data", o.data},
+      {"synthetic", {{"count", o.synthetic}, {"occlusion", o.occlusion}, {"seed", o.synth_seed},
+                     {"model", o.synth_model}}},
+      {"epochs", epochs},
+      {"reinforce",
+       {{"batch", o.reinforce.batch}, {"learning_rate", o.reinforce.learning_rate},
+        {"clip_norm", o.reinforce.clip_norm}, {"discount", o.reinforce.discount},
+        {"baseline", o.reinforce.baseline}, {"entropy", o.reinforce.entropy},
+        {"seed", o.reinforce.seed}}},
+      {"protocol",
+       {{"T1", p.steps}, {"T2", p.iterations}, {"epsilon2", p.step_fraction},
+        {"lambda", {p.weights.lambda1, p.weights.lambda2, p.weights.lambda3}}, {"blur", p.blur}}}};
+  return doc.dump();
+}
+
+void report_line(const char* what, const BatchReport& r) {
+  std::printf("%s: reward %+.5f  gain %+.5f  best s %.4f", what, r.mean_reward, r.mean_gain,
+              r.mean_best);
+}
+
+void train(TrainPolicyOptions o) {
+  if (o.data.empty() && o.synthetic == 0)
+    throw std::runtime_error("no training data: give --data DIR and/or --synthetic N");
+  const int threads = o.reinforce.threads;
+  o.reinforce.seed = o.registration.params.seed;
+  RegistrationContext ctx(o.registration);
+  const RefinementParams& protocol = ctx.options().params;
+
+  SynthConfig config;
+  config.occlusion_levels = o.occlusion;
+  validate(config);
+  std::vector<Sample> train_samples;
+  for (const std::string& dir : o.data) {
+    std::vector<Sample> s = load_dataset(dir);
+    std::move(s.begin(), s.end(), std::back_inserter(train_samples));
+  }
+  if (o.synthetic > 0) {
+    std::vector<Sample> s =
+        synthesize_set(o.synth_model, config, o.synth_seed, o.synthetic, threads, "synth");
+    std::move(s.begin(), s.end(), std::back_inserter(train_samples));
+  }
+  const Episodes train_set = make_episodes(ctx, std::move(train_samples));
+  std::optional<Episodes> validation;
+  if (!o.validation.empty()) {
+    validation = make_episodes(ctx, load_dataset(o.validation));
+  } else if (o.validation_count > 0) {
+    // A different seed: samples the training set never saw.
+    validation = make_episodes(ctx, synthesize_set(o.synth_model, config, o.synth_seed + 7919,
+                                                   o.validation_count, threads, "validation"));
+  }
+
+  PolicySet initial;
+  if (!o.init.empty()) {
+    initial = load_policy_set(o.init);
+  } else {
+    initial.sp_fps = protocol.sp_fps;
+    for (size_t j = 0; j < initial.sp_fps.size(); ++j)
+      initial.networks.push_back(PolicyNetworkWeights::initial({}, o.reinforce.seed + j));
+  }
+  PolicyTrainer trainer(initial, protocol, o.reinforce);
+  const fs::path out(o.out), checkpoint = out / "checkpoint";
+  fs::create_directories(out);
+  if (o.resume) {
+    trainer.load_checkpoint(checkpoint.string());
+    std::printf("resumed from %s after epoch %d\n", checkpoint.c_str(), trainer.epochs_done());
+  }
+  std::printf("training %zu policy networks on %zu episodes (%d moves each), %d threads\n",
+              initial.sp_fps.size(), train_set.inputs.size(),
+              protocol.iterations * protocol.steps * static_cast<int>(protocol.sp_fps.size()),
+              threads);
+  if (validation) {
+    const auto greedy = [] { return std::make_unique<GreedyPolicy>(); };
+    report_line("validation, greedy",
+                evaluate_policy(greedy, validation->inputs, protocol, 0, threads));
+    std::printf("\n");
+  }
+  const bool new_log = !o.resume || !fs::exists(out / "training.csv");
+  std::ofstream log(out / "training.csv", new_log ? std::ios::trunc : std::ios::app);
+  if (new_log)
+    log << "epoch,seconds,train_reward,train_gain,train_best,validation_reward,validation_gain,"
+           "validation_best\n";
+  while (trainer.epochs_done() < o.epochs) {
+    Progress progress("epoch " + std::to_string(trainer.epochs_done() + 1),
+                      static_cast<int>(train_set.inputs.size()));
+    std::optional<double> running;  // the reward's moving average over batches
+    const EpochReport e = trainer.train_epoch(train_set.inputs, [&](const BatchReport& b, int done) {
+      running = running ? 0.9 * *running + 0.1 * b.mean_reward : b.mean_reward;
+      char note[64];
+      std::snprintf(note, sizeof note, "  reward %+.5f", *running);
+      progress.set_note(note);
+      progress.advance_to(done);
+    });
+    progress.finish();
+    trainer.save_checkpoint(checkpoint.string());
+    std::printf("epoch %d/%d (%.0f s): ", e.epoch, o.epochs, e.seconds);
+    report_line("train", e.total);
+    log << e.epoch << ',' << e.seconds << ',' << e.total.mean_reward << ',' << e.total.mean_gain
+        << ',' << e.total.mean_best;
+    if (validation) {
+      const PolicySet now = trainer.policies();
+      const auto network = [&] {
+        return std::make_unique<NetworkPolicy>(now, protocol.sp_fps);
+      };
+      const BatchReport v = evaluate_policy(network, validation->inputs, protocol, 0, threads);
+      std::printf("; ");
+      report_line("validation", v);
+      log << ',' << v.mean_reward << ',' << v.mean_gain << ',' << v.mean_best;
+    }
+    std::printf("\n");
+    std::fflush(stdout);  // a line per epoch in logs too
+    log << '\n' << std::flush;
+  }
+  const std::string policy_path = (out / "policy.json").string();
+  save_policy_set(policy_path, trainer.policies(provenance(o, ctx, trainer.epochs_done())));
+  std::printf("wrote %s\n", policy_path.c_str());
+}
+
+}  // namespace
+
+void add_train_policy_command(CLI::App& cli) {
+  auto o = std::make_shared<TrainPolicyOptions>();
+  ReinforceParams& r = o->reinforce;
+  CLI::App* c = cli.add_subcommand(
+      "train-policy",
+      "Train one recurrent policy network per SensiblePoint with REINFORCE on the alignment "
+      "score (episodes: whole registrations; data: datasets in the sample format and/or "
+      "synthetic faces); checkpoints every epoch into OUT/checkpoint, the result in "
+      "OUT/policy.json");
+  c->add_option("--out", o->out, "Folder for the networks, checkpoints and training.csv")
+      ->required();
+  c->add_option("--data", o->data, "Training dataset folder(s) in the sample format");
+  c->add_option("--synthetic", o->synthetic, "Synthetic training faces generated in memory")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  c->add_option("--occlusion", o->occlusion, "Occlusion levels of the synthetic faces")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  c->add_option("--synth-seed", o->synth_seed, "Seed of the synthetic faces")->capture_default_str();
+  c->add_option("--synth-model", o->synth_model, "Face model of the synthetic faces")
+      ->capture_default_str();
+  c->add_option("--validation", o->validation,
+                "Held-out dataset: the networks' score on it after every epoch, against greedy");
+  c->add_option("--validation-count", o->validation_count,
+                "Held-out synthetic faces instead (another seed), when no --validation")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  c->add_option("--epochs", o->epochs, "Passes over the training episodes (the paper: 3)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  c->add_option("--batch", r.batch, "Episodes per update")->check(CLI::Range(1, 4096))->capture_default_str();
+  c->add_option("--lr", r.learning_rate, "Adam's learning rate")
+      ->check(CLI::Range(1e-7f, 1.0f))
+      ->capture_default_str();
+  c->add_option("--clip", r.clip_norm, "Gradient norm clip per network")
+      ->check(CLI::Range(1e-6f, 1e6f))
+      ->capture_default_str();
+  c->add_option("--discount", r.discount, "Discount of the reward-to-go within a run")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  c->add_flag("!--no-baseline", r.baseline,
+              "Plain returns: no per-step mean baseline (for comparison)");
+  c->add_option("--entropy", r.entropy, "Entropy bonus weight")
+      ->check(CLI::Range(0.0f, 10.0f))
+      ->capture_default_str();
+  c->add_option("--threads", r.threads, "Threads for rollouts and libtorch")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  c->add_option("--init", o->init, "Start from these networks (a policy.json) instead of random");
+  c->add_flag("--resume", o->resume, "Continue from OUT/checkpoint");
+  add_registration_options(*c, o->registration);
+  c->remove_option(c->get_option("--policy"));
+  c->remove_option(c->get_option("--policy-file"));
+  c->remove_option(c->get_option("--policy-mode"));
+  c->get_option("--seed")->description(
+      "Seed of the initial weights, the episode order and the sampled actions");
+  c->callback([o] { train(*o); });
+}
+
+}  // namespace shr::app

@@ -1,0 +1,116 @@
+#include "shr/policy_training.h"
+
+#include <gtest/gtest.h>
+
+#include "shr/synthetic_world.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+TEST(TorchPolicy, AgreesWithTheDependencyFreeNetworkTo1e5) {
+  const PolicyNetworkWeights w = PolicyNetworkWeights::initial({}, 42);
+  std::mt19937_64 rng(7);
+  std::bernoulli_distribution bit(0.3);
+  std::normal_distribution<float> z(0, 1);
+  std::vector<Eigen::VectorXf> states;
+  for (int t = 0; t < 30; ++t) {  // a run of T1 states like τ: bits, then z-scores
+    Eigen::VectorXf s(kStateSize);
+    for (int k = 0; k < kStateSize; ++k) s[k] = k < 506 ? (bit(rng) ? 1.0f : 0.0f) : z(rng);
+    states.push_back(s);
+  }
+  const auto reference = torch_policy_probabilities(w, states);
+  PolicyNetwork net(w);
+  float worst = 0;
+  for (size_t t = 0; t < states.size(); ++t) {
+    const auto p = net.step(states[t]);
+    for (int a = 0; a < kNumActions; ++a) worst = std::max(worst, std::abs(p[a] - reference[t][a]));
+  }
+  EXPECT_LT(worst, 1e-5f);
+}
+
+class PolicyTraining : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = test::default_model();
+    if (!model_) GTEST_SKIP() << "the default model (npm package) is not available here";
+    visibility_ = default_visibility_model();
+    SynthConfig c;
+    c.occlusion_levels = {0.0f, 0.09f, 0.25f};
+    for (int i = 0; i < 16; ++i) samples_.push_back(synthesize(*model_, "default", c, 5, i));
+    for (const Sample& s : samples_)
+      models_.emplace_back(*model_, model_->shape(s.truth->identity, s.truth->expression));
+    for (size_t i = 0; i < samples_.size(); ++i)
+      episodes_.push_back({samples_[i], models_[i], visibility_});
+    protocol_.iterations = 1;
+    protocol_.steps = 12;
+    params_.batch = 4;
+    params_.learning_rate = 3e-3f;
+  }
+  static PolicySet initial() {
+    PolicySet set;
+    set.sp_fps = default_sp_fps();
+    for (uint64_t j = 0; j < set.sp_fps.size(); ++j)
+      set.networks.push_back(PolicyNetworkWeights::initial({}, 11 + j));
+    return set;
+  }
+  BatchReport sampled(const PolicySet& set) const {
+    const PolicyFactory f = [&] {
+      return std::make_unique<NetworkPolicy>(set, set.sp_fps, NetworkPolicy::Mode::Sample);
+    };
+    return evaluate_policy(f, episodes_, protocol_, 99, 2);
+  }
+  std::optional<FaceModel> model_;
+  VisibilityModel visibility_;
+  std::vector<Sample> samples_;
+  std::vector<RegistrationModel> models_;
+  std::vector<RegistrationInput> episodes_;
+  RefinementParams protocol_;
+  ReinforceParams params_;
+};
+
+TEST_F(PolicyTraining, ATrainingRunIncreasesTheMeanReward) {
+  PolicyTrainer trainer(initial(), protocol_, params_);
+  const double before = sampled(initial()).mean_reward;
+  for (int e = 0; e < 6; ++e) trainer.train_epoch(episodes_);
+  const double after = sampled(trainer.policies()).mean_reward;
+  EXPECT_GT(after, before + 0.0001) << "before " << before << ", after " << after;
+}
+
+TEST_F(PolicyTraining, IsDeterministicForASeed) {
+  PolicyTrainer a(initial(), protocol_, params_), b(initial(), protocol_, params_);
+  const EpochReport ra = a.train_epoch(episodes_), rb = b.train_epoch(episodes_);
+  EXPECT_EQ(ra.total.mean_reward, rb.total.mean_reward);
+  EXPECT_EQ(a.policies().networks[2].flatten(), b.policies().networks[2].flatten());
+  EXPECT_NE(a.policies().networks[2].flatten(), initial().networks[2].flatten());  // it learnt
+}
+
+TEST_F(PolicyTraining, ResumingFromACheckpointContinuesTheSameRun) {
+  const std::string dir = (test::scratch_dir() / "checkpoint").string();
+  PolicyTrainer straight(initial(), protocol_, params_);
+  straight.train_epoch(episodes_);
+  straight.save_checkpoint(dir);
+  straight.train_epoch(episodes_);
+
+  PolicyTrainer resumed(initial(), protocol_, params_);
+  resumed.load_checkpoint(dir);
+  EXPECT_EQ(resumed.epochs_done(), 1);
+  resumed.train_epoch(episodes_);  // epoch 2: the same order, seeds and Adam moments
+  EXPECT_EQ(resumed.policies().networks[0].flatten(), straight.policies().networks[0].flatten());
+}
+
+TEST_F(PolicyTraining, BadCheckpointsAndParametersAreRefused) {
+  PolicyTrainer t(initial(), protocol_, params_);
+  const auto dir = test::scratch_dir();
+  EXPECT_NE(test::error_message([&] { t.load_checkpoint(dir.string()); })
+                .find("no checkpoint to resume from"),
+            std::string::npos);
+  ReinforceParams bad = params_;
+  bad.discount = 1.5f;
+  EXPECT_NE(test::error_message([&] { PolicyTrainer(initial(), protocol_, bad); })
+                .find("discount within [0, 1]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace shr

@@ -15,6 +15,7 @@ add_executable(shr
   synth_command.cpp
   train_policy_command.cpp
   train_visibility_command.cpp
+  tune_lambda_command.cpp
 )
 target_link_libraries(shr PRIVATE shr_learn shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

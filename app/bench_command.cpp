@@ -27,19 +27,24 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count)
   const RefinementParams& p = ctx.options().params;
   const int hypotheses = p.iterations * p.steps * static_cast<int>(p.sp_fps.size());
 
-  double register_ms = 0, score_ms = 0;
+  const std::vector<std::string>& policies = ctx.options().policies;
+  std::vector<double> register_ms(policies.size());
+  double score_ms = 0;
   for (const Sample& s : samples) {
     const RegistrationModel m = ctx.model_for(s);
-    const auto policy = ctx.make_policy();
     const RegistrationInput in = ctx.input_for(s, m);
-    refine(in, *policy, p);  // warm caches
-    auto t0 = Clock::now();
-    const Trace t = refine(in, *policy, p);
-    register_ms += ms_since(t0);
+    Trace t;
+    for (size_t k = 0; k < policies.size(); ++k) {
+      refine(in, *ctx.make_policy(policies[k]), p);  // warm caches
+      const auto policy = ctx.make_policy(policies[k]);
+      const auto t0 = Clock::now();
+      t = refine(in, *policy, p);
+      register_ms[k] += ms_since(t0);
+    }
     // The same number of bare evaluations: fit x_h, project the landmarks, score.
     const ScoreMaps maps = ScoreMaps::from(s, p.blur);
     float sink = 0;
-    t0 = Clock::now();
+    const auto t0 = Clock::now();
     for (int h = 0; h < hypotheses; ++h) {
       const WeakPerspective pose =
           fit_hypothesis(m, p.sp_fps, t.init.positions, t.detected_fps, t.visible);
@@ -48,14 +53,21 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count)
     score_ms += ms_since(t0);
     if (sink == 12345.0f) std::printf(" ");  // keep the loop
   }
-  std::printf("model %s, %d samples, %d hypotheses each, %s policy, one thread\n",
-              model.name.c_str(), count, hypotheses, ctx.options().policies.front().c_str());
-  std::printf("registration:            %8.2f ms per image\n", register_ms / count);
-  std::printf("%d bare score evaluations: %8.2f ms per image\n", hypotheses, score_ms / count);
+  std::printf("model %s, %d samples, %d hypotheses each, one thread\n", model.name.c_str(), count,
+              hypotheses);
+  std::printf("%d bare score evaluations: %8.2f ms per image (the baseline)\n", hypotheses,
+              score_ms / count);
+  for (size_t k = 0; k < policies.size(); ++k) {
+    std::printf("registration, %-8s %8.2f ms per image, %5.2f x the baseline", policies[k].c_str(),
+                register_ms[k] / count, register_ms[k] / std::max(1e-9, score_ms));
+    if (k > 0)
+      std::printf(", %5.2f x %s", register_ms[k] / std::max(1e-9, register_ms[0]),
+                  policies[0].c_str());
+    std::printf("\n");
+  }
   std::printf(
-      "ratio:                   %8.2f (greedy scores 4 look-ahead hypotheses a move, and computes "
-      "the state)\n",
-      register_ms / std::max(1e-9, score_ms));
+      "(greedy scores 4 look-ahead hypotheses a move; a network scores one and runs its layers; "
+      "both compute the state)\n");
 }
 
 }  // namespace

@@ -13,5 +13,6 @@ void add_build_reference_command(CLI::App& cli);
 void add_register_command(CLI::App& cli);
 void add_bench_command(CLI::App& cli);
 void add_train_policy_command(CLI::App& cli);
+void add_tune_lambda_command(CLI::App& cli);
 
 }  // namespace shr::app

@@ -16,7 +16,7 @@ struct RegistrationOptions {
   std::string model;  // empty: the model each sample names
   std::string visibility, references;
   bool generic = false;
-  std::vector<std::string> policies{"greedy"};  // the first is the one a run uses
+  std::vector<std::string> policies{"network"};  // the first is the one a run uses
   std::string policy_file;                      // empty: assets/policy/default.json
   std::string policy_mode = "argmax";
   RefinementParams params;

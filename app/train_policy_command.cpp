@@ -30,6 +30,7 @@ struct TrainPolicyOptions {
   int epochs = 3;
   std::string out, init;
   bool resume = false;
+  std::string reward = "paper";
   ReinforceParams reinforce;
 };
 
@@ -76,6 +77,7 @@ std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& c
        {{"batch", o.reinforce.batch}, {"learning_rate", o.reinforce.learning_rate},
         {"clip_norm", o.reinforce.clip_norm}, {"discount", o.reinforce.discount},
         {"baseline", o.reinforce.baseline}, {"entropy", o.reinforce.entropy},
+        {"reward", o.reward},
         {"seed", o.reinforce.seed}}},
       {"protocol",
        {{"T1", p.steps}, {"T2", p.iterations}, {"epsilon2", p.step_fraction},
@@ -93,6 +95,8 @@ void train(TrainPolicyOptions o) {
     throw std::runtime_error("no training data: give --data DIR and/or --synthetic N");
   const int threads = o.reinforce.threads;
   o.reinforce.seed = o.registration.params.seed;
+  o.reinforce.reward =
+      o.reward == "best" ? ReinforceParams::Reward::BestSoFar : ReinforceParams::Reward::Paper;
   RegistrationContext ctx(o.registration);
   const RefinementParams& protocol = ctx.options().params;
 
@@ -226,6 +230,10 @@ void add_train_policy_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--discount", r.discount, "Discount of the reward-to-go within a run")
       ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  c->add_option("--reward", o->reward,
+                 "paper: r = s - s0 (Section 3.4); best: the rise above the run's best so far")
+      ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
   c->add_flag("!--no-baseline", r.baseline,
               "Plain returns: no per-step mean baseline (for comparison)");

@@ -10,6 +10,7 @@ add_library(shr_core
   src/face_model_io.cpp
   src/hypothesis.cpp
   src/ibug_pts.cpp
+  src/lambda_selection.cpp
   src/landmark_layout.cpp
   src/landmark_sidecar.cpp
   src/landmark_table.cpp

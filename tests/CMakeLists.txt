@@ -17,6 +17,7 @@ add_executable(shr_core_tests
   detector_model_test.cpp
   face_model_test.cpp
   ibug_pts_test.cpp
+  lambda_selection_test.cpp
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
@@ -108,7 +109,7 @@ endforeach()
 add_test(NAME cli.register.sample
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --trace ${SHR_TEST_OUTPUT_DIR}/cli_traces)
 set_tests_properties(cli.register.sample PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "FP\\(Vis\\)\\+SHR .*NRME.*360 hypotheses.*wrote .*000001.trace.json")
+                     PASS_REGULAR_EXPRESSION "\\+SHR network .*NRME.*360 hypotheses.*wrote .*000001.trace.json")
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "25%        6")
@@ -120,8 +121,38 @@ add_test(NAME cli.build_reference
          COMMAND $<TARGET_FILE:shr> build-reference ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_references.json)
 set_tests_properties(cli.build_reference PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "wrote 6 references")
-add_test(NAME cli.bench COMMAND $<TARGET_FILE:shr> bench --count 1)
-set_tests_properties(cli.bench PROPERTIES PASS_REGULAR_EXPRESSION "registration: .* ms per image.*ratio:")
+add_test(NAME cli.bench COMMAND $<TARGET_FILE:shr> bench --count 1 --policy greedy network)
+set_tests_properties(cli.bench PROPERTIES PASS_REGULAR_EXPRESSION
+                     "baseline.*registration, greedy .* x the baseline.*registration, network .* x greedy")
+add_test(NAME cli.register.policies_side_by_side
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy network random)
+set_tests_properties(cli.register.policies_side_by_side PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "FP\\(All\\) +FP\\(Vis\\) +\\+greedy +\\+network +\\+random")
+add_test(NAME cli.register.missing_policy_file
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy-file /nonexistent/p.json)
+set_tests_properties(cli.register.missing_policy_file PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "shr: /nonexistent/p.json: cannot open policy file")
+set(cli_policy ${SHR_TEST_OUTPUT_DIR}/cli_policy)
+add_test(NAME cli.train_policy.writes
+         COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy} --synthetic 4 --epochs 2
+                 --batch 2 --steps 3 --iterations 1 --validation-count 2)
+set_tests_properties(cli.train_policy.writes PROPERTIES FIXTURES_SETUP cli_policy
+                     PASS_REGULAR_EXPRESSION "validation, greedy: .*epoch 2/2 .*validation: .*wrote .*policy.json")
+add_test(NAME cli.train_policy.resumes
+         COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy} --synthetic 4 --epochs 3
+                 --batch 2 --steps 3 --iterations 1 --resume)
+set_tests_properties(cli.train_policy.resumes PROPERTIES FIXTURES_REQUIRED cli_policy
+                     PASS_REGULAR_EXPRESSION "resumed from .*checkpoint after epoch 2.*epoch 3/3")
+add_test(NAME cli.train_policy.needs_data COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-none)
+set_tests_properties(cli.train_policy.needs_data PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr: no training data: give --data DIR and/or --synthetic N")
+add_test(NAME cli.register.with_trained_policy
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --policy-file ${cli_policy}/policy.json)
+set_tests_properties(cli.register.with_trained_policy PROPERTIES
+                     FIXTURES_REQUIRED "cli_policy;cli_dataset" PASS_REGULAR_EXPRESSION "\\+SHR network")
+add_test(NAME cli.tune_lambda COMMAND $<TARGET_FILE:shr> tune-lambda ${cli_dataset} --policy greedy)
+set_tests_properties(cli.tune_lambda PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "stage 1 .*stage 2, .*lambda = 0\\.[0-9]+ 0\\.[0-9]+ 0\\.[0-9]+ +\\(the paper: 0.21 0.60 0.19\\)")
 add_test(NAME cli.register.missing_sample COMMAND $<TARGET_FILE:shr> register /nonexistent/000001.json)
 set_tests_properties(cli.register.missing_sample PROPERTIES PASS_REGULAR_EXPRESSION "shr: /nonexistent/000001.json: cannot open")
 add_test(NAME cli.studio.shows_the_best_hypothesis

@@ -147,11 +147,18 @@ RunBatch gather_runs(const std::vector<std::optional<Trace>>& traces, int sp, in
   b.states.resize(tr * input);
   b.actions.resize(tr);
   std::vector<double> returns(tr);
+  std::vector<float> reward(steps);
   for (int r = 0; r < b.runs; ++r) {
+    float best = 0;  // the run's best r so far (r = 0 at its start)
+    for (int t = 0; t < steps; ++t) {
+      const float rt = reward_of(firsts[r][t]);
+      reward[t] = p.reward == ReinforceParams::Reward::Paper ? rt : std::max(0.0f, rt - best);
+      best = std::max(best, rt);
+    }
     double g = 0;
     for (int t = steps - 1; t >= 0; --t) {
       const Move& m = firsts[r][t];
-      g = reward_of(m) + p.discount * g;
+      g = reward[t] + p.discount * g;
       const size_t at = static_cast<size_t>(t) * b.runs + r;
       returns[at] = g;
       b.actions[at] = static_cast<int>(m.action);

@@ -15,10 +15,19 @@ std::optional<VisibilityModel> try_default_visibility_model() {
   }
 }
 
+std::optional<PolicySet> try_default_policy_set() {
+  try {
+    return load_policy_set(default_policy_path());
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 DatasetSource::DatasetSource(std::string dir)
     : dir_(std::move(dir)),
       entries_(list_dataset(dir_)),
-      visibility_(try_default_visibility_model()) {}
+      visibility_(try_default_visibility_model()),
+      networks_(try_default_policy_set()) {}
 
 std::string DatasetSource::label(int index) const {
   return std::filesystem::path(entries_.at(index)).stem().string();
@@ -46,7 +55,8 @@ Scene DatasetSource::load(int index) {
   std::string note;
   const FaceModel* m =
       sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
-  Scene scene = make_scene(std::move(sample), m, visibility_ ? &*visibility_ : nullptr);
+  Scene scene = make_scene(std::move(sample), m, visibility_ ? &*visibility_ : nullptr,
+                           networks_ ? &*networks_ : nullptr);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;
   return scene;
@@ -58,11 +68,12 @@ GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthCo
       model_ref_(std::move(model_ref)),
       config_(std::move(config)),
       seed_(seed),
-      visibility_(try_default_visibility_model()) {}
+      visibility_(try_default_visibility_model()),
+      networks_(try_default_policy_set()) {}
 
 Scene GeneratorSource::load(int index) {
   Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_,
-                           visibility_ ? &*visibility_ : nullptr);
+                           visibility_ ? &*visibility_ : nullptr, networks_ ? &*networks_ : nullptr);
   scene.source = title();
   return scene;
 }

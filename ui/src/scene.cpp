@@ -1,12 +1,14 @@
 #include "shr/ui/scene.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "shr/refinement.h"
 
 namespace shr::ui {
 
-Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility) {
+Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility,
+                 const PolicySet* networks) {
   Scene scene;
   const auto& truth = sample.truth;
   if (model && visibility && sample.fp_maps && sample.nfp_maps) {
@@ -14,8 +16,13 @@ Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* v
     r.model = model;
     r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
     try {
-      GreedyPolicy greedy;
-      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *visibility}, greedy);
+      std::unique_ptr<Policy> policy;
+      if (networks) {
+        policy = std::make_unique<NetworkPolicy>(*networks, default_sp_fps());
+      } else {
+        policy = std::make_unique<GreedyPolicy>();
+      }
+      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *visibility}, *policy);
       scene.registration = std::move(r);
     } catch (const std::exception& e) {
       scene.note = std::string("no registration: ") + e.what();

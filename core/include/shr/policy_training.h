@@ -28,6 +28,11 @@
 namespace shr {
 
 struct ReinforceParams {
+  // Paper: r^{j,t} = s^{j,t} - s^{j,0}. BestSoFar (an alternative, not the paper's): how far
+  // s^{j,t} rises above the best score of the run so far (0 when it does not), so that a run's
+  // rewards sum to what the protocol keeps, its best hypothesis's gain over the start.
+  enum class Reward { Paper, BestSoFar };
+  Reward reward = Reward::Paper;
   int batch = 8;                // episodes per update
   float learning_rate = 1e-3f;  // Adam
   float clip_norm = 1.0f;       // gradient norm per network

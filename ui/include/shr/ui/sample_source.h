@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shr/face_model.h"
+#include "shr/policy_network.h"
 #include "shr/synthetic_world.h"
 #include "shr/ui/scene.h"
 
@@ -41,10 +42,13 @@ class DatasetSource : public SampleSource {
   std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
   std::map<std::string, std::string> model_errors_;
   std::optional<VisibilityModel> visibility_;
+  std::optional<PolicySet> networks_;
 };
 
 // The shipped visibility model, or none (the viewer then shows no registration).
 std::optional<VisibilityModel> try_default_visibility_model();
+// The shipped policy networks, or none (the viewer then registers with the greedy policy).
+std::optional<PolicySet> try_default_policy_set();
 
 // Samples made on demand by the synthetic world, sample i with (seed, i).
 class GeneratorSource : public SampleSource {
@@ -63,6 +67,7 @@ class GeneratorSource : public SampleSource {
   SynthConfig config_;
   uint64_t seed_;
   std::optional<VisibilityModel> visibility_;
+  std::optional<PolicySet> networks_;
 };
 
 // The viewer's built-in default: an occluded, non-frontal synthetic face of the default model

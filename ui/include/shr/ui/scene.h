@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shr/face_model.h"
+#include "shr/policy_network.h"
 #include "shr/projected_model.h"
 #include "shr/sample.h"
 #include "shr/trace.h"
@@ -22,7 +23,7 @@ struct MeshOverlay {
   ProjectedModel projected;
 };
 
-// SHR run on the sample by core (greedy policy), to be replayed move by move.
+// SHR run on the sample by core, to be replayed move by move.
 struct Registration {
   Trace trace;
   const FaceModel* model = nullptr;  // owned by the sample source
@@ -39,8 +40,10 @@ struct Scene {
 };
 
 // Projects `model` (when given and the sample has a true pose and shape) over the sample and,
-// when the sample has maps and a visibility model is given, registers it with SHR.
-Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility);
+// when the sample has maps and a visibility model is given, registers it with SHR: moved by
+// the policy networks when given, else by the greedy policy.
+Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility,
+                 const PolicySet* networks = nullptr);
 
 // What the viewer draws of one hypothesis: move -1 is the initial hypothesis, 0..n-1 the moves.
 struct HypothesisOverlay {

@@ -1,0 +1,94 @@
+// shr tune-lambda: the weights λ of the alignment score, chosen as in Section 5.
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "commands.h"
+#include "progress.h"
+#include "registration_options.h"
+#include "shr/lambda_selection.h"
+#include "shr/metrics.h"
+#include "shr/parallel.h"
+#include "shr/sample_io.h"
+
+namespace shr::app {
+
+namespace {
+
+// Every hypothesis of the protocol on every sample with ground truth: s1, s2, s3 and NRME.
+std::vector<ImageHypotheses> collect(RegistrationContext& ctx, const std::string& dir,
+                                     int threads) {
+  const std::vector<std::string> entries = list_dataset(dir);
+  std::vector<ImageHypotheses> images(entries.size());
+  std::mutex mutex;
+  Progress progress("register " + dir, static_cast<int>(entries.size()));
+  parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
+    const Sample s = read_dataset_entry(entries[i]);
+    if (!s.truth || !s.truth->pose)
+      throw std::runtime_error(entries[i] + ": has no ground-truth pose, which NRME needs");
+    const RegistrationModel model = [&] {
+      const std::lock_guard<std::mutex> lock(mutex);
+      return ctx.model_for(s);
+    }();
+    const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(), ctx.options().params);
+    for (const Move& m : t.moves) {
+      images[i].push_back({m.score.s1, m.score.s2, m.score.s3,
+                           nrme(model, m.pose, *s.truth, s.omega())});
+    }
+    progress.advance();
+  });
+  progress.finish();
+  return images;
+}
+
+void tune(RegistrationContext& ctx, const std::string& first_dir, const std::string& second_dir,
+          int threads) {
+  const std::vector<ImageHypotheses> first = collect(ctx, first_dir, threads);
+  const std::vector<ImageHypotheses> second =
+      second_dir.empty() ? first : collect(ctx, second_dir, threads);
+  const LambdaSelection sel = select_lambda(first, second);
+  const ScoreWeights& used = ctx.options().params.weights;
+  std::printf("policy %s, %zu + %zu images\n", ctx.options().policies.front().c_str(),
+              first.size(), second.size());
+  std::printf("stage 1 (lambda2 = 0), %d images: lambda1 : lambda3 = %.3f : %.3f\n",
+              sel.stage1_images, sel.stage1_lambda1, 1 - sel.stage1_lambda1);
+  std::printf("stage 2, %d images: (lambda1 + lambda3) : lambda2 = %.3f : %.3f\n",
+              sel.stage2_images, sel.stage2_share, 1 - sel.stage2_share);
+  std::printf("lambda = %.2f %.2f %.2f   (the paper: 0.21 0.60 0.19)\n", sel.lambda1, sel.lambda2,
+              sel.lambda3);
+  std::printf("mean NDCG of the hypotheses' order by score, on stage 2's images:\n");
+  std::printf("  selected  %.2f %.2f %.2f: %.4f\n", sel.lambda1, sel.lambda2, sel.lambda3,
+              mean_ndcg(second, sel.lambda1, sel.lambda2, sel.lambda3));
+  std::printf("  this run's %.2f %.2f %.2f: %.4f\n", used.lambda1, used.lambda2, used.lambda3,
+              mean_ndcg(second, used.lambda1, used.lambda2, used.lambda3));
+  std::printf("use it: --lambda %.2f %.2f %.2f\n", sel.lambda1, sel.lambda2, sel.lambda3);
+}
+
+}  // namespace
+
+void add_tune_lambda_command(CLI::App& cli) {
+  auto options = std::make_shared<RegistrationOptions>();
+  auto first = std::make_shared<std::string>();
+  auto second = std::make_shared<std::string>();
+  auto threads =
+      std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  CLI::App* c = cli.add_subcommand(
+      "tune-lambda",
+      "Choose the score weights lambda as in Section 5: register every sample, keep each "
+      "hypothesis's s1, s2, s3 and NRME, line-search lambda1:lambda3 (lambda2 = 0) and then "
+      "(lambda1 + lambda3):lambda2 over [0:0.01:1] for the best NDCG order by NRME");
+  c->add_option("DATASET", *first, "Samples with ground truth for stage 1 (the paper: validation)")
+      ->required();
+  c->add_option("--second", *second,
+                "Samples for stage 2 (the paper: the training set; default: DATASET)");
+  c->add_option("--threads", *threads, "Samples registered at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  add_registration_options(*c, *options);
+  c->callback([options, first, second, threads] {
+    RegistrationContext ctx(*options);
+    tune(ctx, *first, *second, *threads);
+  });
+}
+
+}  // namespace shr::app

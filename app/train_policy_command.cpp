@@ -30,7 +30,7 @@ struct TrainPolicyOptions {
   int epochs = 3;
   std::string out, init;
   bool resume = false;
-  std::string reward = "paper";
+  std::string reward = "paper", baseline = "previous";
   ReinforceParams reinforce;
 };
 
@@ -76,7 +76,7 @@ std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& c
       {"reinforce",
        {{"batch", o.reinforce.batch}, {"learning_rate", o.reinforce.learning_rate},
         {"clip_norm", o.reinforce.clip_norm}, {"discount", o.reinforce.discount},
-        {"baseline", o.reinforce.baseline}, {"entropy", o.reinforce.entropy},
+        {"baseline", o.baseline}, {"entropy", o.reinforce.entropy},
         {"reward", o.reward},
         {"seed", o.reinforce.seed}}},
       {"protocol",
@@ -97,6 +97,9 @@ void train(TrainPolicyOptions o) {
   o.reinforce.seed = o.registration.params.seed;
   o.reinforce.reward =
       o.reward == "best" ? ReinforceParams::Reward::BestSoFar : ReinforceParams::Reward::Paper;
+  o.reinforce.baseline = o.baseline == "none"        ? ReinforceParams::Baseline::None
+                         : o.baseline == "step-mean" ? ReinforceParams::Baseline::StepMean
+                                                     : ReinforceParams::Baseline::PreviousScore;
   RegistrationContext ctx(o.registration);
   const RefinementParams& protocol = ctx.options().params;
 
@@ -235,8 +238,11 @@ void add_train_policy_command(CLI::App& cli) {
                  "paper: r = s - s0 (Section 3.4); best: the rise above the run's best so far")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
-  c->add_flag("!--no-baseline", r.baseline,
-              "Plain returns: no per-step mean baseline (for comparison)");
+  c->add_option("--baseline", o->baseline,
+                 "Variance reduction: previous (the rise over the score before the move, then the "
+                 "per-step mean), step-mean (the per-step mean over the batch) or none")
+      ->check(CLI::IsMember({"previous", "step-mean", "none"}))
+      ->capture_default_str();
   c->add_option("--entropy", r.entropy, "Entropy bonus weight")
       ->check(CLI::Range(0.0f, 10.0f))
       ->capture_default_str();

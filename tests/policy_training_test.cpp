@@ -29,6 +29,33 @@ TEST(TorchPolicy, AgreesWithTheDependencyFreeNetworkTo1e5) {
   EXPECT_LT(worst, 1e-5f);
 }
 
+TEST(ReinforceAdvantages, PreviousScoreBaselineCreditsEachMoveWithItsOwnRise) {
+  ReinforceParams p;
+  p.discount = 0;
+  p.baseline = ReinforceParams::Baseline::PreviousScore;
+  // Rises over the score before each move: run 0 (0.1, 0.2, -0.1), run 1 (-0.1, 0, 0.1); the
+  // per-step means (0, 0.1, 0) leave ±0.1 everywhere, ±1 once divided by their deviation.
+  const auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}, {-0.1f, -0.1f, 0.0f}}, p);
+  const std::vector<double> expected{1, -1, 1, -1, -1, 1};  // [t * runs + run]
+  ASSERT_EQ(adv.size(), expected.size());
+  for (size_t k = 0; k < adv.size(); ++k) EXPECT_NEAR(adv[k], expected[k], 1e-5) << k;
+}
+
+TEST(ReinforceAdvantages, RewardToGoAndBestSoFarRewards) {
+  ReinforceParams p;
+  p.discount = 1;
+  p.baseline = ReinforceParams::Baseline::None;
+  // Paper reward, reward-to-go: (0.6, 0.5, 0.2), scaled by one factor.
+  auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}}, p);
+  EXPECT_NEAR(adv[0] / adv[2], 3.0, 1e-5);
+  EXPECT_NEAR(adv[1] / adv[2], 2.5, 1e-5);
+  // Best so far: rises above the run's best (0.1, 0, 0.2) sum to its best gain, 0.3.
+  p.reward = ReinforceParams::Reward::BestSoFar;
+  adv = reinforce_advantages({{0.1f, 0.05f, 0.3f}}, p);
+  EXPECT_NEAR(adv[0] / adv[2], 1.5, 1e-5);
+  EXPECT_NEAR(adv[1] / adv[2], 1.0, 1e-5);
+}
+
 class PolicyTraining : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -146,43 +146,63 @@ RunBatch gather_runs(const std::vector<std::optional<Trace>>& traces, int sp, in
   const size_t tr = static_cast<size_t>(steps) * b.runs;
   b.states.resize(tr * input);
   b.actions.resize(tr);
-  std::vector<double> returns(tr);
-  std::vector<float> reward(steps);
+  std::vector<std::vector<float>> rewards(b.runs, std::vector<float>(steps));
   for (int r = 0; r < b.runs; ++r) {
-    float best = 0;  // the run's best r so far (r = 0 at its start)
     for (int t = 0; t < steps; ++t) {
-      const float rt = reward_of(firsts[r][t]);
-      reward[t] = p.reward == ReinforceParams::Reward::Paper ? rt : std::max(0.0f, rt - best);
-      best = std::max(best, rt);
-    }
-    double g = 0;
-    for (int t = steps - 1; t >= 0; --t) {
       const Move& m = firsts[r][t];
-      g = reward[t] + p.discount * g;
       const size_t at = static_cast<size_t>(t) * b.runs + r;
-      returns[at] = g;
+      rewards[r][t] = reward_of(m);
       b.actions[at] = static_cast<int>(m.action);
       std::copy(m.state.data(), m.state.data() + input, b.states.begin() + at * input);
     }
   }
-  std::vector<double> adv = returns;
-  if (p.baseline) {
+  const std::vector<double> adv = reinforce_advantages(rewards, p);
+  b.advantages.assign(adv.begin(), adv.end());
+  return b;
+}
+
+}  // namespace
+
+std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards,
+                                         const ReinforceParams& p) {
+  const int runs = static_cast<int>(rewards.size());
+  if (runs == 0) return {};
+  const int steps = static_cast<int>(rewards.front().size());
+  std::vector<double> adv(static_cast<size_t>(steps) * runs);
+  for (int r = 0; r < runs; ++r) {
+    if (static_cast<int>(rewards[r].size()) != steps)
+      throw std::invalid_argument("reinforce: every run needs as many rewards");
+    std::vector<float> reward(steps);
+    float best = 0;  // the run's best r so far (r = 0 at its start)
+    for (int t = 0; t < steps; ++t) {
+      const float rt = rewards[r][t];
+      reward[t] = p.reward == ReinforceParams::Reward::Paper ? rt : std::max(0.0f, rt - best);
+      best = std::max(best, rt);
+    }
+    const bool previous = p.baseline == ReinforceParams::Baseline::PreviousScore &&
+                          p.reward == ReinforceParams::Reward::Paper;
+    double g = 0, weight = 0;  // weight: Σ_k γ^k over the rewards in g
+    for (int t = steps - 1; t >= 0; --t) {
+      g = reward[t] + p.discount * g;
+      weight = 1 + p.discount * weight;
+      adv[static_cast<size_t>(t) * runs + r] =
+          previous && t > 0 ? g - weight * rewards[r][t - 1] : g;
+    }
+  }
+  if (p.baseline != ReinforceParams::Baseline::None) {
     for (int t = 0; t < steps; ++t) {
       double mean = 0;
-      for (int r = 0; r < b.runs; ++r) mean += returns[t * b.runs + r];
-      mean /= b.runs;
-      for (int r = 0; r < b.runs; ++r) adv[t * b.runs + r] -= mean;
+      for (int r = 0; r < runs; ++r) mean += adv[t * runs + r];
+      mean /= runs;
+      for (int r = 0; r < runs; ++r) adv[t * runs + r] -= mean;
     }
   }
   double sq = 0;
   for (double a : adv) sq += a * a;
   const double scale = 1.0 / (std::sqrt(sq / adv.size()) + 1e-8);
-  b.advantages.resize(tr);
-  for (size_t k = 0; k < tr; ++k) b.advantages[k] = static_cast<float>(adv[k] * scale);
-  return b;
+  for (double& a : adv) a *= scale;
+  return adv;
 }
-
-}  // namespace
 
 struct PolicyTrainer::Impl {
   PolicySet set;

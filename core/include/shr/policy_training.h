@@ -7,10 +7,17 @@
 // rewards from it to the end of its run (the reward-to-go: an action cannot change what came
 // before it). A hypothesis that cannot be fitted gets r = -1 (scores lie in [0, 1]).
 //
-// Variance reduction (documented choice; `baseline = false` turns it off): the return at step
-// t minus the mean return at step t over the batch's runs of the same SP, divided by the
-// standard deviation of those advantages. Gradients are clipped by norm (the paper clips,
-// with no value given) and applied with Adam.
+// Variance reduction (the paper names none; `baseline` chooses, and the closing note of the
+// issue that added it shows what each does):
+//   - StepMean: the return at step t minus the mean return at step t over the batch's runs of
+//     the same SP;
+//   - PreviousScore (the default): first, the return minus what it would be had the score
+//     stayed at s^{j,t-1}, i.e. Σ_k γ^k (s^{j,t+k} - s^{j,t-1}): the discounted rise over the
+//     score before the move. s^{j,t-1} is known before the action, so this baseline keeps the
+//     gradient unbiased; it removes the part of the return that the run's earlier moves
+//     earned. Then StepMean. (Paper reward only; with BestSoFar it is StepMean.)
+// Advantages are divided by their standard deviation over the batch. Gradients are clipped
+// by norm (the paper clips, with no value given) and applied with Adam.
 //
 // Rollouts run through the dependency-free networks (policy_network.h), on `threads` threads;
 // the update replays the recorded states through the libtorch copies in one batched pass per
@@ -37,7 +44,8 @@ struct ReinforceParams {
   float learning_rate = 1e-3f;  // Adam
   float clip_norm = 1.0f;       // gradient norm per network
   float discount = 0.9f;        // of the reward-to-go within a run of T1 moves
-  bool baseline = true;
+  enum class Baseline { None, StepMean, PreviousScore };
+  Baseline baseline = Baseline::PreviousScore;
   float entropy = 0.0f;         // weight of an entropy bonus (0: plain REINFORCE)
   uint64_t seed = 1;
   int threads = 2;
@@ -94,6 +102,11 @@ using PolicyFactory = std::function<std::unique_ptr<Policy>()>;
 BatchReport evaluate_policy(const PolicyFactory& make_policy,
                             const std::vector<RegistrationInput>& episodes,
                             const RefinementParams& refinement, uint64_t seed, int threads);
+
+// The advantage of each move of a batch of runs of one SP, from each run's rewards
+// r^{j,t} (runs x T1): the credit assignment described at the top, [t * runs + run].
+std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards,
+                                         const ReinforceParams& params);
 
 // The libtorch network's action probabilities over one run of states (from a fresh LSTM
 // state): what training differentiates, for checking the dependency-free path against.

@@ -76,7 +76,7 @@ std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& c
       {"reinforce",
        {{"batch", o.reinforce.batch}, {"learning_rate", o.reinforce.learning_rate},
         {"clip_norm", o.reinforce.clip_norm}, {"discount", o.reinforce.discount},
-        {"baseline", o.baseline}, {"entropy", o.reinforce.entropy},
+        {"baseline", o.baseline}, {"entropy", o.reinforce.entropy}, {"lookahead", o.reinforce.lookahead},
         {"reward", o.reward},
         {"seed", o.reinforce.seed}}},
       {"protocol",
@@ -88,6 +88,7 @@ std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& c
 void report_line(const char* what, const BatchReport& r) {
   std::printf("%s: reward %+.5f  gain %+.5f  best s %.4f", what, r.mean_reward, r.mean_gain,
               r.mean_best);
+  if (r.greedy_agreement >= 0) std::printf("  agrees with greedy %.1f%%", 100 * r.greedy_agreement);
 }
 
 void train(TrainPolicyOptions o) {
@@ -245,6 +246,11 @@ void add_train_policy_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--entropy", r.entropy, "Entropy bonus weight")
       ->check(CLI::Range(0.0f, 10.0f))
+      ->capture_default_str();
+  c->add_option("--lookahead", r.lookahead,
+                 "Weight of the look-ahead term (scores the four moves of each training step; "
+                 "0: plain REINFORCE)")
+      ->check(CLI::Range(0.0f, 100.0f))
       ->capture_default_str();
   c->add_option("--threads", r.threads, "Threads for rollouts and libtorch")
       ->check(CLI::Range(1, 256))

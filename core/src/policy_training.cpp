@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -76,23 +77,48 @@ uint64_t mix(uint64_t a, uint64_t b) {  // SplitMix64 of a combination: independ
 
 float reward_of(const Move& m) { return std::isfinite(m.reward) ? m.reward : -1.0f; }
 
+// Samples actions from the networks like NetworkPolicy, and also scores all four moves of
+// every step (what greedy looks at) for the look-ahead term of training.
+class LookaheadPolicy : public Policy {
+ public:
+  LookaheadPolicy(const PolicySet& set, const std::vector<int>& sp_fps)
+      : net_(set, sp_fps, NetworkPolicy::Mode::Sample) {}
+  std::string name() const override { return "network"; }
+  void begin(int sp) override { net_.begin(sp); }
+  PolicyDecision decide(const PolicyInput& input, std::mt19937_64& rng) override {
+    std::array<float, kNumActions> s{};
+    for (int a = 0; a < kNumActions; ++a) s[a] = input.score_after(static_cast<Action>(a));
+    lookahead.push_back(s);
+    return net_.decide(input, rng);
+  }
+  std::vector<std::array<float, kNumActions>> lookahead;  // per move, in trace order
+
+ private:
+  NetworkPolicy net_;
+};
+
+struct Rollout {
+  std::vector<std::optional<Trace>> traces;
+  std::vector<std::unique_ptr<Policy>> policies;  // as they ended each episode
+};
+
 // One registration per episode; an episode that cannot be registered at all is left out.
-std::vector<std::optional<Trace>> rollout(const PolicyFactory& make_policy,
-                                          const std::vector<RegistrationInput>& episodes,
-                                          const RefinementParams& refinement, uint64_t seed,
-                                          int threads) {
-  std::vector<std::optional<Trace>> traces(episodes.size());
+Rollout rollout(const PolicyFactory& make_policy, const std::vector<RegistrationInput>& episodes,
+                const RefinementParams& refinement, uint64_t seed, int threads) {
+  Rollout r;
+  r.traces.resize(episodes.size());
+  r.policies.resize(episodes.size());
   parallel_for(static_cast<int>(episodes.size()), threads, [&](int i) {
-    const std::unique_ptr<Policy> policy = make_policy();
+    r.policies[i] = make_policy();
     RefinementParams p = refinement;
     p.seed = mix(seed, static_cast<uint64_t>(i));
     try {
-      traces[i] = refine(episodes[i], *policy, p);
+      r.traces[i] = refine(episodes[i], *r.policies[i], p);
     } catch (const std::invalid_argument&) {
-      traces[i].reset();
+      r.traces[i].reset();
     }
   });
-  return traces;
+  return r;
 }
 
 BatchReport summarise(const std::vector<std::optional<Trace>>& traces) {
@@ -119,6 +145,8 @@ void add(BatchReport& total, const BatchReport& b) {
     total.mean_gain = (total.mean_gain * total.episodes + b.mean_gain * b.episodes) / episodes;
     total.mean_best = (total.mean_best * total.episodes + b.mean_best * b.episodes) / episodes;
     total.loss = (total.loss * total.episodes + b.loss * b.episodes) / episodes;
+    total.greedy_agreement =
+        (total.greedy_agreement * total.episodes + b.greedy_agreement * b.episodes) / episodes;
   }
   total.moves += b.moves, total.episodes += b.episodes;
 }
@@ -129,15 +157,34 @@ struct RunBatch {
   std::vector<float> states;    // [T, R, input]
   std::vector<int64_t> actions;  // [T, R]
   std::vector<float> advantages;  // [T, R]
+  std::vector<float> lookahead;   // [T, R, 4]: each action's rise over the mean of the four
 };
 
-RunBatch gather_runs(const std::vector<std::optional<Trace>>& traces, int sp, int steps,
-                     int input, const ReinforceParams& p) {
+// The four look-ahead scores as advantages: each minus their mean; a move that cannot be
+// fitted counts as 0.05 below the worst that can.
+std::array<float, kNumActions> lookahead_advantage(std::array<float, kNumActions> s) {
+  float worst = std::numeric_limits<float>::infinity();
+  for (float v : s) if (std::isfinite(v)) worst = std::min(worst, v);
+  if (!std::isfinite(worst)) return {};
+  float mean = 0;
+  for (float& v : s) mean += (v = std::isfinite(v) ? v : worst - 0.05f);
+  mean /= kNumActions;
+  for (float& v : s) v -= mean;
+  return s;
+}
+
+RunBatch gather_runs(const Rollout& rollout, int sp, int steps, int input,
+                     const ReinforceParams& p) {
   std::vector<const Move*> firsts;  // the first move of each run of this SP
-  for (const auto& t : traces) {
+  std::vector<const std::array<float, kNumActions>*> looks;  // its look-ahead, if recorded
+  for (size_t e = 0; e < rollout.traces.size(); ++e) {
+    const auto& t = rollout.traces[e];
     if (!t) continue;
+    const auto* la = dynamic_cast<const LookaheadPolicy*>(rollout.policies[e].get());
     for (size_t k = 0; k + steps <= t->moves.size(); k += steps) {
-      if (t->moves[k].sp == sp) firsts.push_back(&t->moves[k]);
+      if (t->moves[k].sp != sp) continue;
+      firsts.push_back(&t->moves[k]);
+      looks.push_back(la && la->lookahead.size() == t->moves.size() ? &la->lookahead[k] : nullptr);
     }
   }
   RunBatch b;
@@ -147,17 +194,26 @@ RunBatch gather_runs(const std::vector<std::optional<Trace>>& traces, int sp, in
   b.states.resize(tr * input);
   b.actions.resize(tr);
   std::vector<std::vector<float>> rewards(b.runs, std::vector<float>(steps));
+  if (p.lookahead > 0) b.lookahead.assign(tr * kNumActions, 0.0f);
+  double sq = 0;
   for (int r = 0; r < b.runs; ++r) {
     for (int t = 0; t < steps; ++t) {
       const Move& m = firsts[r][t];
       const size_t at = static_cast<size_t>(t) * b.runs + r;
       rewards[r][t] = reward_of(m);
+      if (p.lookahead > 0 && looks[r]) {
+        const auto a = lookahead_advantage(looks[r][t]);
+        for (int k = 0; k < kNumActions; ++k) sq += a[k] * a[k];
+        std::copy(a.begin(), a.end(), b.lookahead.begin() + at * kNumActions);
+      }
       b.actions[at] = static_cast<int>(m.action);
       std::copy(m.state.data(), m.state.data() + input, b.states.begin() + at * input);
     }
   }
   const std::vector<double> adv = reinforce_advantages(rewards, p);
   b.advantages.assign(adv.begin(), adv.end());
+  const float scale = static_cast<float>(1.0 / (std::sqrt(sq / std::max<size_t>(1, b.lookahead.size())) + 1e-8));
+  for (float& v : b.lookahead) v *= scale;
   return b;
 }
 
@@ -204,6 +260,24 @@ std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& 
   return adv;
 }
 
+// How often the networks' most likely action is the one greedy would take (the best of the
+// four look-ahead scores); -1 without look-ahead.
+static double greedy_agreement(const Rollout& r) {
+  int agree = 0, moves = 0;
+  for (size_t e = 0; e < r.traces.size(); ++e) {
+    const auto* la = dynamic_cast<const LookaheadPolicy*>(r.policies[e].get());
+    if (!r.traces[e] || !la || la->lookahead.size() != r.traces[e]->moves.size()) continue;
+    for (size_t k = 0; k < la->lookahead.size(); ++k) {
+      const auto& p = r.traces[e]->moves[k].probabilities;
+      const auto& s = la->lookahead[k];
+      agree += std::max_element(p.begin(), p.end()) - p.begin() ==
+               std::max_element(s.begin(), s.end()) - s.begin();
+      ++moves;
+    }
+  }
+  return moves ? static_cast<double>(agree) / moves : -1;
+}
+
 struct PolicyTrainer::Impl {
   PolicySet set;
   RefinementParams refinement;
@@ -244,18 +318,21 @@ BatchReport PolicyTrainer::train_batch(const std::vector<RegistrationInput>& epi
                                        uint64_t seed) {
   Impl& m = *impl_;
   const PolicySet& set = m.set;
-  const PolicyFactory sampling = [&] {
+  const PolicyFactory sampling = [&]() -> std::unique_ptr<Policy> {
+    if (m.params.lookahead > 0) return std::make_unique<LookaheadPolicy>(set, m.refinement.sp_fps);
     return std::make_unique<NetworkPolicy>(set, m.refinement.sp_fps, NetworkPolicy::Mode::Sample);
   };
-  const auto traces = rollout(sampling, episodes, m.refinement, seed, m.params.threads);
-  BatchReport report = summarise(traces);
+  const Rollout episodes_run = rollout(sampling, episodes, m.refinement, seed, m.params.threads);
+  BatchReport report = summarise(episodes_run.traces);
+  report.greedy_agreement = greedy_agreement(episodes_run);
   if (report.episodes == 0) return report;
 
   m.optimizer->zero_grad();
   torch::Tensor loss = torch::zeros({});
   for (size_t j = 0; j < m.nets.size(); ++j) {
     const int input = m.set.networks[j].arch.input;
-    RunBatch b = gather_runs(traces, static_cast<int>(j), m.refinement.steps, input, m.params);
+    RunBatch b =
+        gather_runs(episodes_run, static_cast<int>(j), m.refinement.steps, input, m.params);
     if (b.runs == 0) continue;
     // Cloned: backward() reads them after `b` is gone.
     const torch::Tensor states =
@@ -268,6 +345,12 @@ BatchReport PolicyTrainer::train_batch(const std::vector<RegistrationInput>& epi
     const torch::Tensor chosen = logp.gather(2, actions).squeeze(2);
     torch::Tensor l = -(chosen * adv).mean();
     if (m.params.entropy > 0) l = l + m.params.entropy * (logp.exp() * logp).sum(2).mean();
+    if (m.params.lookahead > 0) {
+      const torch::Tensor look =
+          torch::from_blob(b.lookahead.data(), {b.steps, b.runs, kNumActions}, torch::kFloat)
+              .clone();
+      l = l - m.params.lookahead * (logp.exp() * look).sum(2).mean();
+    }
     loss = loss + l;
   }
   loss.backward();
@@ -373,7 +456,7 @@ std::vector<std::array<float, kNumActions>> torch_policy_probabilities(
 BatchReport evaluate_policy(const PolicyFactory& make_policy,
                             const std::vector<RegistrationInput>& episodes,
                             const RefinementParams& refinement, uint64_t seed, int threads) {
-  return summarise(rollout(make_policy, episodes, refinement, seed, threads));
+  return summarise(rollout(make_policy, episodes, refinement, seed, threads).traces);
 }
 
 }  // namespace shr

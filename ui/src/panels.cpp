@@ -149,8 +149,8 @@ void map_legend(const MapView& map) {
 
 void registration_section(const Scene& scene, ViewState& view) {
   const Registration& r = *scene.registration;
-  section("Registration (SHR, greedy)");
   const Trace& t = r.trace;
+  section(("Registration (SHR, " + t.policy + " policy)").c_str());
   const int n = static_cast<int>(t.moves.size());
   const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
   ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());

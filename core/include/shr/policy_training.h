@@ -41,12 +41,17 @@ struct ReinforceParams {
   enum class Reward { Paper, BestSoFar };
   Reward reward = Reward::Paper;
   int batch = 8;                // episodes per update
-  float learning_rate = 1e-3f;  // Adam
+  float learning_rate = 3e-3f;  // Adam
   float clip_norm = 1.0f;       // gradient norm per network
   float discount = 0.9f;        // of the reward-to-go within a run of T1 moves
   enum class Baseline { None, StepMean, PreviousScore };
   Baseline baseline = Baseline::PreviousScore;
   float entropy = 0.0f;         // weight of an entropy bonus (0: plain REINFORCE)
+  // Weight of the look-ahead term (not the paper's; 0: off): training rollouts also score the
+  // four moves of every step, as greedy does, and the loss adds -Σ_a π(a|τ) A(a), A being each
+  // move's score minus the mean of the four: the exact expected one-step rise, no sampling
+  // noise. Inference still sees τ alone and scores one hypothesis a move.
+  float lookahead = 0.0f;
   uint64_t seed = 1;
   int threads = 2;
 };
@@ -58,6 +63,8 @@ struct BatchReport {
   double mean_gain = 0;    // mean of (best s - initial s) per episode
   double mean_best = 0;    // mean best s per episode (Fig. 6)
   double loss = 0;
+  // With look-ahead: how often the networks' most likely action is greedy's (chance: 0.25).
+  double greedy_agreement = -1;
 };
 
 struct EpochReport {

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   std::string render_to, layer = "none";
   int width = 1280, height = 720, sample = 0, map_index = 0;
   std::string move = "initial";
+  std::string policy = "network";
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
   int timed_frames = 0;
@@ -71,6 +72,10 @@ int main(int argc, char** argv) {
   cli.add_option("--move", move,
                  "The hypothesis to show: initial, best, or a move number of the registration "
                  "(1 to N*T1*T2)")
+      ->capture_default_str();
+  cli.add_option("--policy", policy,
+                 "What moves the SPs: network (the shipped policy networks), greedy or random")
+      ->check(CLI::IsMember({"network", "greedy", "random"}))
       ->capture_default_str();
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
@@ -100,6 +105,9 @@ int main(int argc, char** argv) {
     view.sample_index = sample;
     view.map_layer = parse_layer(layer);
     view.map_index = map_index;
+    view.policy = policy == "greedy"   ? shr::ui::PolicyChoice::Greedy
+                  : policy == "random" ? shr::ui::PolicyChoice::Random
+                                       : shr::ui::PolicyChoice::Network;
     if (move == "best") {
       view.move = std::numeric_limits<int>::max();
     } else if (move != "initial") {

@@ -143,6 +143,11 @@ add_test(NAME cli.train_policy.resumes
                  --batch 2 --steps 3 --iterations 1 --resume)
 set_tests_properties(cli.train_policy.resumes PROPERTIES FIXTURES_REQUIRED cli_policy
                      PASS_REGULAR_EXPRESSION "resumed from .*checkpoint after epoch 2.*epoch 3/3")
+add_test(NAME cli.train_policy.from_a_dataset
+         COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-dataset --data ${cli_dataset}
+                 --epochs 1 --steps 3 --iterations 1)
+set_tests_properties(cli.train_policy.from_a_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "on [1-9][0-9]* episodes.*epoch 1/1 .*wrote .*policy.json")
 add_test(NAME cli.train_policy.needs_data COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-none)
 set_tests_properties(cli.train_policy.needs_data PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr: no training data: give --data DIR and/or --synthetic N")
@@ -153,6 +158,11 @@ set_tests_properties(cli.register.with_trained_policy PROPERTIES
 add_test(NAME cli.tune_lambda COMMAND $<TARGET_FILE:shr> tune-lambda ${cli_dataset} --policy greedy)
 set_tests_properties(cli.tune_lambda PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "stage 1 .*stage 2, .*lambda = 0\\.[0-9]+ 0\\.[0-9]+ 0\\.[0-9]+ +\\(the paper: 0.21 0.60 0.19\\)")
+add_test(NAME cli.studio.renders_with_another_policy
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --policy greedy
+                 --move best --render-to ${SHR_TEST_OUTPUT_DIR}/cli_greedy.png --width 640 --height 480)
+set_tests_properties(cli.studio.renders_with_another_policy PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_greedy.png \\(640x480\\)")
 add_test(NAME cli.register.missing_sample COMMAND $<TARGET_FILE:shr> register /nonexistent/000001.json)
 set_tests_properties(cli.register.missing_sample PROPERTIES PASS_REGULAR_EXPRESSION "shr: /nonexistent/000001.json: cannot open")
 add_test(NAME cli.studio.shows_the_best_hypothesis

@@ -80,5 +80,17 @@ TEST(Commands, TogglesAndSamples) {
   EXPECT_EQ(v.zoom, 1.0f);
 }
 
+TEST(Commands, NextPolicyCyclesNetworkGreedyRandom) {
+  ui::ViewState v;
+  const ui::Scene s;
+  EXPECT_EQ(v.policy, ui::PolicyChoice::Network);  // the trained networks by default
+  apply(ui::Command::NextPolicy, v, s);
+  EXPECT_EQ(v.policy, ui::PolicyChoice::Greedy);
+  apply(ui::Command::NextPolicy, v, s);
+  EXPECT_EQ(v.policy, ui::PolicyChoice::Random);
+  apply(ui::Command::NextPolicy, v, s);
+  EXPECT_EQ(v.policy, ui::PolicyChoice::Network);
+}
+
 }  // namespace
 }  // namespace shr

@@ -91,6 +91,16 @@ TEST_F(HeadlessRender, MapLayerWithoutPanelsMatchesGolden) {
   expect_matches_golden(render(view, 640, 480).image, "default_view_fp_maps");
 }
 
+TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
+  ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
+  EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default
+  source_->engine().policy = ui::PolicyChoice::Greedy;
+  EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
+  source_->engine().policy = ui::PolicyChoice::Network;
+  source_->engine().networks.reset();  // no networks: greedy, rather than no registration
+  EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
+}
+
 TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {
   ui::ViewState view;
   view.show_panels = false;

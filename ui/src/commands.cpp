@@ -78,6 +78,9 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::NextMapLayer:
       view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
       break;
+    case Command::NextPolicy:
+      view.policy = static_cast<PolicyChoice>((static_cast<int>(view.policy) + 1) % 3);
+      break;
     case Command::ResetView:
       view.zoom = 1.0f;
       view.pan = Eigen::Vector2f::Zero();

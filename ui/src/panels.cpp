@@ -151,6 +151,10 @@ void registration_section(const Scene& scene, ViewState& view) {
   const Registration& r = *scene.registration;
   const Trace& t = r.trace;
   section(("Registration (SHR, " + t.policy + " policy)").c_str());
+  int policy = static_cast<int>(view.policy);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::Combo("policy (P): register again", &policy, "network\0greedy\0random\0"))
+    view.policy = static_cast<PolicyChoice>(policy);
   const int n = static_cast<int>(t.moves.size());
   const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
   ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());
@@ -306,7 +310,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   ImGui::TextWrapped(
       "Left/Right move  Shift+Left/Right SP run  Up/Down iteration  Home initial  B best  "
       "PgUp/PgDn sample  Tab panels  "
-      "I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
+      "P policy  I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
       "drag pan  R reset view  Esc quit");
   ImGui::End();
 }

@@ -7,27 +7,9 @@
 
 namespace shr::ui {
 
-std::optional<VisibilityModel> try_default_visibility_model() {
-  try {
-    return default_visibility_model();
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-std::optional<PolicySet> try_default_policy_set() {
-  try {
-    return load_policy_set(default_policy_path());
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 DatasetSource::DatasetSource(std::string dir)
     : dir_(std::move(dir)),
-      entries_(list_dataset(dir_)),
-      visibility_(try_default_visibility_model()),
-      networks_(try_default_policy_set()) {}
+      entries_(list_dataset(dir_)) {}
 
 std::string DatasetSource::label(int index) const {
   return std::filesystem::path(entries_.at(index)).stem().string();
@@ -55,8 +37,7 @@ Scene DatasetSource::load(int index) {
   std::string note;
   const FaceModel* m =
       sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
-  Scene scene = make_scene(std::move(sample), m, visibility_ ? &*visibility_ : nullptr,
-                           networks_ ? &*networks_ : nullptr);
+  Scene scene = make_scene(std::move(sample), m, engine_);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;
   return scene;
@@ -67,13 +48,10 @@ GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthCo
     : model_(std::move(model)),
       model_ref_(std::move(model_ref)),
       config_(std::move(config)),
-      seed_(seed),
-      visibility_(try_default_visibility_model()),
-      networks_(try_default_policy_set()) {}
+      seed_(seed) {}
 
 Scene GeneratorSource::load(int index) {
-  Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_,
-                           visibility_ ? &*visibility_ : nullptr, networks_ ? &*networks_ : nullptr);
+  Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_, engine_);
   scene.source = title();
   return scene;
 }

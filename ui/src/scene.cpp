@@ -7,22 +7,48 @@
 
 namespace shr::ui {
 
-Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility,
-                 const PolicySet* networks) {
+const char* policy_choice_name(PolicyChoice choice) {
+  switch (choice) {
+    case PolicyChoice::Network:
+      return "network";
+    case PolicyChoice::Greedy:
+      return "greedy";
+    case PolicyChoice::Random:
+      return "random";
+  }
+  return "?";
+}
+
+Engine Engine::shipped() {
+  Engine e;
+  try {
+    e.visibility = default_visibility_model();
+  } catch (const std::exception&) {
+  }
+  try {
+    e.networks = load_policy_set(default_policy_path());
+  } catch (const std::exception&) {
+  }
+  return e;
+}
+
+std::unique_ptr<Policy> Engine::make_policy() const {
+  if (policy == PolicyChoice::Random) return std::make_unique<RandomPolicy>();
+  if (policy == PolicyChoice::Network && networks)
+    return std::make_unique<NetworkPolicy>(*networks, default_sp_fps());
+  return std::make_unique<GreedyPolicy>();
+}
+
+Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   Scene scene;
   const auto& truth = sample.truth;
-  if (model && visibility && sample.fp_maps && sample.nfp_maps) {
+  if (model && engine.visibility && sample.fp_maps && sample.nfp_maps) {
     Registration r;
     r.model = model;
     r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
     try {
-      std::unique_ptr<Policy> policy;
-      if (networks) {
-        policy = std::make_unique<NetworkPolicy>(*networks, default_sp_fps());
-      } else {
-        policy = std::make_unique<GreedyPolicy>();
-      }
-      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *visibility}, *policy);
+      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *engine.visibility},
+                       *engine.make_policy());
       scene.registration = std::move(r);
     } catch (const std::exception& e) {
       scene.note = std::string("no registration: ") + e.what();

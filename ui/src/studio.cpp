@@ -21,6 +21,10 @@ Studio::Studio(SampleSource& source, ViewState view) : source_(source), view_(st
 
 void Studio::serve_requests() {
   view_.sample_index = std::clamp(view_.sample_index, 0, std::max(0, source_.size() - 1));
+  if (view_.policy != source_.engine().policy) {
+    source_.engine().policy = view_.policy;
+    view_.reload = true;
+  }
   if (view_.sample_index != loaded_index_ || view_.reload) {
     view_.reload = false;
     loaded_index_ = view_.sample_index;

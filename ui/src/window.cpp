@@ -96,6 +96,8 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::ToggleOccluders;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
+    case GLFW_KEY_P:
+      return Command::NextPolicy;
     case GLFW_KEY_R:
       return Command::ResetView;
     default:

@@ -28,6 +28,7 @@ enum class Command {
   ToggleSensiblePoints,
   ToggleOccluders,
   NextMapLayer,
+  NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,
 };
 

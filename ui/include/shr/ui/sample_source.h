@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "shr/face_model.h"
-#include "shr/policy_network.h"
 #include "shr/synthetic_world.h"
 #include "shr/ui/scene.h"
 
@@ -23,6 +22,11 @@ class SampleSource {
   virtual Scene load(int index) = 0;
   // The generator's settings, for sources that generate (the panel edits them).
   virtual SynthConfig* generator_config() { return nullptr; }
+  // What load() registers with (the shipped models; the policy is the viewer's choice).
+  Engine& engine() { return engine_; }
+
+ protected:
+  Engine engine_ = Engine::shipped();
 };
 
 // The entries of a dataset folder (sample_io.h). Models named by the samples are loaded once
@@ -41,14 +45,7 @@ class DatasetSource : public SampleSource {
   std::vector<std::string> entries_;
   std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
   std::map<std::string, std::string> model_errors_;
-  std::optional<VisibilityModel> visibility_;
-  std::optional<PolicySet> networks_;
 };
-
-// The shipped visibility model, or none (the viewer then shows no registration).
-std::optional<VisibilityModel> try_default_visibility_model();
-// The shipped policy networks, or none (the viewer then registers with the greedy policy).
-std::optional<PolicySet> try_default_policy_set();
 
 // Samples made on demand by the synthetic world, sample i with (seed, i).
 class GeneratorSource : public SampleSource {
@@ -66,8 +63,6 @@ class GeneratorSource : public SampleSource {
   std::string model_ref_;
   SynthConfig config_;
   uint64_t seed_;
-  std::optional<VisibilityModel> visibility_;
-  std::optional<PolicySet> networks_;
 };
 
 // The viewer's built-in default: an occluded, non-frontal synthetic face of the default model

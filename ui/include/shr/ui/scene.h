@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -39,11 +40,24 @@ struct Scene {
   std::string note;    // why there is no mesh or registration, when there is none
 };
 
+// Which policy moves the SPs when the viewer registers a sample.
+enum class PolicyChoice { Network, Greedy, Random };
+const char* policy_choice_name(PolicyChoice choice);
+
+// What the viewer registers with.
+struct Engine {
+  std::optional<VisibilityModel> visibility;  // none: no registration
+  std::optional<PolicySet> networks;          // none: Network falls back to greedy
+  PolicyChoice policy = PolicyChoice::Network;
+
+  // The shipped visibility model and policy networks, each when it loads.
+  static Engine shipped();
+  std::unique_ptr<Policy> make_policy() const;
+};
+
 // Projects `model` (when given and the sample has a true pose and shape) over the sample and,
-// when the sample has maps and a visibility model is given, registers it with SHR: moved by
-// the policy networks when given, else by the greedy policy.
-Scene make_scene(Sample sample, const FaceModel* model, const VisibilityModel* visibility,
-                 const PolicySet* networks = nullptr);
+// when the sample has maps and the engine a visibility model, registers it with SHR.
+Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine);
 
 // What the viewer draws of one hypothesis: move -1 is the initial hypothesis, 0..n-1 the moves.
 struct HypothesisOverlay {
@@ -86,6 +100,7 @@ struct ViewState {
   bool reload = false;
   int move = -1;  // the hypothesis shown: -1 the initial one, else a move of the trace
   bool show_hypothesis = true;
+  PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
   std::string error;  // the last thing that failed, shown in the panel; the viewer goes on
 };
 

@@ -11,6 +11,7 @@
 #include "model_options.h"
 #include "shr/face_model_io.h"
 #include "shr/ui/headless.h"
+#include "shr/ui/session.h"
 #include "shr/ui/window.h"
 
 namespace {
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   std::string render_to, layer = "none";
   int width = 1280, height = 720, sample = 0, map_index = 0;
   std::string move = "initial";
-  std::string policy = "network";
+  std::string policy = "network", session_path;
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
   int timed_frames = 0;
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
       ->check(CLI::IsMember({"network", "greedy", "random"}))
       ->capture_default_str();
+  cli.add_option("--session", session_path,
+                 "Restore a saved session (Ctrl+S in the window saves one, here or to "
+                 "shr-studio.session.json); options given as well override it");
   cli.add_option("--render-to", render_to,
                  "Render the view to this PNG through headless EGL (no display needed) and exit");
   cli.add_option("--width", width, "Window or image width in pixels")
@@ -92,30 +96,41 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
 
   try {
-    std::unique_ptr<shr::ui::SampleSource> source;
-    if (dataset.empty()) {
-      source = std::make_unique<shr::ui::GeneratorSource>(
-          shr::load_face_model(model.model, model.landmarks), model.model,
-          shr::ui::default_generator_config(), seed);
-    } else {
-      source = std::make_unique<shr::ui::DatasetSource>(dataset);
+    shr::ui::Session session;
+    if (!session_path.empty()) session = shr::ui::load_session(session_path);
+    const auto given = [&](const char* name) { return cli.get_option(name)->count() > 0; };
+    if (given("DATASET")) session.dataset = dataset;
+    if (given("--model")) session.model = model.model;
+    if (given("--landmarks")) session.landmarks = model.landmarks;
+    if (given("--seed")) session.seed = seed;
+    shr::ui::ViewState& view = session.view;
+    if (no_panels) view.show_panels = false;
+    if (given("--sample")) view.sample_index = sample;
+    if (given("--map")) view.map_layer = parse_layer(layer);
+    if (given("--map-index")) view.map_index = map_index;
+    if (given("--policy")) {
+      view.policy = policy == "greedy"   ? shr::ui::PolicyChoice::Greedy
+                    : policy == "random" ? shr::ui::PolicyChoice::Random
+                                         : shr::ui::PolicyChoice::Network;
     }
-    shr::ui::ViewState view;
-    view.show_panels = !no_panels;
-    view.sample_index = sample;
-    view.map_layer = parse_layer(layer);
-    view.map_index = map_index;
-    view.policy = policy == "greedy"   ? shr::ui::PolicyChoice::Greedy
-                  : policy == "random" ? shr::ui::PolicyChoice::Random
-                                       : shr::ui::PolicyChoice::Network;
     if (move == "best") {
       view.move = std::numeric_limits<int>::max();
-    } else if (move != "initial") {
+    } else if (given("--move") && move != "initial") {
       try {
         view.move = std::stoi(move) - 1;
       } catch (const std::exception&) {
         throw std::runtime_error("--move takes initial, best or a move number, not '" + move + "'");
       }
+    } else if (given("--move")) {
+      view.move = -1;
+    }
+    std::unique_ptr<shr::ui::SampleSource> source;
+    if (session.dataset.empty()) {
+      source = std::make_unique<shr::ui::GeneratorSource>(
+          shr::load_face_model(session.model, session.landmarks), session.model,
+          shr::ui::default_generator_config(), session.seed);
+    } else {
+      source = std::make_unique<shr::ui::DatasetSource>(session.dataset);
     }
     if (!render_to.empty()) {
       const shr::ui::HeadlessFrame frame =
@@ -129,7 +144,13 @@ int main(int argc, char** argv) {
       if (!frame.error.empty()) throw std::runtime_error(frame.error);
       return 0;
     }
-    shr::ui::run_window(*source, view, width, height);
+    const std::string save_to = session_path.empty() ? "shr-studio.session.json" : session_path;
+    shr::ui::run_window(*source, view, width, height, [&](const shr::ui::ViewState& now) {
+      shr::ui::Session saved = session;
+      saved.view = now;
+      shr::ui::save_session(save_to, saved);
+      return "saved session to " + save_to;
+    });
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shr-studio: %s\n", e.what());

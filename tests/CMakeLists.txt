@@ -44,7 +44,7 @@ target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_ma
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
-add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp)
+add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp session_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)
@@ -163,6 +163,17 @@ add_test(NAME cli.studio.renders_with_another_policy
                  --move best --render-to ${SHR_TEST_OUTPUT_DIR}/cli_greedy.png --width 640 --height 480)
 set_tests_properties(cli.studio.renders_with_another_policy PROPERTIES
                      PASS_REGULAR_EXPRESSION "wrote .*cli_greedy.png \\(640x480\\)")
+add_test(NAME cli.studio.renders_a_session
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
+                 --session ${CMAKE_CURRENT_SOURCE_DIR}/data/best_fp_maps.session.json
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_session.png --width 640 --height 480)
+set_tests_properties(cli.studio.renders_a_session PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_session.png \\(640x480\\)")
+add_test(NAME cli.studio.missing_session
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
+                 --session /nonexistent/s.json --render-to ${SHR_TEST_OUTPUT_DIR}/none.png)
+set_tests_properties(cli.studio.missing_session PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr-studio: /nonexistent/s.json: cannot open session file")
 add_test(NAME cli.register.missing_sample COMMAND $<TARGET_FILE:shr> register /nonexistent/000001.json)
 set_tests_properties(cli.register.missing_sample PROPERTIES PASS_REGULAR_EXPRESSION "shr: /nonexistent/000001.json: cannot open")
 add_test(NAME cli.studio.shows_the_best_hypothesis

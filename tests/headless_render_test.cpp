@@ -91,6 +91,15 @@ TEST_F(HeadlessRender, MapLayerWithoutPanelsMatchesGolden) {
   expect_matches_golden(render(view, 640, 480).image, "default_view_fp_maps");
 }
 
+TEST_F(HeadlessRender, MidProtocolMoveMatchesGolden) {
+  ui::ViewState view;
+  view.move = 149;  // move 150: iteration 2, SP 2, step 30
+  view.map_layer = ui::MapLayer::NfpSum;
+  view.zoom = 1.6f;
+  view.pan = {60, 40};
+  expect_matches_golden(render(view, 1280, 720).image, "mid_protocol_move");
+}
+
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default

@@ -14,6 +14,7 @@ add_library(shr_ui
   src/panels.cpp
   src/sample_source.cpp
   src/scene.cpp
+  src/session.cpp
   src/studio.cpp
   src/window.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
@@ -22,4 +23,4 @@ target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_
 target_compile_options(shr_ui PRIVATE -Wall -Wextra)
 target_link_libraries(shr_ui
   PUBLIC shr_core
-  PRIVATE PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})

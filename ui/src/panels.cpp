@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cfloat>
 #include <vector>
 
@@ -147,6 +148,23 @@ void map_legend(const MapView& map) {
   ImGui::Text("%.3f", hi);
 }
 
+// A plot of one value per move with the shown move marked; clicking it shows that move.
+void move_plot(const char* id, const char* label, const std::vector<float>& values, float height,
+               ViewState& view) {
+  const int n = static_cast<int>(values.size());
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
+  ImGui::PlotLines(id, values.data(), n, 0, label, FLT_MAX, FLT_MAX, size);
+  if (ImGui::IsItemClicked() && n > 1) {
+    const float f = (ImGui::GetIO().MousePos.x - at.x) / size.x;
+    view.move = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
+  }
+  if (view.move >= 0 && n > 1) {
+    const float x = at.x + size.x * static_cast<float>(view.move) / static_cast<float>(n - 1);
+    ImGui::GetWindowDrawList()->AddLine({x, at.y}, {x, at.y + size.y}, IM_COL32(80, 160, 255, 255));
+  }
+}
+
 void registration_section(const Scene& scene, ViewState& view) {
   const Registration& r = *scene.registration;
   const Trace& t = r.trace;
@@ -172,20 +190,17 @@ void registration_section(const Scene& scene, ViewState& view) {
   int shown = view.move + 1;  // 0 the initial hypothesis, then moves 1..n as --move counts
   if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d"))
     view.move = shown - 1;
-  // s over the moves, the current one marked.
+  // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
-  const ImVec2 plot_at = ImGui::GetCursorScreenPos();
-  const ImVec2 plot_size(ImGui::GetContentRegionAvail().x, 50);
-  ImGui::PlotLines("##s", s.data(), n, 0, nullptr, FLT_MAX, FLT_MAX, plot_size);
-  if (view.move >= 0 && n > 1) {
-    const float x =
-        plot_at.x + plot_size.x * static_cast<float>(view.move) / static_cast<float>(n - 1);
-    ImGui::GetWindowDrawList()->AddLine({x, plot_at.y}, {x, plot_at.y + plot_size.y},
-                                        IM_COL32(80, 160, 255, 255));
-  }
+  move_plot("##s", "s", s, 50, view);
+  if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, view);
   if (view.move < 0) {
-    ImGui::Text("initial: s %.4f", t.initial.score.s);
+    if (r.initial_nrme) {
+      ImGui::Text("initial: s %.4f  NRME %.4f", t.initial.score.s, *r.initial_nrme);
+    } else {
+      ImGui::Text("initial: s %.4f", t.initial.score.s);
+    }
     return;
   }
   const Move& m = t.moves[static_cast<size_t>(view.move)];
@@ -195,6 +210,7 @@ void registration_section(const Scene& scene, ViewState& view) {
               m.probabilities[2], m.probabilities[3]);
   ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
               m.reward);
+  if (!r.nrme.empty()) ImGui::Text("NRME %.4f", r.nrme[static_cast<size_t>(view.move)]);
 }
 
 // Each FP's visibility features, the classifier's ratio p(occluded) / p(visible), what it
@@ -292,6 +308,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   ImGui::Begin("SHR Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
+  if (!view.status.empty()) ImGui::TextDisabled("%s", view.status.c_str());
   if (!view.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", view.error.c_str());
@@ -311,7 +328,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
       "Left/Right move  Shift+Left/Right SP run  Up/Down iteration  Home initial  B best  "
       "PgUp/PgDn sample  Tab panels  "
       "P policy  I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
-      "drag pan  R reset view  Esc quit");
+      "drag pan  R reset view  Ctrl+S save session  Esc quit");
   ImGui::End();
 }
 

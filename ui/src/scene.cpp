@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "shr/metrics.h"
 #include "shr/refinement.h"
 
 namespace shr::ui {
@@ -47,8 +48,13 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
     r.model = model;
     r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
     try {
-      r.trace = refine({sample, RegistrationModel(*model, r.vertices), *engine.visibility},
-                       *engine.make_policy());
+      const RegistrationModel registered(*model, r.vertices);
+      r.trace = refine({sample, registered, *engine.visibility}, *engine.make_policy());
+      if (truth && truth->pose) {
+        const float omega = sample.omega();
+        r.initial_nrme = nrme(registered, r.trace.initial.pose, *truth, omega);
+        for (const Move& m : r.trace.moves) r.nrme.push_back(nrme(registered, m.pose, *truth, omega));
+      }
       scene.registration = std::move(r);
     } catch (const std::exception& e) {
       scene.note = std::string("no registration: ") + e.what();

@@ -105,13 +105,29 @@ std::optional<Command> command_for(int key, int mods) {
   }
 }
 
+// What the key callback reaches through the window's user pointer.
+struct WindowState {
+  Studio* studio;
+  SaveSession save;
+};
+
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
   if (key == GLFW_KEY_ESCAPE) {
     glfwSetWindowShouldClose(window, GLFW_TRUE);
     return;
   }
-  auto& studio = *static_cast<Studio*>(glfwGetWindowUserPointer(window));
+  auto& state = *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
+  Studio& studio = *state.studio;
+  if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL)) {
+    if (!state.save) return;
+    try {
+      studio.view().status = state.save(studio.view());
+    } catch (const std::exception& e) {
+      studio.view().error = e.what();
+    }
+    return;
+  }
   if (const auto command = command_for(key, mods)) apply(*command, studio.view(), studio.scene());
 }
 
@@ -135,12 +151,14 @@ void handle_mouse(ViewState& view, const cv::Size& image, int fb_w, int fb_h, fl
 
 }  // namespace
 
-void run_window(SampleSource& source, const ViewState& initial, int width, int height) {
+void run_window(SampleSource& source, const ViewState& initial, int width, int height,
+                const SaveSession& save) {
   GlfwWindow window(width, height);
   ImGuiSession imgui;
   {
     Studio studio(source, initial);
-    glfwSetWindowUserPointer(window.get(), &studio);
+    WindowState state{&studio, save};
+    glfwSetWindowUserPointer(window.get(), &state);
     glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
     ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
     const cv::Size no_image(1, 1);

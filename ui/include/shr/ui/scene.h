@@ -29,6 +29,9 @@ struct Registration {
   Trace trace;
   const FaceModel* model = nullptr;  // owned by the sample source
   Eigen::Matrix3Xf vertices;         // the registered shape
+  // With a true pose: NRME of the initial hypothesis and of each move (core's metric).
+  std::optional<float> initial_nrme;
+  std::vector<float> nrme;
 };
 
 // One frame's content.
@@ -101,7 +104,8 @@ struct ViewState {
   int move = -1;  // the hypothesis shown: -1 the initial one, else a move of the trace
   bool show_hypothesis = true;
   PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
-  std::string error;  // the last thing that failed, shown in the panel; the viewer goes on
+  std::string error;   // the last thing that failed, shown in the panel; the viewer goes on
+  std::string status;  // the last thing done that has no picture (a saved session), likewise
 };
 
 // The area of the framebuffer the image is drawn in: what the panels leave free.

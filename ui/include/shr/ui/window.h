@@ -2,13 +2,20 @@
 // the headless path, with keyboard and mouse control.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
 
 namespace shr::ui {
 
+// Saves the session of a view (Ctrl+S); returns what to tell the user.
+using SaveSession = std::function<std::string(const ViewState&)>;
+
 // Runs until the window is closed or Esc is pressed. Throws std::runtime_error when no
 // window can be opened (no display, no OpenGL 3.3).
-void run_window(SampleSource& source, const ViewState& view, int width, int height);
+void run_window(SampleSource& source, const ViewState& view, int width, int height,
+                const SaveSession& save = {});
 
 }  // namespace shr::ui

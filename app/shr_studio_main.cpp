@@ -31,14 +31,6 @@ void write_png(const std::string& path, const cv::Mat& rgb) {
   }
 }
 
-shr::ui::MapLayer parse_layer(const std::string& name) {
-  for (int i = 0; i < 6; ++i) {
-    const auto layer = static_cast<shr::ui::MapLayer>(i);
-    if (name == shr::ui::map_layer_name(layer)) return layer;
-  }
-  return shr::ui::MapLayer::None;  // CLI11 has checked the name
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,13 +98,9 @@ int main(int argc, char** argv) {
     shr::ui::ViewState& view = session.view;
     if (no_panels) view.show_panels = false;
     if (given("--sample")) view.sample_index = sample;
-    if (given("--map")) view.map_layer = parse_layer(layer);
+    if (given("--map")) view.map_layer = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
     if (given("--map-index")) view.map_index = map_index;
-    if (given("--policy")) {
-      view.policy = policy == "greedy"   ? shr::ui::PolicyChoice::Greedy
-                    : policy == "random" ? shr::ui::PolicyChoice::Random
-                                         : shr::ui::PolicyChoice::Network;
-    }
+    if (given("--policy")) view.policy = *shr::ui::policy_choice_from_name(policy);
     if (move == "best") {
       view.move = std::numeric_limits<int>::max();
     } else if (given("--move") && move != "initial") {

@@ -20,6 +20,13 @@ const char* policy_choice_name(PolicyChoice choice) {
   return "?";
 }
 
+std::optional<PolicyChoice> policy_choice_from_name(const std::string& name) {
+  for (PolicyChoice c : {PolicyChoice::Network, PolicyChoice::Greedy, PolicyChoice::Random}) {
+    if (name == policy_choice_name(c)) return c;
+  }
+  return std::nullopt;
+}
+
 Engine Engine::shipped() {
   Engine e;
   try {
@@ -92,6 +99,13 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     for (int i = first; i <= move; ++i) h.sp_path.col(i - first) = t.moves[i].sp_positions.col(sp);
   }
   return h;
+}
+
+std::optional<MapLayer> map_layer_from_name(const std::string& name) {
+  for (int i = 0; i < 6; ++i) {
+    if (name == map_layer_name(static_cast<MapLayer>(i))) return static_cast<MapLayer>(i);
+  }
+  return std::nullopt;
 }
 
 const char* map_layer_name(MapLayer layer) {

@@ -62,12 +62,9 @@ Session parse_session(const std::string& text, const std::string& what) {
     read(doc, "sample", v.sample_index);
     read(doc, "move", v.move);
     if (doc.contains("policy")) {
-      const std::string p = doc.at("policy").get<std::string>();
-      bool known = false;
-      for (PolicyChoice c : {PolicyChoice::Network, PolicyChoice::Greedy, PolicyChoice::Random}) {
-        if (p == policy_choice_name(c)) v.policy = c, known = true;
-      }
-      if (!known) throw std::runtime_error(what + ": field 'policy' is not network, greedy or random");
+      const auto p = policy_choice_from_name(doc.at("policy").get<std::string>());
+      if (!p) throw std::runtime_error(what + ": field 'policy' is not network, greedy or random");
+      v.policy = *p;
     }
     if (doc.contains("layers")) {
       const json& l = doc.at("layers");
@@ -79,13 +76,9 @@ Session parse_session(const std::string& text, const std::string& what) {
       read(l, "sps", v.show_hypothesis);
       read(l, "map_index", v.map_index);
       if (l.contains("map")) {
-        const std::string m = l.at("map").get<std::string>();
-        bool known = false;
-        for (int i = 0; i < 6; ++i) {
-          if (m == map_layer_name(static_cast<MapLayer>(i)))
-            v.map_layer = static_cast<MapLayer>(i), known = true;
-        }
-        if (!known) throw std::runtime_error(what + ": field 'layers.map' names no map layer");
+        const auto m = map_layer_from_name(l.at("map").get<std::string>());
+        if (!m) throw std::runtime_error(what + ": field 'layers.map' names no map layer");
+        v.map_layer = *m;
       }
     }
     if (doc.contains("opacity")) {

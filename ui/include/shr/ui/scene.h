@@ -46,6 +46,7 @@ struct Scene {
 // Which policy moves the SPs when the viewer registers a sample.
 enum class PolicyChoice { Network, Greedy, Random };
 const char* policy_choice_name(PolicyChoice choice);
+std::optional<PolicyChoice> policy_choice_from_name(const std::string& name);
 
 // What the viewer registers with.
 struct Engine {
@@ -74,6 +75,7 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move);
 // Which confidence map the map layer shows.
 enum class MapLayer { None, Fp, Nfp, FpMax, NfpMax, NfpSum };
 const char* map_layer_name(MapLayer layer);
+std::optional<MapLayer> map_layer_from_name(const std::string& name);
 
 // The map a layer shows (empty when the sample has no such maps), and its transform.
 struct MapView {

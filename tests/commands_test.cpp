@@ -80,6 +80,22 @@ TEST(Commands, TogglesAndSamples) {
   EXPECT_EQ(v.zoom, 1.0f);
 }
 
+TEST(Commands, HelpTogglesAndListsTheKeys) {
+  ui::ViewState v;
+  const ui::Scene s;
+  apply(ui::Command::ToggleHelp, v, s);
+  EXPECT_TRUE(v.show_help);
+  apply(ui::Command::ToggleHelp, v, s);
+  EXPECT_FALSE(v.show_help);
+  bool lists_help = false, lists_policy = false;
+  for (const ui::KeyHelp& k : ui::key_help()) {
+    lists_help |= std::string(k.keys) == "F1 or ?";
+    lists_policy |= std::string(k.keys) == "P";
+  }
+  EXPECT_TRUE(lists_help);
+  EXPECT_TRUE(lists_policy);
+}
+
 TEST(Commands, NextPolicyCyclesNetworkGreedyRandom) {
   ui::ViewState v;
   const ui::Scene s;

@@ -100,6 +100,13 @@ TEST_F(HeadlessRender, MidProtocolMoveMatchesGolden) {
   expect_matches_golden(render(view, 1280, 720).image, "mid_protocol_move");
 }
 
+TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
+  ui::ViewState view;
+  view.show_panels = false;
+  view.show_help = true;
+  expect_matches_golden(render(view, 800, 560).image, "help_overlay");
+}
+
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default

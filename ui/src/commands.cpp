@@ -81,11 +81,34 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::NextPolicy:
       view.policy = static_cast<PolicyChoice>((static_cast<int>(view.policy) + 1) % 3);
       break;
+    case Command::ToggleHelp:
+      view.show_help = !view.show_help;
+      break;
     case Command::ResetView:
       view.zoom = 1.0f;
       view.pan = Eigen::Vector2f::Zero();
       break;
   }
+}
+
+const std::vector<KeyHelp>& key_help() {
+  static const std::vector<KeyHelp> keys{
+      {"Left / Right", "previous / next move"},
+      {"Shift+Left / Right", "previous / next SP run (30 moves)"},
+      {"Down / Up", "previous / next iteration"},
+      {"Home", "the initial hypothesis"},
+      {"B or End", "the best hypothesis"},
+      {"PgUp / PgDn, [ / ]", "previous / next sample"},
+      {"P", "next policy (network, greedy, random): register again"},
+      {"H", "next map layer"},
+      {"I  M  L  S  O", "image, mesh, landmarks, SPs, occluders on / off"},
+      {"Tab", "panels on / off"},
+      {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
+      {"Ctrl+S", "save the session"},
+      {"F1 or ?", "this help"},
+      {"Esc", "quit"},
+  };
+  return keys;
 }
 
 }  // namespace shr::ui

@@ -324,11 +324,29 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   layers_section(in, view);
   legend_section();
   section("Keys");
-  ImGui::TextWrapped(
-      "Left/Right move  Shift+Left/Right SP run  Up/Down iteration  Home initial  B best  "
-      "PgUp/PgDn sample  Tab panels  "
-      "P policy  I image  M mesh  L landmarks  S SPs  O occluders  H next map layer  wheel zoom  "
-      "drag pan  R reset view  Ctrl+S save session  Esc quit");
+  ImGui::TextWrapped("F1 or ? lists every key.");
+  ImGui::End();
+}
+
+void build_help(ViewState& view) {
+  if (!view.show_help) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("Keys (F1 closes)", &view.show_help,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+      for (const KeyHelp& k : key_help()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", k.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(k.what);
+      }
+      ImGui::EndTable();
+    }
+  }
   ImGui::End();
 }
 

@@ -32,7 +32,7 @@ std::string session_json(const Session& s) {
       {"move", v.move},
       {"policy", policy_choice_name(v.policy)},
       {"layers",
-       {{"panels", v.show_panels}, {"image", v.show_image}, {"mesh", v.show_mesh},
+       {{"panels", v.show_panels}, {"help", v.show_help}, {"image", v.show_image}, {"mesh", v.show_mesh},
         {"landmarks", v.show_landmarks}, {"occluders", v.show_occluders},
         {"sps", v.show_hypothesis}, {"map", map_layer_name(v.map_layer)},
         {"map_index", v.map_index}}},
@@ -69,6 +69,7 @@ Session parse_session(const std::string& text, const std::string& what) {
     if (doc.contains("layers")) {
       const json& l = doc.at("layers");
       read(l, "panels", v.show_panels);
+      read(l, "help", v.show_help);
       read(l, "image", v.show_image);
       read(l, "mesh", v.show_mesh);
       read(l, "landmarks", v.show_landmarks);

@@ -64,6 +64,7 @@ void Studio::frame(int w, int h) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   if (view_.show_panels) build_panels({scene_, map_, source_}, view_, h);
+  build_help(view_);
   ImGui::Render();
 
   glViewport(0, 0, w, h);

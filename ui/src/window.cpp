@@ -98,6 +98,10 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::NextMapLayer;
     case GLFW_KEY_P:
       return Command::NextPolicy;
+    case GLFW_KEY_F1:
+      return Command::ToggleHelp;
+    case GLFW_KEY_SLASH:
+      return shift ? std::optional<Command>(Command::ToggleHelp) : std::nullopt;
     case GLFW_KEY_R:
       return Command::ResetView;
     default:

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "shr/ui/scene.h"
 
@@ -30,7 +31,16 @@ enum class Command {
   NextMapLayer,
   NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,
+  ToggleHelp,
 };
+
+// The keys of the window and what they do, for the help overlay and the panel (the window's
+// key handler maps the same keys; window.cpp).
+struct KeyHelp {
+  const char* keys;
+  const char* what;
+};
+const std::vector<KeyHelp>& key_help();
 
 // Applies a command to the view. Moves are bounded by the scene's registration (none: move
 // commands do nothing); sample bounds are the source's (Studio clamps them).

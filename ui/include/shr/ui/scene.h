@@ -88,6 +88,7 @@ MapView select_map(const Sample& sample, MapLayer layer, int index);
 // Display choices; changing them never changes what core computed.
 struct ViewState {
   bool show_panels = true;
+  bool show_help = false;  // the key overlay
   bool show_image = true;
   bool show_mesh = true;
   bool show_landmarks = true;

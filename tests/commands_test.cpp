@@ -80,6 +80,29 @@ TEST(Commands, TogglesAndSamples) {
   EXPECT_EQ(v.zoom, 1.0f);
 }
 
+TEST(Commands, PlaybackStepsAtItsSpeedAndStopsAtTheLastMove) {
+  const ui::Scene s = scene_with_moves();
+  ui::ViewState v;
+  v.play_speed = 10;
+  apply(ui::Command::TogglePlay, v, s);
+  ASSERT_TRUE(v.playing);
+  advance_playback(v, s, 0.25);  // 2.5 moves: 2 now, half a move kept
+  EXPECT_EQ(v.move, 1);
+  advance_playback(v, s, 0.05);  // the kept half and this one make move 3
+  EXPECT_EQ(v.move, 2);
+  advance_playback(v, s, 100);
+  EXPECT_EQ(v.move, 23);
+  EXPECT_FALSE(v.playing);  // stopped at the last move
+  apply(ui::Command::TogglePlay, v, s);
+  EXPECT_TRUE(v.playing);
+  EXPECT_EQ(v.move, -1);  // from the last move, play starts over
+  apply(ui::Command::TogglePlay, v, s);
+  EXPECT_FALSE(v.playing);
+  ui::ViewState empty;
+  apply(ui::Command::TogglePlay, empty, ui::Scene{});
+  EXPECT_FALSE(empty.playing);  // nothing to play
+}
+
 TEST(Commands, HelpTogglesAndListsTheKeys) {
   ui::ViewState v;
   const ui::Scene s;

@@ -81,6 +81,13 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::NextPolicy:
       view.policy = static_cast<PolicyChoice>((static_cast<int>(view.policy) + 1) % 3);
       break;
+    case Command::TogglePlay: {
+      const int moves = scene.registration ? static_cast<int>(scene.registration->trace.moves.size()) : 0;
+      view.playing = !view.playing && moves > 0;
+      if (view.playing && view.move >= moves - 1) view.move = -1;
+      view.play_clock = 0;
+      break;
+    }
     case Command::ToggleHelp:
       view.show_help = !view.show_help;
       break;
@@ -91,12 +98,23 @@ void apply(Command command, ViewState& view, const Scene& scene) {
   }
 }
 
+void advance_playback(ViewState& view, const Scene& scene, double seconds) {
+  if (!view.playing) return;
+  const int moves = scene.registration ? static_cast<int>(scene.registration->trace.moves.size()) : 0;
+  view.play_clock += seconds * view.play_speed;
+  const int steps = static_cast<int>(view.play_clock);
+  view.play_clock -= steps;
+  view.move = std::min(view.move + steps, moves - 1);
+  if (view.move >= moves - 1) view.playing = false;
+}
+
 const std::vector<KeyHelp>& key_help() {
   static const std::vector<KeyHelp> keys{
       {"Left / Right", "previous / next move"},
       {"Shift+Left / Right", "previous / next SP run (30 moves)"},
       {"Down / Up", "previous / next iteration"},
       {"Home", "the initial hypothesis"},
+      {"Space", "play / pause the moves"},
       {"B or End", "the best hypothesis"},
       {"PgUp / PgDn, [ / ]", "previous / next sample"},
       {"P", "next policy (network, greedy, random): register again"},

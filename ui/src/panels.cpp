@@ -186,10 +186,14 @@ void registration_section(const Scene& scene, ViewState& view) {
   ImGui::SameLine();
   if (ImGui::Button("best")) apply(Command::BestHypothesis, view, scene);
   ImGui::SameLine();
+  if (ImGui::Button(view.playing ? "||" : "play")) apply(Command::TogglePlay, view, scene);
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   int shown = view.move + 1;  // 0 the initial hypothesis, then moves 1..n as --move counts
   if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d"))
     view.move = shown - 1;
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("moves / s", &view.play_speed, 1.0f, 240.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
   // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;

@@ -98,6 +98,8 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::NextMapLayer;
     case GLFW_KEY_P:
       return Command::NextPolicy;
+    case GLFW_KEY_SPACE:
+      return Command::TogglePlay;
     case GLFW_KEY_F1:
       return Command::ToggleHelp;
     case GLFW_KEY_SLASH:
@@ -166,8 +168,12 @@ void run_window(SampleSource& source, const ViewState& initial, int width, int h
     glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
     ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
     const cv::Size no_image(1, 1);
+    double last = glfwGetTime();
     while (!glfwWindowShouldClose(window.get())) {
       glfwPollEvents();
+      const double now = glfwGetTime();
+      advance_playback(studio.view(), studio.scene(), now - last);
+      last = now;
       int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
       glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
       glfwGetWindowSize(window.get(), &win_w, &win_h);

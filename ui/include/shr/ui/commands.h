@@ -32,7 +32,11 @@ enum class Command {
   NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,
   ToggleHelp,
+  TogglePlay,  // play from the shown move (from the start when at the last), or pause
 };
+
+// Playback: turns `seconds` of play into moves at view.play_speed; stops at the last move.
+void advance_playback(ViewState& view, const Scene& scene, double seconds);
 
 // The keys of the window and what they do, for the help overlay and the panel (the window's
 // key handler maps the same keys; window.cpp).

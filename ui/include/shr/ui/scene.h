@@ -107,6 +107,9 @@ struct ViewState {
   int move = -1;  // the hypothesis shown: -1 the initial one, else a move of the trace
   bool show_hypothesis = true;
   PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
+  bool playing = false;     // stepping through the moves by itself (the window only)
+  float play_speed = 30.0f;  // moves per second
+  double play_clock = 0;     // seconds of play not yet turned into moves
   std::string error;   // the last thing that failed, shown in the panel; the viewer goes on
   std::string status;  // the last thing done that has no picture (a saved session), likewise
 };

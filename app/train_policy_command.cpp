@@ -1,4 +1,5 @@
 // shr train-policy: the recurrent policy networks trained with REINFORCE (Section 3.4).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -54,7 +55,17 @@ std::vector<Sample> synthesize_set(const std::string& model_ref, const SynthConf
   return samples;
 }
 
-Episodes make_episodes(RegistrationContext& ctx, std::vector<Sample> samples) {
+// Samples without both sets of maps cannot be registered, so they are no episodes.
+Episodes make_episodes(RegistrationContext& ctx, std::vector<Sample> samples, const char* what) {
+  const size_t before = samples.size();
+  samples.erase(std::remove_if(samples.begin(), samples.end(),
+                               [](const Sample& s) { return !s.fp_maps || !s.nfp_maps; }),
+                samples.end());
+  if (samples.empty())
+    throw std::runtime_error(std::string("no ") + what + " sample has confidence maps (H_a and H_b)");
+  if (samples.size() < before)
+    std::fprintf(stderr, "%s: %zu of %zu samples have no maps and are left out\n", what,
+                 before - samples.size(), before);
   Episodes e;
   e.samples = std::move(samples);
   e.models.reserve(e.samples.size());
@@ -117,14 +128,15 @@ void train(TrainPolicyOptions o) {
         synthesize_set(o.synth_model, config, o.synth_seed, o.synthetic, threads, "synth");
     std::move(s.begin(), s.end(), std::back_inserter(train_samples));
   }
-  const Episodes train_set = make_episodes(ctx, std::move(train_samples));
+  const Episodes train_set = make_episodes(ctx, std::move(train_samples), "training");
   std::optional<Episodes> validation;
   if (!o.validation.empty()) {
-    validation = make_episodes(ctx, load_dataset(o.validation));
+    validation = make_episodes(ctx, load_dataset(o.validation), "validation");
   } else if (o.validation_count > 0) {
     // A different seed: samples the training set never saw.
     validation = make_episodes(ctx, synthesize_set(o.synth_model, config, o.synth_seed + 7919,
-                                                   o.validation_count, threads, "validation"));
+                                                   o.validation_count, threads, "validation"),
+                               "validation");
   }
 
   PolicySet initial;

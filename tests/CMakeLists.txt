@@ -148,6 +148,13 @@ add_test(NAME cli.train_policy.from_a_dataset
                  --epochs 1 --steps 3 --iterations 1)
 set_tests_properties(cli.train_policy.from_a_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "on [1-9][0-9]* episodes.*epoch 1/1 .*wrote .*policy.json")
+if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/300w/afw)  # photos with landmarks, no maps
+  add_test(NAME cli.train_policy.needs_maps
+           COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-pts
+                   --data ${PROJECT_SOURCE_DIR}/../shared/data/300w/afw --epochs 1)
+  set_tests_properties(cli.train_policy.needs_maps PROPERTIES
+                       PASS_REGULAR_EXPRESSION "shr: no training sample has confidence maps")
+endif()
 add_test(NAME cli.train_policy.needs_data COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-none)
 set_tests_properties(cli.train_policy.needs_data PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr: no training data: give --data DIR and/or --synthetic N")

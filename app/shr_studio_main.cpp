@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
   cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
       ->check(CLI::Range(0, 20));
   cli.add_option("--move", move,
-                 "The hypothesis to show: initial, best, or a move number of the registration "
-                 "(1 to N*T1*T2)")
+                 "The hypothesis to show: initial, best, fp-all or fp-vis (the baselines), or a "
+                 "move number of the registration (1 to N*T1*T2)")
       ->capture_default_str();
   cli.add_option("--policy", policy,
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
@@ -103,11 +103,14 @@ int main(int argc, char** argv) {
     if (given("--policy")) view.policy = *shr::ui::policy_choice_from_name(policy);
     if (move == "best") {
       view.move = std::numeric_limits<int>::max();
+    } else if (move == "fp-all" || move == "fp-vis") {
+      view.move = move == "fp-all" ? shr::ui::kMoveFpAll : shr::ui::kMoveFpVis;
     } else if (given("--move") && move != "initial") {
       try {
         view.move = std::stoi(move) - 1;
       } catch (const std::exception&) {
-        throw std::runtime_error("--move takes initial, best or a move number, not '" + move + "'");
+        throw std::runtime_error("--move takes initial, best, fp-all, fp-vis or a move number, not '" +
+                                 move + "'");
       }
     } else if (given("--move")) {
       view.move = -1;

@@ -187,9 +187,14 @@ add_test(NAME cli.studio.shows_the_best_hypothesis
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --move best
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_best.png)
 set_tests_properties(cli.studio.shows_the_best_hypothesis PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cli_best.png")
+add_test(NAME cli.studio.shows_a_baseline
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --move fp-vis
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_fp_vis.png --width 640 --height 480)
+set_tests_properties(cli.studio.shows_a_baseline PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_fp_vis.png \\(640x480\\)")
 add_test(NAME cli.studio.rejects_a_bad_move COMMAND $<TARGET_FILE:shr-studio> --move twelve --render-to x.png)
 set_tests_properties(cli.studio.rejects_a_bad_move PROPERTIES
-                     PASS_REGULAR_EXPRESSION "--move takes initial, best or a move number, not 'twelve'")
+                     PASS_REGULAR_EXPRESSION "--move takes initial, best, fp-all, fp-vis or a move number, not 'twelve'")
 add_test(NAME cli.studio.times_frames
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --map nfp-sum
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_timed.png --time-frames 3)

@@ -103,6 +103,17 @@ TEST(Commands, PlaybackStepsAtItsSpeedAndStopsAtTheLastMove) {
   EXPECT_FALSE(empty.playing);  // nothing to play
 }
 
+TEST(Commands, BaselinesComeBeforeTheInitialHypothesis) {
+  using C = ui::Command;
+  EXPECT_EQ(after({C::FpAllHypothesis}, 7), ui::kMoveFpAll);
+  EXPECT_EQ(after({C::FpVisHypothesis}, 7), ui::kMoveFpVis);
+  EXPECT_EQ(after({C::FpAllHypothesis, C::NextMove}), ui::kMoveInitial);  // steps go on from it
+  EXPECT_EQ(after({C::FpVisHypothesis, C::BestHypothesis}), 10);
+  ui::ViewState v;
+  apply(C::FpAllHypothesis, v, ui::Scene{});
+  EXPECT_EQ(v.move, ui::kMoveInitial);  // no registration: nothing to show
+}
+
 TEST(Commands, HelpTogglesAndListsTheKeys) {
   ui::ViewState v;
   const ui::Scene s;

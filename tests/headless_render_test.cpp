@@ -107,6 +107,24 @@ TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
   expect_matches_golden(render(view, 800, 560).image, "help_overlay");
 }
 
+TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
+  const ui::Scene scene = source_->load(0);
+  const ui::Registration& r = *scene.registration;
+  ASSERT_TRUE(r.trace.fp_all.valid && r.trace.fp_vis.valid);
+  const ui::HypothesisOverlay all = ui::hypothesis_at(r, ui::kMoveFpAll);
+  const ProjectedModel want = project_model(*r.model, r.vertices, r.trace.fp_all.pose);
+  EXPECT_TRUE(all.projected.vertices.isApprox(want.vertices));
+  EXPECT_EQ(all.sps.cols(), 0);
+  EXPECT_EQ(all.score.s, r.trace.fp_all.score.s);
+  EXPECT_EQ(ui::hypothesis_at(r, ui::kMoveFpVis).score.s, r.trace.fp_vis.score.s);
+  EXPECT_EQ(ui::hypothesis_at(r, ui::kMoveInitial).sps.cols(), 3);
+  ASSERT_TRUE(r.reference_nrme[0] && r.reference_nrme[1] && r.reference_nrme[2]);
+  EXPECT_GT(*r.reference_nrme[0], *r.reference_nrme[1]);  // FP(Vis) fits better than FP(All) here
+  ui::ViewState view;
+  view.move = ui::kMoveFpAll;
+  EXPECT_EQ(render(view, 320, 240).error, "");
+}
+
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default

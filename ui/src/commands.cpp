@@ -51,6 +51,12 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::BestHypothesis:
       if (t) set_move(t->best_move);
       break;
+    case Command::FpAllHypothesis:
+      if (t) view.move = kMoveFpAll;
+      break;
+    case Command::FpVisHypothesis:
+      if (t) view.move = kMoveFpVis;
+      break;
     case Command::NextSample:
       ++view.sample_index;
       break;
@@ -116,6 +122,7 @@ const std::vector<KeyHelp>& key_help() {
       {"Home", "the initial hypothesis"},
       {"Space", "play / pause the moves"},
       {"B or End", "the best hypothesis"},
+      {"A / V", "the FP(All) / FP(Vis) baseline"},
       {"PgUp / PgDn, [ / ]", "previous / next sample"},
       {"P", "next policy (network, greedy, random): register again"},
       {"H", "next map layer"},

@@ -189,9 +189,14 @@ void registration_section(const Scene& scene, ViewState& view) {
   if (ImGui::Button(view.playing ? "||" : "play")) apply(Command::TogglePlay, view, scene);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
-  int shown = view.move + 1;  // 0 the initial hypothesis, then moves 1..n as --move counts
-  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? "initial" : "move %d"))
+  // 0 the reference hypothesis shown (initial or a baseline), then moves 1..n as --move counts.
+  int shown = std::max(0, view.move + 1);
+  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? reference_name(view.move) : "move %d"))
     view.move = shown - 1;
+  if (ImGui::Button("FP(All)")) apply(Command::FpAllHypothesis, view, scene);
+  ImGui::SameLine();
+  if (ImGui::Button("FP(Vis)")) apply(Command::FpVisHypothesis, view, scene);
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("moves / s", &view.play_speed, 1.0f, 240.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
   // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
@@ -200,10 +205,15 @@ void registration_section(const Scene& scene, ViewState& view) {
   move_plot("##s", "s", s, 50, view);
   if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, view);
   if (view.move < 0) {
-    if (r.initial_nrme) {
-      ImGui::Text("initial: s %.4f  NRME %.4f", t.initial.score.s, *r.initial_nrme);
+    const ScoredPose& ref = reference_hypothesis(t, view.move);
+    const auto& e = r.reference_nrme[static_cast<size_t>(view.move - kMoveFpAll)];
+    if (!ref.valid) {
+      ImGui::Text("%s: too few points to fit a pose (the initial hypothesis is shown)",
+                  reference_name(view.move));
+    } else if (e) {
+      ImGui::Text("%s: s %.4f  NRME %.4f", reference_name(view.move), ref.score.s, *e);
     } else {
-      ImGui::Text("initial: s %.4f", t.initial.score.s);
+      ImGui::Text("%s: s %.4f", reference_name(view.move), ref.score.s);
     }
     return;
   }

@@ -59,7 +59,10 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
       r.trace = refine({sample, registered, *engine.visibility}, *engine.make_policy());
       if (truth && truth->pose) {
         const float omega = sample.omega();
-        r.initial_nrme = nrme(registered, r.trace.initial.pose, *truth, omega);
+        for (int m = kMoveFpAll; m <= kMoveInitial; ++m) {
+          const ScoredPose& p = reference_hypothesis(r.trace, m);
+          if (p.valid) r.reference_nrme[m - kMoveFpAll] = nrme(registered, p.pose, *truth, omega);
+        }
         for (const Move& m : r.trace.moves) r.nrme.push_back(nrme(registered, m.pose, *truth, omega));
       }
       scene.registration = std::move(r);
@@ -84,16 +87,34 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   return scene;
 }
 
+const ScoredPose& reference_hypothesis(const Trace& t, int move) {
+  if (move == kMoveFpAll) return t.fp_all;
+  if (move == kMoveFpVis) return t.fp_vis;
+  return t.initial;
+}
+
+const char* reference_name(int move) {
+  if (move == kMoveFpAll) return "FP(All)";
+  if (move == kMoveFpVis) return "FP(Vis)";
+  return "initial";
+}
+
 HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   const Trace& t = r.trace;
-  move = std::clamp(move, -1, static_cast<int>(t.moves.size()) - 1);
+  move = std::clamp(move, kMoveFpAll, static_cast<int>(t.moves.size()) - 1);
+  if (move < kMoveInitial && !reference_hypothesis(t, move).valid) move = kMoveInitial;
   HypothesisOverlay h;
-  const bool initial = move < 0;
-  const WeakPerspective& pose = initial ? t.initial.pose : t.moves[move].pose;
-  h.projected = project_model(*r.model, r.vertices, pose);
-  h.sps = initial ? t.init.positions : t.moves[move].sp_positions;
-  h.score = initial ? t.initial.score : t.moves[move].score;
-  if (!initial) {
+  if (move < 0) {
+    const ScoredPose& ref = reference_hypothesis(t, move);
+    h.projected = project_model(*r.model, r.vertices, ref.pose);
+    h.sps = move == kMoveInitial ? t.init.positions : Eigen::Matrix2Xf(2, 0);
+    h.score = ref.score;
+    return h;
+  }
+  h.projected = project_model(*r.model, r.vertices, t.moves[move].pose);
+  h.sps = t.moves[move].sp_positions;
+  h.score = t.moves[move].score;
+  {
     const int sp = t.moves[move].sp, first = move - (t.moves[move].step - 1);
     h.sp_path.resize(2, move - first + 1);
     for (int i = first; i <= move; ++i) h.sp_path.col(i - first) = t.moves[i].sp_positions.col(sp);

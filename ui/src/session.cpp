@@ -101,7 +101,7 @@ Session parse_session(const std::string& text, const std::string& what) {
   } catch (const json::exception& e) {
     throw std::runtime_error(what + ": malformed session (" + e.what() + ")");
   }
-  if (v.sample_index < 0 || v.move < -1 || !(v.zoom > 0) || v.map_index < 0)
+  if (v.sample_index < 0 || v.move < kMoveFpAll || !(v.zoom > 0) || v.map_index < 0)
     throw std::runtime_error(what + ": sample, move, map index or zoom out of range");
   return s;
 }

@@ -41,10 +41,10 @@ void Studio::serve_requests() {
     renderer_.upload(scene_);
   }
   if (scene_.registration) {
-    // -1 is the initial hypothesis; past the last move means the best one.
+    // Below 0 the reference hypotheses; past the last move means the best one.
     const int moves = static_cast<int>(scene_.registration->trace.moves.size());
     if (view_.move >= moves) view_.move = scene_.registration->trace.best_move;
-    view_.move = std::clamp(view_.move, -1, moves - 1);
+    view_.move = std::clamp(view_.move, kMoveFpAll, moves - 1);
     if (view_.move != loaded_move_) {
       loaded_move_ = view_.move;
       const HypothesisOverlay h = hypothesis_at(*scene_.registration, view_.move);

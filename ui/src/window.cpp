@@ -76,6 +76,10 @@ std::optional<Command> command_for(int key, int mods) {
     case GLFW_KEY_END:
     case GLFW_KEY_B:
       return Command::BestHypothesis;
+    case GLFW_KEY_A:
+      return Command::FpAllHypothesis;
+    case GLFW_KEY_V:
+      return Command::FpVisHypothesis;
     case GLFW_KEY_PAGE_DOWN:
     case GLFW_KEY_RIGHT_BRACKET:
       return Command::NextSample;

@@ -20,6 +20,8 @@ enum class Command {
   PreviousIteration,  // likewise back
   InitialHypothesis,
   BestHypothesis,
+  FpAllHypothesis,  // the baselines (moves kMoveFpAll, kMoveFpVis); a step goes on from the
+  FpVisHypothesis,  // initial hypothesis
   NextSample,
   PreviousSample,
   TogglePanels,

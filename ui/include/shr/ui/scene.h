@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,8 +30,9 @@ struct Registration {
   Trace trace;
   const FaceModel* model = nullptr;  // owned by the sample source
   Eigen::Matrix3Xf vertices;         // the registered shape
-  // With a true pose: NRME of the initial hypothesis and of each move (core's metric).
-  std::optional<float> initial_nrme;
+  // With a true pose: NRME of each reference hypothesis (kMoveFpAll, kMoveFpVis,
+  // kMoveInitial; nullopt when it has no pose) and of each move (core's metric).
+  std::array<std::optional<float>, 3> reference_nrme;
   std::vector<float> nrme;
 };
 
@@ -63,7 +65,15 @@ struct Engine {
 // when the sample has maps and the engine a visibility model, registers it with SHR.
 Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine);
 
-// What the viewer draws of one hypothesis: move -1 is the initial hypothesis, 0..n-1 the moves.
+// The hypotheses before the moves, as move numbers: the paper's baselines (P from all the
+// detected FPs, from the visible ones) and SHR's initial hypothesis; 0..n-1 are the moves.
+inline constexpr int kMoveFpAll = -3, kMoveFpVis = -2, kMoveInitial = -1;
+// The reference hypothesis of move kMoveFpAll..kMoveInitial, and its name.
+const ScoredPose& reference_hypothesis(const Trace& trace, int move);
+const char* reference_name(int move);
+
+// What the viewer draws of one hypothesis (a reference one or a move; a baseline that could
+// not be fitted shows the initial hypothesis). Baselines have no SPs.
 struct HypothesisOverlay {
   ProjectedModel projected;  // the mesh at the move's pose
   Eigen::Matrix2Xf sps;      // the SPs after the move
@@ -104,7 +114,7 @@ struct ViewState {
   // Requests from the panels and keys, served by the owner of the sample source.
   int sample_index = 0;
   bool reload = false;
-  int move = -1;  // the hypothesis shown: -1 the initial one, else a move of the trace
+  int move = kMoveInitial;  // the hypothesis shown: a reference one (< 0) or a move
   bool show_hypothesis = true;
   PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
   bool playing = false;     // stepping through the moves by itself (the window only)

@@ -157,16 +157,13 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir,
   const std::vector<std::string>& policies = ctx.options().policies;
   Progress progress("register", static_cast<int>(entries.size()));
   std::vector<std::optional<Row>> rows(entries.size());
-  std::mutex mutex;  // the context's model cache, stderr
+  std::mutex stderr_mutex;
   int failed = 0;
   if (!trace_dir.empty()) fs::create_directories(trace_dir);
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
     try {
       const Sample s = read_dataset_entry(entries[i]);
-      const RegistrationModel model = [&] {
-        const std::lock_guard<std::mutex> lock(mutex);
-        return ctx.model_for(s);
-      }();
+      const RegistrationModel model = ctx.model_for(s);
       Row row;
       for (const std::string& name : policies) {
         const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(name), ctx.options().params);
@@ -180,7 +177,7 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir,
       }
       rows[i] = std::move(row);
     } catch (const std::exception& e) {
-      const std::lock_guard<std::mutex> lock(mutex);
+      const std::lock_guard<std::mutex> lock(stderr_mutex);
       std::fprintf(stderr, "error: %s\n", e.what());
       ++failed;
     }

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "shr/face_model_io.h"
@@ -65,6 +66,7 @@ class RegistrationContext {
  public:
   explicit RegistrationContext(RegistrationOptions options);
   // The model to register for a sample: its personalised shape when known (unless --generic).
+  // Thread-safe: face models are loaded once each, whichever thread asks first.
   RegistrationModel model_for(const Sample& sample);
   RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const {
     return {sample, model, visibility_, references_ ? &*references_ : nullptr};
@@ -79,6 +81,7 @@ class RegistrationContext {
   std::optional<ReferenceDatabase> references_;
   std::optional<PolicySet> networks_;
   std::map<std::string, std::shared_ptr<FaceModel>> models_;
+  std::mutex models_mutex_;
 };
 
 inline RegistrationContext::RegistrationContext(RegistrationOptions o) : options_(std::move(o)) {
@@ -100,8 +103,13 @@ inline RegistrationModel RegistrationContext::model_for(const Sample& s) {
   const std::string ref = !options_.model.empty()
                               ? options_.model
                               : (s.truth && !s.truth->model.empty() ? s.truth->model : "default");
-  auto& m = models_[ref];
-  if (!m) m = std::make_shared<FaceModel>(load_face_model(ref));
+  std::shared_ptr<FaceModel> m;
+  {
+    const std::lock_guard<std::mutex> lock(models_mutex_);
+    auto& cached = models_[ref];
+    if (!cached) cached = std::make_shared<FaceModel>(load_face_model(ref));
+    m = cached;
+  }
   const bool own = !options_.generic && options_.model.empty() && s.truth;
   return RegistrationModel(*m, own ? m->shape(s.truth->identity, s.truth->expression) : m->mean);
 }

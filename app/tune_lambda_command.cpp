@@ -1,6 +1,5 @@
 // shr tune-lambda: the weights λ of the alignment score, chosen as in Section 5.
 #include <cstdio>
-#include <mutex>
 #include <thread>
 
 #include "commands.h"
@@ -20,16 +19,12 @@ std::vector<ImageHypotheses> collect(RegistrationContext& ctx, const std::string
                                      int threads) {
   const std::vector<std::string> entries = list_dataset(dir);
   std::vector<ImageHypotheses> images(entries.size());
-  std::mutex mutex;
   Progress progress("register " + dir, static_cast<int>(entries.size()));
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
     const Sample s = read_dataset_entry(entries[i]);
     if (!s.truth || !s.truth->pose)
       throw std::runtime_error(entries[i] + ": has no ground-truth pose, which NRME needs");
-    const RegistrationModel model = [&] {
-      const std::lock_guard<std::mutex> lock(mutex);
-      return ctx.model_for(s);
-    }();
+    const RegistrationModel model = ctx.model_for(s);
     const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(), ctx.options().params);
     for (const Move& m : t.moves) {
       images[i].push_back({m.score.s1, m.score.s2, m.score.s3,

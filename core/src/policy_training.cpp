@@ -7,10 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -300,7 +299,6 @@ PolicyTrainer::PolicyTrainer(const PolicySet& initial, const RefinementParams& r
   impl_->set = initial;
   impl_->refinement = refinement;
   impl_->params = params;
-  torch::manual_seed(params.seed);
   torch::set_num_threads(params.threads);
   std::vector<torch::Tensor> all;
   for (const PolicyNetworkWeights& w : initial.networks) {

@@ -81,8 +81,11 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   } else if (!truth || !truth->pose) {
     scene.note = "no mesh: the sample has no true pose";
   }
-  if (!scene.registration && scene.note.empty())
-    scene.note = "no registration: the sample has no maps";
+  if (!scene.registration && scene.note.empty()) {
+    scene.note = !sample.fp_maps || !sample.nfp_maps
+                     ? "no registration: the sample has no maps"
+                     : "no registration: the visibility model (assets/visibility) did not load";
+  }
   scene.sample = std::move(sample);
   return scene;
 }

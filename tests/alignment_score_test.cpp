@@ -20,9 +20,16 @@ TEST(ConfidenceMapSampling, BilinearAndPolylineKnownAnswers) {
   const cv::Mat c(10, 10, CV_32F, cv::Scalar(0.25f));
   Eigen::Matrix2Xf line(2, 3);
   line << 1, 5, 5, 1, 1, 8;
-  const PolylineSamples s = sample_polyline(c, Eigen::Matrix<float, 2, 3>::Identity(), line);
-  EXPECT_FLOAT_EQ(s.mean(), 0.25f);
-  EXPECT_EQ(s.count, 1 + 4 + 7);  // the first vertex, then every map pixel along 4 + 7
+  const Eigen::Matrix2Xf at = polyline_points(Eigen::Matrix<float, 2, 3>::Identity(), line);
+  ASSERT_EQ(at.cols(), 1 + 4 + 7);  // the first vertex, then every map pixel along 4 + 7
+  EXPECT_TRUE(at.col(0).isApprox(Eigen::Vector2f(1, 1)));
+  EXPECT_TRUE(at.col(2).isApprox(Eigen::Vector2f(3, 1)));
+  EXPECT_TRUE(at.col(4).isApprox(Eigen::Vector2f(5, 1)));  // a vertex
+  EXPECT_TRUE(at.col(11).isApprox(Eigen::Vector2f(5, 8)));
+  // In image pixels of a map at half resolution, the same line is sampled half as often.
+  Eigen::Matrix<float, 2, 3> half;
+  half << 2, 0, 0, 0, 2, 0;
+  EXPECT_EQ(polyline_points(half, 2 * line).cols(), 1 + 4 + 7);
 }
 
 class OnGeneratedMaps : public ::testing::Test {
@@ -128,6 +135,91 @@ TEST_F(OnGeneratedMaps, DescriptorIsAllZerosWhenAligned) {
   all.fill(true);
   const Eigen::VectorXf tau = state_descriptor(maps, h, all);
   EXPECT_EQ(tau.head(kNumFPs * kFpDescriptorBits).sum(), 0.0f);
+}
+
+// Maps with one peak: FP 0's map peaks at map pixel (20, 30); H_b^Σ is a horizontal ridge
+// along map row 40. Maps are at half the image's resolution.
+ScoreMaps peak_and_ridge_maps() {
+  ScoreMaps m;
+  m.fp.map_to_image << 2, 0, 0, 0, 2, 0;
+  m.nfp_to_image = m.fp.map_to_image;
+  for (int k = 0; k < kNumFPs; ++k) m.fp.maps.push_back(cv::Mat::zeros(80, 80, CV_32F));
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 80; ++x)
+      m.fp.maps[0].at<float>(y, x) = std::exp(-0.02f * ((x - 20) * (x - 20) + (y - 30) * (y - 30)));
+  m.nfp_sum = cv::Mat::zeros(80, 80, CV_32F);
+  for (int y = 0; y < 80; ++y) m.nfp_sum.row(y).setTo(std::exp(-0.05f * (y - 40) * (y - 40)));
+  return m;
+}
+
+// A hypothesis with FP 0 at image (2*cx, 2*cy) and all NFPs along image row 2*ny.
+Hypothesis hypothesis_at(float cx, float cy, float ny) {
+  Hypothesis h;
+  h.fps = Eigen::Matrix2Xf::Constant(2, kNumFPs, 100.0f);
+  h.fps.col(0) = Eigen::Vector2f(2 * cx, 2 * cy);
+  h.nfps.resize(2, kNumNFPs);
+  for (int k = 0; k < kNumNFPs; ++k) h.nfps.col(k) = Eigen::Vector2f(10.0f + 6.0f * k, 2 * ny);
+  return h;
+}
+
+TEST(StateSamples, PatternAndNormalSamplesWithTheirBits) {
+  const ScoreMaps maps = peak_and_ridge_maps();
+  std::array<bool, kNumFPs> visible;
+  visible.fill(true);
+  const StateSamples on = state_samples(maps, hypothesis_at(20, 30, 40), visible);
+  const DescriptorSamples& fp = on.fps[0];
+  EXPECT_TRUE(fp.centre.isApprox(Eigen::Vector2f(40, 60)));
+  EXPECT_NEAR(fp.centre_value, 1.0f, 1e-6f);
+  ASSERT_EQ(fp.points.cols(), kFpDescriptorBits);
+  // The pattern's offsets are in map pixels: twice as far in image pixels.
+  for (int i = 0; i < kFpDescriptorBits; ++i) {
+    EXPECT_TRUE(fp.points.col(i).isApprox(fp.centre + 2 * fp_pattern()[i])) << i;
+    EXPECT_LT(fp.values[i], fp.centre_value) << i;
+  }
+  EXPECT_EQ(fp.bits.sum(), 0.0f) << "on the peak, every sample is lower: all zeros";
+  // An NFP on the ridge: samples 2, 4, 6 map pixels above and below, all lower.
+  const DescriptorSamples& nfp = on.nfps[5];
+  for (int i = 0; i < kNfpDescriptorBits; ++i) {
+    const float d = 2.0f * 2.0f * static_cast<float>(i % 3 + 1);
+    EXPECT_NEAR(std::abs(nfp.points(1, i) - nfp.centre.y()), d, 1e-4f) << i;
+    EXPECT_NEAR(nfp.points(0, i), nfp.centre.x(), 1e-4f) << i;
+  }
+  EXPECT_GT(nfp.points(1, 0) - nfp.centre.y(), 0.0f) << "the two sides are opposite";
+  EXPECT_LT(nfp.points(1, 3) - nfp.centre.y(), 0.0f);
+  EXPECT_EQ(nfp.bits.sum(), 0.0f);
+
+  // Off the peak and the ridge (4 map pixels): the samples towards them are higher.
+  const StateSamples off = state_samples(maps, hypothesis_at(16, 30, 36), visible);
+  EXPECT_EQ(off.fps[0].bits[0], 1.0f) << "the sample at 0 degrees points at the peak";
+  EXPECT_EQ(off.fps[0].bits[4], 0.0f) << "the one at 180 degrees away from it";
+  const DescriptorSamples& above = off.nfps[5];  // image y grows downwards
+  EXPECT_EQ(above.bits[0], 1.0f) << "2 map px towards the ridge is higher";
+  EXPECT_EQ(above.bits[3], 0.0f);
+  // τ is these bits in order.
+  const Eigen::VectorXf tau = state_descriptor(maps, hypothesis_at(16, 30, 36), visible);
+  EXPECT_EQ(tau.head(kFpDescriptorBits), off.fps[0].bits);
+  EXPECT_EQ(tau.segment(kNumFPs * kFpDescriptorBits + 5 * kNfpDescriptorBits, kNfpDescriptorBits),
+            above.bits);
+
+  // An occluded FP keeps its samples for inspection, but its bits are zeros.
+  visible[0] = false;
+  const StateSamples hidden = state_samples(maps, hypothesis_at(16, 30, 36), visible);
+  EXPECT_FALSE(hidden.fps[0].used);
+  EXPECT_EQ(hidden.fps[0].bits.sum(), 0.0f);
+  EXPECT_EQ(hidden.fps[0].values, off.fps[0].values);
+}
+
+TEST(SampleLine, SamplesTheRidgeAlongTheLineInImagePixels) {
+  const ScoreMaps maps = peak_and_ridge_maps();
+  Eigen::Matrix2Xf line(2, 2);
+  line << 20, 60, 80, 80;  // image row 80 = map row 40, 20 map pixels long
+  const LineSamples on = sample_line(maps, line);
+  ASSERT_EQ(on.points.cols(), 21);
+  EXPECT_TRUE(on.points.col(0).isApprox(Eigen::Vector2f(20, 80)));
+  EXPECT_TRUE(on.points.col(20).isApprox(Eigen::Vector2f(60, 80)));
+  EXPECT_NEAR(on.values.minCoeff(), 1.0f, 1e-6f);
+  line.row(1).setConstant(88);  // 4 map pixels off the ridge
+  EXPECT_NEAR(sample_line(maps, line).values.maxCoeff(), std::exp(-0.05f * 16), 1e-5f);
 }
 
 TEST(ScoreMaps, NeedBothMaps) {

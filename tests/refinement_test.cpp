@@ -101,6 +101,42 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
       std::string::npos);
 }
 
+// What-if scoring: SPs and detections at the true FPs recover the true pose and its score;
+// a visibility decision flipped moves that FP between s1 and s2; too few points: invalid.
+TEST_F(Refinement, ScoresAHypothesisAsTheRefinementDoes) {
+  const Sample s = sample(6, 0, 0.0f);
+  const RegistrationModel m = registration_model(s);
+  const ScoreMaps maps = ScoreMaps::from(s);
+  const std::vector<int> sp_fps = default_sp_fps();
+  const Eigen::Matrix2Xf truth = s.truth->fps;
+  Eigen::Matrix2Xf sps(2, 3);
+  for (int j = 0; j < 3; ++j) sps.col(j) = truth.col(sp_fps[static_cast<size_t>(j)]);
+  std::array<bool, kNumFPs> all;
+  all.fill(true);
+  const ScoredPose p = score_hypothesis(m, maps, {sp_fps, sps, truth, all, all});
+  ASSERT_TRUE(p.valid);
+  const WeakPerspective& true_pose = s.truth->pose->camera;
+  EXPECT_LT((project_hypothesis(m, p.pose).fps - truth).cwiseAbs().maxCoeff(), 1e-2f);
+  EXPECT_NEAR(p.pose.scale, true_pose.scale, 1e-4f * true_pose.scale);
+  const AlignmentScore at_truth = alignment_score(maps, project_hypothesis(m, true_pose), all);
+  EXPECT_NEAR(p.score.s, at_truth.s, 1e-4f);
+  EXPECT_EQ(p.score.s2, 0.0f) << "no FP is judged occluded";
+
+  std::array<bool, kNumFPs> nose_hidden = all;
+  nose_hidden[13] = false;
+  const ScoredPose q = score_hypothesis(m, maps, {sp_fps, sps, truth, nose_hidden, nose_hidden});
+  const float nose = sample_bilinear(maps.fp.maps[13],
+                                     maps.fp.to_map(project_hypothesis(m, q.pose).fps.col(13)));
+  EXPECT_NEAR(q.score.s2, nose, 1e-5f) << "s2 is the one occluded FP's value";
+  EXPECT_NEAR(q.score.s1 * 18 + nose, p.score.s1 * 19, 2e-3f);
+
+  std::array<bool, kNumFPs> none{};
+  const std::vector<int> no_sps;
+  const ScoredPose invalid = score_hypothesis(m, maps, {no_sps, Eigen::Matrix2Xf(2, 0), truth, none, all});
+  EXPECT_FALSE(invalid.valid);
+  EXPECT_EQ(invalid.score.s, -std::numeric_limits<float>::infinity());
+}
+
 TEST_F(Refinement, RejectsBadInput) {
   const Sample s = sample(4, 0);
   const RegistrationModel m = registration_model(s);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace shr {
 
@@ -75,21 +76,27 @@ float sample_bilinear(const cv::Mat& map, const Eigen::Vector2f& p) {
          ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
 }
 
-PolylineSamples sample_polyline(const cv::Mat& map, const Eigen::Matrix<float, 2, 3>& map_to_image,
-                                const Eigen::Matrix2Xf& image_polyline, float step) {
-  if (image_polyline.cols() == 0) return {};
+Eigen::Matrix2Xf polyline_points(const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                 const Eigen::Matrix2Xf& image_polyline, float step) {
+  if (image_polyline.cols() == 0) return Eigen::Matrix2Xf(2, 0);
   const Eigen::Matrix2f to_map = map_to_image.leftCols<2>().inverse();
   const Eigen::Matrix2Xf pts = to_map * (image_polyline.colwise() - map_to_image.col(2));
-  double sum = sample_bilinear(map, pts.col(0));
+  std::vector<int> segments;
   int count = 1;
   for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
-    const Eigen::Vector2f a = pts.col(i), b = pts.col(i + 1);
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / std::max(step, 1e-3f))));
-    for (int k = 1; k <= n; ++k)
-      sum += sample_bilinear(map, a + (b - a) * (static_cast<float>(k) / n));
-    count += n;
+    const float length = (pts.col(i + 1) - pts.col(i)).norm();
+    segments.push_back(std::max(1, static_cast<int>(std::ceil(length / std::max(step, 1e-3f)))));
+    count += segments.back();
   }
-  return {sum, count};
+  Eigen::Matrix2Xf out(2, count);
+  out.col(0) = pts.col(0);
+  int at = 1;
+  for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
+    const Eigen::Vector2f a = pts.col(i), b = pts.col(i + 1);
+    const int n = segments[static_cast<size_t>(i)];
+    for (int k = 1; k <= n; ++k) out.col(at++) = a + (b - a) * (static_cast<float>(k) / n);
+  }
+  return out;
 }
 
 Eigen::Matrix<float, 2, 3> covering_transform(const cv::Size& map, const cv::Size& image) {

@@ -18,30 +18,16 @@ class Scorer {
       : in_(in), maps_(maps), trace_(trace), params_(p) {}
 
   ScoredPose score(const Eigen::Matrix2Xf& sps) const {
-    ScoredPose r;
-    try {
-      r.pose = fit_hypothesis(in_.model, params_.sp_fps, sps, trace_.detected_fps, trace_.visible);
-    } catch (const std::invalid_argument&) {
-      r.score.s = -std::numeric_limits<float>::infinity();
-      return r;
-    }
-    r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible,
-                              params_.weights);
-    r.valid = true;
-    return r;
+    return score_hypothesis(in_.model, maps_,
+                            {params_.sp_fps, sps, trace_.detected_fps, trace_.visible, trace_.visible},
+                            params_.weights);
   }
 
   ScoredPose baseline(const std::array<bool, kNumFPs>& use) const {
-    ScoredPose r;
-    try {
-      r.pose = fit_hypothesis(in_.model, {}, Eigen::Matrix2Xf(2, 0), trace_.detected_fps, use);
-      r.score = alignment_score(maps_, project_hypothesis(in_.model, r.pose), trace_.visible,
-                                params_.weights);
-      r.valid = true;
-    } catch (const std::invalid_argument&) {
-      r.score.s = -std::numeric_limits<float>::infinity();
-    }
-    return r;
+    const std::vector<int> no_sps;
+    const Eigen::Matrix2Xf none(2, 0);
+    return score_hypothesis(in_.model, maps_, {no_sps, none, trace_.detected_fps, use, trace_.visible},
+                            params_.weights);
   }
 
   Eigen::VectorXf state(const ScoredPose& h) const {
@@ -67,6 +53,20 @@ void check(const RefinementParams& p) {
 }
 
 }  // namespace
+
+ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
+                            const HypothesisQuery& q, const ScoreWeights& weights) {
+  ScoredPose r;
+  try {
+    r.pose = fit_hypothesis(model, q.sp_fps, q.sp_positions, q.detected, q.fit_with);
+  } catch (const std::invalid_argument&) {
+    r.score.s = -std::numeric_limits<float>::infinity();
+    return r;
+  }
+  r.score = alignment_score(maps, project_hypothesis(model, r.pose), q.visible, weights);
+  r.valid = true;
+  return r;
+}
 
 Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams& params) {
   check(params);

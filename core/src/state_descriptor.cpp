@@ -30,17 +30,26 @@ const std::array<Eigen::Vector2f, kFpDescriptorBits>& fp_pattern() {
   return pattern;
 }
 
-Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
-                                 const std::array<bool, kNumFPs>& visible) {
-  Eigen::VectorXf tau = Eigen::VectorXf::Zero(kStateSize);
-  int at = 0;
-  for (int k = 0; k < kNumFPs; ++k, at += kFpDescriptorBits) {
-    if (!visible[k]) continue;
+StateSamples state_samples(const ScoreMaps& maps, const Hypothesis& h,
+                           const std::array<bool, kNumFPs>& visible) {
+  StateSamples out;
+  const auto& fp_to_image = maps.fp.map_to_image;
+  for (int k = 0; k < kNumFPs; ++k) {
+    DescriptorSamples& d = out.fps[k];
     const cv::Mat& map = maps.fp.maps[k];
     const Eigen::Vector2f c = maps.fp.to_map(h.fps.col(k));
-    const float centre = sample_bilinear(map, c);
-    for (int i = 0; i < kFpDescriptorBits; ++i)
-      tau[at + i] = bit(centre, sample_bilinear(map, c + fp_pattern()[i]));
+    d.centre = h.fps.col(k);
+    d.centre_value = sample_bilinear(map, c);
+    d.used = visible[k];
+    d.points.resize(2, kFpDescriptorBits);
+    d.values.resize(kFpDescriptorBits);
+    d.bits = Eigen::VectorXf::Zero(kFpDescriptorBits);
+    for (int i = 0; i < kFpDescriptorBits; ++i) {
+      const Eigen::Vector2f at = c + fp_pattern()[i];
+      d.points.col(i) = fp_to_image.leftCols<2>() * at + fp_to_image.col(2);
+      d.values[i] = sample_bilinear(map, at);
+      if (d.used) d.bits[i] = bit(d.centre_value, d.values[i]);
+    }
   }
   // NFP normals from the sampling lines' tangents, in map pixels.
   const Eigen::Matrix2f to_map = maps.nfp_to_image.leftCols<2>().inverse();
@@ -48,14 +57,37 @@ Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
   Eigen::Matrix2Xf tangents(2, kNumNFPs);
   tangents.leftCols(17) = polyline_tangents(nfps.leftCols(17));
   tangents.rightCols(4) = polyline_tangents(nfps.rightCols(4));
-  for (int k = 0; k < kNumNFPs; ++k, at += kNfpDescriptorBits) {
+  for (int k = 0; k < kNumNFPs; ++k) {
+    DescriptorSamples& d = out.nfps[k];
     const Eigen::Vector2f c = nfps.col(k), n(-tangents(1, k), tangents(0, k));
-    const float centre = sample_bilinear(maps.nfp_sum, c);
-    for (int i = 0; i < 3; ++i) {
-      const float d = kNfpSpacing * (i + 1);
-      tau[at + i] = bit(centre, sample_bilinear(maps.nfp_sum, c + d * n));
-      tau[at + 3 + i] = bit(centre, sample_bilinear(maps.nfp_sum, c - d * n));
+    d.centre = h.nfps.col(k);
+    d.centre_value = sample_bilinear(maps.nfp_sum, c);
+    d.points.resize(2, kNfpDescriptorBits);
+    d.values.resize(kNfpDescriptorBits);
+    d.bits.resize(kNfpDescriptorBits);
+    for (int i = 0; i < kNfpDescriptorBits; ++i) {
+      const float side = i < 3 ? 1.0f : -1.0f;
+      const Eigen::Vector2f at = c + side * kNfpSpacing * static_cast<float>(i % 3 + 1) * n;
+      d.points.col(i) = maps.nfp_to_image.leftCols<2>() * at + maps.nfp_to_image.col(2);
+      d.values[i] = sample_bilinear(maps.nfp_sum, at);
+      d.bits[i] = bit(d.centre_value, d.values[i]);
     }
+  }
+  return out;
+}
+
+Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
+                                 const std::array<bool, kNumFPs>& visible) {
+  const StateSamples samples = state_samples(maps, h, visible);
+  Eigen::VectorXf tau(kStateSize);
+  int at = 0;
+  for (const DescriptorSamples& d : samples.fps) {
+    tau.segment(at, kFpDescriptorBits) = d.bits;
+    at += kFpDescriptorBits;
+  }
+  for (const DescriptorSamples& d : samples.nfps) {
+    tau.segment(at, kNfpDescriptorBits) = d.bits;
+    at += kNfpDescriptorBits;
   }
   const Eigen::Vector2f mean = h.fps.rowwise().mean();
   const Eigen::Array2f sd =

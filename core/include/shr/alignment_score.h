@@ -40,6 +40,13 @@ struct AlignmentScore {
 Eigen::Matrix2Xf contour_line(const Eigen::Matrix2Xf& nfps);     // Θ1: NFPs 0-16
 Eigen::Matrix2Xf nose_ridge_line(const Eigen::Matrix2Xf& nfps);  // Θ2: NFPs 17-20
 
+// What s3 samples along one sampling line: the points (image pixels) and blurred H_b^Σ there.
+struct LineSamples {
+  Eigen::Matrix2Xf points;
+  Eigen::VectorXf values;
+};
+LineSamples sample_line(const ScoreMaps& maps, const Eigen::Matrix2Xf& image_polyline);
+
 AlignmentScore alignment_score(const ScoreMaps& maps, const Hypothesis& h,
                                const std::array<bool, kNumFPs>& visible,
                                const ScoreWeights& weights = {});

@@ -35,15 +35,10 @@ struct ConfidenceMaps {
 // Bilinear sample of a CV_32F map at a point in map pixels; 0 outside the map.
 float sample_bilinear(const cv::Mat& map, const Eigen::Vector2f& map_point);
 
-// Bilinear samples of `map` along a polyline given in image pixels, taken every `step` map
-// pixels (and at every vertex): their sum and count.
-struct PolylineSamples {
-  double sum = 0;
-  int count = 0;
-  float mean() const { return count ? static_cast<float>(sum / count) : 0.0f; }
-};
-PolylineSamples sample_polyline(const cv::Mat& map, const Eigen::Matrix<float, 2, 3>& map_to_image,
-                                const Eigen::Matrix2Xf& image_polyline, float step = 1.0f);
+// Where a polyline given in image pixels is sampled: its first vertex, then every `step` map
+// pixels along each segment (ending on each vertex), in map pixels.
+Eigen::Matrix2Xf polyline_points(const Eigen::Matrix<float, 2, 3>& map_to_image,
+                                 const Eigen::Matrix2Xf& image_polyline, float step = 1.0f);
 
 // The transform of maps of `map` size covering an image of `image` size edge to edge.
 Eigen::Matrix<float, 2, 3> covering_transform(const cv::Size& map, const cv::Size& image);

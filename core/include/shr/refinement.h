@@ -38,6 +38,21 @@ struct RegistrationInput {
   RetrievalFeature feature = map_window_feature;  // the one `references` was built with
 };
 
+// One hypothesis as the refinement scores it: P fitted to the SPs `sp_positions` standing in
+// for FPs `sp_fps` and to the `fit_with` FPs at their detections, scored with the `visible`
+// split of s1 / s2. Invalid (s = -inf) when fewer than 4 points remain. The refinement's
+// baselines fit with all or the visible FPs and no SPs; a what-if moves SPs or flips
+// visibility decisions.
+struct HypothesisQuery {
+  const std::vector<int>& sp_fps;
+  const Eigen::Matrix2Xf& sp_positions;  // 2 x sp_fps.size()
+  const Eigen::Matrix2Xf& detected;      // x_a, 2 x 19
+  const std::array<bool, kNumFPs>& fit_with;
+  const std::array<bool, kNumFPs>& visible;
+};
+ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
+                            const HypothesisQuery& query, const ScoreWeights& weights = {});
+
 // Throws std::invalid_argument for a sample without maps, bad parameters, or maps from
 // which no pose can be fitted at all.
 Trace refine(const RegistrationInput& input, Policy& policy, const RefinementParams& params = {});

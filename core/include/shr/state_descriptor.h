@@ -31,6 +31,25 @@ static_assert(kStateSize == 544, "the paper's state has 544 values");
 // The 20 offsets of the FP pattern, in map pixels.
 const std::array<Eigen::Vector2f, kFpDescriptorBits>& fp_pattern();
 
+// What one landmark's bits compare, for inspection: its centre and samples (image pixels),
+// the blurred map's values there, and the bits they give.
+struct DescriptorSamples {
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
+  float centre_value = 0;
+  Eigen::Matrix2Xf points;  // 20 for an FP (fp_pattern order), 6 for an NFP (+2, +4, +6, -2, ...)
+  Eigen::VectorXf values, bits;
+  bool used = true;  // false: an occluded FP, whose bits are zeros whatever its map says
+};
+
+struct StateSamples {
+  std::array<DescriptorSamples, kNumFPs> fps;
+  std::array<DescriptorSamples, kNumNFPs> nfps;
+};
+
+StateSamples state_samples(const ScoreMaps& maps, const Hypothesis& h,
+                           const std::array<bool, kNumFPs>& visible);
+
+// τ: the bits of state_samples, then the z-scores.
 Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
                                  const std::array<bool, kNumFPs>& visible);
 

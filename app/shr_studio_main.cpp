@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   std::string move = "initial";
   std::string policy = "network", session_path;
   uint64_t seed = shr::ui::kDefaultSampleSeed;
-  bool no_panels = false;
+  bool no_panels = false, descriptors = false, sampling_lines = false, retrieval = false;
+  std::string inspect, references;
   int timed_frames = 0;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
   shr::app::add_model_options(cli, model);
@@ -70,6 +71,19 @@ int main(int argc, char** argv) {
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
       ->check(CLI::IsMember({"network", "greedy", "random"}))
       ->capture_default_str();
+  cli.add_flag("--descriptors", descriptors,
+               "Show the state descriptor's samples: each FP's 20-sample pattern in its 14x14 "
+               "neighbourhood, each NFP's 6 samples across its sampling line (D in the window)");
+  cli.add_flag("--sampling-lines", sampling_lines,
+               "Show the sampling lines Theta1 and Theta2 with the score's samples along them (T)");
+  cli.add_flag("--retrieval", retrieval,
+               "Show the retrieved reference shapes and their median, when the SPs were "
+               "initialised by retrieval (G; needs --references)");
+  cli.add_option("--inspect", inspect,
+                 "List one landmark's samples and bits in the panel: fp:K (0-18) or nfp:K (0-20)");
+  cli.add_option("--references", references,
+                 "Reference database for SP retrieval on turned faces (shr build-reference); "
+                 "without one the SPs start by reprojection");
   cli.add_option("--session", session_path,
                  "Restore a saved session (Ctrl+S in the window saves one, here or to "
                  "shr-studio.session.json); options given as well override it");
@@ -95,8 +109,17 @@ int main(int argc, char** argv) {
     if (given("--model")) session.model = model.model;
     if (given("--landmarks")) session.landmarks = model.landmarks;
     if (given("--seed")) session.seed = seed;
+    if (given("--references")) session.references = references;
     shr::ui::ViewState& view = session.view;
     if (no_panels) view.show_panels = false;
+    if (descriptors) view.show_descriptors = true;
+    if (sampling_lines) view.show_sampling_lines = true;
+    if (retrieval) view.show_retrieval = true;
+    if (given("--inspect")) {
+      view.inspect = shr::ui::landmark_from_name(inspect);
+      if (!view.inspect)
+        throw std::runtime_error("--inspect takes fp:K (K 0-18) or nfp:K (K 0-20), not '" + inspect + "'");
+    }
     if (given("--sample")) view.sample_index = sample;
     if (given("--map")) view.map_layer = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
     if (given("--map-index")) view.map_index = map_index;
@@ -123,6 +146,8 @@ int main(int argc, char** argv) {
     } else {
       source = std::make_unique<shr::ui::DatasetSource>(session.dataset);
     }
+    if (!session.references.empty())
+      source->engine().references = shr::load_reference_database(session.references);
     if (!render_to.empty()) {
       const shr::ui::HeadlessFrame frame =
           shr::ui::render_headless(*source, view, width, height, timed_frames);

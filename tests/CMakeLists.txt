@@ -44,7 +44,8 @@ target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_ma
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
-add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp session_test.cpp)
+add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
+                            session_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)
@@ -199,3 +200,17 @@ add_test(NAME cli.studio.times_frames
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --map nfp-sum
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_timed.png --time-frames 3)
 set_tests_properties(cli.studio.times_frames PROPERTIES PASS_REGULAR_EXPRESSION "3 frames: [0-9.]+ ms a frame")
+add_test(NAME cli.studio.renders_the_inspection_layers
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --descriptors
+                 --sampling-lines --retrieval --inspect nfp:3 --move 45
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_inspect.png --width 640 --height 480)
+set_tests_properties(cli.studio.renders_the_inspection_layers PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_inspect.png \\(640x480\\)")
+add_test(NAME cli.studio.rejects_a_bad_landmark
+         COMMAND $<TARGET_FILE:shr-studio> --inspect fp:19 --render-to x.png)
+set_tests_properties(cli.studio.rejects_a_bad_landmark PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--inspect takes fp:K \\(K 0-18\\) or nfp:K \\(K 0-20\\), not 'fp:19'")
+add_test(NAME cli.studio.missing_references
+         COMMAND $<TARGET_FILE:shr-studio> --references /nonexistent/refs.json --render-to x.png)
+set_tests_properties(cli.studio.missing_references PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr-studio: /nonexistent/refs.json: cannot open the reference database")

@@ -177,6 +177,8 @@ TEST(StateSamples, PatternAndNormalSamplesWithTheirBits) {
     EXPECT_LT(fp.values[i], fp.centre_value) << i;
   }
   EXPECT_EQ(fp.bits.sum(), 0.0f) << "on the peak, every sample is lower: all zeros";
+  for (const Eigen::Vector2f& o : fp_pattern())
+    EXPECT_LE(o.cwiseAbs().maxCoeff(), 0.5f * kFpPatternSide) << "inside the 14x14 neighbourhood";
   // An NFP on the ridge: samples 2, 4, 6 map pixels above and below, all lower.
   const DescriptorSamples& nfp = on.nfps[5];
   for (int i = 0; i < kNfpDescriptorBits; ++i) {

@@ -12,7 +12,8 @@
 #include "shr/ui/headless.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/sample_source.h"
-#include "test_support.h"
+#include "shr/synthetic_world.h"
+#include "ui_test_support.h"
 
 namespace shr {
 namespace {
@@ -66,15 +67,13 @@ void expect_matches_golden(const cv::Mat& rgb, const std::string& name) {
 class HeadlessRender : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto model = test::default_model();
-    if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
-    source_.emplace(std::move(*model), "default", ui::default_generator_config(),
-                    ui::kDefaultSampleSeed);
+    source_ = test::default_sample_source();
+    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
   }
   ui::HeadlessFrame render(const ui::ViewState& view, int w, int h) {
     return ui::render_headless(*source_, view, w, h);
   }
-  std::optional<ui::GeneratorSource> source_;
+  std::unique_ptr<ui::GeneratorSource> source_;
 };
 
 TEST_F(HeadlessRender, DefaultViewWithPanelsMatchesGolden) {
@@ -105,6 +104,64 @@ TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
   view.show_panels = false;
   view.show_help = true;
   expect_matches_golden(render(view, 800, 560).image, "help_overlay");
+}
+
+// τ's samples and the sampling lines over a zoomed mid-protocol move, with one landmark's
+// samples and bits listed in the inspector.
+TEST_F(HeadlessRender, DescriptorsAndSamplingLinesMatchGolden) {
+  ui::ViewState view;
+  view.move = 60;
+  view.show_descriptors = view.show_sampling_lines = true;
+  view.show_mesh = false;
+  view.inspect = ui::LandmarkRef{false, 4};
+  view.zoom = 2.2f;
+  view.pan = {-40, -160};
+  expect_matches_golden(render(view, 1280, 720).image, "descriptors_and_lines");
+}
+
+// A what-if is drawn instead of its move; one left behind by a step is dropped.
+TEST_F(HeadlessRender, AWhatIfReplacesItsMoveAndAStaleOneIsDropped) {
+  const ui::Scene scene = source_->load(0);
+  ui::ViewState view;
+  view.show_panels = false;
+  view.move = 30;
+  const cv::Mat plain = render(view, 400, 300).image;
+  ui::WhatIf w = ui::what_if_from(*scene.registration, 30);
+  w.sps.col(2) += Eigen::Vector2f(0, 25);
+  view.what_if = w;
+  EXPECT_GT(cv::norm(render(view, 400, 300).image, plain, cv::NORM_L1), 0.0) << "nothing moved";
+  view.what_if->from_move = 29;  // made on another move
+  EXPECT_EQ(cv::norm(render(view, 400, 300).image, plain, cv::NORM_L1), 0.0);
+}
+
+// With references, the turned default face (yaw 35) starts its SPs by retrieval; the layer
+// draws the median shape where core put it.
+TEST_F(HeadlessRender, RetrievedShapesAndTheirMedianAreDrawn) {
+  SynthConfig c;
+  c.occlusion_levels = {0.0f};
+  std::vector<Sample> refs;
+  for (int i = 0; i < 30; ++i) refs.push_back(synthesize(*test::default_model(), "default", c, 404, i));
+  source_->engine().references = build_reference_database(refs);
+  const ui::Scene scene = source_->load(0);
+  const SpInitialisation& init = scene.registration->trace.init;
+  ASSERT_EQ(init.method, "retrieval");
+  ASSERT_EQ(init.retrieved.size(), static_cast<size_t>(kRetrievedShapes));
+  ui::ViewState view;
+  view.show_panels = view.show_mesh = view.show_landmarks = view.show_occluders = false;
+  view.show_hypothesis = false;
+  view.show_retrieval = true;
+  const int w = 800, h = 600;
+  const cv::Mat frame = render(view, w, h).image;
+  const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene.sample.image.size(), view, w, h);
+  int found = 0;
+  for (int k = 0; k < kNumFPs; ++k) {
+    const Eigen::Vector3f p = to_fb * init.median.col(k).homogeneous();
+    const cv::Vec3b px = frame.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
+                                             static_cast<int>(std::lround(p.x())));
+    found += std::abs(px[0] - 255 * ui::kMedianColor[0]) < 4 &&
+             std::abs(px[2] - 255 * ui::kMedianColor[2]) < 4;
+  }
+  EXPECT_GE(found, kNumFPs - 2) << "median FPs drawn in their colour (a few may overlap)";
 }
 
 TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {

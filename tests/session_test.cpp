@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "shr/ui/headless.h"
-#include "test_support.h"
+#include "ui_test_support.h"
 
 namespace shr {
 namespace {
@@ -26,6 +26,9 @@ ui::Session a_session() {
   v.sample_index = 7;
   v.move = 123;
   v.policy = ui::PolicyChoice::Random;
+  v.show_descriptors = v.show_retrieval = true;
+  v.inspect = ui::LandmarkRef{false, 7};
+  s.references = "/data/references.json";
   return s;
 }
 
@@ -46,6 +49,11 @@ TEST(Session, RoundTripsEverythingTheViewShows) {
   EXPECT_EQ(b.sample_index, a.sample_index);
   EXPECT_EQ(b.move, a.move);
   EXPECT_EQ(b.policy, a.policy);
+  EXPECT_EQ(b.show_descriptors, a.show_descriptors);
+  EXPECT_EQ(b.show_sampling_lines, a.show_sampling_lines);
+  EXPECT_EQ(b.show_retrieval, a.show_retrieval);
+  EXPECT_EQ(b.inspect, a.inspect);
+  EXPECT_EQ(back.references, s.references);
 }
 
 TEST(Session, BadFilesNameTheFieldThatIsWrong) {
@@ -63,16 +71,18 @@ TEST(Session, BadFilesNameTheFieldThatIsWrong) {
                   R"({"format":"shr-session","version":1,"layers":{"map":"depth"}})", "s.json");
             }),
             "s.json: field 'layers.map' names no map layer");
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"inspect":"fp:40"})", "s.json");
+            }),
+            "s.json: field 'inspect' is not fp:K or nfp:K");
   EXPECT_NE(test::error_message([] { ui::parse_session("{not json", "s.json"); })
                 .find("s.json: malformed session"),
             std::string::npos);
 }
 
 TEST(Session, ARestoredSessionRendersWhatWasShown) {
-  auto model = test::default_model();
-  if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
-  ui::GeneratorSource source(std::move(*model), "default", ui::default_generator_config(),
-                             ui::kDefaultSampleSeed);
+  const auto source = test::default_sample_source();
+  if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";
   ui::ViewState view;
   view.map_layer = ui::MapLayer::FpMax;
   view.move = 200;
@@ -83,12 +93,12 @@ TEST(Session, ARestoredSessionRendersWhatWasShown) {
   s.view = view;
   const std::string path = (test::scratch_dir() / "view.session.json").string();
   ui::save_session(path, s);
-  const cv::Mat before = ui::render_headless(source, view, 640, 400).image;
-  const cv::Mat after = ui::render_headless(source, ui::load_session(path).view, 640, 400).image;
+  const cv::Mat before = ui::render_headless(*source, view, 640, 400).image;
+  const cv::Mat after = ui::render_headless(*source, ui::load_session(path).view, 640, 400).image;
   ASSERT_EQ(before.size(), after.size());
   EXPECT_EQ(cv::norm(before, after, cv::NORM_INF), 0.0);
   // ... and it is not the default view.
-  EXPECT_GT(cv::norm(before, ui::render_headless(source, ui::ViewState{}, 640, 400).image,
+  EXPECT_GT(cv::norm(before, ui::render_headless(*source, ui::ViewState{}, 640, 400).image,
                      cv::NORM_INF),
             0.0);
 }

@@ -81,6 +81,18 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::ToggleOccluders:
       view.show_occluders = !view.show_occluders;
       break;
+    case Command::ToggleDescriptors:
+      view.show_descriptors = !view.show_descriptors;
+      break;
+    case Command::ToggleSamplingLines:
+      view.show_sampling_lines = !view.show_sampling_lines;
+      break;
+    case Command::ToggleRetrieval:
+      view.show_retrieval = !view.show_retrieval;
+      break;
+    case Command::ClearWhatIf:
+      view.what_if.reset();
+      break;
     case Command::NextMapLayer:
       view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
       break;
@@ -127,6 +139,10 @@ const std::vector<KeyHelp>& key_help() {
       {"P", "next policy (network, greedy, random): register again"},
       {"H", "next map layer"},
       {"I  M  L  S  O", "image, mesh, landmarks, SPs, occluders on / off"},
+      {"D  T  G", "tau's samples, sampling lines, retrieved shapes on / off"},
+      {"hover a landmark", "its samples and bits (a click pins them, top right)"},
+      {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
+      {"Backspace", "drop the what-if (any step does too)"},
       {"Tab", "panels on / off"},
       {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
       {"Ctrl+S", "save the session"},

@@ -127,6 +127,24 @@ void add_segments(std::vector<float>& out, const Eigen::Matrix2Xf& p, bool close
   }
 }
 
+// One of τ's or s3's samples: coloured by value on the maps' scale; a disc where its bit is
+// 1 (the map rises that way), a ring where it is 0; grey for an occluded FP's unused samples.
+Marker sample_marker(const Eigen::Vector2f& p, float value, float max, bool bit, bool used,
+                     float size) {
+  if (!used) {
+    const auto& g = kUnusedSampleColor;
+    return {p.x(), p.y(), g[0], g[1], g[2], 0.8f, size, static_cast<float>(MarkerShape::Ring)};
+  }
+  const auto c = colormap(value / max);
+  return {p.x(), p.y(), c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f, size,
+          static_cast<float>(bit ? MarkerShape::Disc : MarkerShape::Ring)};
+}
+
+void add_descriptor_samples(std::vector<Marker>& out, const DescriptorSamples& d, float max) {
+  for (Eigen::Index i = 0; i < d.points.cols(); ++i)
+    out.push_back(sample_marker(d.points.col(i), d.values[i], max, d.bits[i] > 0.5f, d.used, 0.7f));
+}
+
 // The four edges of each occluder as GL_LINES vertices.
 std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
   std::vector<float> v;
@@ -192,9 +210,15 @@ OverlayRenderer::OverlayRenderer() {
 
   glGenBuffers(1, &hypothesis_vbo_);
   glGenBuffers(1, &path_vbo_);
+  glGenBuffers(1, &sample_vbo_);
+  glGenBuffers(1, &sample_line_vbo_);
+  glGenBuffers(1, &retrieval_vbo_);
   marker_vao_ = make_marker_vao(marker_vbo_);
   hypothesis_vao_ = make_marker_vao(hypothesis_vbo_);
   path_vao_ = make_2d_vao(path_vbo_);
+  sample_vao_ = make_marker_vao(sample_vbo_);
+  sample_line_vao_ = make_2d_vao(sample_line_vbo_);
+  retrieval_vao_ = make_marker_vao(retrieval_vbo_);
   glBindVertexArray(0);
 }
 
@@ -202,12 +226,14 @@ OverlayRenderer::~OverlayRenderer() {
   glDeleteProgram(quad_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(marker_program_);
-  const GLuint buffers[] = {mesh_vbo_,   mesh_ibo_,       occluder_vbo_,
-                            marker_vbo_, hypothesis_vbo_, path_vbo_};
-  glDeleteBuffers(6, buffers);
-  const GLuint arrays[] = {empty_vao_,  mesh_vao_,       occluder_vao_,
-                           marker_vao_, hypothesis_vao_, path_vao_};
-  glDeleteVertexArrays(6, arrays);
+  const GLuint buffers[] = {mesh_vbo_,       mesh_ibo_,   occluder_vbo_,    marker_vbo_,
+                            hypothesis_vbo_, path_vbo_,   sample_vbo_,      sample_line_vbo_,
+                            retrieval_vbo_};
+  glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
+  const GLuint arrays[] = {empty_vao_,      mesh_vao_,  occluder_vao_, marker_vao_,
+                           hypothesis_vao_, path_vao_,  sample_vao_,   sample_line_vao_,
+                           retrieval_vao_};
+  glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
   const GLuint textures[] = {image_texture_, map_texture_};
   glDeleteTextures(2, textures);
 }
@@ -217,12 +243,12 @@ void OverlayRenderer::upload(const Scene& scene) {
   image_size_ = s.image.size();
   upload_texture(image_texture_, s.image, GL_RGB, GL_LINEAR);
 
-  edge_index_count_ = 0;
+  edges_ = {};
   true_mesh_.resize(2, 0);
   if (scene.mesh) {
     true_mesh_ = scene.mesh->projected.vertices;
     const std::vector<GLuint> edges = unique_edges(scene.mesh->triangles);
-    edge_index_count_ = static_cast<GLsizei>(edges.size());
+    edges_ = {0, static_cast<GLsizei>(edges.size())};
     glBindVertexArray(mesh_vao_);
     set_mesh_positions(true_mesh_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
@@ -232,17 +258,27 @@ void OverlayRenderer::upload(const Scene& scene) {
 
   std::vector<Marker> markers;
   std::vector<float> lines;
-  fp_count_ = nfp_count_ = 0;
   if (s.truth) {
     add_markers(markers, s.truth->nfps, s.truth->nfp_visibility, kNfpColor, 0.85f);
     add_markers(markers, s.truth->fps, s.truth->fp_visibility, kFpColor, 1.0f);
-    nfp_count_ = static_cast<GLint>(s.truth->nfps.cols());
-    fp_count_ = static_cast<GLint>(s.truth->fps.cols());
     lines = occluder_lines(s.truth->occluders);
   }
+  landmarks_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
-  occluder_vertex_count_ = static_cast<GLsizei>(lines.size() / 2);
+  occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
   upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
+
+  // The SP initialisation's retrieved shapes and their median, when it retrieved.
+  markers.clear();
+  if (scene.registration && !scene.registration->trace.init.retrieved.empty()) {
+    const SpInitialisation& init = scene.registration->trace.init;
+    for (const Eigen::Matrix2Xf& shape : init.retrieved)
+      add_markers<kNumFPs>(markers, shape, std::nullopt, kRetrievedColor, 0.5f);
+    for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Square);
+    add_markers<kNumFPs>(markers, init.median, std::nullopt, kMedianColor, 0.75f);
+  }
+  retrieval_ = {0, static_cast<GLsizei>(markers.size())};
+  upload_buffer(retrieval_vbo_, markers.data(), markers.size() * sizeof(Marker));
   glBindVertexArray(0);
 }
 
@@ -251,8 +287,8 @@ void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {
 }
 
 void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
-  hypothesis_marker_count_ = 0;
-  path_vertex_count_ = 0;
+  hypothesis_markers_ = path_ = descriptor_samples_ = line_samples_ = patterns_ =
+      sampling_lines_ = {};
   if (!h) {
     if (true_mesh_.cols() > 0) set_mesh_positions(true_mesh_);
     return;
@@ -261,13 +297,33 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   std::vector<Marker> markers;
   add_markers<kNumFPs>(markers, h->projected.fps, std::nullopt, kHypothesisFpColor, 0.6f);
   add_markers<kNumFPs>(markers, h->sps, std::nullopt, kSpColor, 1.4f);
-  hypothesis_marker_count_ = static_cast<GLint>(markers.size());
+  hypothesis_markers_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(hypothesis_vbo_, markers.data(), markers.size() * sizeof(Marker));
   // The SP's path as GL_LINES segments.
   std::vector<float> path;
   add_segments(path, h->sp_path, false);
-  path_vertex_count_ = static_cast<GLsizei>(path.size() / 2);
+  path_ = {0, static_cast<GLsizei>(path.size() / 2)};
   upload_buffer(path_vbo_, path.data(), path.size() * sizeof(float));
+
+  // τ's samples, then s3's; the patterns' squares, then the sampling lines.
+  markers.clear();
+  for (const DescriptorSamples& d : h->state.fps) add_descriptor_samples(markers, d, h->fp_max);
+  for (const DescriptorSamples& d : h->state.nfps) add_descriptor_samples(markers, d, h->nfp_max);
+  descriptor_samples_ = {0, static_cast<GLsizei>(markers.size())};
+  for (const LineSamples& line : h->lines) {
+    for (Eigen::Index i = 0; i < line.points.cols(); ++i)
+      markers.push_back(sample_marker(line.points.col(i), line.values[i], h->nfp_max, true, true, 0.4f));
+  }
+  line_samples_ = {descriptor_samples_.count,
+                   static_cast<GLsizei>(markers.size()) - descriptor_samples_.count};
+  upload_buffer(sample_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  std::vector<float> lines;
+  for (Eigen::Index k = 0; k + 3 < h->patterns.cols(); k += 4)
+    add_segments(lines, h->patterns.middleCols(k, 4), true);
+  patterns_ = {0, static_cast<GLsizei>(lines.size() / 2)};
+  for (const LineSamples& line : h->lines) add_segments(lines, line.points, false);
+  sampling_lines_ = {patterns_.count, static_cast<GLsizei>(lines.size() / 2) - patterns_.count};
+  upload_buffer(sample_line_vbo_, lines.data(), lines.size() * sizeof(float));
 }
 
 void OverlayRenderer::upload_map(const MapView& map) {
@@ -295,29 +351,31 @@ void OverlayRenderer::draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_i
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
-void OverlayRenderer::draw_lines(GLuint vao, GLsizei count, bool indexed,
+void OverlayRenderer::draw_lines(GLuint vao, Range range, bool indexed,
                                  const std::array<float, 3>& rgb, float opacity,
                                  const Eigen::Matrix3f& to_ndc) const {
+  if (range.count <= 0) return;
   glUseProgram(line_program_);
   set_matrix(line_program_, "u_image_to_ndc", to_ndc);
   glUniform4f(glGetUniformLocation(line_program_, "u_color"), rgb[0], rgb[1], rgb[2], opacity);
   glBindVertexArray(vao);
   if (indexed) {
-    glDrawElements(GL_LINES, count, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_LINES, range.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
   } else {
-    glDrawArrays(GL_LINES, 0, count);
+    glDrawArrays(GL_LINES, range.first, range.count);
   }
 }
 
-void OverlayRenderer::draw_markers(GLuint vao, GLint count, const ViewState& view,
+void OverlayRenderer::draw_markers(GLuint vao, Range range, const ViewState& view,
                                    const Eigen::Matrix3f& to_ndc) const {
-  if (count <= 0) return;
+  if (range.count <= 0) return;
   glEnable(GL_PROGRAM_POINT_SIZE);
   glUseProgram(marker_program_);
   set_matrix(marker_program_, "u_image_to_ndc", to_ndc);
   glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), view.marker_size);
   glBindVertexArray(vao);
-  glDrawArrays(GL_POINTS, 0, count);
+  glDrawArrays(GL_POINTS, range.first, range.count);
 }
 
 void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
@@ -332,15 +390,21 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
     draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
   if (has_map_ && view.map_layer != MapLayer::None)
     draw_quad(map_texture_, map_quad_, view.map_opacity, m);
-  if (view.show_mesh && edge_index_count_ > 0)
-    draw_lines(mesh_vao_, edge_index_count_, true, kMeshColor, view.mesh_opacity, m);
-  if (view.show_occluders && occluder_vertex_count_ > 0) {
-    draw_lines(occluder_vao_, occluder_vertex_count_, false, kOccluderColor, 1.0f, m);
+  if (view.show_mesh) draw_lines(mesh_vao_, edges_, true, kMeshColor, view.mesh_opacity, m);
+  if (view.show_occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
+  if (view.show_landmarks) draw_markers(marker_vao_, landmarks_, view, m);
+  if (view.show_retrieval) draw_markers(retrieval_vao_, retrieval_, view, m);
+  if (view.show_sampling_lines) {
+    draw_lines(sample_line_vao_, sampling_lines_, false, kSamplingLineColor, 0.8f, m);
+    draw_markers(sample_vao_, line_samples_, view, m);
   }
-  if (view.show_landmarks) draw_markers(marker_vao_, nfp_count_ + fp_count_, view, m);
+  if (view.show_descriptors) {
+    draw_lines(sample_line_vao_, patterns_, false, kPatternColor, 0.45f, m);
+    draw_markers(sample_vao_, descriptor_samples_, view, m);
+  }
   if (view.show_hypothesis) {
-    if (path_vertex_count_ > 0) draw_lines(path_vao_, path_vertex_count_, false, kSpColor, 1.0f, m);
-    draw_markers(hypothesis_vao_, hypothesis_marker_count_, view, m);
+    draw_lines(path_vao_, path_, false, kSpColor, 1.0f, m);
+    draw_markers(hypothesis_vao_, hypothesis_markers_, view, m);
   }
   glBindVertexArray(0);
   glUseProgram(0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cfloat>
+#include <cstdio>
 #include <vector>
 
 #include "shr/ui/colormap.h"
@@ -165,7 +166,56 @@ void move_plot(const char* id, const char* label, const std::vector<float>& valu
   }
 }
 
-void registration_section(const Scene& scene, ViewState& view) {
+// One landmark's samples of τ: its centre value, then a cell per sample coloured by value on
+// the maps' scale, outlined white where the bit is 1; the values below.
+void landmark_details(const HypothesisOverlay& h, const LandmarkRef& l) {
+  const DescriptorSamples& d = l.fp ? h.state.fps[l.index] : h.state.nfps[l.index];
+  const float max = l.fp ? h.fp_max : h.nfp_max;
+  ImGui::Text("%s", landmark_label(l).c_str());
+  ImGui::Text("at (%.1f, %.1f), centre value %.3f", d.centre.x(), d.centre.y(), d.centre_value);
+  if (!d.used) ImGui::TextDisabled("judged occluded: its bits are zeros in tau");
+  const float cell = ImGui::GetTextLineHeight();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const int n = static_cast<int>(d.values.size()), per_row = 10;
+  for (int i = 0; i < n; ++i) {
+    const ImVec2 a(p.x + (cell + 2) * static_cast<float>(i % per_row),
+                   p.y + (cell + 2) * static_cast<float>(i / per_row));
+    const auto c = colormap(d.values[i] / max);
+    draw->AddRectFilled(a, {a.x + cell, a.y + cell}, IM_COL32(c[0], c[1], c[2], 255));
+    if (d.bits[i] > 0.5f) draw->AddRect(a, {a.x + cell, a.y + cell}, IM_COL32(255, 255, 255, 255), 0, 0, 2);
+  }
+  ImGui::Dummy(ImVec2((cell + 2) * per_row, (cell + 2) * static_cast<float>((n + per_row - 1) / per_row)));
+  std::string bits;
+  for (int i = 0; i < n; ++i) bits += d.bits[i] > 0.5f ? '1' : '0';
+  ImGui::Text("bits %s", bits.c_str());
+  std::string values;
+  for (int i = 0; i < n; ++i) {
+    char v[16];
+    std::snprintf(v, sizeof v, "%s%.2f", i % per_row ? " " : (i ? "\n" : ""), d.values[i]);
+    values += v;
+  }
+  ImGui::TextUnformatted(values.c_str());
+}
+
+// The what-if's score and error against the trace's hypothesis it started from.
+void what_if_lines(const PanelInput& in, ViewState& view) {
+  const HypothesisOverlay& h = *in.hypothesis;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+  if (!h.valid) {
+    ImGui::TextWrapped("what-if: fewer than 4 points left, no pose can be fitted");
+  } else if (h.nrme) {
+    ImGui::Text("what-if: s %.4f (%.3f %.3f %.3f)  NRME %.4f", h.score.s, h.score.s1, h.score.s2,
+                h.score.s3, *h.nrme);
+  } else {
+    ImGui::Text("what-if: s %.4f (%.3f %.3f %.3f)", h.score.s, h.score.s1, h.score.s2, h.score.s3);
+  }
+  ImGui::PopStyleColor();
+  if (ImGui::SmallButton("drop the what-if (Backspace)")) apply(Command::ClearWhatIf, view, in.scene);
+}
+
+void registration_section(const PanelInput& in, ViewState& view) {
+  const Scene& scene = in.scene;
   const Registration& r = *scene.registration;
   const Trace& t = r.trace;
   section(("Registration (SHR, " + t.policy + " policy)").c_str());
@@ -204,6 +254,7 @@ void registration_section(const Scene& scene, ViewState& view) {
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
   move_plot("##s", "s", s, 50, view);
   if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, view);
+  if (view.what_if && in.hypothesis) what_if_lines(in, view);
   if (view.move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, view.move);
     const auto& e = r.reference_nrme[static_cast<size_t>(view.move - kMoveFpAll)];
@@ -229,16 +280,20 @@ void registration_section(const Scene& scene, ViewState& view) {
 
 // Each FP's visibility features, the classifier's ratio p(occluded) / p(visible), what it
 // says, and the truth where known (visible, self-occluded, under a patch); disagreements red.
-void visibility_section(const Scene& scene) {
+void visibility_section(const Scene& scene, ViewState& view) {
   if (!ImGui::CollapsingHeader("Visibility per FP")) return;
-  const Trace& t = scene.registration->trace;
+  const Registration& r = *scene.registration;
+  const Trace& t = r.trace;
   const auto& truth = scene.sample.truth;
   const bool known = truth && truth->fp_visibility;
-  if (!ImGui::BeginTable("visibility", known ? 6 : 5,
+  const bool can_flip = view.move >= kMoveInitial;  // the baselines have no SPs to refit with
+  ImGui::TextWrapped(can_flip ? "'use' flips a decision: a what-if that core refits and scores."
+                              : "Flipping decisions starts from the initial hypothesis or a move.");
+  if (!ImGui::BeginTable("visibility", known ? 7 : 6,
                          ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
     return;
   }
-  for (const char* h : {"FP", "f1", "f2", "po/pv", "says"}) ImGui::TableSetupColumn(h);
+  for (const char* h : {"FP", "f1", "f2", "po/pv", "says", "use"}) ImGui::TableSetupColumn(h);
   if (known) ImGui::TableSetupColumn("truth");
   ImGui::TableHeadersRow();
   for (int k = 0; k < kNumFPs; ++k) {
@@ -256,6 +311,14 @@ void visibility_section(const Scene& scene) {
     ImGui::Text("%.0e", t.occlusion_ratio[k]);
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(t.visible[k] ? "vis" : "occ");
+    ImGui::TableNextColumn();
+    bool use = view.what_if ? view.what_if->visible[k] : t.visible[k];
+    ImGui::PushID(k);
+    if (can_flip && ImGui::Checkbox("##use", &use)) {
+      if (!view.what_if) view.what_if = what_if_from(r, view.move);
+      view.what_if->visible[k] = use;
+    }
+    ImGui::PopID();
     if (known) {
       ImGui::TableNextColumn();
       const auto& v = *truth->fp_visibility;
@@ -281,6 +344,15 @@ void layers_section(const PanelInput& in, ViewState& view) {
   ImGui::Checkbox("occluders", &view.show_occluders);
   ImGui::SameLine(230);
   ImGui::Checkbox("SPs", &view.show_hypothesis);
+  ImGui::Checkbox("tau samples (D)", &view.show_descriptors);
+  ImGui::SameLine(170);
+  ImGui::Checkbox("sampling lines (T)", &view.show_sampling_lines);
+  ImGui::Checkbox("retrieved shapes (G)", &view.show_retrieval);
+  if (view.show_retrieval && in.scene.registration && in.scene.registration->trace.init.retrieved.empty()) {
+    ImGui::TextDisabled("SPs by %s: nothing retrieved%s",
+                        in.scene.registration->trace.init.method.c_str(),
+                        in.source.engine().references ? "" : " (no --references)");
+  }
   ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
   static const char* const kLayers[] = {"none",           "H_a: one FP",    "H_b: one NFP",
                                         "H_a: all (max)", "H_b: all (max)", "H_b sum"};
@@ -332,14 +404,36 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   browse_section(in, view);
   if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
   if (in.scene.registration) {
-    registration_section(in.scene, view);
-    visibility_section(in.scene);
+    registration_section(in, view);
+    visibility_section(in.scene, view);
   }
   layers_section(in, view);
   legend_section();
   section("Keys");
   ImGui::TextWrapped("F1 or ? lists every key.");
   ImGui::End();
+}
+
+void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view) {
+  if (!hypothesis || !hypothesis->valid || !view.inspect) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  bool open = true;
+  if (ImGui::Begin("Landmark (tau of the shown hypothesis)", &open,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                       ImGuiWindowFlags_NoSavedSettings)) {
+    landmark_details(*hypothesis, *view.inspect);
+  }
+  ImGui::End();
+  if (!open) view.inspect.reset();
+}
+
+void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view) {
+  if (!hypothesis || !view.hover || !hypothesis->valid) return;
+  ImGui::BeginTooltip();
+  landmark_details(*hypothesis, *view.hover);
+  ImGui::EndTooltip();
 }
 
 void build_help(ViewState& view) {

@@ -47,6 +47,20 @@ std::unique_ptr<Policy> Engine::make_policy() const {
   return std::make_unique<GreedyPolicy>();
 }
 
+namespace {
+
+float largest_value(const std::vector<cv::Mat>& maps) {
+  double largest = 1e-6;
+  for (const cv::Mat& m : maps) {
+    double hi = 0;
+    cv::minMaxLoc(m, nullptr, &hi);
+    largest = std::max(largest, hi);
+  }
+  return static_cast<float>(largest);
+}
+
+}  // namespace
+
 Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   Scene scene;
   const auto& truth = sample.truth;
@@ -56,7 +70,12 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
     r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
     try {
       const RegistrationModel registered(*model, r.vertices);
-      r.trace = refine({sample, registered, *engine.visibility}, *engine.make_policy());
+      r.maps = ScoreMaps::from(sample);
+      r.fp_max = largest_value(r.maps.fp.maps);
+      r.nfp_max = largest_value({r.maps.nfp_sum});
+      r.trace = refine({sample, registered, *engine.visibility,
+                        engine.references ? &*engine.references : nullptr},
+                       *engine.make_policy());
       if (truth && truth->pose) {
         const float omega = sample.omega();
         for (int m = kMoveFpAll; m <= kMoveInitial; ++m) {
@@ -102,6 +121,29 @@ const char* reference_name(int move) {
   return "initial";
 }
 
+namespace {
+
+// τ's and s3's samples of a hypothesis at `pose` (core's), with the decisions `visible`.
+void add_samples(HypothesisOverlay& h, const Registration& r, const WeakPerspective& pose,
+                 const std::array<bool, kNumFPs>& visible) {
+  const Hypothesis landmarks = project_hypothesis(RegistrationModel(*r.model, r.vertices), pose);
+  h.state = state_samples(r.maps, landmarks, visible);
+  h.lines = {sample_line(r.maps, contour_line(landmarks.nfps)),
+             sample_line(r.maps, nose_ridge_line(landmarks.nfps))};
+  h.visible = visible;
+  h.fp_max = r.fp_max, h.nfp_max = r.nfp_max;
+  // The neighbourhood τ's pattern lies in (the paper's 14x14), corners in image pixels.
+  const float half = 0.5f * kFpPatternSide;
+  const Eigen::Vector2f corners[4] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  h.patterns.resize(2, 4 * kNumFPs);
+  for (int k = 0; k < kNumFPs; ++k) {
+    const Eigen::Vector2f c = r.maps.fp.to_map(landmarks.fps.col(k));
+    for (int i = 0; i < 4; ++i) h.patterns.col(4 * k + i) = r.maps.fp.to_image(c + corners[i]);
+  }
+}
+
+}  // namespace
+
 HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   const Trace& t = r.trace;
   move = std::clamp(move, kMoveFpAll, static_cast<int>(t.moves.size()) - 1);
@@ -112,17 +154,96 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     h.projected = project_model(*r.model, r.vertices, ref.pose);
     h.sps = move == kMoveInitial ? t.init.positions : Eigen::Matrix2Xf(2, 0);
     h.score = ref.score;
+    add_samples(h, r, ref.pose, t.visible);
     return h;
   }
-  h.projected = project_model(*r.model, r.vertices, t.moves[move].pose);
-  h.sps = t.moves[move].sp_positions;
-  h.score = t.moves[move].score;
-  {
-    const int sp = t.moves[move].sp, first = move - (t.moves[move].step - 1);
-    h.sp_path.resize(2, move - first + 1);
-    for (int i = first; i <= move; ++i) h.sp_path.col(i - first) = t.moves[i].sp_positions.col(sp);
-  }
+  const Move& m = t.moves[static_cast<size_t>(move)];
+  h.projected = project_model(*r.model, r.vertices, m.pose);
+  h.sps = m.sp_positions;
+  h.score = m.score;
+  const int first = move - (m.step - 1);
+  h.sp_path.resize(2, move - first + 1);
+  for (int i = first; i <= move; ++i)
+    h.sp_path.col(i - first) = t.moves[static_cast<size_t>(i)].sp_positions.col(m.sp);
+  add_samples(h, r, m.pose, t.visible);
   return h;
+}
+
+WhatIf what_if_from(const Registration& r, int move) {
+  const Trace& t = r.trace;
+  const bool is_move = move >= 0 && move < static_cast<int>(t.moves.size());
+  return {move, is_move ? t.moves[static_cast<size_t>(move)].sp_positions : t.init.positions,
+          t.visible};
+}
+
+HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const WhatIf& w) {
+  const Trace& t = r.trace;
+  const RegistrationModel registered(*r.model, r.vertices);
+  const ScoredPose p =
+      score_hypothesis(registered, r.maps, {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible});
+  HypothesisOverlay h;
+  h.sps = w.sps;
+  h.visible = w.visible;
+  h.valid = p.valid;
+  if (!p.valid) return h;  // nothing to project: the panel says why
+  h.projected = project_model(*r.model, r.vertices, p.pose);
+  h.score = p.score;
+  add_samples(h, r, p.pose, w.visible);
+  if (sample.truth && sample.truth->pose) h.nrme = nrme(registered, p.pose, *sample.truth, sample.omega());
+  return h;
+}
+
+std::string landmark_label(const LandmarkRef& l) {
+  return std::string(l.fp ? "FP " : "NFP ") + std::to_string(l.index) + " " +
+         std::string(l.fp ? fp_layout()[l.index].name : nfp_layout()[l.index].name);
+}
+
+std::string landmark_name(const LandmarkRef& l) {
+  return (l.fp ? "fp:" : "nfp:") + std::to_string(l.index);
+}
+
+std::optional<LandmarkRef> landmark_from_name(const std::string& name) {
+  const size_t colon = name.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  const std::string kind = name.substr(0, colon), number = name.substr(colon + 1);
+  if ((kind != "fp" && kind != "nfp") || number.empty() ||
+      number.find_first_not_of("0123456789") != std::string::npos || number.size() > 3) {
+    return std::nullopt;
+  }
+  const LandmarkRef l{kind == "fp", std::stoi(number)};
+  if (l.index >= (l.fp ? kNumFPs : kNumNFPs)) return std::nullopt;
+  return l;
+}
+
+namespace {
+
+// The column of `points` nearest `p` within `radius`, or -1.
+int nearest_column(const Eigen::Matrix2Xf& points, const Eigen::Vector2f& p, float radius) {
+  int best = -1;
+  float best_d = radius;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const float d = (points.col(i) - p).norm();
+    if (d <= best_d) best_d = d, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<LandmarkRef> nearest_landmark(const HypothesisOverlay& h, const Eigen::Vector2f& p,
+                                            float radius) {
+  const int fp = nearest_column(h.projected.fps, p, radius);
+  const int nfp = nearest_column(h.projected.nfps, p, radius);
+  if (fp < 0 && nfp < 0) return std::nullopt;
+  if (nfp < 0 || (fp >= 0 && (h.projected.fps.col(fp) - p).norm() <=
+                                 (h.projected.nfps.col(nfp) - p).norm())) {
+    return LandmarkRef{true, fp};
+  }
+  return LandmarkRef{false, nfp};
+}
+
+int nearest_sp(const HypothesisOverlay& h, const Eigen::Vector2f& p, float radius) {
+  return nearest_column(h.sps, p, radius);
 }
 
 std::optional<MapLayer> map_layer_from_name(const std::string& name) {

@@ -27,15 +27,17 @@ std::string session_json(const Session& s) {
       {"format", kFormat},
       {"version", kVersion},
       {"source", {{"dataset", s.dataset}, {"model", s.model}, {"landmarks", s.landmarks},
-                  {"seed", s.seed}}},
+                  {"seed", s.seed}, {"references", s.references}}},
       {"sample", v.sample_index},
       {"move", v.move},
       {"policy", policy_choice_name(v.policy)},
       {"layers",
        {{"panels", v.show_panels}, {"help", v.show_help}, {"image", v.show_image}, {"mesh", v.show_mesh},
         {"landmarks", v.show_landmarks}, {"occluders", v.show_occluders},
-        {"sps", v.show_hypothesis}, {"map", map_layer_name(v.map_layer)},
-        {"map_index", v.map_index}}},
+        {"sps", v.show_hypothesis}, {"descriptors", v.show_descriptors},
+        {"sampling_lines", v.show_sampling_lines}, {"retrieval", v.show_retrieval},
+        {"map", map_layer_name(v.map_layer)}, {"map_index", v.map_index}}},
+      {"inspect", v.inspect ? json(landmark_name(*v.inspect)) : json(nullptr)},
       {"opacity", {{"image", v.image_opacity}, {"mesh", v.mesh_opacity}, {"map", v.map_opacity}}},
       {"marker_size", v.marker_size},
       {"camera", {{"zoom", v.zoom}, {"pan", {v.pan.x(), v.pan.y()}}}}};
@@ -58,6 +60,7 @@ Session parse_session(const std::string& text, const std::string& what) {
       read(src, "model", s.model);
       read(src, "landmarks", s.landmarks);
       read(src, "seed", s.seed);
+      read(src, "references", s.references);
     }
     read(doc, "sample", v.sample_index);
     read(doc, "move", v.move);
@@ -75,12 +78,19 @@ Session parse_session(const std::string& text, const std::string& what) {
       read(l, "landmarks", v.show_landmarks);
       read(l, "occluders", v.show_occluders);
       read(l, "sps", v.show_hypothesis);
+      read(l, "descriptors", v.show_descriptors);
+      read(l, "sampling_lines", v.show_sampling_lines);
+      read(l, "retrieval", v.show_retrieval);
       read(l, "map_index", v.map_index);
       if (l.contains("map")) {
         const auto m = map_layer_from_name(l.at("map").get<std::string>());
         if (!m) throw std::runtime_error(what + ": field 'layers.map' names no map layer");
         v.map_layer = *m;
       }
+    }
+    if (doc.contains("inspect") && !doc.at("inspect").is_null()) {
+      v.inspect = landmark_from_name(doc.at("inspect").get<std::string>());
+      if (!v.inspect) throw std::runtime_error(what + ": field 'inspect' is not fp:K or nfp:K");
     }
     if (doc.contains("opacity")) {
       const json& o = doc.at("opacity");

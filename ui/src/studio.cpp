@@ -13,6 +13,11 @@ namespace {
 
 constexpr float kClearColor[3] = {0.09f, 0.09f, 0.11f};
 
+bool same(const std::optional<WhatIf>& a, const std::optional<WhatIf>& b) {
+  if (!a || !b) return !a && !b;
+  return a->from_move == b->from_move && a->visible == b->visible && a->sps == b->sps;
+}
+
 }  // namespace
 
 Studio::Studio(SampleSource& source, ViewState view) : source_(source), view_(std::move(view)) {
@@ -27,10 +32,11 @@ void Studio::serve_requests() {
   }
   if (view_.sample_index != loaded_index_ || view_.reload) {
     view_.reload = false;
-    loaded_index_ = view_.sample_index;
     loaded_layer_ = MapLayer::None;
     loaded_map_index_ = -1;
-    loaded_move_ = -2;
+    loaded_move_ = kNoMove;
+    if (loaded_index_ >= 0) view_.what_if.reset();  // it was of the previous scene
+    loaded_index_ = view_.sample_index;
     try {
       scene_ = source_.load(loaded_index_);
       view_.error.clear();
@@ -45,11 +51,16 @@ void Studio::serve_requests() {
     const int moves = static_cast<int>(scene_.registration->trace.moves.size());
     if (view_.move >= moves) view_.move = scene_.registration->trace.best_move;
     view_.move = std::clamp(view_.move, kMoveFpAll, moves - 1);
-    if (view_.move != loaded_move_) {
+    if (view_.what_if && view_.what_if->from_move != view_.move) view_.what_if.reset();
+    if (view_.move != loaded_move_ || !same(view_.what_if, loaded_what_if_)) {
       loaded_move_ = view_.move;
-      const HypothesisOverlay h = hypothesis_at(*scene_.registration, view_.move);
-      renderer_.upload_hypothesis(&h);
+      loaded_what_if_ = view_.what_if;
+      hypothesis_ = view_.what_if ? what_if_at(*scene_.registration, scene_.sample, *view_.what_if)
+                                  : hypothesis_at(*scene_.registration, view_.move);
+      renderer_.upload_hypothesis(&*hypothesis_);
     }
+  } else {
+    hypothesis_.reset();
   }
   if (view_.map_layer != loaded_layer_ || view_.map_index != loaded_map_index_) {
     loaded_layer_ = view_.map_layer;
@@ -63,7 +74,10 @@ void Studio::frame(int w, int h) {
   serve_requests();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  if (view_.show_panels) build_panels({scene_, map_, source_}, view_, h);
+  const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
+  if (view_.show_panels) build_panels({scene_, map_, source_, shown}, view_, h);
+  build_inspector(shown, view_);
+  build_hover(shown, view_);
   build_help(view_);
   ImGui::Render();
 

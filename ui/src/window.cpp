@@ -98,6 +98,14 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::ToggleSensiblePoints;
     case GLFW_KEY_O:
       return Command::ToggleOccluders;
+    case GLFW_KEY_D:
+      return Command::ToggleDescriptors;
+    case GLFW_KEY_T:
+      return Command::ToggleSamplingLines;
+    case GLFW_KEY_G:
+      return Command::ToggleRetrieval;
+    case GLFW_KEY_BACKSPACE:
+      return Command::ClearWhatIf;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
     case GLFW_KEY_P:
@@ -141,23 +149,57 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   if (const auto command = command_for(key, mods)) apply(*command, studio.view(), studio.scene());
 }
 
-// Wheel zooms about the cursor; a left drag pans. Only where the panel is not.
-void handle_mouse(ViewState& view, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureMouse) return;
-  if (io.MouseWheel != 0.0f) {
+// The mouse over the image: the wheel zooms about the cursor; a left drag that starts on an
+// SP moves it (a what-if, refitted by core each frame), any other left drag pans; hovering a
+// landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
+class MouseHandler {
+ public:
+  void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
+    ViewState& view = studio.view();
+    const ImGuiIO& io = ImGui::GetIO();
+    view.hover.reset();
+    if (io.WantCaptureMouse) {
+      dragged_sp_ = -1;
+      return;
+    }
     const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
-    const Eigen::Matrix3f before = image_to_framebuffer(image, view, fb_w, fb_h);
+    const Eigen::Matrix3f to_fb = image_to_framebuffer(image, view, fb_w, fb_h);
     const Eigen::Vector2f under =
-        before.topLeftCorner<2, 2>().inverse() * (cursor - before.topRightCorner<2, 1>());
-    view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
-    const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
-    view.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());
+        to_fb.topLeftCorner<2, 2>().inverse() * (cursor - to_fb.topRightCorner<2, 1>());
+    if (io.MouseWheel != 0.0f) {
+      view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
+      const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
+      view.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());
+    }
+    const HypothesisOverlay* h = studio.hypothesis();
+    const Registration* r = studio.scene().registration ? &*studio.scene().registration : nullptr;
+    // A marker's radius, in image pixels.
+    const float radius = 0.5f * view.marker_size * 1.4f / to_fb(0, 0);
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      dragged_sp_ = h && r && view.move >= kMoveInitial ? nearest_sp(*h, under, radius) : -1;
+      if (h) pressed_on_ = nearest_landmark(*h, under, radius);
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      if (dragged_sp_ >= 0) {
+        if (!view.what_if) view.what_if = what_if_from(*r, view.move);
+        view.what_if->sps.col(dragged_sp_) = under;
+      } else {
+        view.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
+      }
+      pressed_on_.reset();
+    }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+      if (pressed_on_) view.inspect = pressed_on_;
+      dragged_sp_ = -1;
+      pressed_on_.reset();
+    }
+    if (h && h->valid && dragged_sp_ < 0) view.hover = nearest_landmark(*h, under, radius);
   }
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-    view.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
-  }
-}
+
+ private:
+  int dragged_sp_ = -1;
+  std::optional<LandmarkRef> pressed_on_;
+};
 
 }  // namespace
 
@@ -172,6 +214,7 @@ void run_window(SampleSource& source, const ViewState& initial, int width, int h
     glfwSetKeyCallback(window.get(), on_key);  // before ImGui, which chains to it
     ImGui_ImplGlfw_InitForOpenGL(window.get(), true);
     const cv::Size no_image(1, 1);
+    MouseHandler mouse;
     double last = glfwGetTime();
     while (!glfwWindowShouldClose(window.get())) {
       glfwPollEvents();
@@ -187,7 +230,7 @@ void run_window(SampleSource& source, const ViewState& initial, int width, int h
       }
       ImGui_ImplGlfw_NewFrame();
       const cv::Mat& image = studio.scene().sample.image;
-      handle_mouse(studio.view(), image.empty() ? no_image : image.size(), fb_w, fb_h,
+      mouse.handle(studio, image.empty() ? no_image : image.size(), fb_w, fb_h,
                    static_cast<float>(fb_w) / std::max(win_w, 1));
       studio.frame(fb_w, fb_h);
       glfwSwapBuffers(window.get());

@@ -24,6 +24,7 @@ namespace shr {
 
 inline constexpr int kFpDescriptorBits = 20;
 inline constexpr int kNfpDescriptorBits = 6;
+inline constexpr float kFpPatternSide = 14.0f;  // map pixels: the pattern's neighbourhood
 inline constexpr int kStateSize =
     kNumFPs * kFpDescriptorBits + kNumNFPs * kNfpDescriptorBits + kNumFPs * 2;
 static_assert(kStateSize == 544, "the paper's state has 544 values");

@@ -30,6 +30,10 @@ enum class Command {
   ToggleLandmarks,
   ToggleSensiblePoints,
   ToggleOccluders,
+  ToggleDescriptors,    // τ's samples
+  ToggleSamplingLines,  // Θ1, Θ2 and s3's samples
+  ToggleRetrieval,      // the retrieved reference shapes and their median
+  ClearWhatIf,          // back to the trace's hypothesis (any move or sample change does too)
   NextMapLayer,
   NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,

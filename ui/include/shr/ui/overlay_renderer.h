@@ -1,6 +1,8 @@
 // Draws a Scene with OpenGL 3.3 core: the image, a confidence map, the projected mesh as a
-// wireframe, the occluders' outlines, and the ground-truth landmarks (discs when visible,
-// rings when self-occluded, squares when externally occluded). It computes nothing of SHR.
+// wireframe, the occluders' outlines, the ground-truth landmarks (discs when visible, rings
+// when self-occluded, squares when externally occluded), the hypothesis with its SPs, τ's
+// samples (coloured by value; a disc where the bit is 1, a ring where it is 0), the sampling
+// lines with s3's samples, and the retrieved reference shapes. It computes nothing of SHR.
 #pragma once
 
 #include <array>
@@ -17,6 +19,11 @@ inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};
 inline constexpr std::array<float, 3> kOccluderColor{1.0f, 0.3f, 1.0f};
 inline constexpr std::array<float, 3> kHypothesisFpColor{1.0f, 1.0f, 1.0f};
 inline constexpr std::array<float, 3> kSpColor{0.2f, 0.55f, 1.0f};  // the paper's blue SPs
+inline constexpr std::array<float, 3> kSamplingLineColor{0.3f, 1.0f, 0.55f};
+inline constexpr std::array<float, 3> kPatternColor{0.8f, 0.8f, 0.85f};
+inline constexpr std::array<float, 3> kRetrievedColor{0.75f, 0.75f, 0.75f};
+inline constexpr std::array<float, 3> kMedianColor{1.0f, 0.55f, 0.1f};
+inline constexpr std::array<float, 3> kUnusedSampleColor{0.45f, 0.45f, 0.45f};
 
 // Marker shapes, as markers.vert reads them.
 enum class MarkerShape { Disc = 0, Ring = 1, Square = 2 };
@@ -44,9 +51,14 @@ class OverlayRenderer {
  private:
   void draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_image, float opacity,
                  const Eigen::Matrix3f& to_ndc) const;
-  void draw_lines(GLuint vao, GLsizei count, bool indexed, const std::array<float, 3>& rgb,
+  // A range of a vertex array: `first` and `count` vertices (indices when indexed).
+  struct Range {
+    GLint first = 0;
+    GLsizei count = 0;
+  };
+  void draw_lines(GLuint vao, Range range, bool indexed, const std::array<float, 3>& rgb,
                   float opacity, const Eigen::Matrix3f& to_ndc) const;
-  void draw_markers(GLuint vao, GLint count, const ViewState& view,
+  void draw_markers(GLuint vao, Range range, const ViewState& view,
                     const Eigen::Matrix3f& to_ndc) const;
   void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
 
@@ -56,11 +68,14 @@ class OverlayRenderer {
   GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
   GLuint hypothesis_vao_ = 0, hypothesis_vbo_ = 0, path_vao_ = 0, path_vbo_ = 0;
-  GLint hypothesis_marker_count_ = 0;
-  GLsizei path_vertex_count_ = 0;
+  GLuint sample_vao_ = 0, sample_vbo_ = 0, sample_line_vao_ = 0, sample_line_vbo_ = 0;
+  GLuint retrieval_vao_ = 0, retrieval_vbo_ = 0;
+  Range hypothesis_markers_, path_;
+  Range descriptor_samples_, line_samples_;  // in the sample markers
+  Range patterns_, sampling_lines_;          // in the sample lines
+  Range retrieval_;
   Eigen::Matrix2Xf true_mesh_;  // restored when there is no hypothesis
-  GLsizei edge_index_count_ = 0, occluder_vertex_count_ = 0;
-  GLint fp_count_ = 0, nfp_count_ = 0;
+  Range edges_, occluder_lines_, landmarks_;
   cv::Size image_size_;
   bool has_map_ = false;
   Eigen::Matrix3f map_quad_ = Eigen::Matrix3f::Identity();

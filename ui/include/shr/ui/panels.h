@@ -10,11 +10,16 @@ struct PanelInput {
   const Scene& scene;
   const MapView& map;
   SampleSource& source;
+  const HypothesisOverlay* hypothesis;  // the one shown; null without a registration
 };
 
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render). Requests go
 // into `view` (sample_index, reload, layers); generator edits into the source's settings.
 void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height);
+// The pinned landmark's samples (view.inspect), in a window at the top right.
+void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view);
+// The samples of the landmark under the cursor (view.hover) as a tooltip.
+void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view);
 // The key overlay, centred over everything, when view.show_help (with or without panels).
 void build_help(ViewState& view);
 

@@ -8,10 +8,13 @@
 #include <optional>
 #include <string>
 
+#include "shr/alignment_score.h"
 #include "shr/face_model.h"
 #include "shr/policy_network.h"
 #include "shr/projected_model.h"
 #include "shr/sample.h"
+#include "shr/sensible_points.h"
+#include "shr/state_descriptor.h"
 #include "shr/trace.h"
 #include "shr/visibility.h"
 
@@ -30,6 +33,8 @@ struct Registration {
   Trace trace;
   const FaceModel* model = nullptr;  // owned by the sample source
   Eigen::Matrix3Xf vertices;         // the registered shape
+  ScoreMaps maps;                    // what the score and τ sample (blurred H_a, H_b^Σ)
+  float fp_max = 1, nfp_max = 1;     // their largest values: the samples' colour scales
   // With a true pose: NRME of each reference hypothesis (kMoveFpAll, kMoveFpVis,
   // kMoveInitial; nullopt when it has no pose) and of each move (core's metric).
   std::array<std::optional<float>, 3> reference_nrme;
@@ -54,6 +59,7 @@ std::optional<PolicyChoice> policy_choice_from_name(const std::string& name);
 struct Engine {
   std::optional<VisibilityModel> visibility;  // none: no registration
   std::optional<PolicySet> networks;          // none: Network falls back to greedy
+  std::optional<ReferenceDatabase> references;  // none: SPs start by reprojection
   PolicyChoice policy = PolicyChoice::Network;
 
   // The shipped visibility model and policy networks, each when it loads.
@@ -79,8 +85,42 @@ struct HypothesisOverlay {
   Eigen::Matrix2Xf sps;      // the SPs after the move
   Eigen::Matrix2Xf sp_path;  // the moved SP's positions after each move of its run so far
   AlignmentScore score;
+  bool valid = true;         // false: a what-if with too few points to fit a pose
+  std::optional<float> nrme;  // a what-if's, with a true pose (a move's is Registration's)
+  // What the hypothesis's τ and s3 sample (core's), with the visibility decisions used.
+  StateSamples state;
+  std::array<LineSamples, 2> lines;  // Θ1 (contour), Θ2 (nose ridge)
+  Eigen::Matrix2Xf patterns;         // each FP's 14x14 map-pixel neighbourhood, 4 corners each
+  std::array<bool, kNumFPs> visible{};
+  float fp_max = 1, nfp_max = 1;     // the samples' colour scales (Registration's)
 };
 HypothesisOverlay hypothesis_at(const Registration& r, int move);
+
+// A what-if: the SPs moved by hand and the visibility decisions flipped by hand, started from
+// a hypothesis of the trace; core fits, projects and scores it as the refinement would.
+struct WhatIf {
+  int from_move = kMoveInitial;  // the hypothesis it started from; showing another drops it
+  Eigen::Matrix2Xf sps;          // 2 x N
+  std::array<bool, kNumFPs> visible{};
+};
+WhatIf what_if_from(const Registration& r, int move);
+// `sample` gives the NRME when it has a true pose.
+HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const WhatIf& w);
+
+// A landmark of the shown hypothesis, for inspection (its samples and bits).
+struct LandmarkRef {
+  bool fp = true;  // else an NFP
+  int index = 0;
+  bool operator==(const LandmarkRef& o) const { return fp == o.fp && index == o.index; }
+};
+std::string landmark_label(const LandmarkRef& l);  // "FP 13 nose_tip"
+std::string landmark_name(const LandmarkRef& l);   // "fp:13", as the command line takes it
+std::optional<LandmarkRef> landmark_from_name(const std::string& name);
+// The landmark of `h` nearest `image_point`, when one is within `radius` image pixels.
+std::optional<LandmarkRef> nearest_landmark(const HypothesisOverlay& h,
+                                            const Eigen::Vector2f& image_point, float radius);
+// The SP of `h` nearest `image_point` within `radius`, or -1.
+int nearest_sp(const HypothesisOverlay& h, const Eigen::Vector2f& image_point, float radius);
 
 // Which confidence map the map layer shows.
 enum class MapLayer { None, Fp, Nfp, FpMax, NfpMax, NfpSum };
@@ -103,6 +143,11 @@ struct ViewState {
   bool show_mesh = true;
   bool show_landmarks = true;
   bool show_occluders = true;
+  bool show_descriptors = false;      // τ's samples: FP patterns, NFP normal samples
+  bool show_sampling_lines = false;   // Θ1, Θ2 and s3's samples along them
+  bool show_retrieval = false;        // the retrieved reference shapes and their median
+  std::optional<LandmarkRef> inspect;  // the landmark whose samples the panel lists
+  std::optional<LandmarkRef> hover;    // the landmark under the cursor (the window only)
   MapLayer map_layer = MapLayer::None;
   int map_index = 0;
   float image_opacity = 1.0f;
@@ -116,6 +161,7 @@ struct ViewState {
   bool reload = false;
   int move = kMoveInitial;  // the hypothesis shown: a reference one (< 0) or a move
   bool show_hypothesis = true;
+  std::optional<WhatIf> what_if;  // replaces the shown move's hypothesis; a move clears it
   PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
   bool playing = false;     // stepping through the moves by itself (the window only)
   float play_speed = 30.0f;  // moves per second

@@ -1,5 +1,5 @@
 // A saved viewer session: where the samples come from and everything the view shows (sample,
-// move, policy, layers, opacities, camera, panels), as JSON, format "shr-session" version 1.
+// move, policy, layers, the inspected landmark, opacities, camera, panels; not a what-if), as JSON, format "shr-session" version 1.
 // The window saves one with Ctrl+S; `shr-studio --session FILE` restores it, in the window or
 // headlessly with --render-to, and renders exactly what was on screen.
 #pragma once
@@ -17,6 +17,7 @@ struct Session {
   std::string model = "default";  // the synthetic world's face model
   std::string landmarks;          // its sidecar, when not the default one
   uint64_t seed = kDefaultSampleSeed;  // the synthetic world's seed
+  std::string references;         // a reference database for SP retrieval; empty: none
   ViewState view;                 // `error` is not saved
 };
 

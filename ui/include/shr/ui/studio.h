@@ -4,6 +4,9 @@
 // draws.
 #pragma once
 
+#include <limits>
+#include <optional>
+
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
@@ -21,6 +24,8 @@ class Studio {
 
   ViewState& view() { return view_; }
   const Scene& scene() const { return scene_; }
+  // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
+  const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
 
  private:
   void serve_requests();
@@ -32,7 +37,10 @@ class Studio {
   int loaded_index_ = -1;
   MapLayer loaded_layer_ = MapLayer::None;
   int loaded_map_index_ = -1;
-  int loaded_move_ = -2;
+  static constexpr int kNoMove = std::numeric_limits<int>::min();  // nothing uploaded
+  int loaded_move_ = kNoMove;
+  std::optional<WhatIf> loaded_what_if_;
+  std::optional<HypothesisOverlay> hypothesis_;
 };
 
 }  // namespace shr::ui

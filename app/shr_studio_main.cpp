@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -11,6 +12,7 @@
 #include "model_options.h"
 #include "shr/face_model_io.h"
 #include "shr/ui/headless.h"
+#include "shr/ui/review.h"
 #include "shr/ui/session.h"
 #include "shr/ui/window.h"
 
@@ -48,7 +50,8 @@ int main(int argc, char** argv) {
   std::string policy = "network", session_path;
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false, descriptors = false, sampling_lines = false, retrieval = false;
-  std::string inspect, references;
+  std::string inspect, references, review_csv;
+  bool table = false;
   int timed_frames = 0;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
   shr::app::add_model_options(cli, model);
@@ -84,6 +87,12 @@ int main(int argc, char** argv) {
   cli.add_option("--references", references,
                  "Reference database for SP retrieval on turned faces (shr build-reference); "
                  "without one the SPs start by reprojection");
+  cli.add_flag("--table", table,
+               "Show the dataset table (F2): every sample of DATASET registered in the background, "
+               "with its scores and errors, failures, flags and notes");
+  cli.add_option("--review", review_csv,
+                 "The CSV that keeps the table's flags and notes (written as they change, read "
+                 "back on opening; default: DATASET/shr-review.csv)");
   cli.add_option("--session", session_path,
                  "Restore a saved session (Ctrl+S in the window saves one, here or to "
                  "shr-studio.session.json); options given as well override it");
@@ -113,6 +122,7 @@ int main(int argc, char** argv) {
     shr::ui::ViewState& view = session.view;
     if (no_panels) view.show_panels = false;
     if (descriptors) view.show_descriptors = true;
+    if (table) view.show_review = true;
     if (sampling_lines) view.show_sampling_lines = true;
     if (retrieval) view.show_retrieval = true;
     if (given("--inspect")) {
@@ -148,6 +158,13 @@ int main(int argc, char** argv) {
     }
     if (!session.references.empty())
       source->engine().references = shr::load_reference_database(session.references);
+    source->engine().policy = view.policy;  // what the table registers with
+    if (!session.dataset.empty()) {
+      const std::string csv = review_csv.empty()
+                                  ? (std::filesystem::path(session.dataset) / "shr-review.csv").string()
+                                  : review_csv;
+      source->attach_review(std::make_unique<shr::ui::DatasetReview>(source->worker_copy(), csv));
+    }
     if (!render_to.empty()) {
       const shr::ui::HeadlessFrame frame =
           shr::ui::render_headless(*source, view, width, height, timed_frames);

@@ -45,7 +45,7 @@ gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
-                            session_test.cpp)
+                            review_test.cpp session_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)
@@ -89,6 +89,12 @@ add_test(NAME cli.studio.opens_the_dataset
                  --sample 5 --map nfp-sum --render-to ${SHR_TEST_OUTPUT_DIR}/cli_dataset.png)
 set_tests_properties(cli.studio.opens_the_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "wrote .*cli_dataset.png")
+add_test(NAME cli.studio.shows_the_dataset_table
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> ${cli_dataset}
+                 --table --review ${SHR_TEST_OUTPUT_DIR}/cli_review.csv
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_table.png)
+set_tests_properties(cli.studio.shows_the_dataset_table PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_table.png")
 add_test(NAME cli.dataset.validate_reports_a_broken_entry
          COMMAND $<TARGET_FILE:shr> dataset validate ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_dataset)
 set_tests_properties(cli.dataset.validate_reports_a_broken_entry PROPERTIES

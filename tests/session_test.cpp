@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "shr/ui/headless.h"
+#include "shr/ui/review.h"
 #include "ui_test_support.h"
 
 namespace shr {
@@ -29,6 +30,9 @@ ui::Session a_session() {
   v.show_descriptors = v.show_retrieval = true;
   v.inspect = ui::LandmarkRef{false, 7};
   s.references = "/data/references.json";
+  v.show_review = true;
+  v.review_metric = ui::ReviewMetric::ScoreBest;
+  v.review_threshold = 0.25f;
   return s;
 }
 
@@ -54,6 +58,9 @@ TEST(Session, RoundTripsEverythingTheViewShows) {
   EXPECT_EQ(b.show_retrieval, a.show_retrieval);
   EXPECT_EQ(b.inspect, a.inspect);
   EXPECT_EQ(back.references, s.references);
+  EXPECT_EQ(b.show_review, a.show_review);
+  EXPECT_EQ(b.review_metric, a.review_metric);
+  EXPECT_EQ(b.review_threshold, a.review_threshold);
 }
 
 TEST(Session, BadFilesNameTheFieldThatIsWrong) {

@@ -12,6 +12,7 @@ add_library(shr_ui
   src/imgui_setup.cpp
   src/overlay_renderer.cpp
   src/panels.cpp
+  src/review.cpp
   src/sample_source.cpp
   src/scene.cpp
   src/session.cpp
@@ -23,4 +24,5 @@ target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_
 target_compile_options(shr_ui PRIVATE -Wall -Wextra)
 target_link_libraries(shr_ui
   PUBLIC shr_core
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL Threads::Threads
+          ${CMAKE_DL_LIBS})

@@ -93,6 +93,14 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::ClearWhatIf:
       view.what_if.reset();
       break;
+    case Command::ToggleReview:
+      view.show_review = !view.show_review;
+      break;
+    case Command::NextFailure:
+    case Command::PreviousFailure:
+    case Command::ToggleFlag:
+      view.review_request = command;
+      break;
     case Command::NextMapLayer:
       view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
       break;
@@ -143,6 +151,9 @@ const std::vector<KeyHelp>& key_help() {
       {"hover a landmark", "its samples and bits (a click pins them, top right)"},
       {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
       {"Backspace", "drop the what-if (any step does too)"},
+      {"F2", "the dataset table (a dataset folder only)"},
+      {"N / Shift+N", "next / previous failure (the table's metric and threshold)"},
+      {"F", "flag the sample, or unflag it (the note is in the table)"},
       {"Tab", "panels on / off"},
       {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
       {"Ctrl+S", "save the session"},

@@ -10,6 +10,7 @@
 #include "shr/ui/egl_context.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
+#include "shr/ui/review.h"
 #include "shr/ui/studio.h"
 
 namespace shr::ui {
@@ -59,6 +60,8 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   ImGuiSession imgui;
   ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  // The table shows every sample's row, as the window does once its review has finished.
+  if (view.show_review && source.review()) source.review()->wait();
   Studio studio(source, view);
   // ImGui lays a window out from the previous frame's sizes: the second frame is the one a
   // window settled into, as a person would see it.

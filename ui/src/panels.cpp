@@ -1,6 +1,7 @@
 #include "shr/ui/panels.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "shr/ui/colormap.h"
 #include "shr/ui/commands.h"
 #include "shr/ui/overlay_renderer.h"
+#include "shr/ui/review.h"
 
 namespace shr::ui {
 
@@ -434,6 +436,151 @@ void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view) {
   ImGui::BeginTooltip();
   landmark_details(*hypothesis, *view.hover);
   ImGui::EndTooltip();
+}
+
+namespace {
+
+void optional_cell(const std::optional<float>& v, const char* format) {
+  ImGui::TableNextColumn();
+  if (v) {
+    ImGui::Text(format, *v);
+  } else {
+    ImGui::TextDisabled("-");
+  }
+}
+
+// Failure navigation and the shown sample's flag and note.
+void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, ViewState& view) {
+  if (!review.finished()) {
+    const float done = static_cast<float>(review.registered()) / std::max(1, review.size());
+    const std::string label = "registered " + std::to_string(review.registered()) + " / " +
+                              std::to_string(review.size());
+    ImGui::ProgressBar(done, ImVec2(-1, 0), label.c_str());
+  }
+  int metric = static_cast<int>(view.review_metric);
+  ImGui::SetNextItemWidth(190);
+  if (ImGui::BeginCombo("##metric", review_metric_name(view.review_metric))) {
+    for (int m = 0; m < kReviewMetrics; ++m) {
+      if (ImGui::Selectable(review_metric_name(static_cast<ReviewMetric>(m)), m == metric))
+        view.review_metric = static_cast<ReviewMetric>(m);
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputFloat("##threshold", &view.review_threshold, 0, 0, "%.4g");
+  int failures = 0;
+  for (const ReviewRow& r : rows) failures += is_failure(r, view.review_metric, view.review_threshold);
+  ImGui::SameLine();
+  ImGui::Text("%d failing", failures);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("< prev (Shift+N)")) view.review_request = Command::PreviousFailure;
+  ImGui::SameLine();
+  if (ImGui::SmallButton("next (N) >")) view.review_request = Command::NextFailure;
+
+  const int at = std::clamp(view.sample_index, 0, static_cast<int>(rows.size()) - 1);
+  const ReviewRow& row = rows[static_cast<size_t>(at)];
+  bool flagged = row.flagged;
+  if (ImGui::Checkbox(("flag " + row.id + " (F)").c_str(), &flagged)) view.review_request = Command::ToggleFlag;
+  ImGui::SameLine();
+  // The note being typed, until it is committed (Enter or leaving the field).
+  static std::string draft;
+  static int draft_for = -1;
+  if (draft_for != at && !ImGui::IsAnyItemActive()) draft = row.note, draft_for = at;
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputTextWithHint("##note", "note on this sample", &draft);
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    try {
+      review.set_note(at, draft);
+    } catch (const std::exception& e) {
+      view.error = e.what();
+    }
+  }
+}
+
+void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
+  constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
+                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
+                                     ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
+  if (!ImGui::BeginTable("review", 8, kFlags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  const auto column = [](const char* name, ReviewColumn c, ImGuiTableColumnFlags flags = 0) {
+    ImGui::TableSetupColumn(name, flags, 0, static_cast<ImGuiID>(c));
+  };
+  column("#", ReviewColumn::Index, ImGuiTableColumnFlags_DefaultSort);
+  column("id", ReviewColumn::Id);
+  column("s SHR", ReviewColumn::ScoreBest);
+  column("NRME SHR", ReviewColumn::NrmeBest);
+  column("NRME FP(Vis)", ReviewColumn::NrmeFpVis);
+  column("vis err", ReviewColumn::VisibilityErrors);
+  column("flag", ReviewColumn::Flag);
+  column("note / problem", ReviewColumn::Id, ImGuiTableColumnFlags_NoSort | ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableHeadersRow();
+  ReviewColumn by = ReviewColumn::Index;
+  bool ascending = true;
+  if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0) {
+    by = static_cast<ReviewColumn>(specs->Specs[0].ColumnUserID);
+    ascending = specs->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
+  }
+  const std::vector<int> order = sorted_rows(rows, by, ascending);
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(order.size()));
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      const ReviewRow& r = rows[static_cast<size_t>(order[static_cast<size_t>(i)])];
+      const bool failing = is_failure(r, view.review_metric, view.review_threshold);
+      ImGui::TableNextRow();
+      if (failing) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.5f, 0.45f, 1.0f));
+      ImGui::TableNextColumn();
+      if (ImGui::Selectable(std::to_string(r.index + 1).c_str(), r.index == view.sample_index,
+                            ImGuiSelectableFlags_SpanAllColumns)) {
+        view.sample_index = r.index;
+      }
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.id.c_str());
+      optional_cell(r.s_best, "%.4f");
+      optional_cell(r.nrme_best, "%.4f");
+      optional_cell(r.nrme_fp_vis, "%.4f");
+      optional_cell(metric_value(r, ReviewMetric::VisibilityErrors), "%.0f");
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.flagged ? "F" : "");
+      ImGui::TableNextColumn();
+      if (!r.done) {
+        ImGui::TextDisabled("registering...");
+      } else {
+        ImGui::TextUnformatted(r.problem.empty() ? r.note.c_str() : r.problem.c_str());
+      }
+      if (failing) ImGui::PopStyleColor();
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
+  if (!view.show_review) return;
+  const float left = view.show_panels ? static_cast<float>(kPanelWidth) + 8 : 8;
+  const float width = std::max(320.0f, static_cast<float>(fb_w) - left - 8);
+  const float height = std::min(300.0f, 0.45f * static_cast<float>(fb_h));
+  ImGui::SetNextWindowPos(ImVec2(left, static_cast<float>(fb_h) - height - 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  const std::string title = review ? "Dataset (F2 closes): flags and notes in " + review->csv_path()
+                                   : std::string("Dataset (F2 closes)");
+  if (ImGui::Begin((title + "###review").c_str(), &view.show_review,
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
+    if (!review) {
+      ImGui::TextWrapped("The table reviews a dataset folder: open one (shr-studio DATASET).");
+    } else {
+      const std::vector<ReviewRow> rows = review->rows();
+      if (!rows.empty()) {
+        review_controls(*review, rows, view);
+        review_table(rows, view);
+      }
+    }
+  }
+  ImGui::End();
 }
 
 void build_help(ViewState& view) {

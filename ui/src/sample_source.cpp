@@ -4,8 +4,22 @@
 
 #include "shr/face_model_io.h"
 #include "shr/sample_io.h"
+#include "shr/ui/review.h"
 
 namespace shr::ui {
+
+SampleSource::SampleSource() = default;
+SampleSource::~SampleSource() = default;  // here, where DatasetReview is complete
+
+void SampleSource::attach_review(std::unique_ptr<DatasetReview> review) {
+  review_ = std::move(review);
+}
+
+std::unique_ptr<SampleSource> DatasetSource::worker_copy() const {
+  auto copy = std::make_unique<DatasetSource>(dir_);
+  copy->engine() = engine_;
+  return copy;
+}
 
 DatasetSource::DatasetSource(std::string dir)
     : dir_(std::move(dir)),

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/ui/review.h"
+
 namespace shr::ui {
 
 namespace {
@@ -38,6 +40,8 @@ std::string session_json(const Session& s) {
         {"sampling_lines", v.show_sampling_lines}, {"retrieval", v.show_retrieval},
         {"map", map_layer_name(v.map_layer)}, {"map_index", v.map_index}}},
       {"inspect", v.inspect ? json(landmark_name(*v.inspect)) : json(nullptr)},
+      {"review", {{"table", v.show_review}, {"metric", static_cast<int>(v.review_metric)},
+                  {"threshold", v.review_threshold}}},
       {"opacity", {{"image", v.image_opacity}, {"mesh", v.mesh_opacity}, {"map", v.map_opacity}}},
       {"marker_size", v.marker_size},
       {"camera", {{"zoom", v.zoom}, {"pan", {v.pan.x(), v.pan.y()}}}}};
@@ -91,6 +95,17 @@ Session parse_session(const std::string& text, const std::string& what) {
     if (doc.contains("inspect") && !doc.at("inspect").is_null()) {
       v.inspect = landmark_from_name(doc.at("inspect").get<std::string>());
       if (!v.inspect) throw std::runtime_error(what + ": field 'inspect' is not fp:K or nfp:K");
+    }
+    if (doc.contains("review")) {
+      const json& r = doc.at("review");
+      read(r, "table", v.show_review);
+      read(r, "threshold", v.review_threshold);
+      int metric = static_cast<int>(v.review_metric);
+      read(r, "metric", metric);
+      if (metric < 0 || metric >= kReviewMetrics)
+        throw std::runtime_error(what + ": field 'review.metric' is not 0 to " +
+                                 std::to_string(kReviewMetrics - 1));
+      v.review_metric = static_cast<ReviewMetric>(metric);
     }
     if (doc.contains("opacity")) {
       const json& o = doc.at("opacity");

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 
+#include "shr/ui/commands.h"
 #include "shr/ui/panels.h"
+#include "shr/ui/review.h"
 
 namespace shr::ui {
 
@@ -24,7 +26,39 @@ Studio::Studio(SampleSource& source, ViewState view) : source_(source), view_(st
   serve_requests();
 }
 
+void Studio::serve_review_request() {
+  if (!view_.review_request) return;
+  const Command command = *view_.review_request;
+  view_.review_request.reset();
+  DatasetReview* review = source_.review();
+  if (!review) {
+    view_.status = "no dataset table here: open a dataset folder to review it";
+    return;
+  }
+  const std::vector<ReviewRow> rows = review->rows();
+  const int at = std::clamp(view_.sample_index, 0, static_cast<int>(rows.size()) - 1);
+  if (command == Command::ToggleFlag) {
+    try {
+      review->set_flag(at, !rows[static_cast<size_t>(at)].flagged);
+      view_.status = (rows[static_cast<size_t>(at)].flagged ? "unflagged " : "flagged ") +
+                     rows[static_cast<size_t>(at)].id + " (saved to " + review->csv_path() + ")";
+    } catch (const std::exception& e) {
+      view_.error = e.what();
+    }
+    return;
+  }
+  const bool forward = command == Command::NextFailure;
+  if (const auto next = next_failure(rows, at, forward, view_.review_metric, view_.review_threshold)) {
+    view_.sample_index = *next;
+    view_.status.clear();
+  } else {
+    view_.status = std::string("no failure ") + (forward ? "after" : "before") + " this sample" +
+                   (review->finished() ? "" : " among those registered so far");
+  }
+}
+
 void Studio::serve_requests() {
+  serve_review_request();
   view_.sample_index = std::clamp(view_.sample_index, 0, std::max(0, source_.size() - 1));
   if (view_.policy != source_.engine().policy) {
     source_.engine().policy = view_.policy;
@@ -77,6 +111,7 @@ void Studio::frame(int w, int h) {
   const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
   if (view_.show_panels) build_panels({scene_, map_, source_, shown}, view_, h);
   build_inspector(shown, view_);
+  build_review(source_.review(), view_, w, h);
   build_hover(shown, view_);
   build_help(view_);
   ImGui::Render();

@@ -106,6 +106,12 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::ToggleRetrieval;
     case GLFW_KEY_BACKSPACE:
       return Command::ClearWhatIf;
+    case GLFW_KEY_F2:
+      return Command::ToggleReview;
+    case GLFW_KEY_N:
+      return shift ? Command::PreviousFailure : Command::NextFailure;
+    case GLFW_KEY_F:
+      return Command::ToggleFlag;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
     case GLFW_KEY_P:

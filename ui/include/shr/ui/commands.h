@@ -34,6 +34,10 @@ enum class Command {
   ToggleSamplingLines,  // Θ1, Θ2 and s3's samples
   ToggleRetrieval,      // the retrieved reference shapes and their median
   ClearWhatIf,          // back to the trace's hypothesis (any move or sample change does too)
+  ToggleReview,         // the dataset table
+  NextFailure,          // the next / previous sample failing by the review's metric and
+  PreviousFailure,      // threshold (by index)
+  ToggleFlag,           // flag the sample, or unflag it
   NextMapLayer,
   NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,
@@ -53,7 +57,8 @@ struct KeyHelp {
 const std::vector<KeyHelp>& key_help();
 
 // Applies a command to the view. Moves are bounded by the scene's registration (none: move
-// commands do nothing); sample bounds are the source's (Studio clamps them).
+// commands do nothing); sample bounds are the source's (Studio clamps them). The review's
+// commands (failures, flags) are left in view.review_request for the review's owner.
 void apply(Command command, ViewState& view, const Scene& scene);
 
 }  // namespace shr::ui

@@ -20,6 +20,10 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
 void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view);
 // The samples of the landmark under the cursor (view.hover) as a tooltip.
 void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view);
+// The dataset table (view.show_review), at the bottom right of the framebuffer: progress,
+// failure navigation, the sample's flag and note, the sortable table.
+void build_review(DatasetReview* review, ViewState& view, int framebuffer_width,
+                  int framebuffer_height);
 // The key overlay, centred over everything, when view.show_help (with or without panels).
 void build_help(ViewState& view);
 

@@ -12,9 +12,12 @@
 
 namespace shr::ui {
 
+class DatasetReview;
+
 class SampleSource {
  public:
-  virtual ~SampleSource() = default;
+  SampleSource();
+  virtual ~SampleSource();
   virtual std::string title() const = 0;
   virtual int size() const = 0;
   virtual std::string label(int index) const = 0;
@@ -24,9 +27,18 @@ class SampleSource {
   virtual SynthConfig* generator_config() { return nullptr; }
   // What load() registers with (the shipped models; the policy is the viewer's choice).
   Engine& engine() { return engine_; }
+  // A source of the same samples for a worker thread (with this engine), for sources that
+  // can be reviewed as a whole; null for the others.
+  virtual std::unique_ptr<SampleSource> worker_copy() const { return nullptr; }
+  // The review of all the samples, when one was attached (review.h).
+  DatasetReview* review() const { return review_.get(); }
+  void attach_review(std::unique_ptr<DatasetReview> review);
 
  protected:
   Engine engine_ = Engine::shipped();
+
+ private:
+  std::unique_ptr<DatasetReview> review_;
 };
 
 // The entries of a dataset folder (sample_io.h). Models named by the samples are loaded once
@@ -38,6 +50,7 @@ class DatasetSource : public SampleSource {
   int size() const override { return static_cast<int>(entries_.size()); }
   std::string label(int index) const override;
   Scene load(int index) override;
+  std::unique_ptr<SampleSource> worker_copy() const override;
 
  private:
   const FaceModel* model(const std::string& ref, std::string& note);

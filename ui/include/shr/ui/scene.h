@@ -135,6 +135,9 @@ struct MapView {
 };
 MapView select_map(const Sample& sample, MapLayer layer, int index);
 
+enum class Command;       // commands.h
+enum class ReviewMetric;  // review.h
+
 // Display choices; changing them never changes what core computed.
 struct ViewState {
   bool show_panels = true;
@@ -166,6 +169,10 @@ struct ViewState {
   bool playing = false;     // stepping through the moves by itself (the window only)
   float play_speed = 30.0f;  // moves per second
   double play_clock = 0;     // seconds of play not yet turned into moves
+  bool show_review = false;  // the dataset table
+  ReviewMetric review_metric{};  // what a failure is judged by (review.h; NRME of SHR)
+  float review_threshold = 0.02f;
+  std::optional<Command> review_request;  // a review command for the review's owner
   std::string error;   // the last thing that failed, shown in the panel; the viewer goes on
   std::string status;  // the last thing done that has no picture (a saved session), likewise
 };

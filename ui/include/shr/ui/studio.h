@@ -29,6 +29,7 @@ class Studio {
 
  private:
   void serve_requests();
+  void serve_review_request();
   SampleSource& source_;
   ViewState view_;
   Scene scene_;

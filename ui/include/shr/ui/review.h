@@ -1,0 +1,100 @@
+// The annotators' review of a dataset: every sample registered in the background, one row
+// of scores and errors each, sortable; failures by a chosen metric and threshold; flags with
+// notes, kept in a CSV file that is written whenever they change and read back on opening.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "shr/ui/sample_source.h"
+
+namespace shr::ui {
+
+// What registering one sample gave (the engine's policy at the time).
+struct ReviewRow {
+  int index = 0;
+  std::string id;
+  bool done = false;     // registered (or failed to load): the metrics below are final
+  std::string problem;   // why there are no metrics: no maps, a file that did not load, ...
+  std::optional<float> s_best, s_fp_vis;
+  std::optional<float> nrme_best, nrme_fp_all, nrme_fp_vis;  // with a true pose
+  std::optional<int> visibility_errors;  // FPs whose decision disagrees with the truth
+  bool flagged = false;
+  std::string note;
+};
+
+// A row from the scene the viewer would show for it.
+ReviewRow review_row(int index, const Scene& scene);
+
+// The metrics a failure is judged by: NRME above the threshold, s below it, more visibility
+// errors than it.
+enum class ReviewMetric : int { NrmeBest, NrmeFpVis, ScoreBest, VisibilityErrors };
+inline constexpr int kReviewMetrics = 4;
+const char* review_metric_name(ReviewMetric m);
+std::optional<float> metric_value(const ReviewRow& row, ReviewMetric m);
+// Rows without the metric are never failures.
+bool is_failure(const ReviewRow& row, ReviewMetric m, float threshold);
+// The next failing row after `from` (forward) or before it, by index, not wrapping; nullopt
+// when there is none that way.
+std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bool forward,
+                                ReviewMetric m, float threshold);
+
+// The table's columns, for sorting.
+enum class ReviewColumn { Index, Id, ScoreBest, NrmeBest, NrmeFpVis, VisibilityErrors, Flag };
+// Row indices ordered by a column; rows without a value go last either way; ties by index.
+std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn column,
+                             bool ascending);
+
+// The CSV file: a header, then one row per sample (id, flag, note, metrics; empty when
+// unknown). Notes are quoted as RFC 4180 says.
+std::string review_csv(const std::vector<ReviewRow>& rows);
+// The flags and notes of a review CSV, by sample id. Throws std::runtime_error naming `what`
+// and the line when the file is not such a CSV.
+struct Flag {
+  bool flagged = false;
+  std::string note;
+};
+std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std::string& what);
+
+// Registers every sample of a source on a worker thread, one row at a time; the rows can be
+// read (a copy) while it runs. Flags and notes are set here and saved to `csv_path` at once.
+class DatasetReview {
+ public:
+  // `source` is the worker's own (sources are not shared across threads). The flags of an
+  // existing `csv_path` are read first; a file that does not parse throws.
+  DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path);
+  ~DatasetReview();
+  DatasetReview(const DatasetReview&) = delete;
+  DatasetReview& operator=(const DatasetReview&) = delete;
+
+  std::vector<ReviewRow> rows() const;
+  int registered() const { return registered_; }
+  int size() const { return size_; }
+  bool finished() const { return registered_ == size_; }
+  void wait() const;  // until every sample is registered
+  const std::string& csv_path() const { return csv_path_; }
+
+  // Throw std::runtime_error when the CSV cannot be written (the change is kept).
+  void set_flag(int index, bool flagged);
+  void set_note(int index, const std::string& note);
+  void save() const;
+
+ private:
+  void run();
+  std::unique_ptr<SampleSource> source_;
+  std::string csv_path_;
+  int size_ = 0;
+  mutable std::mutex mutex_;
+  std::vector<ReviewRow> rows_;
+  std::atomic<int> registered_{0};
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace shr::ui

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false, descriptors = false, sampling_lines = false, retrieval = false;
   std::string inspect, references, review_csv;
-  bool table = false;
+  bool table = false, play = false;
   int timed_frames = 0;
   cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
   shr::app::add_model_options(cli, model);
@@ -105,6 +105,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 8192))
       ->capture_default_str();
   cli.add_flag("--no-panels", no_panels, "Hide the side panel (Tab toggles it in the window)");
+  cli.add_flag("--play", play,
+               "Start playing the moves (Space pauses); with --time-frames, each timed frame "
+               "shows the next move");
   cli.add_option("--time-frames", timed_frames,
                  "With --render-to: also draw this many more frames and print the mean frame time")
       ->check(CLI::Range(0, 10000));
@@ -123,6 +126,7 @@ int main(int argc, char** argv) {
     if (no_panels) view.show_panels = false;
     if (descriptors) view.show_descriptors = true;
     if (table) view.show_review = true;
+    if (play) view.playing = true;
     if (sampling_lines) view.show_sampling_lines = true;
     if (retrieval) view.show_retrieval = true;
     if (given("--inspect")) {

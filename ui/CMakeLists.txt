@@ -18,6 +18,7 @@ add_library(shr_ui
   src/session.cpp
   src/studio.cpp
   src/window.cpp
+  src/wireframe.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
 )
 target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

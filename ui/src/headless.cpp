@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shr/ui/commands.h"
 #include "shr/ui/egl_context.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
@@ -71,6 +72,8 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   if (timed_frames > 0) {
     const auto start = std::chrono::steady_clock::now();
     for (int frame = 0; frame < timed_frames; ++frame) {
+      // Playing, each timed frame shows the next move: the cost of a changing hypothesis.
+      advance_playback(studio.view(), studio.scene(), 1.0 / studio.view().play_speed);
       studio.frame(width, height);
       glFinish();
     }

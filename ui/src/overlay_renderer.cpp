@@ -1,7 +1,6 @@
 #include "shr/ui/overlay_renderer.h"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -77,24 +76,6 @@ void upload_texture(GLuint texture, const cv::Mat& pixels, GLenum format, GLenum
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // zoomed pixels stay sharp
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-}
-
-// Each mesh edge once (triangles share edges), as GL_LINES indices.
-std::vector<GLuint> unique_edges(const Eigen::Matrix3Xi& triangles) {
-  std::set<std::pair<int, int>> edges;
-  for (Eigen::Index t = 0; t < triangles.cols(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = triangles(k, t), b = triangles((k + 1) % 3, t);
-      edges.emplace(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::vector<GLuint> indices;
-  indices.reserve(2 * edges.size());
-  for (const auto& [a, b] : edges) {
-    indices.push_back(static_cast<GLuint>(a));
-    indices.push_back(static_cast<GLuint>(b));
-  }
-  return indices;
 }
 
 struct Marker {
@@ -200,6 +181,8 @@ OverlayRenderer::OverlayRenderer() {
   glGenVertexArrays(1, &empty_vao_);
   glGenTextures(1, &image_texture_);
   glGenTextures(1, &map_texture_);
+  glGenTextures(1, &mesh_cache_texture_);
+  glGenFramebuffers(1, &mesh_cache_fbo_);
   glGenBuffers(1, &mesh_vbo_);
   glGenBuffers(1, &mesh_ibo_);
   glGenBuffers(1, &occluder_vbo_);
@@ -234,8 +217,9 @@ OverlayRenderer::~OverlayRenderer() {
                            hypothesis_vao_, path_vao_,  sample_vao_,   sample_line_vao_,
                            retrieval_vao_};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
-  const GLuint textures[] = {image_texture_, map_texture_};
-  glDeleteTextures(2, textures);
+  const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_};
+  glDeleteTextures(3, textures);
+  glDeleteFramebuffers(1, &mesh_cache_fbo_);
 }
 
 void OverlayRenderer::upload(const Scene& scene) {
@@ -245,14 +229,11 @@ void OverlayRenderer::upload(const Scene& scene) {
 
   edges_ = {};
   true_mesh_.resize(2, 0);
+  wireframe_ = Wireframe();
   if (scene.mesh) {
     true_mesh_ = scene.mesh->projected.vertices;
-    const std::vector<GLuint> edges = unique_edges(scene.mesh->triangles);
-    edges_ = {0, static_cast<GLsizei>(edges.size())};
-    glBindVertexArray(mesh_vao_);
+    wireframe_ = Wireframe(scene.mesh->triangles, scene.mesh->front_winding);
     set_mesh_positions(true_mesh_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
-                 edges.data(), GL_DYNAMIC_DRAW);
   }
   upload_hypothesis(nullptr);
 
@@ -283,7 +264,14 @@ void OverlayRenderer::upload(const Scene& scene) {
 }
 
 void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {
+  mesh_cache_valid_ = false;
   upload_buffer(mesh_vbo_, v.data(), static_cast<size_t>(v.size()) * sizeof(float));
+  const std::vector<uint32_t> edges = wireframe_.visible_edges(v);
+  edges_ = {0, static_cast<GLsizei>(edges.size())};
+  glBindVertexArray(mesh_vao_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(uint32_t)),
+               edges.data(), GL_DYNAMIC_DRAW);
+  glBindVertexArray(0);
 }
 
 void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
@@ -378,7 +366,35 @@ void OverlayRenderer::draw_markers(GLuint vao, Range range, const ViewState& vie
   glDrawArrays(GL_POINTS, range.first, range.count);
 }
 
-void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
+void OverlayRenderer::draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& m) {
+  if (!mesh_cache_valid_ || cached_size_ != cv::Size(w, h) || cached_to_ndc_ != m) {
+    GLint target = 0;  // the framebuffer being drawn, bound again after the cache
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
+    if (cached_size_ != cv::Size(w, h)) {
+      glBindTexture(GL_TEXTURE_2D, mesh_cache_texture_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glBindFramebuffer(GL_FRAMEBUFFER, mesh_cache_fbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                             mesh_cache_texture_, 0);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, mesh_cache_fbo_);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    draw_lines(mesh_vao_, edges_, true, kMeshColor, 1.0f, m);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    cached_size_ = {w, h};
+    cached_to_ndc_ = m;
+    mesh_cache_valid_ = true;
+  }
+  // The texture covers normalised device coordinates edge to edge.
+  Eigen::Matrix3f unit_to_ndc;
+  unit_to_ndc << 2, 0, -1, 0, 2, -1, 0, 0, 1;
+  draw_quad(mesh_cache_texture_, unit_to_ndc, view.mesh_opacity, Eigen::Matrix3f::Identity());
+}
+
+void OverlayRenderer::draw(const ViewState& view, int w, int h) {
   if (image_size_.empty()) return;
   const Eigen::Matrix3f m = image_to_ndc(image_size_, view, w, h);
   glViewport(0, 0, w, h);
@@ -390,7 +406,7 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) const {
     draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
   if (has_map_ && view.map_layer != MapLayer::None)
     draw_quad(map_texture_, map_quad_, view.map_opacity, m);
-  if (view.show_mesh) draw_lines(mesh_vao_, edges_, true, kMeshColor, view.mesh_opacity, m);
+  if (view.show_mesh && edges_.count > 0) draw_mesh(view, w, h, m);
   if (view.show_occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
   if (view.show_landmarks) draw_markers(marker_vao_, landmarks_, view, m);
   if (view.show_retrieval) draw_markers(retrieval_vao_, retrieval_, view, m);

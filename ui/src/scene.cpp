@@ -5,6 +5,7 @@
 
 #include "shr/metrics.h"
 #include "shr/refinement.h"
+#include "shr/ui/wireframe.h"
 
 namespace shr::ui {
 
@@ -94,6 +95,7 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
     mesh.model_name = model->name;
     mesh.vertex_count = model->vertex_count();
     mesh.triangles = model->triangles;
+    mesh.front_winding = front_winding(model->mean, model->triangles);
     mesh.projected = project_model(*model, model->shape(truth->identity, truth->expression),
                                    truth->pose->camera);
     scene.mesh = std::move(mesh);

@@ -17,7 +17,7 @@ struct HeadlessFrame {
 };
 
 // Renders the view (two frames: ImGui settles its layout in the first), then `timed_frames`
-// more to measure the frame time. Throws std::runtime_error when no headless OpenGL is
+// more to measure the frame time (with view.playing, one move further each). Throws std::runtime_error when no headless OpenGL is
 // available or the size is not positive.
 HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height,
                               int timed_frames = 0);

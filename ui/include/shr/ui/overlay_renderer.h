@@ -9,6 +9,7 @@
 
 #include "shr/ui/gl.h"
 #include "shr/ui/scene.h"
+#include "shr/ui/wireframe.h"
 
 namespace shr::ui {
 
@@ -45,8 +46,11 @@ class OverlayRenderer {
   // path are drawn over the ground truth. nullptr: none.
   void upload_hypothesis(const HypothesisOverlay* hypothesis);
 
-  // Draws the uploaded scene into the current framebuffer (already cleared).
-  void draw(const ViewState& view, int framebuffer_width, int framebuffer_height) const;
+  // Draws the uploaded scene into the current framebuffer (already cleared). The wireframe,
+  // by far the costliest layer on a software renderer (33k lines for the ICT model: ~12 ms
+  // of llvmpipe a frame, measured), is drawn into a texture of the framebuffer's size only
+  // when the mesh, the camera or the size changes, and composited from it otherwise.
+  void draw(const ViewState& view, int framebuffer_width, int framebuffer_height);
 
  private:
   void draw_quad(GLuint texture, const Eigen::Matrix3f& quad_to_image, float opacity,
@@ -61,6 +65,7 @@ class OverlayRenderer {
   void draw_markers(GLuint vao, Range range, const ViewState& view,
                     const Eigen::Matrix3f& to_ndc) const;
   void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
+  void draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& to_ndc);
 
   GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
   GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0;
@@ -75,7 +80,13 @@ class OverlayRenderer {
   Range patterns_, sampling_lines_;          // in the sample lines
   Range retrieval_;
   Eigen::Matrix2Xf true_mesh_;  // restored when there is no hypothesis
+  Wireframe wireframe_;
   Range edges_, occluder_lines_, landmarks_;
+  // The wireframe's cache: valid for `cached_to_ndc_` at `cached_size_` until the mesh moves.
+  GLuint mesh_cache_fbo_ = 0, mesh_cache_texture_ = 0;
+  cv::Size cached_size_;
+  Eigen::Matrix3f cached_to_ndc_ = Eigen::Matrix3f::Zero();
+  bool mesh_cache_valid_ = false;
   cv::Size image_size_;
   bool has_map_ = false;
   Eigen::Matrix3f map_quad_ = Eigen::Matrix3f::Identity();

@@ -25,6 +25,7 @@ struct MeshOverlay {
   std::string model_name;
   int vertex_count = 0;
   Eigen::Matrix3Xi triangles;
+  float front_winding = 1.0f;  // wireframe.h
   ProjectedModel projected;
 };
 

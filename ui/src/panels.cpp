@@ -206,11 +206,13 @@ void what_if_lines(const PanelInput& in, ViewState& view) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
   if (!h.valid) {
     ImGui::TextWrapped("what-if: fewer than 4 points left, no pose can be fitted");
-  } else if (h.nrme) {
-    ImGui::Text("what-if: s %.4f (%.3f %.3f %.3f)  NRME %.4f", h.score.s, h.score.s1, h.score.s2,
-                h.score.s3, *h.nrme);
   } else {
-    ImGui::Text("what-if: s %.4f (%.3f %.3f %.3f)", h.score.s, h.score.s1, h.score.s2, h.score.s3);
+    if (h.nrme) {
+      ImGui::Text("what-if: s %.4f  NRME %.4f", h.score.s, *h.nrme);
+    } else {
+      ImGui::Text("what-if: s %.4f", h.score.s);
+    }
+    ImGui::Text("  (s1 %.3f  s2 %.3f  s3 %.3f)", h.score.s1, h.score.s2, h.score.s3);
   }
   ImGui::PopStyleColor();
   if (ImGui::SmallButton("drop the what-if (Backspace)")) apply(Command::ClearWhatIf, view, in.scene);
@@ -396,7 +398,11 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   ImGui::Begin("SHR Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
-  if (!view.status.empty()) ImGui::TextDisabled("%s", view.status.c_str());
+  if (!view.status.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", view.status.c_str());
+    ImGui::PopStyleColor();
+  }
   if (!view.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
     ImGui::TextWrapped("%s", view.error.c_str());
@@ -523,6 +529,16 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
     ascending = specs->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
   }
   const std::vector<int> order = sorted_rows(rows, by, ascending);
+  // Bring the shown sample's row into view when the sample changes (N, Shift+N, the panel).
+  static int scrolled_to = -1;
+  if (scrolled_to != view.sample_index) {
+    scrolled_to = view.sample_index;
+    const auto at = std::find(order.begin(), order.end(), view.sample_index);
+    const float row = ImGui::GetTextLineHeight() + 2 * ImGui::GetStyle().CellPadding.y;
+    const float y = row * static_cast<float>(at - order.begin());
+    if (y < ImGui::GetScrollY() || y > ImGui::GetScrollY() + ImGui::GetWindowHeight() - 2 * row)
+      ImGui::SetScrollY(std::max(0.0f, y - 0.5f * ImGui::GetWindowHeight()));
+  }
   ImGuiListClipper clipper;
   clipper.Begin(static_cast<int>(order.size()));
   while (clipper.Step()) {

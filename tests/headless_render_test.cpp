@@ -119,6 +119,15 @@ TEST_F(HeadlessRender, DescriptorsAndSamplingLinesMatchGolden) {
   expect_matches_golden(render(view, 1280, 720).image, "descriptors_and_lines");
 }
 
+// One FP's map under the best hypothesis, with the map's colour bar and range.
+TEST_F(HeadlessRender, MapWithLegendAtTheBestHypothesisMatchesGolden) {
+  ui::ViewState view;
+  view.move = std::numeric_limits<int>::max();
+  view.map_layer = ui::MapLayer::Fp;
+  view.map_index = 13;
+  expect_matches_golden(render(view, 1280, 720).image, "map_legend_best");
+}
+
 // A what-if is drawn instead of its move; one left behind by a step is dropped.
 TEST_F(HeadlessRender, AWhatIfReplacesItsMoveAndAStaleOneIsDropped) {
   const ui::Scene scene = source_->load(0);

@@ -91,8 +91,8 @@ TEST(Review, ARowIsWhatTheViewerWouldShow) {
   for (int k = 0; k < kNumFPs; ++k) errors += scene.sample.truth->fp_visibility->visible(k) != t.visible[k];
   EXPECT_EQ(*r.visibility_errors, errors);
   ui::Scene no_maps;
-  no_maps.note = "no registration: the sample has no maps";
-  EXPECT_EQ(ui::review_row(0, no_maps).problem, no_maps.note);
+  no_maps.note = "no mesh: the sample has no true pose";
+  EXPECT_EQ(ui::review_row(0, no_maps).problem, "no maps: nothing to register");
 }
 
 TEST(Review, RegistersADatasetInTheBackgroundAndKeepsFlags) {

@@ -129,10 +129,6 @@ void generator_section(SynthConfig& config, ViewState& view) {
 }
 
 void map_legend(const MapView& map) {
-  if (map.values.empty()) {
-    ImGui::TextDisabled("this sample has no such maps");
-    return;
-  }
   double lo = 0, hi = 0;
   cv::minMaxLoc(map.values, &lo, &hi);
   ImGui::TextWrapped("%s", map.label.c_str());
@@ -152,12 +148,21 @@ void map_legend(const MapView& map) {
 }
 
 // A plot of one value per move with the shown move marked; clicking it shows that move.
+// The timeline is grouped as the protocol runs: a faint line where each SP's run starts, a
+// brighter one where each iteration does.
 void move_plot(const char* id, const char* label, const std::vector<float>& values, float height,
-               ViewState& view) {
+               int run_length, int iteration_length, ViewState& view) {
   const int n = static_cast<int>(values.size());
   const ImVec2 at = ImGui::GetCursorScreenPos();
   const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
   ImGui::PlotLines(id, values.data(), n, 0, label, FLT_MAX, FLT_MAX, size);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (int m = run_length; m < n && run_length > 0; m += run_length) {
+    const float x = at.x + size.x * static_cast<float>(m) / static_cast<float>(std::max(1, n - 1));
+    const bool iteration = iteration_length > 0 && m % iteration_length == 0;
+    draw->AddLine({x, at.y}, {x, at.y + size.y},
+                  iteration ? IM_COL32(255, 255, 255, 110) : IM_COL32(255, 255, 255, 40));
+  }
   if (ImGui::IsItemClicked() && n > 1) {
     const float f = (ImGui::GetIO().MousePos.x - at.x) / size.x;
     view.move = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
@@ -170,6 +175,30 @@ void move_plot(const char* id, const char* label, const std::vector<float>& valu
 
 // One landmark's samples of τ: its centre value, then a cell per sample coloured by value on
 // the maps' scale, outlined white where the bit is 1; the values below.
+// τ as the policy got it before a move: a row of 20 FP bits per FP, then a row of 6 NFP bits
+// per NFP beside it (white 1, dark 0; an occluded FP's row is all 0), then the z-scores.
+void state_grid(const Eigen::VectorXf& tau) {
+  if (tau.size() != kStateSize) return;
+  const float cell = 3.0f;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const auto put = [&](float x, float y, bool on) {
+    draw->AddRectFilled({x, y}, {x + cell - 1, y + cell - 1},
+                        on ? IM_COL32(240, 240, 240, 255) : IM_COL32(60, 60, 70, 255));
+  };
+  for (int k = 0; k < kNumFPs; ++k)
+    for (int i = 0; i < kFpDescriptorBits; ++i)
+      put(p.x + cell * i, p.y + cell * k, tau[k * kFpDescriptorBits + i] > 0.5f);
+  const float nfp_x = p.x + cell * (kFpDescriptorBits + 2);
+  for (int k = 0; k < kNumNFPs; ++k)
+    for (int i = 0; i < kNfpDescriptorBits; ++i)
+      put(nfp_x + cell * i, p.y + cell * k, tau[kNumFPs * kFpDescriptorBits + k * kNfpDescriptorBits + i] > 0.5f);
+  ImGui::Dummy(ImVec2(cell * (kFpDescriptorBits + 2 + kNfpDescriptorBits), cell * kNumNFPs));
+  ImGui::SameLine();
+  const int set = static_cast<int>((tau.head(kNumFPs * kFpDescriptorBits + kNumNFPs * kNfpDescriptorBits).array() > 0.5f).count());
+  ImGui::TextWrapped("tau before this move: FP bits (19 x 20), NFP bits (21 x 6); %d of 506 set", set);
+}
+
 void landmark_details(const HypothesisOverlay& h, const LandmarkRef& l) {
   const DescriptorSamples& d = l.fp ? h.state.fps[l.index] : h.state.nfps[l.index];
   const float max = l.fp ? h.fp_max : h.nfp_max;
@@ -256,8 +285,10 @@ void registration_section(const PanelInput& in, ViewState& view) {
   // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
-  move_plot("##s", "s", s, 50, view);
-  if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, view);
+  const int run = n > 0 ? t.moves.back().step : 0;
+  const int iteration = run * static_cast<int>(t.sp_fps.size());
+  move_plot("##s", "s", s, 50, run, iteration, view);
+  if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, run, iteration, view);
   if (view.what_if && in.hypothesis) what_if_lines(in, view);
   if (view.move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, view.move);
@@ -280,6 +311,7 @@ void registration_section(const PanelInput& in, ViewState& view) {
   ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
               m.reward);
   if (!r.nrme.empty()) ImGui::Text("NRME %.4f", r.nrme[static_cast<size_t>(view.move)]);
+  state_grid(m.state);
 }
 
 // Each FP's visibility features, the classifier's ratio p(occluded) / p(visible), what it
@@ -369,7 +401,7 @@ void layers_section(const PanelInput& in, ViewState& view) {
   }
   if (view.map_layer != MapLayer::None) {
     ImGui::SliderFloat("map opacity", &view.map_opacity, 0.0f, 1.0f, "%.2f");
-    map_legend(in.map);
+    if (in.map.values.empty()) ImGui::TextDisabled("this sample has no such maps");
   }
 }
 
@@ -419,6 +451,20 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   legend_section();
   section("Keys");
   ImGui::TextWrapped("F1 or ? lists every key.");
+  ImGui::End();
+}
+
+void build_map_legend(const MapView& map, const ViewState& view, int framebuffer_height) {
+  if (view.map_layer == MapLayer::None || map.values.empty()) return;
+  const float left = view.show_panels ? static_cast<float>(kPanelWidth) + 8 : 8;
+  const float bottom = static_cast<float>(framebuffer_height) - 8;
+  ImGui::SetNextWindowPos(ImVec2(left, bottom), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.8f);
+  ImGui::Begin("##map_legend", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
+  map_legend(map);
   ImGui::End();
 }
 

@@ -14,7 +14,8 @@ ReviewRow review_row(int index, const Scene& scene) {
   row.id = scene.sample.id;
   row.done = true;
   if (!scene.registration) {
-    row.problem = scene.note.empty() ? "not registered" : scene.note;
+    const bool maps = scene.sample.fp_maps && scene.sample.nfp_maps;
+    row.problem = !maps ? "no maps: nothing to register" : scene.note.empty() ? "not registered" : scene.note;
     return row;
   }
   const Registration& r = *scene.registration;

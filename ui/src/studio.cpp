@@ -110,6 +110,7 @@ void Studio::frame(int w, int h) {
   ImGui::NewFrame();
   const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
   if (view_.show_panels) build_panels({scene_, map_, source_, shown}, view_, h);
+  build_map_legend(map_, view_, h);
   build_inspector(shown, view_);
   build_review(source_.review(), view_, w, h);
   build_hover(shown, view_);

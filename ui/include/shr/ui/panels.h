@@ -16,6 +16,8 @@ struct PanelInput {
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render). Requests go
 // into `view` (sample_index, reload, layers); generator edits into the source's settings.
 void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height);
+// The map layer's colour bar and value range, at the bottom left of the image area.
+void build_map_legend(const MapView& map, const ViewState& view, int framebuffer_height);
 // The pinned landmark's samples (view.inspect), in a window at the top right.
 void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view);
 // The samples of the landmark under the cursor (view.hover) as a tooltip.

@@ -316,21 +316,27 @@ void registration_section(const PanelInput& in, ViewState& view) {
 
 // Each FP's visibility features, the classifier's ratio p(occluded) / p(visible), what it
 // says, and the truth where known (visible, self-occluded, under a patch); disagreements red.
-void visibility_section(const Scene& scene, ViewState& view) {
+void visibility_section(const PanelInput& in, ViewState& view) {
   if (!ImGui::CollapsingHeader("Visibility per FP")) return;
+  const Scene& scene = in.scene;
+  const std::optional<VisibilityModel>& model = in.source.engine().visibility;
   const Registration& r = *scene.registration;
   const Trace& t = r.trace;
   const auto& truth = scene.sample.truth;
   const bool known = truth && truth->fp_visibility;
   const bool can_flip = view.move >= kMoveInitial;  // the baselines have no SPs to refit with
-  ImGui::TextWrapped(can_flip ? "'use' flips a decision: a what-if that core refits and scores."
+  ImGui::TextWrapped("An FP is judged occluded (vis unticked) where p(occluded) / p(visible) "
+                     "exceeds its zeta. GT, the truth: V visible, S self-occluded, P under a patch; red "
+                     "where it disagrees.");
+  ImGui::TextWrapped(can_flip ? "Ticking flips a decision: a what-if (amber) that core refits."
                               : "Flipping decisions starts from the initial hypothesis or a move.");
   if (!ImGui::BeginTable("visibility", known ? 7 : 6,
-                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
+                             ImGuiTableFlags_NoPadOuterX)) {
     return;
   }
-  for (const char* h : {"FP", "f1", "f2", "po/pv", "says", "use"}) ImGui::TableSetupColumn(h);
-  if (known) ImGui::TableSetupColumn("truth");
+  for (const char* h : {"FP", "f1", "f2", "po/pv", "zeta", "vis"}) ImGui::TableSetupColumn(h);
+  if (known) ImGui::TableSetupColumn("GT");
   ImGui::TableHeadersRow();
   for (int k = 0; k < kNumFPs; ++k) {
     const bool visible_truth = known && truth->fp_visibility->visible(k);
@@ -346,21 +352,25 @@ void visibility_section(const Scene& scene, ViewState& view) {
     ImGui::TableNextColumn();
     ImGui::Text("%.0e", t.occlusion_ratio[k]);
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(t.visible[k] ? "vis" : "occ");
+    if (model) ImGui::Text("%.2g", model->zeta[k]);
     ImGui::TableNextColumn();
     bool use = view.what_if ? view.what_if->visible[k] : t.visible[k];
+    const bool flipped = use != t.visible[k];
     ImGui::PushID(k);
-    if (can_flip && ImGui::Checkbox("##use", &use)) {
+    if (flipped) ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+    if (flipped) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.5f, 0.35f, 0.1f, 1.0f));
+    if (!can_flip) ImGui::BeginDisabled();
+    if (ImGui::Checkbox("##use", &use)) {
       if (!view.what_if) view.what_if = what_if_from(r, view.move);
       view.what_if->visible[k] = use;
     }
+    if (!can_flip) ImGui::EndDisabled();
+    if (flipped) ImGui::PopStyleColor(2);
     ImGui::PopID();
     if (known) {
       ImGui::TableNextColumn();
       const auto& v = *truth->fp_visibility;
-      ImGui::TextUnformatted(v.externally_occluded[k] ? "patch"
-                             : v.self_occluded[k]     ? "self"
-                                                      : "vis");
+      ImGui::TextUnformatted(v.externally_occluded[k] ? "P" : v.self_occluded[k] ? "S" : "V");
     }
     if (wrong) ImGui::PopStyleColor();
   }
@@ -445,7 +455,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   if (SynthConfig* config = in.source.generator_config()) generator_section(*config, view);
   if (in.scene.registration) {
     registration_section(in, view);
-    visibility_section(in.scene, view);
+    visibility_section(in, view);
   }
   layers_section(in, view);
   legend_section();

@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
       ->check(CLI::Range(0, 20));
+  bool blurred = false;
+  cli.add_flag("--blurred", blurred,
+               "Show the maps blurred as the alignment score and the state sample them (K)");
   cli.add_option("--move", move,
                  "The hypothesis to show: initial, best, fp-all or fp-vis (the baselines), or a "
                  "move number of the registration (1 to N*T1*T2)")
@@ -74,6 +77,9 @@ int main(int argc, char** argv) {
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
       ->check(CLI::IsMember({"network", "greedy", "random"}))
       ->capture_default_str();
+  bool shaded = false;
+  cli.add_flag("--shaded", shaded,
+               "Show the hypothesis's mesh shaded (core's renderer) under the wireframe (Shift+M)");
   cli.add_flag("--descriptors", descriptors,
                "Show the state descriptor's samples: each FP's 20-sample pattern in its 14x14 "
                "neighbourhood, each NFP's 6 samples across its sampling line (D in the window)");
@@ -126,6 +132,8 @@ int main(int argc, char** argv) {
     if (no_panels) view.show_panels = false;
     if (descriptors) view.show_descriptors = true;
     if (table) view.show_review = true;
+    if (blurred) view.map_blurred = true;
+    if (shaded) view.show_shaded = true;
     if (play) view.playing = true;
     if (sampling_lines) view.show_sampling_lines = true;
     if (retrieval) view.show_retrieval = true;

@@ -2,6 +2,8 @@
 // hypothesis, what-ifs (SPs moved, visibility decisions flipped), and picking landmarks.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "shr/ui/commands.h"
 #include "shr/ui/sample_source.h"
 #include "ui_test_support.h"
@@ -109,6 +111,49 @@ TEST_F(Inspection, PicksTheLandmarkAndSpUnderTheCursor) {
   EXPECT_FALSE(ui::nearest_landmark(h, Eigen::Vector2f(-500, -500), 3));
   EXPECT_EQ(ui::nearest_sp(h, h.sps.col(1) + Eigen::Vector2f(1, 0), 2), 1);
   EXPECT_EQ(ui::nearest_sp(h, h.sps.col(1) + Eigen::Vector2f(5, 0), 2), -1);
+}
+
+TEST_F(Inspection, BlurredMapsAreTheOnesTheScoreSamples) {
+  const ui::MapView raw = ui::select_map(scene_, ui::MapLayer::Fp, 13, false);
+  const ui::MapView blurred = ui::select_map(scene_, ui::MapLayer::Fp, 13, true);
+  EXPECT_EQ(cv::norm(blurred.values, r().maps.fp.maps[13], cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(blurred.values, raw.values, cv::NORM_INF), 0.0);
+  double raw_max = 0, blurred_max = 0;
+  cv::minMaxLoc(raw.values, nullptr, &raw_max);
+  cv::minMaxLoc(blurred.values, nullptr, &blurred_max);
+  EXPECT_LT(blurred_max, raw_max) << "blurring lowers a peak";
+  EXPECT_NE(blurred.label.find("blurred"), std::string::npos);
+  EXPECT_EQ(cv::norm(ui::select_map(scene_, ui::MapLayer::NfpSum, 0, true).values, r().maps.nfp_sum,
+                     cv::NORM_INF),
+            0.0);
+  // The score never blurs one NFP's map: that layer stays as detected.
+  EXPECT_EQ(cv::norm(ui::select_map(scene_, ui::MapLayer::Nfp, 3, true).values,
+                     scene_.sample.nfp_maps->maps[3], cv::NORM_INF),
+            0.0);
+  // Without a registration there is nothing blurred: the detected maps.
+  ui::Scene bare;
+  bare.sample = scene_.sample;
+  EXPECT_EQ(cv::norm(ui::select_map(bare, ui::MapLayer::Fp, 13, true).values, raw.values, cv::NORM_INF), 0.0);
+}
+
+TEST_F(Inspection, ShadedMeshCoversTheFaceAtTheHypothesisPose) {
+  const ui::HypothesisOverlay h = ui::hypothesis_at(r(), 100);
+  const cv::Size size = scene_.sample.image.size();
+  const cv::Mat rgba = ui::shaded_mesh(r(), h.pose, size);
+  ASSERT_EQ(rgba.type(), CV_8UC4);
+  ASSERT_EQ(rgba.size(), size);
+  const Eigen::Vector2f nose = h.projected.fps.col(13);
+  EXPECT_EQ(rgba.at<cv::Vec4b>(static_cast<int>(nose.y()), static_cast<int>(nose.x()))[3], 255);
+  EXPECT_EQ(rgba.at<cv::Vec4b>(0, 0)[3], 0) << "the corner is off the face";
+  // Moved with the pose: shifted 20 pixels, the face's coverage moves with it.
+  WeakPerspective moved = h.pose;
+  moved.translation.x() += 20;
+  const cv::Mat shifted = ui::shaded_mesh(r(), moved, size);
+  std::vector<cv::Mat> a, b;
+  cv::split(rgba, a);
+  cv::split(shifted, b);
+  const cv::Moments ma = cv::moments(a[3], true), mb = cv::moments(b[3], true);
+  EXPECT_NEAR(mb.m10 / mb.m00 - ma.m10 / ma.m00, 20.0, 1.0);
 }
 
 TEST(LandmarkNames, ParseWhatTheCommandLineTakes) {

@@ -72,6 +72,9 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::ToggleMesh:
       view.show_mesh = !view.show_mesh;
       break;
+    case Command::ToggleShaded:
+      view.show_shaded = !view.show_shaded;
+      break;
     case Command::ToggleLandmarks:
       view.show_landmarks = !view.show_landmarks;
       break;
@@ -103,6 +106,9 @@ void apply(Command command, ViewState& view, const Scene& scene) {
       break;
     case Command::NextMapLayer:
       view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
+      break;
+    case Command::ToggleBlurredMaps:
+      view.map_blurred = !view.map_blurred;
       break;
     case Command::NextPolicy:
       view.policy = static_cast<PolicyChoice>((static_cast<int>(view.policy) + 1) % 3);
@@ -145,8 +151,9 @@ const std::vector<KeyHelp>& key_help() {
       {"A / V", "the FP(All) / FP(Vis) baseline"},
       {"PgUp / PgDn, [ / ]", "previous / next sample"},
       {"P", "next policy (network, greedy, random): register again"},
-      {"H", "next map layer"},
+      {"H / K", "next map layer / the maps blurred as the score samples them"},
       {"I  M  L  S  O", "image, mesh, landmarks, SPs, occluders on / off"},
+      {"Shift+M", "the hypothesis's mesh shaded on / off"},
       {"D  T  G", "tau's samples, sampling lines, retrieved shapes on / off"},
       {"hover a landmark", "its samples and bits (a click pins them, top right)"},
       {"drag an SP", "what-if: core refits and scores the moved hypothesis"},

@@ -182,6 +182,7 @@ OverlayRenderer::OverlayRenderer() {
   glGenTextures(1, &image_texture_);
   glGenTextures(1, &map_texture_);
   glGenTextures(1, &mesh_cache_texture_);
+  glGenTextures(1, &shaded_texture_);
   glGenFramebuffers(1, &mesh_cache_fbo_);
   glGenBuffers(1, &mesh_vbo_);
   glGenBuffers(1, &mesh_ibo_);
@@ -217,8 +218,8 @@ OverlayRenderer::~OverlayRenderer() {
                            hypothesis_vao_, path_vao_,  sample_vao_,   sample_line_vao_,
                            retrieval_vao_};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
-  const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_};
-  glDeleteTextures(3, textures);
+  const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_, shaded_texture_};
+  glDeleteTextures(4, textures);
   glDeleteFramebuffers(1, &mesh_cache_fbo_);
 }
 
@@ -236,6 +237,7 @@ void OverlayRenderer::upload(const Scene& scene) {
     set_mesh_positions(true_mesh_);
   }
   upload_hypothesis(nullptr);
+  upload_shaded(cv::Mat());
 
   std::vector<Marker> markers;
   std::vector<float> lines;
@@ -283,6 +285,9 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   }
   if (h->projected.vertices.cols() == true_mesh_.cols()) set_mesh_positions(h->projected.vertices);
   std::vector<Marker> markers;
+  add_markers<kNumFPs>(markers, h->initial_sps, std::nullopt, kSpColor, 1.1f);
+  for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Ring);
+  add_markers<kNumNFPs>(markers, h->projected.nfps, std::nullopt, kHypothesisNfpColor, 0.45f);
   add_markers<kNumFPs>(markers, h->projected.fps, std::nullopt, kHypothesisFpColor, 0.6f);
   add_markers<kNumFPs>(markers, h->sps, std::nullopt, kSpColor, 1.4f);
   hypothesis_markers_ = {0, static_cast<GLsizei>(markers.size())};
@@ -312,6 +317,11 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   for (const LineSamples& line : h->lines) add_segments(lines, line.points, false);
   sampling_lines_ = {patterns_.count, static_cast<GLsizei>(lines.size() / 2) - patterns_.count};
   upload_buffer(sample_line_vbo_, lines.data(), lines.size() * sizeof(float));
+}
+
+void OverlayRenderer::upload_shaded(const cv::Mat& rgba) {
+  has_shaded_ = !rgba.empty();
+  if (has_shaded_) upload_texture(shaded_texture_, rgba, GL_RGBA, GL_LINEAR);
 }
 
 void OverlayRenderer::upload_map(const MapView& map) {
@@ -406,6 +416,8 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
     draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
   if (has_map_ && view.map_layer != MapLayer::None)
     draw_quad(map_texture_, map_quad_, view.map_opacity, m);
+  if (view.show_shaded && has_shaded_)
+    draw_quad(shaded_texture_, unit_to_pixels(image_size_), view.shaded_opacity, m);
   if (view.show_mesh && edges_.count > 0) draw_mesh(view, w, h, m);
   if (view.show_occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
   if (view.show_landmarks) draw_markers(marker_vao_, landmarks_, view, m);

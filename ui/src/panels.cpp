@@ -385,6 +385,9 @@ void layers_section(const PanelInput& in, ViewState& view) {
   ImGui::Checkbox("mesh", &view.show_mesh);
   ImGui::SameLine(120);
   ImGui::SliderFloat("##mesh_opacity", &view.mesh_opacity, 0.0f, 1.0f, "opacity %.2f");
+  ImGui::Checkbox("shaded", &view.show_shaded);
+  ImGui::SameLine(120);
+  ImGui::SliderFloat("##shaded_opacity", &view.shaded_opacity, 0.0f, 1.0f, "opacity %.2f");
   ImGui::Checkbox("landmarks", &view.show_landmarks);
   ImGui::SameLine(120);
   ImGui::Checkbox("occluders", &view.show_occluders);
@@ -410,6 +413,7 @@ void layers_section(const PanelInput& in, ViewState& view) {
     ImGui::SliderInt("landmark", &view.map_index, 0, count - 1);
   }
   if (view.map_layer != MapLayer::None) {
+    ImGui::Checkbox("blurred, as the score samples them (K)", &view.map_blurred);
     ImGui::SliderFloat("map opacity", &view.map_opacity, 0.0f, 1.0f, "%.2f");
     if (in.map.values.empty()) ImGui::TextDisabled("this sample has no such maps");
   }
@@ -422,7 +426,9 @@ void legend_section() {
   legend_marker(kFpColor, MarkerShape::Square, "FP, occluded by an occluder");
   legend_marker(kNfpColor, MarkerShape::Disc, "NFP (same shapes)");
   legend_marker(kHypothesisFpColor, MarkerShape::Disc, "FP of the hypothesis");
+  legend_marker(kHypothesisNfpColor, MarkerShape::Disc, "NFP of the hypothesis");
   legend_marker(kSpColor, MarkerShape::Disc, "SensiblePoint (and its path)");
+  legend_marker(kSpColor, MarkerShape::Ring, "SensiblePoint's start");
   ImGui::TextColored(color(kOccluderColor), "[ ]");
   ImGui::SameLine();
   ImGui::TextUnformatted("occluder");

@@ -1,10 +1,13 @@
 #include "shr/ui/scene.h"
 
 #include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <memory>
 
 #include "shr/metrics.h"
 #include "shr/refinement.h"
+#include "shr/software_renderer.h"
 #include "shr/ui/wireframe.h"
 
 namespace shr::ui {
@@ -153,6 +156,7 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   HypothesisOverlay h;
   if (move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, move);
+    h.pose = ref.pose;
     h.projected = project_model(*r.model, r.vertices, ref.pose);
     h.sps = move == kMoveInitial ? t.init.positions : Eigen::Matrix2Xf(2, 0);
     h.score = ref.score;
@@ -160,8 +164,10 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     return h;
   }
   const Move& m = t.moves[static_cast<size_t>(move)];
+  h.pose = m.pose;
   h.projected = project_model(*r.model, r.vertices, m.pose);
   h.sps = m.sp_positions;
+  h.initial_sps = t.init.positions;
   h.score = m.score;
   const int first = move - (m.step - 1);
   h.sp_path.resize(2, move - first + 1);
@@ -169,6 +175,21 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     h.sp_path.col(i - first) = t.moves[static_cast<size_t>(i)].sp_positions.col(m.sp);
   add_samples(h, r, m.pose, t.visible);
   return h;
+}
+
+cv::Mat shaded_mesh(const Registration& r, const WeakPerspective& pose, const cv::Size& size) {
+  RenderOptions options;
+  options.size = size;
+  options.albedo = {0.55f, 0.8f, 0.95f};  // a clay tint of the wireframe's cyan, unlike skin
+  const RenderedFace face = render_face(r.vertices, r.model->triangles, std::nullopt, pose, options);
+  cv::Mat rgba;
+  cv::cvtColor(face.image, rgba, cv::COLOR_RGB2RGBA);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      if (!std::isfinite(face.depth.at<float>(y, x))) rgba.at<cv::Vec4b>(y, x)[3] = 0;
+    }
+  }
+  return rgba;
 }
 
 WhatIf what_if_from(const Registration& r, int move) {
@@ -185,9 +206,11 @@ HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const 
       score_hypothesis(registered, r.maps, {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible});
   HypothesisOverlay h;
   h.sps = w.sps;
+  h.initial_sps = t.init.positions;
   h.visible = w.visible;
   h.valid = p.valid;
   if (!p.valid) return h;  // nothing to project: the panel says why
+  h.pose = p.pose;
   h.projected = project_model(*r.model, r.vertices, p.pose);
   h.score = p.score;
   add_samples(h, r, p.pose, w.visible);
@@ -273,29 +296,35 @@ const char* map_layer_name(MapLayer layer) {
   return "none";
 }
 
-MapView select_map(const Sample& sample, MapLayer layer, int index) {
+MapView select_map(const Scene& scene, MapLayer layer, int index, bool blurred) {
+  const Sample& sample = scene.sample;
   const bool fp = layer == MapLayer::Fp || layer == MapLayer::FpMax;
+  const ScoreMaps* score = blurred && scene.registration ? &scene.registration->maps : nullptr;
   const auto& maps = fp ? sample.fp_maps : sample.nfp_maps;
   if (layer == MapLayer::None || !maps || maps->count() == 0) return {};
   MapView v;
   v.map_to_image = maps->map_to_image;
+  const std::string as_scored = score ? ", blurred as scored" : "";
   switch (layer) {
     case MapLayer::Fp:
     case MapLayer::Nfp: {
       const int k = std::clamp(index, 0, maps->count() - 1);
-      v.values = maps->maps[k];
+      v.values = fp && score ? score->fp.maps[k] : maps->maps[k];
       v.label = std::string(fp ? "H_a " : "H_b ") + std::to_string(k) + " " +
-                std::string(fp ? fp_layout()[k].name : nfp_layout()[k].name);
+                std::string(fp ? fp_layout()[k].name : nfp_layout()[k].name) +
+                (fp ? as_scored : std::string());
       break;
     }
     case MapLayer::FpMax:
-      v.values = maps->maximum(), v.label = "H_a, all (maximum)";
+      v.values = score ? score->fp.maximum() : maps->maximum();
+      v.label = "H_a, all (maximum)" + as_scored;
       break;
     case MapLayer::NfpMax:
       v.values = maps->maximum(), v.label = "H_b, all (maximum)";
       break;
     case MapLayer::NfpSum:
-      v.values = maps->sum(), v.label = "H_b sum (the paper's H_b^S)";
+      v.values = score ? score->nfp_sum : maps->sum();
+      v.label = "H_b sum (the paper's H_b^S)" + as_scored;
       break;
     case MapLayer::None:
       break;

@@ -35,14 +35,17 @@ std::string session_json(const Session& s) {
       {"policy", policy_choice_name(v.policy)},
       {"layers",
        {{"panels", v.show_panels}, {"help", v.show_help}, {"image", v.show_image}, {"mesh", v.show_mesh},
+        {"shaded", v.show_shaded},
         {"landmarks", v.show_landmarks}, {"occluders", v.show_occluders},
         {"sps", v.show_hypothesis}, {"descriptors", v.show_descriptors},
         {"sampling_lines", v.show_sampling_lines}, {"retrieval", v.show_retrieval},
-        {"map", map_layer_name(v.map_layer)}, {"map_index", v.map_index}}},
+        {"map", map_layer_name(v.map_layer)}, {"map_index", v.map_index},
+        {"map_blurred", v.map_blurred}}},
       {"inspect", v.inspect ? json(landmark_name(*v.inspect)) : json(nullptr)},
       {"review", {{"table", v.show_review}, {"metric", static_cast<int>(v.review_metric)},
                   {"threshold", v.review_threshold}}},
-      {"opacity", {{"image", v.image_opacity}, {"mesh", v.mesh_opacity}, {"map", v.map_opacity}}},
+      {"opacity", {{"image", v.image_opacity}, {"mesh", v.mesh_opacity}, {"shaded", v.shaded_opacity},
+                   {"map", v.map_opacity}}},
       {"marker_size", v.marker_size},
       {"camera", {{"zoom", v.zoom}, {"pan", {v.pan.x(), v.pan.y()}}}}};
   return doc.dump(1) + "\n";
@@ -79,6 +82,7 @@ Session parse_session(const std::string& text, const std::string& what) {
       read(l, "help", v.show_help);
       read(l, "image", v.show_image);
       read(l, "mesh", v.show_mesh);
+      read(l, "shaded", v.show_shaded);
       read(l, "landmarks", v.show_landmarks);
       read(l, "occluders", v.show_occluders);
       read(l, "sps", v.show_hypothesis);
@@ -86,6 +90,7 @@ Session parse_session(const std::string& text, const std::string& what) {
       read(l, "sampling_lines", v.show_sampling_lines);
       read(l, "retrieval", v.show_retrieval);
       read(l, "map_index", v.map_index);
+      read(l, "map_blurred", v.map_blurred);
       if (l.contains("map")) {
         const auto m = map_layer_from_name(l.at("map").get<std::string>());
         if (!m) throw std::runtime_error(what + ": field 'layers.map' names no map layer");
@@ -111,6 +116,7 @@ Session parse_session(const std::string& text, const std::string& what) {
       const json& o = doc.at("opacity");
       read(o, "image", v.image_opacity);
       read(o, "mesh", v.mesh_opacity);
+      read(o, "shaded", v.shaded_opacity);
       read(o, "map", v.map_opacity);
     }
     read(doc, "marker_size", v.marker_size);

@@ -92,14 +92,23 @@ void Studio::serve_requests() {
       hypothesis_ = view_.what_if ? what_if_at(*scene_.registration, scene_.sample, *view_.what_if)
                                   : hypothesis_at(*scene_.registration, view_.move);
       renderer_.upload_hypothesis(&*hypothesis_);
+      shaded_for_.reset();
+    }
+    // Shading costs a CPU render: only when the layer is on, once per hypothesis.
+    if (view_.show_shaded && hypothesis_->valid && !shaded_for_) {
+      renderer_.upload_shaded(shaded_mesh(*scene_.registration, hypothesis_->pose,
+                                          scene_.sample.image.size()));
+      shaded_for_ = loaded_move_;
     }
   } else {
     hypothesis_.reset();
   }
-  if (view_.map_layer != loaded_layer_ || view_.map_index != loaded_map_index_) {
+  if (view_.map_layer != loaded_layer_ || view_.map_index != loaded_map_index_ ||
+      view_.map_blurred != loaded_map_blurred_) {
     loaded_layer_ = view_.map_layer;
     loaded_map_index_ = view_.map_index;
-    map_ = select_map(scene_.sample, view_.map_layer, view_.map_index);
+    loaded_map_blurred_ = view_.map_blurred;
+    map_ = select_map(scene_, view_.map_layer, view_.map_index, view_.map_blurred);
     renderer_.upload_map(map_);
   }
 }

@@ -91,7 +91,7 @@ std::optional<Command> command_for(int key, int mods) {
     case GLFW_KEY_I:
       return Command::ToggleImage;
     case GLFW_KEY_M:
-      return Command::ToggleMesh;
+      return shift ? Command::ToggleShaded : Command::ToggleMesh;
     case GLFW_KEY_L:
       return Command::ToggleLandmarks;
     case GLFW_KEY_S:
@@ -114,6 +114,8 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::ToggleFlag;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
+    case GLFW_KEY_K:
+      return Command::ToggleBlurredMaps;
     case GLFW_KEY_P:
       return Command::NextPolicy;
     case GLFW_KEY_SPACE:

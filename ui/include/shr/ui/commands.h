@@ -27,6 +27,7 @@ enum class Command {
   TogglePanels,
   ToggleImage,
   ToggleMesh,
+  ToggleShaded,  // the hypothesis's mesh shaded by core's renderer
   ToggleLandmarks,
   ToggleSensiblePoints,
   ToggleOccluders,
@@ -39,6 +40,7 @@ enum class Command {
   PreviousFailure,      // threshold (by index)
   ToggleFlag,           // flag the sample, or unflag it
   NextMapLayer,
+  ToggleBlurredMaps,  // the maps as detected, or as the score samples them (blurred)
   NextPolicy,  // network → greedy → random → network: the sample is registered again
   ResetView,
   ToggleHelp,

@@ -19,6 +19,7 @@ inline constexpr std::array<float, 3> kNfpColor{0.95f, 0.22f, 0.2f};
 inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};
 inline constexpr std::array<float, 3> kOccluderColor{1.0f, 0.3f, 1.0f};
 inline constexpr std::array<float, 3> kHypothesisFpColor{1.0f, 1.0f, 1.0f};
+inline constexpr std::array<float, 3> kHypothesisNfpColor{1.0f, 0.72f, 0.72f};
 inline constexpr std::array<float, 3> kSpColor{0.2f, 0.55f, 1.0f};  // the paper's blue SPs
 inline constexpr std::array<float, 3> kSamplingLineColor{0.3f, 1.0f, 0.55f};
 inline constexpr std::array<float, 3> kPatternColor{0.8f, 0.8f, 0.85f};
@@ -40,6 +41,8 @@ class OverlayRenderer {
 
   // Uploads what `scene` shows; call again whenever the scene changes.
   void upload(const Scene& scene);
+  // Uploads the shaded mesh (RGBA of the image's size; empty: none).
+  void upload_shaded(const cv::Mat& rgba);
   // Uploads the map layer (empty values: none); the range is the map's own.
   void upload_map(const MapView& map);
   // Uploads a hypothesis: its mesh replaces the true-pose mesh, its FPs, SPs and the SP's
@@ -68,7 +71,8 @@ class OverlayRenderer {
   void draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& to_ndc);
 
   GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
-  GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0;
+  GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0, shaded_texture_ = 0;
+  bool has_shaded_ = false;
   GLuint mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ibo_ = 0;
   GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;

@@ -82,9 +82,11 @@ const char* reference_name(int move);
 // What the viewer draws of one hypothesis (a reference one or a move; a baseline that could
 // not be fitted shows the initial hypothesis). Baselines have no SPs.
 struct HypothesisOverlay {
+  WeakPerspective pose;      // the move's P_h
   ProjectedModel projected;  // the mesh at the move's pose
   Eigen::Matrix2Xf sps;      // the SPs after the move
   Eigen::Matrix2Xf sp_path;  // the moved SP's positions after each move of its run so far
+  Eigen::Matrix2Xf initial_sps;  // where the SPs started (x_c^0); empty for the baselines
   AlignmentScore score;
   bool valid = true;         // false: a what-if with too few points to fit a pose
   std::optional<float> nrme;  // a what-if's, with a true pose (a move's is Registration's)
@@ -96,6 +98,10 @@ struct HypothesisOverlay {
   float fp_max = 1, nfp_max = 1;     // the samples' colour scales (Registration's)
 };
 HypothesisOverlay hypothesis_at(const Registration& r, int move);
+
+// The registered shape shaded at `pose` by core's renderer in a clay tint (not skin, so that
+// it stands out from the photo), as RGBA of the image's `size`: transparent off the face.
+cv::Mat shaded_mesh(const Registration& r, const WeakPerspective& pose, const cv::Size& size);
 
 // A what-if: the SPs moved by hand and the visibility decisions flipped by hand, started from
 // a hypothesis of the trace; core fits, projects and scores it as the refinement would.
@@ -134,7 +140,9 @@ struct MapView {
   Eigen::Matrix<float, 2, 3> map_to_image = Eigen::Matrix<float, 2, 3>::Identity();
   std::string label;
 };
-MapView select_map(const Sample& sample, MapLayer layer, int index);
+// `blurred`: the maps as the score and τ sample them (the registration's blurred H_a and
+// H_b^Σ; the score never blurs single NFP maps, so those layers stay as detected).
+MapView select_map(const Scene& scene, MapLayer layer, int index, bool blurred = false);
 
 enum class Command;       // commands.h
 enum class ReviewMetric;  // review.h
@@ -145,6 +153,7 @@ struct ViewState {
   bool show_help = false;  // the key overlay
   bool show_image = true;
   bool show_mesh = true;
+  bool show_shaded = false;  // the hypothesis's mesh shaded (core's renderer), under the wireframe
   bool show_landmarks = true;
   bool show_occluders = true;
   bool show_descriptors = false;      // τ's samples: FP patterns, NFP normal samples
@@ -154,8 +163,10 @@ struct ViewState {
   std::optional<LandmarkRef> hover;    // the landmark under the cursor (the window only)
   MapLayer map_layer = MapLayer::None;
   int map_index = 0;
+  bool map_blurred = false;  // the blurred maps the score samples, where there are such
   float image_opacity = 1.0f;
   float mesh_opacity = 0.3f;
+  float shaded_opacity = 0.6f;
   float map_opacity = 0.85f;
   float marker_size = 9.0f;                       // diameter, framebuffer pixels
   float zoom = 1.0f;                              // 1 fits the image in the view

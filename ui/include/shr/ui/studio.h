@@ -38,10 +38,12 @@ class Studio {
   int loaded_index_ = -1;
   MapLayer loaded_layer_ = MapLayer::None;
   int loaded_map_index_ = -1;
+  bool loaded_map_blurred_ = false;
   static constexpr int kNoMove = std::numeric_limits<int>::min();  // nothing uploaded
   int loaded_move_ = kNoMove;
   std::optional<WhatIf> loaded_what_if_;
   std::optional<HypothesisOverlay> hypothesis_;
+  std::optional<int> shaded_for_;  // the move whose shaded mesh is uploaded
 };
 
 }  // namespace shr::ui

@@ -321,6 +321,7 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
 
 void OverlayRenderer::upload_shaded(const cv::Mat& rgba) {
   has_shaded_ = !rgba.empty();
+  mesh_cache_valid_ = false;
   if (has_shaded_) upload_texture(shaded_texture_, rgba, GL_RGBA, GL_LINEAR);
 }
 
@@ -377,10 +378,13 @@ void OverlayRenderer::draw_markers(GLuint vao, Range range, const ViewState& vie
 }
 
 void OverlayRenderer::draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& m) {
-  if (!mesh_cache_valid_ || cached_size_ != cv::Size(w, h) || cached_to_ndc_ != m) {
+  const bool shaded = view.show_shaded && has_shaded_, wireframe = view.show_mesh && edges_.count > 0;
+  if (!shaded && !wireframe) return;
+  const MeshCacheKey key{{w, h}, m, shaded, wireframe, view.shaded_opacity, view.mesh_opacity};
+  if (!mesh_cache_valid_ || !(key == cached_)) {
     GLint target = 0;  // the framebuffer being drawn, bound again after the cache
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
-    if (cached_size_ != cv::Size(w, h)) {
+    if (cached_.size != key.size) {
       glBindTexture(GL_TEXTURE_2D, mesh_cache_texture_);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -392,16 +396,20 @@ void OverlayRenderer::draw_mesh(const ViewState& view, int w, int h, const Eigen
     glBindFramebuffer(GL_FRAMEBUFFER, mesh_cache_fbo_);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    draw_lines(mesh_vao_, edges_, true, kMeshColor, 1.0f, m);
+    // Premultiplied colour and accumulated coverage, composited below with (1, 1 - alpha).
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    if (shaded) draw_quad(shaded_texture_, unit_to_pixels(image_size_), view.shaded_opacity, m);
+    if (wireframe) draw_lines(mesh_vao_, edges_, true, kMeshColor, view.mesh_opacity, m);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    cached_size_ = {w, h};
-    cached_to_ndc_ = m;
+    cached_ = key;
     mesh_cache_valid_ = true;
   }
   // The texture covers normalised device coordinates edge to edge.
   Eigen::Matrix3f unit_to_ndc;
   unit_to_ndc << 2, 0, -1, 0, 2, -1, 0, 0, 1;
-  draw_quad(mesh_cache_texture_, unit_to_ndc, view.mesh_opacity, Eigen::Matrix3f::Identity());
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  draw_quad(mesh_cache_texture_, unit_to_ndc, 1.0f, Eigen::Matrix3f::Identity());
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 void OverlayRenderer::draw(const ViewState& view, int w, int h) {
@@ -416,9 +424,7 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
     draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
   if (has_map_ && view.map_layer != MapLayer::None)
     draw_quad(map_texture_, map_quad_, view.map_opacity, m);
-  if (view.show_shaded && has_shaded_)
-    draw_quad(shaded_texture_, unit_to_pixels(image_size_), view.shaded_opacity, m);
-  if (view.show_mesh && edges_.count > 0) draw_mesh(view, w, h, m);
+  draw_mesh(view, w, h, m);
   if (view.show_occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
   if (view.show_landmarks) draw_markers(marker_vao_, landmarks_, view, m);
   if (view.show_retrieval) draw_markers(retrieval_vao_, retrieval_, view, m);

@@ -49,10 +49,11 @@ class OverlayRenderer {
   // path are drawn over the ground truth. nullptr: none.
   void upload_hypothesis(const HypothesisOverlay* hypothesis);
 
-  // Draws the uploaded scene into the current framebuffer (already cleared). The wireframe,
-  // by far the costliest layer on a software renderer (33k lines for the ICT model: ~12 ms
-  // of llvmpipe a frame, measured), is drawn into a texture of the framebuffer's size only
-  // when the mesh, the camera or the size changes, and composited from it otherwise.
+  // Draws the uploaded scene into the current framebuffer (already cleared). The mesh layer
+  // (the wireframe, by far the costliest layer on a software renderer: 33k lines for the ICT
+  // model, ~12 ms of llvmpipe a frame, measured; and the shaded mesh under it) is drawn into
+  // a texture of the framebuffer's size only when the mesh, its shading, the camera or the
+  // size changes, and composited from it in one pass otherwise.
   void draw(const ViewState& view, int framebuffer_width, int framebuffer_height);
 
  private:
@@ -86,10 +87,21 @@ class OverlayRenderer {
   Eigen::Matrix2Xf true_mesh_;  // restored when there is no hypothesis
   Wireframe wireframe_;
   Range edges_, occluder_lines_, landmarks_;
-  // The wireframe's cache: valid for `cached_to_ndc_` at `cached_size_` until the mesh moves.
+  // The mesh layer's cache (shaded and wireframe): valid for what `cached_` says until the
+  // mesh moves or the shading changes.
+  struct MeshCacheKey {
+    cv::Size size;
+    Eigen::Matrix3f to_ndc = Eigen::Matrix3f::Zero();
+    bool shaded = false, wireframe = false;
+    float shaded_opacity = 0, mesh_opacity = 0;
+    bool operator==(const MeshCacheKey& o) const {
+      return size == o.size && to_ndc == o.to_ndc && shaded == o.shaded &&
+             wireframe == o.wireframe && shaded_opacity == o.shaded_opacity &&
+             mesh_opacity == o.mesh_opacity;
+    }
+  };
   GLuint mesh_cache_fbo_ = 0, mesh_cache_texture_ = 0;
-  cv::Size cached_size_;
-  Eigen::Matrix3f cached_to_ndc_ = Eigen::Matrix3f::Zero();
+  MeshCacheKey cached_;
   bool mesh_cache_valid_ = false;
   cv::Size image_size_;
   bool has_map_ = false;

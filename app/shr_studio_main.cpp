@@ -37,8 +37,10 @@ void write_png(const std::string& path, const cv::Mat& rgb) {
 
 int main(int argc, char** argv) {
   CLI::App cli{
-      "SHR Studio viewer: a face image, its confidence maps, its ground-truth landmarks and "
-      "occluders, and the face model projected over it.\n"
+      "SHR Studio viewer: a face image, its confidence maps, its ground truth, and SHR's "
+      "registration of the face model replayed move by move with what core computed at each "
+      "(the state's samples, the sampling lines, the retrieved shapes, what-ifs); for a "
+      "dataset, a table of every sample's scores and errors with flags and notes.\n"
       "With no DATASET it shows the synthetic world's built-in sample: the default face "
       "(MediaPipe's canonical mesh) at yaw 35, pitch -8, roll 6, with 16% of the face occluded.",
       "shr-studio"};
@@ -89,7 +91,8 @@ int main(int argc, char** argv) {
                "Show the retrieved reference shapes and their median, when the SPs were "
                "initialised by retrieval (G; needs --references)");
   cli.add_option("--inspect", inspect,
-                 "List one landmark's samples and bits in the panel: fp:K (0-18) or nfp:K (0-20)");
+                 "List one landmark's samples and bits in the inspector (top right): fp:K (0-18) or "
+                 "nfp:K (0-20)");
   cli.add_option("--references", references,
                  "Reference database for SP retrieval on turned faces (shr build-reference); "
                  "without one the SPs start by reprojection");

@@ -45,7 +45,7 @@ target_link_libraries(shr_core
 
 # shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
 # process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
-add_library(shr_learn src/policy_training.cpp)
+add_library(shr_learn src/policy_training.cpp src/torchscript_detector.cpp)
 target_include_directories(shr_learn PUBLIC include)
 target_compile_options(shr_learn PRIVATE -Wall -Wextra)
 target_link_libraries(shr_learn PUBLIC shr_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -1,0 +1,137 @@
+// Bringing one's own FP-net / NFP-net: TorchScript modules the test builds and saves itself,
+// loaded through their description files.
+#include "shr/torchscript_detector.h"
+
+#include <gtest/gtest.h>
+#include <torch/script.h>
+
+#include "shr/landmark_layout.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+// A module whose map k is the input's red channel, max-pooled 2x2, times (k + 1): with a
+// 160x160 input it gives [1, maps, 80, 80]; with `feature`, it also returns the pooled green
+// channel's mean per row as a feature.
+void save_module(const std::string& path, int maps, bool feature) {
+  torch::jit::Module m("TestNet");
+  m.register_buffer("gain", torch::arange(1, maps + 1, torch::kFloat32).view({1, maps, 1, 1}));
+  const std::string body = R"(
+def forward(self, x):
+    red = torch.max_pool2d(x[:, 0:1], [2, 2])
+    maps = red * self.gain
+)";
+  m.define(body + (feature ? R"(    green = torch.max_pool2d(x[:, 1:2], [2, 2])
+    return (maps, torch.mean(green, 3))
+)"
+                           : "    return maps\n"));
+  m.save(path);
+}
+
+std::string describe(const std::filesystem::path& dir, const std::string& net,
+                     const std::string& module, const std::string& extra = "") {
+  const std::string path = (dir / (net + ".json")).string();
+  test::write_text(path, R"({"format": "shr-detector", "version": 1, "net": ")" + net +
+                             R"(", "module": ")" + module +
+                             R"(", "input": {"width": 160, "height": 160, "mean": [0.5, 0, 0], "std": [0.5, 1, 1]},
+      "output": {"width": 80, "height": 80})" +
+                             extra + "}");
+  return path;
+}
+
+// An image whose red channel is 255 in its left half and 0 in its right.
+cv::Mat half_red(int size) {
+  cv::Mat image(size, size, CV_8UC3, cv::Scalar(0, 128, 0));
+  image(cv::Rect(0, 0, size / 2, size)).setTo(cv::Scalar(255, 128, 0));
+  return image;
+}
+
+TEST(TorchScriptDetector, RunsAUsersNetworkAsItsDescriptionSays) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "fp.pt").string(), kNumFPs, false);
+  const TorchScriptDetector fp(describe(dir, "fp", "fp.pt"));
+  EXPECT_TRUE(fp.description().fp);
+  const DetectorOutput out = fp.run(half_red(320));  // resized to 160 for the network
+  ASSERT_EQ(out.maps.count(), kNumFPs);
+  EXPECT_EQ(out.maps.size(), cv::Size(80, 80));
+  // Normalised red: (1 - 0.5) / 0.5 = 1 on the left, (0 - 0.5) / 0.5 = -1 on the right.
+  EXPECT_NEAR(out.maps.maps[0].at<float>(40, 10), 1.0f, 1e-5f);
+  EXPECT_NEAR(out.maps.maps[0].at<float>(40, 70), -1.0f, 1e-5f);
+  EXPECT_NEAR(out.maps.maps[18].at<float>(40, 10), 19.0f, 1e-4f);
+  // The maps cover the 320-pixel crop: map pixel 79 covers image pixels 316-319.
+  EXPECT_NEAR(out.maps.to_image({79, 79}).x(), 317.5f, 1e-3f);
+  EXPECT_EQ(out.feature.size(), 0);
+}
+
+TEST(TorchScriptDetector, ReordersMapsAndReturnsTheFeature) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "nfp.pt").string(), kNumNFPs, true);
+  // The network gives the NFPs in reverse order.
+  std::string order;
+  for (int k = kNumNFPs - 1; k >= 0; --k)
+    order += std::string(order.empty() ? "" : ", ") + "\"" + std::string(nfp_layout()[k].name) + "\"";
+  const std::string extra = R"(, "feature_output": 1)";
+  const std::string path = (dir / "nfp.json").string();
+  test::write_text(path, R"({"format": "shr-detector", "version": 1, "net": "nfp", "module": "nfp.pt",
+      "input": {"width": 160, "height": 160}, "output": {"width": 80, "height": 80, "order": [)" +
+                             order + "]}" + extra + "}");
+  const TorchScriptDetector nfp(path);
+  const DetectorOutput out = nfp.run(half_red(160));
+  ASSERT_EQ(out.maps.count(), kNumNFPs);
+  // Output map i (gain i + 1) is layout map 20 - i: layout map 0 has the gain 21.
+  EXPECT_NEAR(out.maps.maps[0].at<float>(0, 0), 21.0f, 1e-4f);
+  EXPECT_NEAR(out.maps.maps[20].at<float>(0, 0), 1.0f, 1e-4f);
+  ASSERT_EQ(out.feature.size(), 80);  // the green mean of each pooled row
+  EXPECT_NEAR(out.feature[5], 128.0f / 255.0f, 1e-4f);
+}
+
+TEST(TorchScriptDetector, ANetworkThatDoesNotMatchItsDescriptionIsAClearError) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "nfp_maps.pt").string(), kNumNFPs, false);
+  // An NFP-sized network described as an FP-net.
+  const TorchScriptDetector wrong(describe(dir, "fp", "nfp_maps.pt"));
+  EXPECT_EQ(test::error_message([&] { wrong.run(half_red(160)); }),
+            (dir / "fp.json").string() +
+                ": the network gives maps of shape [1, 21, 80, 80], its description says [1, 19, 80, 80]");
+  const TorchScriptDetector no_feature(describe(dir, "nfp", "nfp_maps.pt", R"(, "feature_output": 1)"));
+  EXPECT_NE(test::error_message([&] { no_feature.run(half_red(160)); })
+                .find("the network's output 1 is not a tensor"),
+            std::string::npos);
+  EXPECT_NE(test::error_message([&] { wrong.run(cv::Mat()); }).find("takes an RGB image"),
+            std::string::npos);
+}
+
+TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
+  const auto dir = test::scratch_dir();
+  EXPECT_EQ(test::error_message([&] { load_detector_description((dir / "none.json").string()); }),
+            (dir / "none.json").string() + ": cannot open the detector description");
+  const auto bad = [&](const std::string& text) {
+    test::write_text(dir / "d.json", text);
+    return test::error_message([&] { TorchScriptDetector((dir / "d.json").string()); });
+  };
+  const std::string head = R"({"format": "shr-detector", "version": 1, )";
+  const std::string io = R"("input": {"width": 160, "height": 160}, "output": {"width": 80, "height": 80})";
+  EXPECT_NE(bad(R"({"format": "shr-session"})").find("not a detector description"), std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "eyes", "module": "m.pt", )" + io + "}").find("field 'net' is not fp or nfp"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "missing.pt", )" + io + "}").find("missing.pt does not exist"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 0, "height": 5}, "output": {"width": 80, "height": 80}})")
+                .find("field 'input' must be 1 to 4096"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 9, "height": 9, "std": [1, 0, 1]}, "output": {"width": 80, "height": 80}})")
+                .find("field 'input.std' must be positive"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 9, "height": 9}, "output": {"width": 8, "height": 8, "order": ["nose_tip"]}})")
+                .find("names 1 maps, the layout has 19"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", )" + io + "}").find("malformed detector description"),
+            std::string::npos);
+  test::write_text(dir / "junk.pt", "not a zip archive");
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "junk.pt", )" + io + "}").find("not a TorchScript module"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace shr

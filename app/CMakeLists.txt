@@ -9,6 +9,7 @@ add_executable(shr
   build_reference_command.cpp
   command_line.cpp
   dataset_command.cpp
+  maps_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp

@@ -6,6 +6,7 @@ add_library(shr_core
   src/confidence_maps.cpp
   src/contour.cpp
   src/detector_model.cpp
+  src/face_detection.cpp
   src/face_model.cpp
   src/face_model_io.cpp
   src/hypothesis.cpp
@@ -39,13 +40,13 @@ target_compile_definitions(shr_core PRIVATE
   SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_compile_options(shr_core PRIVATE -Wall -Wextra)
 target_link_libraries(shr_core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect
   PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO
           Threads::Threads)
 
 # shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
 # process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
-add_library(shr_learn src/policy_training.cpp src/torchscript_detector.cpp)
+add_library(shr_learn src/photo_sample.cpp src/policy_training.cpp src/torchscript_detector.cpp)
 target_include_directories(shr_learn PUBLIC include)
 target_compile_options(shr_learn PRIVATE -Wall -Wextra)
 target_link_libraries(shr_learn PUBLIC shr_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -220,3 +220,8 @@ add_test(NAME cli.studio.missing_references
          COMMAND $<TARGET_FILE:shr-studio> --references /nonexistent/refs.json --render-to x.png)
 set_tests_properties(cli.studio.missing_references PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr-studio: /nonexistent/refs.json: cannot open the reference database")
+add_test(NAME cli.maps.missing_network_description
+         COMMAND $<TARGET_FILE:shr> maps ${CMAKE_CURRENT_SOURCE_DIR}/golden/help_overlay.png
+                 --fp-net /nonexistent/fp.json --nfp-net /nonexistent/nfp.json --out ${SHR_TEST_OUTPUT_DIR}/maps)
+set_tests_properties(cli.maps.missing_network_description PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr: /nonexistent/fp.json: cannot open the detector description")

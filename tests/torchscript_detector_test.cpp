@@ -5,7 +5,13 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "shr/face_detection.h"
+#include "shr/ibug_pts.h"
 #include "shr/landmark_layout.h"
+#include "shr/photo_sample.h"
 #include "test_support.h"
 
 namespace shr {
@@ -131,6 +137,59 @@ TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
   test::write_text(dir / "junk.pt", "not a zip archive");
   EXPECT_NE(bad(head + R"("net": "fp", "module": "junk.pt", )" + io + "}").find("not a TorchScript module"),
             std::string::npos);
+}
+
+TEST(FaceDetection, CropBoxesAndBordersKnownAnswers) {
+  const cv::Rect crop = face_crop_box({100, 50, 40, 50}, 1.4f);
+  EXPECT_EQ(crop, cv::Rect(85, 40, 70, 70)) << "70 = 1.4 x 50, centred on (120, 75)";
+  cv::Mat image(20, 20, CV_8UC3, cv::Scalar(9, 9, 9));
+  const cv::Mat out = crop_with_border(image, {-5, 10, 10, 20});
+  ASSERT_EQ(out.size(), cv::Size(10, 20));
+  EXPECT_EQ(out.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0)) << "left of the image: black";
+  EXPECT_EQ(out.at<cv::Vec3b>(5, 7), cv::Vec3b(9, 9, 9));
+  EXPECT_EQ(out.at<cv::Vec3b>(15, 7), cv::Vec3b(0, 0, 0)) << "below the image: black";
+}
+
+TEST(FaceDetection, NoFaceIsNoneAndAMissingCascadeIsNamed) {
+  const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  EXPECT_FALSE(detect_face(blank).has_value());
+  EXPECT_NE(test::error_message([&] { detect_face(blank, "/nonexistent/cascade.xml"); })
+                .find("/nonexistent/cascade.xml: cannot load the face cascade"),
+            std::string::npos);
+}
+
+// A real 300-W photo: the box found holds the ground truth's nose tip and spans the eyes.
+TEST(FaceDetection, FindsTheFaceOfARealPhoto) {
+  const auto dir = std::filesystem::path(SHR_TEST_SHARED_DIR) / "data/300w/afw";
+  const auto photo = dir / "1051618982_1.jpg";
+  if (!std::filesystem::exists(photo)) GTEST_SKIP() << "../shared/data is not here";
+  cv::Mat rgb;
+  cv::cvtColor(cv::imread(photo.string()), rgb, cv::COLOR_BGR2RGB);
+  const Eigen::Matrix2Xf truth = read_pts((dir / "1051618982_1.pts").string());
+  const auto face = detect_face(rgb);
+  ASSERT_TRUE(face.has_value());
+  const cv::Rect2f box(*face);
+  EXPECT_TRUE(box.contains({truth(0, 30), truth(1, 30)})) << "nose tip (iBUG 30)";
+  EXPECT_TRUE(box.contains({truth(0, 36), truth(1, 36)}) && box.contains({truth(0, 45), truth(1, 45)}))
+      << "eye corners (iBUG 36, 45)";
+}
+
+TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "fp.pt").string(), kNumFPs, false);
+  save_module((dir / "nfp.pt").string(), kNumNFPs, false);
+  const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
+  const cv::Mat photo = half_red(400);
+  const Sample s = photo_sample(photo, "p", {150, 150, 100, 100}, fp, nfp);
+  EXPECT_EQ(s.image.size(), cv::Size(140, 140));
+  EXPECT_EQ(s.roi, cv::Rect2f(20, 20, 100, 100)) << "the face box in crop pixels";
+  ASSERT_TRUE(s.fp_maps && s.nfp_maps);
+  EXPECT_EQ(s.fp_maps->count(), kNumFPs);
+  EXPECT_EQ(s.nfp_maps->count(), kNumNFPs);
+  // The crop spans photo columns 130-269; red ends at column 200, the crop's column 70.
+  EXPECT_GT(s.fp_maps->maps[0].at<float>(40, 30), 0.0f);
+  EXPECT_LT(s.fp_maps->maps[0].at<float>(40, 50), 0.0f);
+  EXPECT_THROW(photo_sample(photo, "p", {150, 150, 100, 100}, nfp, fp), std::invalid_argument);
 }
 
 }  // namespace

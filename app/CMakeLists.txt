@@ -10,6 +10,7 @@ add_executable(shr
   command_line.cpp
   dataset_command.cpp
   maps_command.cpp
+  occlude_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp

@@ -19,6 +19,7 @@ add_library(shr_core
   src/mesh_loader.cpp
   src/metrics.cpp
   src/npy.cpp
+  src/occluders.cpp
   src/parallel.cpp
   src/policy.cpp
   src/policy_network.cpp

@@ -22,6 +22,7 @@ add_executable(shr_core_tests
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
   npy_test.cpp
+  occluders_test.cpp
   policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp
@@ -225,3 +226,7 @@ add_test(NAME cli.maps.missing_network_description
                  --fp-net /nonexistent/fp.json --nfp-net /nonexistent/nfp.json --out ${SHR_TEST_OUTPUT_DIR}/maps)
 set_tests_properties(cli.maps.missing_network_description PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr: /nonexistent/fp.json: cannot open the detector description")
+add_test(NAME cli.occlude.a_dataset
+         COMMAND $<TARGET_FILE:shr> occlude ${cli_dataset} --level 0.09 --out ${SHR_TEST_OUTPUT_DIR}/occluded)
+set_tests_properties(cli.occlude.a_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote [0-9]+ occluded samples \\(9% of each face ROI\\)")

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "shr/contour.h"
+#include "shr/occluders.h"
 #include "shr/projected_model.h"
 #include "shr/software_renderer.h"
 
@@ -100,73 +101,6 @@ WeakPerspective frame_camera(const FaceModel& model, const Eigen::Matrix3Xf& ver
   return p;
 }
 
-// Patches of equal area, level * ROI area in all, each inside the ROI.
-std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level, const SynthConfig& c,
-                                      Rng& rng) {
-  std::vector<Occluder> out;
-  if (level <= 0 || c.occluders <= 0) return out;
-  static const char* const kTextures[] = {"solid", "noise", "crop"};
-  const float area = level * roi.area() / static_cast<float>(c.occluders);
-  for (int i = 0; i < c.occluders; ++i) {
-    const float aspect = std::exp(
-        uniform(rng, -std::log(c.occluder_aspect_max), std::log(c.occluder_aspect_max) + 1e-9f));
-    float w = std::sqrt(area * aspect), h = std::sqrt(area / aspect);
-    if (w > roi.width) w = roi.width, h = area / w;  // keep the area: the ROI bounds one side
-    if (h > roi.height) h = roi.height, w = std::min(roi.width, area / h);
-    const cv::Rect2f rect(roi.x + uniform(rng, 0, roi.width - w),
-                          roi.y + uniform(rng, 0, roi.height - h), w, h);
-    out.push_back({rect, kTextures[std::uniform_int_distribution<int>(0, 2)(rng)]});
-  }
-  return out;
-}
-
-// The patch's pixels: a solid colour, coloured noise, or a crop of the face image itself
-// from elsewhere (the hardest kind: it looks like face).
-void draw_occluder(cv::Mat& image, const cv::Mat& clean, const Occluder& o, Rng& rng) {
-  const cv::Rect r = cv::Rect(cv::Point(static_cast<int>(std::round(o.rect.x)),
-                                        static_cast<int>(std::round(o.rect.y))),
-                              cv::Point(static_cast<int>(std::round(o.rect.br().x)),
-                                        static_cast<int>(std::round(o.rect.br().y)))) &
-                     cv::Rect(0, 0, image.cols, image.rows);
-  if (r.empty()) return;
-  cv::Mat patch(r.size(), CV_8UC3);
-  if (o.texture == "solid") {
-    patch.setTo(cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)),
-                          static_cast<uchar>(uniform(rng, 0, 255)),
-                          static_cast<uchar>(uniform(rng, 0, 255))));
-  } else if (o.texture == "noise") {
-    cv::Mat coarse(std::max(2, r.height / 6), std::max(2, r.width / 6), CV_8UC3);
-    for (int y = 0; y < coarse.rows; ++y)
-      for (int x = 0; x < coarse.cols; ++x)
-        coarse.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)),
-                                               static_cast<uchar>(uniform(rng, 0, 255)),
-                                               static_cast<uchar>(uniform(rng, 0, 255)));
-    cv::resize(coarse, patch, r.size(), 0, 0, cv::INTER_NEAREST);
-  } else {
-    const int x =
-        static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.cols - r.width))));
-    const int y =
-        static_cast<int>(uniform(rng, 0, static_cast<float>(std::max(0, clean.rows - r.height))));
-    clean(cv::Rect(x, y, r.width, r.height) & cv::Rect(0, 0, clean.cols, clean.rows)).copyTo(patch);
-    if (patch.size() != r.size()) cv::resize(patch, patch, r.size());
-  }
-  patch.copyTo(image(r));
-}
-
-template <int N>
-std::array<bool, N> under_occluders(const Eigen::Matrix2Xf& points,
-                                    const std::vector<Occluder>& occluders) {
-  std::array<bool, N> out{};
-  for (int i = 0; i < N; ++i) {
-    for (const Occluder& o : occluders) {
-      const cv::Rect2f& r = o.rect;
-      out[i] = out[i] || (points(0, i) >= r.x && points(0, i) <= r.x + r.width &&
-                          points(1, i) >= r.y && points(1, i) <= r.y + r.height);
-    }
-  }
-  return out;
-}
-
 template <int N>
 Visibility<N> visibility(const std::array<bool, N>& self, const Eigen::Matrix2Xf& points,
                          const std::vector<Occluder>& occluders) {
@@ -250,7 +184,7 @@ Sample synthesize(const FaceModel& model, const std::string& model_ref, const Sy
   s.roi = landmark_roi(truth.fps, truth.nfps);
   const float level = c.occlusion_levels[std::uniform_int_distribution<size_t>(
       0, c.occlusion_levels.size() - 1)(rng)];
-  truth.occluders = place_occluders(s.roi, level, c, rng);
+  truth.occluders = place_occluders(s.roi, level, {c.occluders, c.occluder_aspect_max}, rng);
   s.image = render.image.clone();
   for (const Occluder& o : truth.occluders) draw_occluder(s.image, render.image, o, rng);
   truth.fp_visibility = visibility<kNumFPs>(projected.fp_self_occluded, truth.fps, truth.occluders);

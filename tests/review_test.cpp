@@ -8,6 +8,7 @@
 #include "shr/sample_io.h"
 #include "shr/synthetic_world.h"
 #include "shr/ui/commands.h"
+#include "shr/ui/headless.h"
 #include "ui_test_support.h"
 
 namespace shr {
@@ -125,6 +126,34 @@ TEST(Review, RegistersADatasetInTheBackgroundAndKeepsFlags) {
   test::write_text(csv, "not a review\n");
   EXPECT_THROW(ui::DatasetReview(ui::DatasetSource(dir.string()).worker_copy(), csv),
                std::runtime_error);
+}
+
+// Choosing another policy in the viewer registers the table again with it; flags stay.
+TEST(Review, AnotherPolicyRegistersTheTableAgain) {
+  const auto model = test::default_model();
+  if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
+  const auto dir = test::scratch_dir();
+  SynthConfig c;
+  c.occlusion_levels = {0.09f};
+  for (int i = 0; i < 2; ++i) write_sample(dir.string(), synthesize(*model, "default", c, 9, i));
+  ui::DatasetSource source(dir.string());
+  const std::string csv = (dir / "shr-review.csv").string();
+  source.attach_review(std::make_unique<ui::DatasetReview>(source.worker_copy(), csv));
+  ASSERT_EQ(source.review()->policy(), ui::PolicyChoice::Network);
+  source.review()->wait();
+  source.review()->set_flag(1, true);
+  ui::ViewState view;
+  view.show_review = true;
+  view.policy = ui::PolicyChoice::Greedy;
+  ui::render_headless(source, view, 320, 240);
+  ui::DatasetReview* again = source.review();
+  ASSERT_EQ(again->policy(), ui::PolicyChoice::Greedy);
+  again->wait();
+  const auto rows = again->rows();
+  EXPECT_TRUE(rows[1].flagged) << "read back from the CSV";
+  source.engine().policy = ui::PolicyChoice::Greedy;
+  const ui::ReviewRow greedy = ui::review_row(0, source.load(0));
+  EXPECT_FLOAT_EQ(*rows[0].s_best, *greedy.s_best) << "the rows are greedy's";
 }
 
 TEST(Commands, ReviewCommandsAreLeftForTheReviewsOwner) {

@@ -644,8 +644,10 @@ void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
   ImGui::SetNextWindowPos(ImVec2(left, static_cast<float>(fb_h) - height - 8), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.92f);
-  const std::string title = review ? "Dataset (F2 closes): flags and notes in " + review->csv_path()
-                                   : std::string("Dataset (F2 closes)");
+  const std::string title =
+      review ? std::string("Dataset (F2 closes), ") + policy_choice_name(review->policy()) +
+                   " policy: flags and notes in " + review->csv_path()
+             : std::string("Dataset (F2 closes)");
   if (ImGui::Begin((title + "###review").c_str(), &view.show_review,
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
     if (!review) {

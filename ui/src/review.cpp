@@ -194,7 +194,10 @@ std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std
 }
 
 DatasetReview::DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path)
-    : source_(std::move(source)), csv_path_(std::move(csv_path)), size_(source_->size()) {
+    : source_(std::move(source)),
+      csv_path_(std::move(csv_path)),
+      policy_(source_->engine().policy),
+      size_(source_->size()) {
   std::map<std::string, Flag> flags;
   if (std::ifstream in(csv_path_); in) {
     std::stringstream text;

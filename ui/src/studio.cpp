@@ -63,6 +63,9 @@ void Studio::serve_requests() {
   if (view_.policy != source_.engine().policy) {
     source_.engine().policy = view_.policy;
     view_.reload = true;
+    // The table registers every sample again with the new policy (its flags are on disk).
+    if (const DatasetReview* review = source_.review(); review && review->policy() != view_.policy)
+      source_.attach_review(std::make_unique<DatasetReview>(source_.worker_copy(), review->csv_path()));
   }
   if (view_.sample_index != loaded_index_ || view_.reload) {
     view_.reload = false;

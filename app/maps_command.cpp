@@ -47,7 +47,7 @@ Sample sample_of(const std::string& photo, const MapsOptions& o, const TorchScri
     throw std::runtime_error(photo + ": no face found (give its box with --box X Y W H)");
   }
   const cv::Rect crop = face_crop_box(face, o.context);
-  Sample s = photo_sample(image, std::filesystem::path(photo).stem().string(), face, fp, nfp, o.context);
+  Sample s = photo_sample(image, std::filesystem::path(photo).stem().string(), face, crop, fp, nfp);
   s.provenance = nlohmann::json{{"made_by", "shr maps"},
                                 {"photo", photo},
                                 {"face", {face.x, face.y, face.width, face.height}},
@@ -81,8 +81,7 @@ void add_maps_command(CLI::App& cli) {
   c->add_option("--cascade", o->cascade, "OpenCV face cascade (XML)")->capture_default_str();
   c->callback([o] {
     const TorchScriptDetector fp(o->fp_net), nfp(o->nfp_net);
-    if (!fp.description().fp) throw std::runtime_error(o->fp_net + ": describes an NFP-net, not an FP-net");
-    if (nfp.description().fp) throw std::runtime_error(o->nfp_net + ": describes an FP-net, not an NFP-net");
+    check_detector_pair(fp, nfp);  // once, before any photo
     std::filesystem::create_directories(o->out);
     int written = 0, failed = 0;
     for (const std::string& photo : o->photos) {

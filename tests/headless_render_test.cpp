@@ -178,7 +178,7 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
   const ui::Registration& r = *scene.registration;
   ASSERT_TRUE(r.trace.fp_all.valid && r.trace.fp_vis.valid);
   const ui::HypothesisOverlay all = ui::hypothesis_at(r, ui::kMoveFpAll);
-  const ProjectedModel want = project_model(*r.model, r.vertices, r.trace.fp_all.pose);
+  const ProjectedModel want = project_model(*r.registered->model, r.registered->vertices, r.trace.fp_all.pose);
   EXPECT_TRUE(all.projected.vertices.isApprox(want.vertices));
   EXPECT_EQ(all.sps.cols(), 0);
   EXPECT_EQ(all.score.s, r.trace.fp_all.score.s);

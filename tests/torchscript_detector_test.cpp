@@ -180,7 +180,8 @@ TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
   save_module((dir / "nfp.pt").string(), kNumNFPs, false);
   const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
   const cv::Mat photo = half_red(400);
-  const Sample s = photo_sample(photo, "p", {150, 150, 100, 100}, fp, nfp);
+  const cv::Rect face(150, 150, 100, 100);
+  const Sample s = photo_sample(photo, "p", face, face_crop_box(face), fp, nfp);
   EXPECT_EQ(s.image.size(), cv::Size(140, 140));
   EXPECT_EQ(s.roi, cv::Rect2f(20, 20, 100, 100)) << "the face box in crop pixels";
   ASSERT_TRUE(s.fp_maps && s.nfp_maps);
@@ -189,7 +190,8 @@ TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
   // The crop spans photo columns 130-269; red ends at column 200, the crop's column 70.
   EXPECT_GT(s.fp_maps->maps[0].at<float>(40, 30), 0.0f);
   EXPECT_LT(s.fp_maps->maps[0].at<float>(40, 50), 0.0f);
-  EXPECT_THROW(photo_sample(photo, "p", {150, 150, 100, 100}, nfp, fp), std::invalid_argument);
+  EXPECT_EQ(test::error_message([&] { photo_sample(photo, "p", face, face_crop_box(face), nfp, fp); }),
+            nfp.path() + ": describes an NFP-net, not an FP-net");
 }
 
 }  // namespace

@@ -6,12 +6,18 @@
 
 namespace shr {
 
+void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetector& nfp) {
+  if (!fp.description().fp)
+    throw std::invalid_argument(fp.path() + ": describes an NFP-net, not an FP-net");
+  if (nfp.description().fp)
+    throw std::invalid_argument(nfp.path() + ": describes an FP-net, not an NFP-net");
+}
+
 Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect& face,
-                    const TorchScriptDetector& fp, const TorchScriptDetector& nfp, float context) {
-  if (!fp.description().fp) throw std::invalid_argument("the FP-net's description says it is an NFP-net");
-  if (nfp.description().fp) throw std::invalid_argument("the NFP-net's description says it is an FP-net");
+                    const cv::Rect& crop, const TorchScriptDetector& fp,
+                    const TorchScriptDetector& nfp) {
+  check_detector_pair(fp, nfp);
   if (face.width < 1 || face.height < 1) throw std::invalid_argument("the face box is empty");
-  const cv::Rect crop = face_crop_box(face, context);
   Sample s;
   s.id = id;
   s.image = crop_with_border(rgb, crop);

@@ -70,10 +70,9 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   const auto& truth = sample.truth;
   if (model && engine.visibility && sample.fp_maps && sample.nfp_maps) {
     Registration r;
-    r.model = model;
-    r.vertices = truth ? model->shape(truth->identity, truth->expression) : model->mean;
     try {
-      const RegistrationModel registered(*model, r.vertices);
+      const RegistrationModel& registered = r.registered.emplace(
+          *model, truth ? model->shape(truth->identity, truth->expression) : model->mean);
       r.maps = ScoreMaps::from(sample);
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
@@ -131,7 +130,7 @@ namespace {
 // τ's and s3's samples of a hypothesis at `pose` (core's), with the decisions `visible`.
 void add_samples(HypothesisOverlay& h, const Registration& r, const WeakPerspective& pose,
                  const std::array<bool, kNumFPs>& visible) {
-  const Hypothesis landmarks = project_hypothesis(RegistrationModel(*r.model, r.vertices), pose);
+  const Hypothesis landmarks = project_hypothesis(*r.registered, pose);
   h.state = state_samples(r.maps, landmarks, visible);
   h.lines = {sample_line(r.maps, contour_line(landmarks.nfps)),
              sample_line(r.maps, nose_ridge_line(landmarks.nfps))};
@@ -157,7 +156,7 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   if (move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, move);
     h.pose = ref.pose;
-    h.projected = project_model(*r.model, r.vertices, ref.pose);
+    h.projected = project_model(*r.registered->model, r.registered->vertices, ref.pose);
     h.sps = move == kMoveInitial ? t.init.positions : Eigen::Matrix2Xf(2, 0);
     h.score = ref.score;
     add_samples(h, r, ref.pose, t.visible);
@@ -165,7 +164,7 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   }
   const Move& m = t.moves[static_cast<size_t>(move)];
   h.pose = m.pose;
-  h.projected = project_model(*r.model, r.vertices, m.pose);
+  h.projected = project_model(*r.registered->model, r.registered->vertices, m.pose);
   h.sps = m.sp_positions;
   h.initial_sps = t.init.positions;
   h.score = m.score;
@@ -181,7 +180,8 @@ cv::Mat shaded_mesh(const Registration& r, const WeakPerspective& pose, const cv
   RenderOptions options;
   options.size = size;
   options.albedo = {0.55f, 0.8f, 0.95f};  // a clay tint of the wireframe's cyan, unlike skin
-  const RenderedFace face = render_face(r.vertices, r.model->triangles, std::nullopt, pose, options);
+  const RenderedFace face = render_face(r.registered->vertices, r.registered->model->triangles,
+                                        std::nullopt, pose, options);
   cv::Mat rgba;
   cv::cvtColor(face.image, rgba, cv::COLOR_RGB2RGBA);
   for (int y = 0; y < size.height; ++y) {
@@ -201,9 +201,8 @@ WhatIf what_if_from(const Registration& r, int move) {
 
 HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const WhatIf& w) {
   const Trace& t = r.trace;
-  const RegistrationModel registered(*r.model, r.vertices);
-  const ScoredPose p =
-      score_hypothesis(registered, r.maps, {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible});
+  const ScoredPose p = score_hypothesis(*r.registered, r.maps,
+                                       {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible});
   HypothesisOverlay h;
   h.sps = w.sps;
   h.initial_sps = t.init.positions;
@@ -211,10 +210,10 @@ HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const 
   h.valid = p.valid;
   if (!p.valid) return h;  // nothing to project: the panel says why
   h.pose = p.pose;
-  h.projected = project_model(*r.model, r.vertices, p.pose);
+  h.projected = project_model(*r.registered->model, r.registered->vertices, p.pose);
   h.score = p.score;
   add_samples(h, r, p.pose, w.visible);
-  if (sample.truth && sample.truth->pose) h.nrme = nrme(registered, p.pose, *sample.truth, sample.omega());
+  if (sample.truth && sample.truth->pose) h.nrme = nrme(*r.registered, p.pose, *sample.truth, sample.omega());
   return h;
 }
 

@@ -95,13 +95,13 @@ void Studio::serve_requests() {
       hypothesis_ = view_.what_if ? what_if_at(*scene_.registration, scene_.sample, *view_.what_if)
                                   : hypothesis_at(*scene_.registration, view_.move);
       renderer_.upload_hypothesis(&*hypothesis_);
-      shaded_for_.reset();
+      shaded_uploaded_ = false;
     }
     // Shading costs a CPU render: only when the layer is on, once per hypothesis.
-    if (view_.show_shaded && hypothesis_->valid && !shaded_for_) {
+    if (view_.show_shaded && hypothesis_->valid && !shaded_uploaded_) {
       renderer_.upload_shaded(shaded_mesh(*scene_.registration, hypothesis_->pose,
                                           scene_.sample.image.size()));
-      shaded_for_ = loaded_move_;
+      shaded_uploaded_ = true;
     }
   } else {
     hypothesis_.reset();

@@ -11,11 +11,15 @@
 
 namespace shr {
 
-// The crop of `face_crop_box(face, context)` (face_detection.h), its H_a and H_b, and the
-// face box as the ROI (ω), in crop pixels. Throws std::invalid_argument when `fp` is not an
-// FP-net or `nfp` not an NFP-net, std::runtime_error when a network fails.
+// Throws std::invalid_argument naming the description file when `fp` is not an FP-net or
+// `nfp` not an NFP-net.
+void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetector& nfp);
+
+// The pixels of `crop` (face_crop_box, face_detection.h), their H_a and H_b, and the face box
+// as the ROI (ω), in crop pixels. Throws as check_detector_pair does, std::invalid_argument
+// for an empty face box, std::runtime_error when a network fails.
 Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect& face,
-                    const TorchScriptDetector& fp, const TorchScriptDetector& nfp,
-                    float context = 1.4f);
+                    const cv::Rect& crop, const TorchScriptDetector& fp,
+                    const TorchScriptDetector& nfp);
 
 }  // namespace shr

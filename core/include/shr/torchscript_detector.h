@@ -59,6 +59,7 @@ class TorchScriptDetector {
   TorchScriptDetector& operator=(TorchScriptDetector&&) noexcept;
 
   const DetectorDescription& description() const { return description_; }
+  const std::string& path() const { return path_; }  // the description file
 
   // The maps of a face crop (RGB CV_8UC3, any size: resized to the network's input). Throws
   // std::runtime_error when the network's outputs do not match its description.

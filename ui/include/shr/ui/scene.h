@@ -10,6 +10,7 @@
 
 #include "shr/alignment_score.h"
 #include "shr/face_model.h"
+#include "shr/hypothesis.h"
 #include "shr/policy_network.h"
 #include "shr/projected_model.h"
 #include "shr/sample.h"
@@ -32,8 +33,8 @@ struct MeshOverlay {
 // SHR run on the sample by core, to be replayed move by move.
 struct Registration {
   Trace trace;
-  const FaceModel* model = nullptr;  // owned by the sample source
-  Eigen::Matrix3Xf vertices;         // the registered shape
+  // The model (owned by the sample source) and the registered shape.
+  std::optional<RegistrationModel> registered;
   ScoreMaps maps;                    // what the score and τ sample (blurred H_a, H_b^Σ)
   float fp_max = 1, nfp_max = 1;     // their largest values: the samples' colour scales
   // With a true pose: NRME of each reference hypothesis (kMoveFpAll, kMoveFpVis,

@@ -43,7 +43,7 @@ class Studio {
   int loaded_move_ = kNoMove;
   std::optional<WhatIf> loaded_what_if_;
   std::optional<HypothesisOverlay> hypothesis_;
-  std::optional<int> shaded_for_;  // the move whose shaded mesh is uploaded
+  bool shaded_uploaded_ = false;  // of the hypothesis shown
 };
 
 }  // namespace shr::ui

@@ -9,15 +9,17 @@ add_executable(shr
   build_reference_command.cpp
   command_line.cpp
   dataset_command.cpp
+  detector_input.cpp
   maps_command.cpp
   occlude_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp
   synth_command.cpp
+  train_detector_command.cpp
   train_policy_command.cpp
   train_visibility_command.cpp
   tune_lambda_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_learn shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(shr PRIVATE shr_learn shr_dlib shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

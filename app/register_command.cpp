@@ -1,5 +1,6 @@
 // shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -7,8 +8,10 @@
 #include <thread>
 
 #include "commands.h"
+#include "detector_input.h"
 #include "progress.h"
 #include "registration_options.h"
+#include "shr/dlib_landmarks.h"
 #include "shr/metrics.h"
 #include "shr/parallel.h"
 #include "shr/sample_io.h"
@@ -19,6 +22,14 @@ namespace shr::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The 19 FPs' errors over ω of one face (the paper's Table 2): FP-net's detections, FP-net+SHR
+// with each policy, dlib's when asked; and which FPs the truth says are occluded.
+struct LandmarkErrors {
+  Eigen::VectorXf fp_net, dlib;
+  std::vector<Eigen::VectorXf> shr;
+  std::array<bool, kNumFPs> occluded{};
+};
 
 struct Result {
   float occlusion = 0;  // the occluded fraction of the ROI
@@ -32,6 +43,24 @@ float occluded_fraction(const Sample& s) {
   float a = 0;
   for (const Occluder& o : s.truth->occluders) a += o.rect.area();
   return a / std::max(1.0f, s.roi.area());
+}
+
+Eigen::VectorXf dlib_errors(const Sample& s, const DlibShapePredictor& dlib) {
+  const cv::Rect2f box = landmark_roi(s.truth->fps, s.truth->nfps);
+  return point_errors(fps_from_ibug68(dlib.predict(s.image, box)), s.truth->fps, s.omega());
+}
+
+Eigen::VectorXf shr_errors(const Sample& s, const RegistrationModel& model, const Trace& t) {
+  const Eigen::Matrix2Xf fps = shr_landmarks(t.detected_fps, t.visible, t.best.pose.project(model.fps));
+  return point_errors(fps, s.truth->fps, s.omega());
+}
+
+LandmarkErrors landmark_errors(const Sample& s, const Trace& t) {
+  LandmarkErrors e;
+  e.fp_net = point_errors(t.detected_fps, s.truth->fps, s.omega());
+  if (s.truth->fp_visibility)
+    for (int k = 0; k < kNumFPs; ++k) e.occluded[k] = !s.truth->fp_visibility->visible(k);
+  return e;
 }
 
 Result evaluate(const Sample& s, const RegistrationModel& model, const Trace& t) {
@@ -71,8 +100,13 @@ std::string trace_path(const std::string& dir, const std::string& id,
   return (fs::path(dir) / (id + suffix + ".trace.json")).string();
 }
 
-void register_one(RegistrationContext& ctx, const std::string& path, const std::string& trace_dir) {
-  const Sample s = read_dataset_entry(path);
+void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
+  std::printf("%-14s NME(19 FPs) %.4f\n", what, errors.mean());
+}
+
+void register_one(RegistrationContext& ctx, DetectorContext& detectors, const DlibShapePredictor* dlib,
+                  const std::string& path, const std::string& trace_dir) {
+  const Sample s = detectors.read(path);
   const RegistrationModel model = ctx.model_for(s);
   const std::vector<std::string>& policies = ctx.options().policies;
   for (size_t k = 0; k < policies.size(); ++k) {
@@ -90,8 +124,11 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
       }
       print_pose("FP(All)", t.fp_all, r.nrme_all, r.nme_all);
       print_pose("FP(Vis)", t.fp_vis, r.nrme_vis, r.nme_vis);
+      if (s.truth) print_landmarks("FP-net", landmark_errors(s, t).fp_net);
+      if (s.truth && dlib) print_landmarks("dlib", dlib_errors(s, *dlib));
     }
     print_pose(("+SHR " + policies[k]).c_str(), t.best, r.nrme_shr, r.nme_shr);
+    if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), shr_errors(s, model, t));
     std::printf(
         "%-14s %zu hypotheses; the best is %s\n", "", t.moves.size(),
         t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str());
@@ -112,7 +149,53 @@ void register_one(RegistrationContext& ctx, const std::string& path, const std::
 struct Row {
   float occlusion = 0;
   std::vector<float> score, error;  // error -1: no ground truth
+  std::optional<LandmarkErrors> landmarks;
 };
+
+// One line of the landmark table: a method's faces at one occlusion level.
+void print_landmark_line(int level, const std::string& method,
+                         const std::vector<const LandmarkErrors*>& faces,
+                         const std::function<const Eigen::VectorXf&(const LandmarkErrors&)>& errors) {
+  double all = 0, occluded = 0;
+  int occluded_count = 0;
+  std::vector<float> per_face;
+  for (const LandmarkErrors* f : faces) {
+    const Eigen::VectorXf& e = errors(*f);
+    per_face.push_back(e.mean());
+    all += e.mean();
+    for (int k = 0; k < kNumFPs; ++k)
+      if (f->occluded[k]) occluded += e[k], ++occluded_count;
+  }
+  std::printf("%7d%%  %-22s %6zu  %8.4f  ", level, method.c_str(), faces.size(), all / faces.size());
+  if (occluded_count) std::printf("%8.4f (%5d)", occluded / occluded_count, occluded_count);
+  else std::printf("%8s %7s", "-", "");
+  std::printf("  %6.1f%%\n", 100.0 * failure_rate(per_face, kFailureNme));
+}
+
+void print_landmark_table(const std::map<int, std::vector<Row>>& by_level,
+                          const std::vector<std::string>& policies) {
+  bool any = false;
+  for (const auto& [level, rows] : by_level)
+    for (const Row& r : rows) any = any || r.landmarks.has_value();
+  if (!any) return;
+  std::printf("\nlandmarks: the 19 FPs' NME over sqrt(w h) of the true landmark box; FP-net+SHR "
+              "puts the registered model's projection where an FP is judged occluded\n");
+  std::printf("%-9s %-22s %6s  %8s  %-16s  %s\n", "occluded", "method", "faces", "NME",
+              "NME occluded FPs", "failure (NME > 0.04)");
+  for (const auto& [level, rows] : by_level) {
+    std::vector<const LandmarkErrors*> faces;
+    for (const Row& r : rows)
+      if (r.landmarks) faces.push_back(&*r.landmarks);
+    if (faces.empty()) continue;
+    print_landmark_line(level, "FP-net", faces, [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.fp_net; });
+    for (size_t k = 0; k < policies.size(); ++k)
+      print_landmark_line(level, policies.size() > 1 ? "FP-net+SHR " + policies[k] : "FP-net+SHR", faces,
+                          [k](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.shr[k]; });
+    if (faces.front()->dlib.size())
+      print_landmark_line(level, "dlib (68-point predictor)", faces,
+                          [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib; });
+  }
+}
 
 void print_table(const std::map<int, std::vector<Row>>& by_level,
                  const std::vector<std::string>& policies) {
@@ -151,7 +234,8 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
   }
 }
 
-void register_dataset(RegistrationContext& ctx, const std::string& dir,
+void register_dataset(RegistrationContext& ctx, DetectorContext& detectors,
+                      const DlibShapePredictor* dlib, const std::string& dir,
                       const std::string& trace_dir, int threads) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = ctx.options().policies;
@@ -162,7 +246,7 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir,
   if (!trace_dir.empty()) fs::create_directories(trace_dir);
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
     try {
-      const Sample s = read_dataset_entry(entries[i]);
+      const Sample s = detectors.read(entries[i]);
       const RegistrationModel model = ctx.model_for(s);
       Row row;
       for (const std::string& name : policies) {
@@ -171,8 +255,11 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir,
         if (row.score.empty()) {
           row.occlusion = r.occlusion;
           row.score = {r.s_all, r.s_vis}, row.error = {r.nrme_all, r.nrme_vis};
+          if (s.truth) row.landmarks = landmark_errors(s, t);
+          if (s.truth && dlib) row.landmarks->dlib = dlib_errors(s, *dlib);
         }
         row.score.push_back(r.s_shr), row.error.push_back(r.nrme_shr);
+        if (row.landmarks) row.landmarks->shr.push_back(shr_errors(s, model, t));
         if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, name), t);
       }
       rows[i] = std::move(row);
@@ -189,6 +276,7 @@ void register_dataset(RegistrationContext& ctx, const std::string& dir,
     if (r) by_level[static_cast<int>(std::lround(100 * r->occlusion))].push_back(std::move(*r));
   }
   print_table(by_level, policies);
+  print_landmark_table(by_level, policies);
   if (failed) throw std::runtime_error(std::to_string(failed) + " samples could not be registered");
 }
 
@@ -198,25 +286,34 @@ void add_register_command(CLI::App& cli) {
   auto options = std::make_shared<RegistrationOptions>();
   auto target = std::make_shared<std::string>();
   auto trace_dir = std::make_shared<std::string>();
+  auto detector_options = std::make_shared<DetectorOptions>();
+  auto with_dlib = std::make_shared<bool>(false);
   auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CLI::App* c = cli.add_subcommand(
       "register",
-      "Register the face model to a sample (its .json or .pts) or to every sample of a dataset "
-      "with SHR; print the poses and scores of FP(All), FP(Vis) and FP(Vis)+SHR, and their "
-      "NRME where the truth is known (a dataset: a table by occlusion level, one +SHR column per "
-      "--policy)");
-  c->add_option("SAMPLE_OR_DATASET", *target, "A sample's .json, or a dataset folder")->required();
+      "Register the face model to a photo, a sample (its .json or .pts) or every sample of a "
+      "dataset with SHR (entries without maps get FP-net's and NFP-net's); print the poses and "
+      "scores of FP(All), FP(Vis) and FP(Vis)+SHR, their NRME where the pose is known, and the "
+      "19 FPs' NME of FP-net and FP-net+SHR where the landmarks are (a dataset: tables by "
+      "occlusion level, one +SHR column per --policy)");
+  c->add_option("INPUT", *target, "A photo, a sample's .json or .pts, or a dataset folder")->required();
+  c->add_flag("--dlib", *with_dlib, "Also measure dlib's 68-point shape predictor (libdlib-data) "
+              "on the true landmark boxes, as the landmark baseline");
+  add_detector_options(*c, *detector_options);
   c->add_option("--trace", *trace_dir, "Folder to write each sample's trace into (ID.trace.json)");
   c->add_option("--threads", *threads, "Samples registered at once (a dataset)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   add_registration_options(*c, *options);
-  c->callback([options, target, trace_dir, threads] {
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib] {
     RegistrationContext ctx(*options);
+    DetectorContext detectors(*detector_options);
+    std::unique_ptr<DlibShapePredictor> dlib;
+    if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
     if (fs::is_directory(*target)) {
-      register_dataset(ctx, *target, *trace_dir, *threads);
+      register_dataset(ctx, detectors, dlib.get(), *target, *trace_dir, *threads);
     } else {
-      register_one(ctx, *target, *trace_dir);
+      register_one(ctx, detectors, dlib.get(), *target, *trace_dir);
     }
   });
 }

@@ -9,6 +9,7 @@ add_library(shr_core
   src/face_detection.cpp
   src/face_model.cpp
   src/face_model_io.cpp
+  src/face_view.cpp
   src/hypothesis.cpp
   src/ibug_pts.cpp
   src/lambda_selection.cpp
@@ -47,7 +48,14 @@ target_link_libraries(shr_core
 
 # shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
 # process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
-add_library(shr_learn src/photo_sample.cpp src/policy_training.cpp src/torchscript_detector.cpp)
+add_library(shr_learn src/detector_network.cpp src/detector_training.cpp src/photo_sample.cpp
+  src/policy_training.cpp src/torchscript_detector.cpp)
 target_include_directories(shr_learn PUBLIC include)
 target_compile_options(shr_learn PRIVATE -Wall -Wextra)
 target_link_libraries(shr_learn PUBLIC shr_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+
+# shr_dlib: dlib's 68-point shape predictor, the landmark baseline (dlib_landmarks.h).
+add_library(shr_dlib src/dlib_landmarks.cpp)
+target_include_directories(shr_dlib PUBLIC include)
+target_compile_options(shr_dlib PRIVATE -Wall -Wextra)
+target_link_libraries(shr_dlib PUBLIC Eigen3::Eigen opencv_core PRIVATE dlib::dlib)

@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build pkg-config g++
-  libeigen3-dev libopencv-dev opencv-data libtorch-dev libassimp-dev
+  libeigen3-dev libopencv-dev opencv-data libtorch-dev libassimp-dev libdlib-dev libdlib-data
   libhdf5-dev libmatio-dev nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libgl-dev libegl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0

@@ -16,6 +16,7 @@ add_executable(shr_core_tests
   contour_test.cpp
   detector_model_test.cpp
   face_model_test.cpp
+  face_view_test.cpp
   ibug_pts_test.cpp
   lambda_selection_test.cpp
   landmark_layout_test.cpp
@@ -39,7 +40,8 @@ target_link_libraries(shr_core_tests PRIVATE shr_core GTest::gtest_main ${HDF5_C
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
 
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
-add_executable(shr_learn_tests policy_training_test.cpp torchscript_detector_test.cpp)
+add_executable(shr_learn_tests detector_training_test.cpp policy_training_test.cpp
+                               torchscript_detector_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main)
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)

@@ -140,7 +140,11 @@ TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
 }
 
 TEST(FaceDetection, CropBoxesAndBordersKnownAnswers) {
-  const cv::Rect crop = face_crop_box({100, 50, 40, 50}, 1.4f);
+  const cv::Rect2f landmarks = landmark_box_of_face({100, 50, 40, 50});
+  EXPECT_NEAR(landmarks.width, 46.5f, 1e-4f) << "0.93 x 50";
+  EXPECT_NEAR(landmarks.y + 0.5f * landmarks.height, 82.5f, 1e-4f) << "0.15 x 50 below the centre";
+  EXPECT_NEAR(landmarks.x + 0.5f * landmarks.width, 120.0f, 1e-4f);
+  const cv::Rect crop = network_crop(cv::Rect2f(100, 50, 40, 50), 1.4f);
   EXPECT_EQ(crop, cv::Rect(85, 40, 70, 70)) << "70 = 1.4 x 50, centred on (120, 75)";
   cv::Mat image(20, 20, CV_8UC3, cv::Scalar(9, 9, 9));
   const cv::Mat out = crop_with_border(image, {-5, 10, 10, 20});
@@ -181,16 +185,16 @@ TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
   const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
   const cv::Mat photo = half_red(400);
   const cv::Rect face(150, 150, 100, 100);
-  const Sample s = photo_sample(photo, "p", face, face_crop_box(face), fp, nfp);
+  const Sample s = photo_sample(photo, "p", face, network_crop(face, 1.4f), fp, nfp);
   EXPECT_EQ(s.image.size(), cv::Size(140, 140));
-  EXPECT_EQ(s.roi, cv::Rect2f(20, 20, 100, 100)) << "the face box in crop pixels";
+  EXPECT_EQ(s.roi, cv::Rect2f(20, 20, 100, 100)) << "the landmark box in crop pixels";
   ASSERT_TRUE(s.fp_maps && s.nfp_maps);
   EXPECT_EQ(s.fp_maps->count(), kNumFPs);
   EXPECT_EQ(s.nfp_maps->count(), kNumNFPs);
   // The crop spans photo columns 130-269; red ends at column 200, the crop's column 70.
   EXPECT_GT(s.fp_maps->maps[0].at<float>(40, 30), 0.0f);
   EXPECT_LT(s.fp_maps->maps[0].at<float>(40, 50), 0.0f);
-  EXPECT_EQ(test::error_message([&] { photo_sample(photo, "p", face, face_crop_box(face), nfp, fp); }),
+  EXPECT_EQ(test::error_message([&] { photo_sample(photo, "p", face, network_crop(face, 1.4f), nfp, fp); }),
             nfp.path() + ": describes an NFP-net, not an FP-net");
 }
 

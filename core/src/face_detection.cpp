@@ -35,10 +35,17 @@ std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& casca
                            [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
 }
 
-cv::Rect face_crop_box(const cv::Rect& face, float context) {
-  const int side = std::max(1, static_cast<int>(std::lround(context * std::max(face.width, face.height))));
-  const int cx = face.x + face.width / 2, cy = face.y + face.height / 2;
-  return {cx - side / 2, cy - side / 2, side, side};
+cv::Rect2f landmark_box_of_face(const cv::Rect& face) {
+  const float s = static_cast<float>(std::max(face.width, face.height));
+  const float side = kCascadeLandmarkSide * s;
+  const float cx = face.x + 0.5f * face.width, cy = face.y + 0.5f * face.height + kCascadeLandmarkDrop * s;
+  return {cx - 0.5f * side, cy - 0.5f * side, side, side};
+}
+
+cv::Rect network_crop(const cv::Rect2f& landmark_box, float context) {
+  const cv::Rect2f c = square_crop(landmark_box, context);
+  const int side = std::max(1, static_cast<int>(std::lround(c.width)));
+  return {static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y)), side, side};
 }
 
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& box) {

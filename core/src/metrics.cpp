@@ -22,6 +22,23 @@ float nrme(const RegistrationModel& model, const WeakPerspective& pose, const Gr
   return nme(p, t, omega);
 }
 
+Eigen::VectorXf point_errors(const Eigen::Matrix2Xf& predicted, const Eigen::Matrix2Xf& truth,
+                             float omega) {
+  nme(predicted, truth, omega);  // checks
+  return (predicted - truth).colwise().norm().transpose() / omega;
+}
+
+Eigen::Matrix2Xf shr_landmarks(const Eigen::Matrix2Xf& detected,
+                               const std::array<bool, kNumFPs>& visible,
+                               const Eigen::Matrix2Xf& projected) {
+  if (detected.cols() != kNumFPs || projected.cols() != kNumFPs)
+    throw std::invalid_argument("FP-net+SHR landmarks need 19 detected and 19 projected FPs");
+  Eigen::Matrix2Xf out = detected;
+  for (int k = 0; k < kNumFPs; ++k)
+    if (!visible[k]) out.col(k) = projected.col(k);
+  return out;
+}
+
 float failure_rate(const std::vector<float>& errors, float threshold) {
   if (errors.empty()) return 0.0f;
   const auto failed =

@@ -13,17 +13,27 @@ void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetecto
     throw std::invalid_argument(nfp.path() + ": describes an FP-net, not an NFP-net");
 }
 
-Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect& face,
+void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
+                 const TorchScriptDetector& nfp) {
+  check_detector_pair(fp, nfp);
+  const cv::Mat pixels = crop_with_border(s.image, crop);
+  const auto onto_image = [&](ConfidenceMaps maps) {
+    maps.map_to_image.col(2) += Eigen::Vector2f(static_cast<float>(crop.x), static_cast<float>(crop.y));
+    return maps;
+  };
+  s.fp_maps = onto_image(fp.run(pixels).maps);
+  s.nfp_maps = onto_image(nfp.run(pixels).maps);
+}
+
+Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& box,
                     const cv::Rect& crop, const TorchScriptDetector& fp,
                     const TorchScriptDetector& nfp) {
-  check_detector_pair(fp, nfp);
-  if (face.width < 1 || face.height < 1) throw std::invalid_argument("the face box is empty");
+  if (!(box.width >= 1 && box.height >= 1)) throw std::invalid_argument("the face box is empty");
   Sample s;
   s.id = id;
   s.image = crop_with_border(rgb, crop);
-  s.fp_maps = fp.run(s.image).maps;
-  s.nfp_maps = nfp.run(s.image).maps;
-  s.roi = cv::Rect2f(face - crop.tl());  // ω from the face box until landmarks are known
+  detect_maps(s, cv::Rect(0, 0, crop.width, crop.height), fp, nfp);
+  s.roi = cv::Rect2f(box.x - crop.x, box.y - crop.y, box.width, box.height);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "shr/landmark_layout.h"
+#include "shr/mediapipe_face.h"  // asset_dir
 
 namespace shr {
 
@@ -46,6 +47,10 @@ std::array<float, 3> triple(const json& j, const char* field, float fallback, co
 }  // namespace
 
 int DetectorDescription::map_count() const { return fp ? kNumFPs : kNumNFPs; }
+
+std::string default_detector_path(bool fp) {
+  return (fs::path(asset_dir()) / "detectors" / (fp ? "fp_net.json" : "nfp_net.json")).string();
+}
 
 DetectorDescription load_detector_description(const std::string& path) {
   std::ifstream in(path);

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "shr/face_view.h"
+
 namespace shr {
 
 // OpenCV's frontal-face cascade (haarcascade_frontalface_alt2.xml) in opencv-data's folder;
@@ -16,10 +18,16 @@ std::string default_face_cascade();
 // naming the cascade file when it does not load.
 std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
 
-// The square the networks see: centred on the face box, `context` times its larger side (the
-// cascade's box is tight, heatmap networks want the brow and the chin inside), in image pixels;
-// it may reach past the image, whose outside reads as black.
-cv::Rect face_crop_box(const cv::Rect& face, float context = 1.4f);
+// Where the cascade's face box puts the landmarks (brows to chin, the box of the FPs and NFPs):
+// measured on the 1,076 faces of ../shared/data/300w it finds (of 1,207), their box's side is
+// 0.93 times the face box's (sd 0.10) and its centre 0.15 sides lower.
+inline constexpr float kCascadeLandmarkSide = 0.93f, kCascadeLandmarkDrop = 0.15f;
+cv::Rect2f landmark_box_of_face(const cv::Rect& face);
+
+// The square the networks see, in whole image pixels: `context` times the larger side of the
+// landmark box (face_view.h's square_crop: the networks were trained on such views); it may
+// reach past the image, whose outside reads as black.
+cv::Rect network_crop(const cv::Rect2f& landmark_box, float context = kViewContext);
 
 // The pixels of `box` (zero where it leaves the image).
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& box);

@@ -15,10 +15,17 @@ namespace shr {
 // `nfp` not an NFP-net.
 void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetector& nfp);
 
-// The pixels of `crop` (face_crop_box, face_detection.h), their H_a and H_b, and the face box
-// as the ROI (ω), in crop pixels. Throws as check_detector_pair does, std::invalid_argument
-// for an empty face box, std::runtime_error when a network fails.
-Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect& face,
+// Runs both networks on `crop` (image pixels; it may leave the image) of the sample's image
+// and gives the sample their maps, whose transforms map onto the sample's image. Throws as
+// photo_sample does.
+void detect_maps(Sample& sample, const cv::Rect& crop, const TorchScriptDetector& fp,
+                 const TorchScriptDetector& nfp);
+
+// The pixels of `crop` (network_crop, face_detection.h), their H_a and H_b, and the landmark
+// box (given, or predicted from a face box) as the ROI (ω), in crop pixels. Throws as
+// check_detector_pair does, std::invalid_argument for an empty box, std::runtime_error when a
+// network fails.
+Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& landmark_box,
                     const cv::Rect& crop, const TorchScriptDetector& fp,
                     const TorchScriptDetector& nfp);
 

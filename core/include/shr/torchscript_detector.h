@@ -45,6 +45,9 @@ struct DetectorDescription {
 // Throws std::runtime_error naming the file and the field that is wrong.
 DetectorDescription load_detector_description(const std::string& path);
 
+// The shipped networks: assets/detectors/fp_net.json or nfp_net.json (assets/README.md).
+std::string default_detector_path(bool fp);
+
 struct DetectorOutput {
   ConfidenceMaps maps;    // in the layout's order; map_to_image maps onto the crop given
   Eigen::VectorXf feature;  // empty without a feature output

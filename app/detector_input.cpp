@@ -1,0 +1,85 @@
+#include "detector_input.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "command_line.h"
+#include "shr/photo_sample.h"
+#include "shr/sample_io.h"
+
+namespace shr::app {
+
+namespace fs = std::filesystem;
+
+void add_detector_options(CLI::App& c, DetectorOptions& o) {
+  c.add_option("--fp-net", o.fp_net, "FP-net for entries without maps (shr-detector JSON)")
+      ->capture_default_str();
+  c.add_option("--nfp-net", o.nfp_net, "NFP-net for entries without maps (shr-detector JSON)")
+      ->capture_default_str();
+  c.add_option("--box", o.box,
+               "A photo's landmark box X Y W H (brows to chin, ear to ear), in photo pixels, "
+               "instead of detecting the face")
+      ->expected(4);
+  c.add_option("--context", o.context, "The networks' crop side over the landmark box's larger side")
+      ->check(CLI::Range(1.0f, 4.0f))
+      ->capture_default_str();
+  c.add_option("--cascade", o.cascade, "OpenCV face cascade (XML)")->capture_default_str();
+}
+
+bool is_photo(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp";
+}
+
+void DetectorContext::load() {
+  std::call_once(loaded_, [this] {
+    fp_ = std::make_unique<TorchScriptDetector>(options_.fp_net);
+    nfp_ = std::make_unique<TorchScriptDetector>(options_.nfp_net);
+    check_detector_pair(*fp_, *nfp_);
+  });
+}
+
+const TorchScriptDetector& DetectorContext::fp() { return load(), *fp_; }
+const TorchScriptDetector& DetectorContext::nfp() { return load(), *nfp_; }
+
+Sample DetectorContext::read(const std::string& path) {
+  const fs::path pts = fs::path(path).replace_extension(".pts");
+  if (!is_photo(path) || fs::exists(pts)) {
+    Sample s = read_dataset_entry(is_photo(path) ? pts.string() : path);
+    if ((s.fp_maps && s.nfp_maps) || !s.truth || s.image.empty()) return s;
+    const cv::Rect crop = network_crop(landmark_roi(s.truth->fps, s.truth->nfps), options_.context);
+    detect_maps(s, crop, fp(), nfp());
+    return s;
+  }
+  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error(path + ": cannot read the image (missing, or not an image)");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  cv::Rect2f box;
+  std::string from = "given";
+  if (!options_.box.empty()) {
+    box = cv::Rect2f(options_.box[0], options_.box[1], options_.box[2], options_.box[3]);
+  } else if (const auto face = detect_face(rgb, options_.cascade)) {
+    box = landmark_box_of_face(*face), from = "detected";
+  } else {
+    throw std::runtime_error(path + ": no face found (give its landmark box with --box X Y W H)");
+  }
+  const cv::Rect crop = network_crop(box, options_.context);
+  Sample s = photo_sample(rgb, fs::path(path).stem().string(), box, crop, fp(), nfp());
+  s.provenance = nlohmann::json{{"made_by", "shr (photo)"},
+                                {"photo", path},
+                                {"landmark_box", {box.x, box.y, box.width, box.height}},
+                                {"box_from", from},
+                                {"crop", {crop.x, crop.y, crop.width, crop.height}},
+                                {"fp_net", options_.fp_net},
+                                {"nfp_net", options_.nfp_net},
+                                {"command", command_line()}}
+                     .dump();
+  return s;
+}
+
+}  // namespace shr::app

@@ -1,0 +1,51 @@
+// What `shr register`, `shr maps` and the dataset commands share for real photos: the FP-net
+// and NFP-net (the shipped ones unless given), and how a photo or a dataset entry without
+// maps gets them. The face's landmark box is, in this order: the ground truth's when the
+// entry has landmarks (the datasets' protocol: their boxes come from their annotation),
+// --box, or the face detector's box (face_detection.h).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "shr/face_detection.h"
+#include "shr/sample.h"
+#include "shr/torchscript_detector.h"
+
+namespace shr::app {
+
+struct DetectorOptions {
+  std::string fp_net = default_detector_path(true), nfp_net = default_detector_path(false);
+  std::vector<float> box;
+  float context = kViewContext;
+  std::string cascade = default_face_cascade();
+};
+
+void add_detector_options(CLI::App& c, DetectorOptions& o);
+
+// True for an image file (.jpg, .jpeg, .png, .bmp), which `read` takes as a photo.
+bool is_photo(const std::string& path);
+
+class DetectorContext {
+ public:
+  explicit DetectorContext(DetectorOptions options) : options_(std::move(options)) {}
+  // A dataset entry (.json, .pts) or a photo, with its maps: the entry's own, or the
+  // networks' (loaded on first use). Thread-safe. Throws naming the path when the image does
+  // not load or no face is found.
+  Sample read(const std::string& path);
+  // The networks, loaded on first use.
+  const TorchScriptDetector& fp();
+  const TorchScriptDetector& nfp();
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  void load();
+  DetectorOptions options_;
+  std::once_flag loaded_;
+  std::unique_ptr<TorchScriptDetector> fp_, nfp_;
+};
+
+}  // namespace shr::app

@@ -1,0 +1,137 @@
+#include "shr/detector_training.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "shr/torchscript_detector.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+// A face-like layout (FPs in rows, NFPs along a jaw and a ridge) shifted by `dx`, each FP a
+// bright dot on a dark photo: something a tiny network learns to find in a few epochs.
+Sample dot_face(int index, float dx) {
+  Sample s;
+  s.id = "dots_" + std::to_string(index);
+  s.image = cv::Mat(160, 160, CV_8UC3, cv::Scalar(30, 30, 30));
+  GroundTruth t;
+  t.fps.resize(2, kNumFPs);
+  t.nfps.resize(2, kNumNFPs);
+  for (int k = 0; k < kNumFPs; ++k) t.fps.col(k) << 45.0f + dx + 4.0f * (k % 6) * 3, 50.0f + 12.0f * (k / 6);
+  for (int k = 0; k < kNumNFPs; ++k) t.nfps.col(k) << 40.0f + dx + 4.0f * k, 110.0f - 0.1f * (k - 10) * (k - 10);
+  for (int k = 0; k < kNumFPs; ++k)
+    cv::circle(s.image, cv::Point(cvRound(t.fps(0, k)), cvRound(t.fps(1, k))), 2,
+               cv::Scalar(255, 40 + 11 * k, 255 - 11 * k), cv::FILLED);
+  s.truth = t;
+  s.roi = landmark_roi(t.fps, t.nfps);
+  return s;
+}
+
+std::vector<Sample> dot_faces(int n) {
+  std::vector<Sample> out;
+  for (int i = 0; i < n; ++i) out.push_back(dot_face(i, static_cast<float>(i % 3) * 4 - 4));
+  return out;
+}
+
+DetectorTrainingSettings tiny(bool fp, int epochs) {
+  DetectorTrainingSettings s;
+  s.fp = fp;
+  s.width = 4;
+  s.epochs = epochs;
+  s.batch = 4;
+  s.threads = 2;
+  s.augmentation.rotation = s.augmentation.scale = s.augmentation.translation = 0;
+  s.augmentation.mirror = false;
+  s.augmentation.colour = s.augmentation.occlusion_probability = 0;
+  return s;
+}
+
+// The maps a written network gives for one face, through the description (as shr maps runs it).
+cv::Mat first_map(const std::string& dir, bool fp, const Sample& face) {
+  const TorchScriptDetector net(dir + "/" + detector_stem(fp) + ".json");
+  return net.run(face.image).maps.maps.front();
+}
+
+TEST(DetectorTraining, LearnsWhereTheLandmarksAreAndExportsANetworkShrMapsRuns) {
+  const auto dir = test::scratch_dir().string();
+  const std::vector<Sample> faces = dot_faces(4);
+  DetectorTrainingSettings settings = tiny(true, 12);
+  settings.batch = 1;
+  settings.width = 8;
+  const std::vector<DetectorEpoch> h = train_detector(faces, faces, settings, dir, false);
+  ASSERT_EQ(h.size(), 12u);
+  // 48 steps on four faces: the loss falls to well under half, the maxima move onto the dots
+  // (measured: 804 -> 297, NME 0.29 -> 0.15).
+  EXPECT_LT(h.back().train_loss, 0.6 * h.front().train_loss);
+  EXPECT_LT(h.back().validation_nme, 0.75 * h.front().validation_nme)
+      << "from " << h.front().validation_nme << " to " << h.back().validation_nme;
+
+  const TorchScriptDetector net(dir + "/fp_net.json");
+  EXPECT_TRUE(net.description().fp);
+  EXPECT_EQ(net.description().input, cv::Size(160, 160));
+  const DetectorOutput out = net.run(faces[0].image);
+  ASSERT_EQ(out.maps.count(), kNumFPs);
+  EXPECT_EQ(out.maps.size(), cv::Size(80, 80));
+  EXPECT_EQ(out.feature.size(), 8 * 8 * 16) << "the bottleneck (8 x width channels), pooled to 4x4";
+  double lo, hi;
+  cv::minMaxLoc(out.maps.maps[0], &lo, &hi);
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  std::ifstream csv(dir + "/training.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "epoch,train_loss,validation_loss,validation_nme,seconds");
+}
+
+TEST(DetectorTraining, SameSeedSameNetworkAndResumingContinuesTheSameRun) {
+  const auto root = test::scratch_dir();
+  const std::vector<Sample> faces = dot_faces(4);
+  const std::string once = (root / "once").string(), again = (root / "again").string(),
+                    resumed = (root / "resumed").string();
+  train_detector(faces, {}, tiny(false, 2), once, false);
+  train_detector(faces, {}, tiny(false, 2), again, false);
+  EXPECT_EQ(cv::norm(first_map(once, false, faces[0]), first_map(again, false, faces[0]), cv::NORM_INF), 0.0);
+
+  train_detector(faces, {}, tiny(false, 1), resumed, false);
+  EXPECT_GT(cv::norm(first_map(once, false, faces[0]), first_map(resumed, false, faces[0]), cv::NORM_INF), 0.0)
+      << "one epoch is not two";
+  const std::vector<DetectorEpoch> h = train_detector(faces, {}, tiny(false, 2), resumed, true);
+  EXPECT_EQ(h.size(), 2u);
+  EXPECT_EQ(cv::norm(first_map(once, false, faces[0]), first_map(resumed, false, faces[0]), cv::NORM_INF), 0.0);
+
+  DetectorTrainingSettings other = tiny(false, 3);
+  other.sigma = 2.5f;
+  EXPECT_NE(test::error_message([&] { train_detector(faces, {}, other, resumed, true); })
+                .find("the checkpoint was made with other settings"),
+            std::string::npos);
+  EXPECT_NE(test::error_message([&] { train_detector(faces, {}, tiny(false, 2), (root / "none").string(), true); })
+                .find("no checkpoint to resume from"),
+            std::string::npos);
+}
+
+TEST(DetectorTraining, RefusesFacesWithoutLandmarks) {
+  std::vector<Sample> faces = dot_faces(2);
+  faces[1].truth.reset();
+  EXPECT_EQ(test::error_message([&] { train_detector(faces, {}, tiny(true, 1), test::scratch_dir().string(), false); }),
+            "sample dots_1: a face view needs its ground-truth landmarks");
+  EXPECT_EQ(test::error_message([&] { train_detector({}, {}, tiny(true, 1), test::scratch_dir().string(), false); }),
+            "no training faces");
+}
+
+TEST(DetectorTraining, ValidationSplitKeepsAPhotosFacesTogether) {
+  EXPECT_EQ(in_validation_split("123456_1", 0.3f), in_validation_split("123456_2", 0.3f));
+  int held = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const std::string id = std::to_string(1000 + 7 * i) + "_1";
+    held += in_validation_split(id, 0.15f);
+    EXPECT_FALSE(in_validation_split(id, 0.0f));
+    EXPECT_TRUE(in_validation_split(id, 1.0f));
+  }
+  EXPECT_NEAR(held / 2000.0, 0.15, 0.03);
+}
+
+}  // namespace
+}  // namespace shr

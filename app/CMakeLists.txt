@@ -1,6 +1,6 @@
 # The executables: shr-studio (viewer, or headless --render-to) and shr (command line).
-add_executable(shr-studio shr_studio_main.cpp)
-target_link_libraries(shr-studio PRIVATE shr_ui shr_core CLI11::CLI11)
+add_executable(shr-studio shr_studio_main.cpp command_line.cpp detector_input.cpp)
+target_link_libraries(shr-studio PRIVATE shr_ui shr_learn shr_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
 add_executable(shr

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_line.h"
+#include "shr/detector_training.h"
 #include "shr/photo_sample.h"
 #include "shr/sample_io.h"
 
@@ -27,6 +28,32 @@ void add_detector_options(CLI::App& c, DetectorOptions& o) {
       ->check(CLI::Range(1.0f, 4.0f))
       ->capture_default_str();
   c.add_option("--cascade", o.cascade, "OpenCV face cascade (XML)")->capture_default_str();
+}
+
+void add_split_options(CLI::App& c, SplitOptions& o) {
+  c.add_option("--split", o.split,
+               "Of dataset folders: all entries, or the train or validation split of "
+               "shr train-detector (by photo name)")
+      ->check(CLI::IsMember({"all", "train", "validation"}))
+      ->capture_default_str();
+  c.add_option("--validation-fraction", o.validation_fraction, "The split's validation fraction")
+      ->check(CLI::Range(0.0f, 0.9f))
+      ->capture_default_str();
+}
+
+std::vector<std::string> entries_in_split(const std::vector<std::string>& inputs, const SplitOptions& o) {
+  std::vector<std::string> entries;
+  for (const std::string& in : inputs) {
+    if (!fs::is_directory(in)) {
+      entries.push_back(in);
+      continue;
+    }
+    for (const std::string& e : list_dataset(in))
+      if (o.split == "all" ||
+          in_validation_split(fs::path(e).stem().string(), o.validation_fraction) == (o.split == "validation"))
+        entries.push_back(e);
+  }
+  return entries;
 }
 
 bool is_photo(const std::string& path) {
@@ -70,15 +97,14 @@ Sample DetectorContext::read(const std::string& path) {
   }
   const cv::Rect crop = network_crop(box, options_.context);
   Sample s = photo_sample(rgb, fs::path(path).stem().string(), box, crop, fp(), nfp());
-  s.provenance = nlohmann::json{{"made_by", "shr (photo)"},
-                                {"photo", path},
-                                {"landmark_box", {box.x, box.y, box.width, box.height}},
-                                {"box_from", from},
-                                {"crop", {crop.x, crop.y, crop.width, crop.height}},
-                                {"fp_net", options_.fp_net},
-                                {"nfp_net", options_.nfp_net},
-                                {"command", command_line()}}
-                     .dump();
+  nlohmann::json p = nlohmann::json::parse(s.provenance);  // photo_sample's: the maps
+  p.update({{"made_by", "shr (photo)"},
+            {"photo", path},
+            {"landmark_box", {box.x, box.y, box.width, box.height}},
+            {"box_from", from},
+            {"crop", {crop.x, crop.y, crop.width, crop.height}},
+            {"command", command_line()}});
+  s.provenance = p.dump();
   return s;
 }
 

@@ -26,6 +26,15 @@ struct DetectorOptions {
 
 void add_detector_options(CLI::App& c, DetectorOptions& o);
 
+// The train / validation split of shr train-detector, for commands that read its data.
+struct SplitOptions {
+  std::string split = "all";
+  float validation_fraction = 0.15f;
+};
+void add_split_options(CLI::App& c, SplitOptions& o);
+// The entries of dataset folders (and files given as they are) in the split.
+std::vector<std::string> entries_in_split(const std::vector<std::string>& inputs, const SplitOptions& o);
+
 // True for an image file (.jpg, .jpeg, .png, .bmp), which `read` takes as a photo.
 bool is_photo(const std::string& path);
 

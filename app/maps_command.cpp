@@ -9,7 +9,6 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
-#include "shr/detector_training.h"
 #include "shr/sample_io.h"
 
 namespace shr::app {
@@ -18,15 +17,10 @@ namespace {
 
 struct MapsOptions {
   DetectorOptions detectors;
+  SplitOptions split;
   std::vector<std::string> inputs;
-  std::string out, split = "all";
-  float validation_fraction = 0.15f;
+  std::string out;
 };
-
-bool in_split(const std::string& id, const MapsOptions& o) {
-  if (o.split == "all") return true;
-  return in_validation_split(id, o.validation_fraction) == (o.split == "validation");
-}
 
 }  // namespace
 
@@ -39,27 +33,12 @@ void add_maps_command(CLI::App& cli) {
       "description), for shr register and shr-studio");
   c->add_option("INPUT", o->inputs, "Photos (PNG, JPEG, ...) or dataset folders")->required();
   c->add_option("--out", o->out, "Dataset folder to write the samples to")->required();
-  c->add_option("--split", o->split,
-                "Of a dataset folder: all entries, or the train or validation split of "
-                "shr train-detector")
-      ->check(CLI::IsMember({"all", "train", "validation"}))
-      ->capture_default_str();
-  c->add_option("--validation-fraction", o->validation_fraction, "The split's validation fraction")
-      ->check(CLI::Range(0.0f, 0.9f))
-      ->capture_default_str();
+  add_split_options(*c, o->split);
   add_detector_options(*c, o->detectors);
   c->callback([o] {
     DetectorContext detectors(o->detectors);
     detectors.fp();  // the networks load (or fail) once, before any photo
-    std::vector<std::string> entries;
-    for (const std::string& in : o->inputs) {
-      if (!std::filesystem::is_directory(in)) {
-        entries.push_back(in);
-        continue;
-      }
-      for (const std::string& e : list_dataset(in))
-        if (in_split(std::filesystem::path(e).stem().string(), *o)) entries.push_back(e);
-    }
+    const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
     std::filesystem::create_directories(o->out);
     Progress progress("maps", static_cast<int>(entries.size()));
     int written = 0, failed = 0;

@@ -7,6 +7,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "detector_input.h"
 #include "progress.h"
 #include "shr/occluders.h"
 #include "shr/sample_io.h"
@@ -19,6 +20,7 @@ void add_occlude_command(CLI::App& cli) {
     float level = 0.09f;
     OccluderSettings patches;
     uint64_t seed = 1;
+    SplitOptions split;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = cli.add_subcommand(
@@ -39,8 +41,9 @@ void add_occlude_command(CLI::App& cli) {
       ->check(CLI::Range(1.0f, 8.0f))
       ->capture_default_str();
   c->add_option("--seed", o->seed, "Seed of the patches")->capture_default_str();
+  add_split_options(*c, o->split);
   c->callback([o] {
-    const std::vector<std::string> entries = list_dataset(o->dataset);
+    const std::vector<std::string> entries = entries_in_split({o->dataset}, o->split);
     std::filesystem::create_directories(o->out);
     Progress progress("occlude", static_cast<int>(entries.size()));
     int written = 0;

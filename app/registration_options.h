@@ -28,7 +28,8 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
   c.add_option("--model", o.model, "Face model to register (default: the one each sample names)");
   c.add_flag("--generic", o.generic, "Register the mean shape even when a sample knows its own");
   c.add_option("--visibility", o.visibility,
-               "Visibility model (default: assets/visibility/default.json)");
+               "Visibility model (default: the one the maps' FP-net was trained with, else "
+               "assets/visibility/default.json)");
   c.add_option("--references", o.references,
                "Reference database for SP retrieval (shr build-reference); without one SPs start "
                "by reprojection");
@@ -68,8 +69,11 @@ class RegistrationContext {
   // The model to register for a sample: its personalised shape when known (unless --generic).
   // Thread-safe: face models are loaded once each, whichever thread asks first.
   RegistrationModel model_for(const Sample& sample);
+  // The visibility model is --visibility's, else the one the sample's maps were made for
+  // (maps_visibility_model), else the shipped one.
   RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const {
-    return {sample, model, visibility_, references_ ? &*references_ : nullptr};
+    const auto own = options_.visibility.empty() ? maps_visibility_model(sample) : nullptr;
+    return {sample, model, own ? *own : visibility_, references_ ? &*references_ : nullptr};
   }
   // A fresh policy of the given name (default: the first of --policy).
   std::unique_ptr<Policy> make_policy(const std::string& name = {}) const;

@@ -1,5 +1,5 @@
-// shr-studio: the SHR Studio viewer. Opens a window on a dataset folder or on the synthetic
-// world, or with --render-to draws the same view into a PNG with no display at all.
+// shr-studio: the SHR Studio viewer. Opens a window on a dataset folder, a photo or the
+// synthetic world, or with --render-to draws the same view into a PNG with no display at all.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "detector_input.h"
 #include "model_options.h"
 #include "shr/face_model_io.h"
 #include "shr/ui/headless.h"
@@ -33,6 +34,12 @@ void write_png(const std::string& path, const cv::Mat& rgb) {
   }
 }
 
+// Where flags and notes go: the folder's shr-review.csv, or beside a single file.
+std::string review_file_for(const std::string& input) {
+  if (std::filesystem::is_directory(input)) return (std::filesystem::path(input) / "shr-review.csv").string();
+  return input + ".shr-review.csv";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,7 +48,10 @@ int main(int argc, char** argv) {
       "registration of the face model replayed move by move with what core computed at each "
       "(the state's samples, the sampling lines, the retrieved shapes, what-ifs); for a "
       "dataset, a table of every sample's scores and errors with flags and notes.\n"
-      "With no DATASET it shows the synthetic world's built-in sample: the default face "
+      "INPUT may be a photo: its face is found, FP-net and NFP-net give its maps and SHR "
+      "registers the default model to it; a 300-W folder's entries get the networks' maps "
+      "too.\n"
+      "With no INPUT it shows the synthetic world's built-in sample: the default face "
       "(MediaPipe's canonical mesh) at yaw 35, pitch -8, roll 6, with 16% of the face occluded.",
       "shr-studio"};
   std::string dataset;
@@ -55,7 +65,10 @@ int main(int argc, char** argv) {
   std::string inspect, references, review_csv;
   bool table = false, play = false;
   int timed_frames = 0;
-  cli.add_option("DATASET", dataset, "A dataset folder (the sample format, or 300-W .pts files)");
+  cli.add_option("INPUT", dataset,
+                 "A dataset folder (the sample format, or 300-W .pts files), a sample, or a photo");
+  shr::app::DetectorOptions detector_options;
+  shr::app::add_detector_options(cli, detector_options);
   shr::app::add_model_options(cli, model);
   cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")
       ->capture_default_str();
@@ -126,7 +139,7 @@ int main(int argc, char** argv) {
     shr::ui::Session session;
     if (!session_path.empty()) session = shr::ui::load_session(session_path);
     const auto given = [&](const char* name) { return cli.get_option(name)->count() > 0; };
-    if (given("DATASET")) session.dataset = dataset;
+    if (given("INPUT")) session.dataset = dataset;
     if (given("--model")) session.model = model.model;
     if (given("--landmarks")) session.landmarks = model.landmarks;
     if (given("--seed")) session.seed = seed;
@@ -136,7 +149,8 @@ int main(int argc, char** argv) {
     if (descriptors) view.show_descriptors = true;
     if (table) view.show_review = true;
     if (blurred) view.map_blurred = true;
-    if (shaded) view.show_shaded = true;
+    // A photo has no true mesh to draw: show the registered one.
+    if (shaded || (given("INPUT") && shr::app::is_photo(dataset))) view.show_shaded = true;
     if (play) view.playing = true;
     if (sampling_lines) view.show_sampling_lines = true;
     if (retrieval) view.show_retrieval = true;
@@ -169,14 +183,16 @@ int main(int argc, char** argv) {
           shr::load_face_model(session.model, session.landmarks), session.model,
           shr::ui::default_generator_config(), session.seed);
     } else {
-      source = std::make_unique<shr::ui::DatasetSource>(session.dataset);
+      auto detectors = std::make_shared<shr::app::DetectorContext>(detector_options);
+      source = std::make_unique<shr::ui::DatasetSource>(
+          session.dataset, [detectors](const std::string& path) { return detectors->read(path); });
     }
     if (!session.references.empty())
       source->engine().references = shr::load_reference_database(session.references);
     source->engine().policy = view.policy;  // what the table registers with
     if (!session.dataset.empty()) {
       const std::string csv = review_csv.empty()
-                                  ? (std::filesystem::path(session.dataset) / "shr-review.csv").string()
+                                  ? review_file_for(session.dataset)
                                   : review_csv;
       source->attach_review(std::make_unique<shr::ui::DatasetReview>(source->worker_copy(), csv));
     }

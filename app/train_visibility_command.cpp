@@ -9,7 +9,8 @@ namespace shr::app {
 
 void add_train_visibility_command(CLI::App& cli) {
   struct Options {
-    std::string dataset, out;
+    std::vector<std::string> datasets;
+    std::string out;
     float test_fraction = 0.2f;
   };
   auto o = std::make_shared<Options>();
@@ -17,13 +18,15 @@ void add_train_visibility_command(CLI::App& cli) {
       "train-visibility",
       "Train the visibility classifier (f1, f2, maximum likelihood, per-FP zeta) on a dataset "
       "with maps and visibility ground truth; report its accuracy on a held-out split");
-  c->add_option("DATASET", o->dataset, "Dataset folder")->required();
+  c->add_option("DATASET", o->datasets, "Dataset folders")->required();
   c->add_option("--out", o->out, "Model file to write (JSON)")->required();
   c->add_option("--test-fraction", o->test_fraction, "The last fraction of samples held out")
       ->check(CLI::Range(0.0f, 0.9f))
       ->capture_default_str();
   c->callback([o] {
-    const std::vector<Sample> samples = load_dataset(o->dataset);
+    std::vector<Sample> samples;
+    for (const std::string& d : o->datasets)
+      for (Sample& s : load_dataset(d)) samples.push_back(std::move(s));
     VisibilityReport r;
     const VisibilityModel m = train_visibility(samples, o->test_fraction, &r);
     save_visibility_model(m, o->out);

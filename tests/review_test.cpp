@@ -92,7 +92,7 @@ TEST(Review, ARowIsWhatTheViewerWouldShow) {
   for (int k = 0; k < kNumFPs; ++k) errors += scene.sample.truth->fp_visibility->visible(k) != t.visible[k];
   EXPECT_EQ(*r.visibility_errors, errors);
   ui::Scene no_maps;
-  no_maps.note = "no mesh: the sample has no true pose";
+  no_maps.note = "no true mesh: the sample has no true pose (Shift+M: the hypothesis's)";
   EXPECT_EQ(ui::review_row(0, no_maps).problem, "no maps: nothing to register");
 }
 

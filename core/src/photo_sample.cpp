@@ -1,5 +1,6 @@
 #include "shr/photo_sample.h"
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "shr/face_detection.h"
@@ -23,6 +24,13 @@ void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
   };
   s.fp_maps = onto_image(fp.run(pixels).maps);
   s.nfp_maps = onto_image(nfp.run(pixels).maps);
+  nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
+  if (!p.is_object()) p = nlohmann::json::object();
+  p["maps"] = {{"fp_net", fp.path()},
+               {"nfp_net", nfp.path()},
+               {"crop", {crop.x, crop.y, crop.width, crop.height}}};
+  if (!fp.description().visibility.empty()) p["maps"]["visibility"] = fp.description().visibility;
+  s.provenance = p.dump();
 }
 
 Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& box,

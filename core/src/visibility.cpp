@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -234,6 +236,20 @@ VisibilityModel load_visibility_model(const std::string& path) {
 VisibilityModel default_visibility_model() {
   return load_visibility_model(
       (std::filesystem::path(asset_dir()) / "visibility" / "default.json").string());
+}
+
+std::shared_ptr<const VisibilityModel> maps_visibility_model(const Sample& sample) {
+  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
+  if (!p.is_object() || !p.contains("maps") || !p["maps"].is_object() ||
+      !p["maps"].contains("visibility") || !p["maps"]["visibility"].is_string())
+    return nullptr;
+  const std::string path = p["maps"]["visibility"].get<std::string>();
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const VisibilityModel>> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& model = loaded[path];
+  if (!model) model = std::make_shared<const VisibilityModel>(load_visibility_model(path));
+  return model;
 }
 
 }  // namespace shr

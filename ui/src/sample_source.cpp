@@ -16,14 +16,16 @@ void SampleSource::attach_review(std::unique_ptr<DatasetReview> review) {
 }
 
 std::unique_ptr<SampleSource> DatasetSource::worker_copy() const {
-  auto copy = std::make_unique<DatasetSource>(dir_);
+  auto copy = std::make_unique<DatasetSource>(dir_, reader_);
   copy->engine() = engine_;
   return copy;
 }
 
-DatasetSource::DatasetSource(std::string dir)
+DatasetSource::DatasetSource(std::string dir, EntryReader reader)
     : dir_(std::move(dir)),
-      entries_(list_dataset(dir_)) {}
+      reader_(std::move(reader)),
+      entries_(std::filesystem::is_regular_file(dir_) ? std::vector<std::string>{dir_}
+                                                      : list_dataset(dir_)) {}
 
 std::string DatasetSource::label(int index) const {
   return std::filesystem::path(entries_.at(index)).stem().string();
@@ -47,10 +49,14 @@ const FaceModel* DatasetSource::model(const std::string& ref, std::string& note)
 }
 
 Scene DatasetSource::load(int index) {
-  Sample sample = read_dataset_entry(entries_.at(index));
+  Sample sample = reader_(entries_.at(index));
   std::string note;
-  const FaceModel* m =
-      sample.truth && sample.truth->pose ? model(sample.truth->model, note) : nullptr;
+  // A sample with maps is registered; a known pose is projected. Photos name no model: the
+  // default one registers them.
+  const bool named = sample.truth && !sample.truth->model.empty();
+  const FaceModel* m = named && sample.truth->pose ? model(sample.truth->model, note)
+                       : sample.fp_maps && sample.nfp_maps ? model(named ? sample.truth->model : "default", note)
+                                                          : nullptr;
   Scene scene = make_scene(std::move(sample), m, engine_);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;

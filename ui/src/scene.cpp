@@ -76,7 +76,8 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
       r.maps = ScoreMaps::from(sample);
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
-      r.trace = refine({sample, registered, *engine.visibility,
+      const auto own = maps_visibility_model(sample);  // the maps' detector's, if named
+      r.trace = refine({sample, registered, own ? *own : *engine.visibility,
                         engine.references ? &*engine.references : nullptr},
                        *engine.make_policy());
       if (truth && truth->pose) {
@@ -102,7 +103,7 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
                                    truth->pose->camera);
     scene.mesh = std::move(mesh);
   } else if (!truth || !truth->pose) {
-    scene.note = "no mesh: the sample has no true pose";
+    scene.note = "no true mesh: the sample has no true pose (Shift+M: the hypothesis's)";
   }
   if (!scene.registration && scene.note.empty()) {
     scene.note = !sample.fp_maps || !sample.nfp_maps

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,12 @@ void save_visibility_model(const VisibilityModel& model, const std::string& path
 VisibilityModel load_visibility_model(const std::string& path);
 // assets/visibility/default.json (trained on the synthetic world; see assets/README.md).
 VisibilityModel default_visibility_model();
+
+// The classifier is detector specific (the paper's ζ): the maps of a network run record the
+// visibility model trained on that network's maps in the sample's provenance,
+// {"maps": {"visibility": PATH, ...}}. This is that model (loaded once per path), or null when
+// the provenance names none. Throws std::runtime_error when the named file does not load.
+std::shared_ptr<const VisibilityModel> maps_visibility_model(const Sample& sample);
 
 // FP-net's prediction of each FP: the maximum of its map, in image pixels (2 x 19).
 Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps);

@@ -1,12 +1,14 @@
 // Where the viewer's samples come from: a dataset folder, or the synthetic world directly.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "shr/face_model.h"
+#include "shr/sample_io.h"
 #include "shr/synthetic_world.h"
 #include "shr/ui/scene.h"
 
@@ -41,11 +43,18 @@ class SampleSource {
   std::unique_ptr<DatasetReview> review_;
 };
 
-// The entries of a dataset folder (sample_io.h). Models named by the samples are loaded once
-// each; a model that does not load leaves its samples without a mesh, with a note.
+// How an entry is read: read_dataset_entry, or the app's reader, which also gives photos and
+// entries without maps FP-net's and NFP-net's (they need libtorch, which ui does without).
+using EntryReader = std::function<Sample(const std::string& path)>;
+
+// The entries of a dataset folder (sample_io.h), or one file (a sample, or a photo with a
+// reader that takes photos). Models named by the samples are loaded once each (the default
+// model for samples that name none); a model that does not load leaves its samples without a
+// mesh, with a note.
 class DatasetSource : public SampleSource {
  public:
-  explicit DatasetSource(std::string dir);  // throws when the folder holds no samples
+  // Throws when the folder holds no samples.
+  explicit DatasetSource(std::string dir, EntryReader reader = read_dataset_entry);
   std::string title() const override { return dir_; }
   int size() const override { return static_cast<int>(entries_.size()); }
   std::string label(int index) const override;
@@ -55,6 +64,7 @@ class DatasetSource : public SampleSource {
  private:
   const FaceModel* model(const std::string& ref, std::string& note);
   std::string dir_;
+  EntryReader reader_;
   std::vector<std::string> entries_;
   std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
   std::map<std::string, std::string> model_errors_;

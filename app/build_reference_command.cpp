@@ -1,25 +1,89 @@
-// shr build-reference DATASET --out FILE: the reference database for SP shape retrieval.
+// shr build-reference DATASET... --out FILE: the reference database for SP shape retrieval,
+// optionally with FP-net's retrieval layer chosen first by the paper's LDA criterion.
 #include <cstdio>
 
 #include "commands.h"
-#include "dataset_loading.h"
+#include "detector_input.h"
+#include "progress.h"
+#include "shr/face_model_io.h"
+#include "shr/feature_layer.h"
+#include "shr/sample_io.h"
 #include "shr/sensible_points.h"
 
 namespace shr::app {
 
+namespace {
+
+struct BuildReferenceOptions {
+  std::vector<std::string> datasets;
+  std::string out, feature = "auto";
+  bool choose_layer = false;
+  DetectorOptions detectors;
+  SplitOptions split;
+};
+
+std::vector<Sample> read_all(const std::vector<std::string>& entries, const char* what,
+                             const std::function<Sample(const std::string&)>& read) {
+  Progress progress(what, static_cast<int>(entries.size()));
+  std::vector<Sample> out;
+  for (const std::string& e : entries) {
+    out.push_back(read(e));
+    progress.advance();
+  }
+  progress.finish();
+  return out;
+}
+
+void choose_layer(const std::vector<std::string>& entries, const std::string& fp_net) {
+  std::vector<Sample> faces;
+  for (Sample& s : read_all(entries, "read", read_dataset_entry))
+    if (s.truth) faces.push_back(std::move(s));
+  const FaceModel face = load_face_model("default");
+  const std::vector<int> classes = pose_classes(faces, RegistrationModel(face, face.mean));
+  const FeatureLayerChoice c = choose_feature_layer(fp_net, faces, classes);
+  static const char* const names[] = {"encoder 20x20", "bottleneck 10x10", "decoder 20x20", "decoder 40x40"};
+  std::printf("LDA over %d faces in %d of %d pose classes (J = tr S_b / tr S_w):\n", c.faces,
+              c.classes, kPoseClasses);
+  for (size_t l = 0; l < c.criterion.size(); ++l)
+    std::printf("  layer %zu (%s): J = %.4f%s\n", l, names[l], c.criterion[l], static_cast<int>(l) == c.chosen ? "  <- chosen" : "");
+  std::printf("set %s's feature layer to %d\n", fp_net.c_str(), c.chosen);
+}
+
+}  // namespace
+
 void add_build_reference_command(CLI::App& cli) {
-  auto dataset = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
+  auto o = std::make_shared<BuildReferenceOptions>();
   CLI::App* c = cli.add_subcommand(
       "build-reference",
-      "Build the reference database for robust shape retrieval (retrieval features and true "
-      "FPs of every sample with maps)");
-  c->add_option("DATASET", *dataset, "Dataset folder")->required();
-  c->add_option("--out", *out, "Database file to write (JSON)")->required();
-  c->callback([dataset, out] {
-    const ReferenceDatabase db = build_reference_database(load_dataset(*dataset));
-    save_reference_database(db, *out);
-    std::printf("wrote %d references to %s\n", db.size(), out->c_str());
+      "Build the reference database for robust shape retrieval: the retrieval feature and true "
+      "FPs of every sample with ground truth (entries without maps get the networks'); with "
+      "--choose-layer, first pick FP-net's retrieval layer by LDA over 45 head-pose classes");
+  c->add_option("DATASET", o->datasets, "Dataset folders")->required();
+  c->add_option("--out", o->out, "Database file to write (JSON)")->required();
+  c->add_option("--feature", o->feature,
+                "fp-net (FP-net's layer, as the paper), map-window (cut from the maps), or auto: "
+                "fp-net when every sample has FP-net's feature")
+      ->check(CLI::IsMember({"auto", "fp-net", "map-window"}))
+      ->capture_default_str();
+  c->add_flag("--choose-layer", o->choose_layer,
+              "Choose --fp-net's retrieval layer by the LDA criterion (saves the network)");
+  add_detector_options(*c, o->detectors);
+  add_split_options(*c, o->split);
+  c->callback([o] {
+    const std::vector<std::string> entries = entries_in_split(o->datasets, o->split);
+    if (o->choose_layer) choose_layer(entries, o->detectors.fp_net);
+    DetectorContext detectors(o->detectors);
+    const std::vector<Sample> samples =
+        read_all(entries, "maps", [&](const std::string& e) { return detectors.read(e); });
+    std::string feature = o->feature;
+    if (feature == "auto") {
+      feature = "fp-net";
+      for (const Sample& s : samples)
+        if (!s.fp_feature.size()) feature = "map-window";
+    }
+    const ReferenceDatabase db = build_reference_database(samples, feature);
+    save_reference_database(db, o->out);
+    std::printf("wrote %d references (feature %s) to %s\n", db.size(), feature.c_str(), o->out.c_str());
   });
 }
 

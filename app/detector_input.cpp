@@ -77,7 +77,7 @@ Sample DetectorContext::read(const std::string& path) {
   const fs::path pts = fs::path(path).replace_extension(".pts");
   if (!is_photo(path) || fs::exists(pts)) {
     Sample s = read_dataset_entry(is_photo(path) ? pts.string() : path);
-    if ((s.fp_maps && s.nfp_maps) || !s.truth || s.image.empty()) return s;
+    if ((s.fp_maps && s.nfp_maps && !options_.replace_maps) || !s.truth || s.image.empty()) return s;
     const cv::Rect crop = network_crop(landmark_roi(s.truth->fps, s.truth->nfps), options_.context);
     detect_maps(s, crop, fp(), nfp());
     return s;

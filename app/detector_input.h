@@ -22,6 +22,7 @@ struct DetectorOptions {
   std::vector<float> box;
   float context = kViewContext;
   std::string cascade = default_face_cascade();
+  bool replace_maps = false;  // run the networks on entries that have maps of their own too
 };
 
 void add_detector_options(CLI::App& c, DetectorOptions& o);

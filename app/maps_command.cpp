@@ -36,6 +36,7 @@ void add_maps_command(CLI::App& cli) {
   add_split_options(*c, o->split);
   add_detector_options(*c, o->detectors);
   c->callback([o] {
+    o->detectors.replace_maps = true;
     DetectorContext detectors(o->detectors);
     detectors.fp();  // the networks load (or fail) once, before any photo
     const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);

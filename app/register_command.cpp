@@ -166,7 +166,7 @@ void print_landmark_line(int level, const std::string& method,
     for (int k = 0; k < kNumFPs; ++k)
       if (f->occluded[k]) occluded += e[k], ++occluded_count;
   }
-  std::printf("%7d%%  %-22s %6zu  %8.4f  ", level, method.c_str(), faces.size(), all / faces.size());
+  std::printf("%7d%%  %-26s %6zu  %8.4f  ", level, method.c_str(), faces.size(), all / faces.size());
   if (occluded_count) std::printf("%8.4f (%5d)", occluded / occluded_count, occluded_count);
   else std::printf("%8s %7s", "-", "");
   std::printf("  %6.1f%%\n", 100.0 * failure_rate(per_face, kFailureNme));
@@ -180,7 +180,7 @@ void print_landmark_table(const std::map<int, std::vector<Row>>& by_level,
   if (!any) return;
   std::printf("\nlandmarks: the 19 FPs' NME over sqrt(w h) of the true landmark box; FP-net+SHR "
               "puts the registered model's projection where an FP is judged occluded\n");
-  std::printf("%-9s %-22s %6s  %8s  %-16s  %s\n", "occluded", "method", "faces", "NME",
+  std::printf("%-9s %-26s %6s  %8s  %-16s  %s\n", "occluded", "method", "faces", "NME",
               "NME occluded FPs", "failure (NME > 0.04)");
   for (const auto& [level, rows] : by_level) {
     std::vector<const LandmarkErrors*> faces;

@@ -48,7 +48,8 @@ target_link_libraries(shr_core
 
 # shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
 # process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
-add_library(shr_learn src/detector_network.cpp src/detector_training.cpp src/photo_sample.cpp
+add_library(shr_learn src/detector_network.cpp src/detector_training.cpp src/feature_layer.cpp
+  src/photo_sample.cpp
   src/policy_training.cpp src/torchscript_detector.cpp)
 target_include_directories(shr_learn PUBLIC include)
 target_compile_options(shr_learn PRIVATE -Wall -Wextra)

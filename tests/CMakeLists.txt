@@ -40,7 +40,7 @@ target_link_libraries(shr_core_tests PRIVATE shr_core GTest::gtest_main ${HDF5_C
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
 
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
-add_executable(shr_learn_tests detector_training_test.cpp policy_training_test.cpp
+add_executable(shr_learn_tests detector_training_test.cpp feature_layer_test.cpp policy_training_test.cpp
                                torchscript_detector_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main)
@@ -232,3 +232,38 @@ add_test(NAME cli.occlude.a_dataset
          COMMAND $<TARGET_FILE:shr> occlude ${cli_dataset} --level 0.09 --out ${SHR_TEST_OUTPUT_DIR}/occluded)
 set_tests_properties(cli.occlude.a_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "wrote [0-9]+ occluded samples \\(9% of each face ROI\\)")
+
+# FP-net and NFP-net trained on the synthetic dataset for one epoch, their maps written for it,
+# a registration from them with the landmark table, and the viewer on one of its images as a
+# photo (its face box given).
+set(cli_detectors ${SHR_TEST_OUTPUT_DIR}/cli_detectors)
+foreach(net fp nfp)
+  add_test(NAME cli.train_detector.${net}
+           COMMAND $<TARGET_FILE:shr> train-detector --net ${net} --data ${cli_dataset} --epochs 1
+                   --width 4 --validation-fraction 0.3 --out ${cli_detectors}/${net})
+  set_tests_properties(cli.train_detector.${net} PROPERTIES
+                       FIXTURES_REQUIRED cli_dataset FIXTURES_SETUP cli_detectors
+                       PASS_REGULAR_EXPRESSION "epoch 1: train loss .*wrote .*${net}_net.json")
+endforeach()
+add_test(NAME cli.maps.a_dataset
+         COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --fp-net ${cli_detectors}/fp/fp_net.json
+                 --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps)
+set_tests_properties(cli.maps.a_dataset PROPERTIES FIXTURES_REQUIRED "cli_dataset;cli_detectors"
+                     FIXTURES_SETUP cli_maps PASS_REGULAR_EXPRESSION "wrote 6 samples")
+add_test(NAME cli.register.landmark_table
+         COMMAND $<TARGET_FILE:shr> register ${SHR_TEST_OUTPUT_DIR}/cli_maps --policy greedy --dlib)
+set_tests_properties(cli.register.landmark_table PROPERTIES FIXTURES_REQUIRED cli_maps
+                     PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*FP-net\\+SHR .*dlib \\(68-point predictor\\)")
+add_test(NAME cli.studio.a_photo
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
+                 ${cli_dataset}/000000.png --box 60 60 130 130
+                 --fp-net ${cli_detectors}/fp/fp_net.json --nfp-net ${cli_detectors}/nfp/nfp_net.json
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_photo.png --width 640 --height 480)
+set_tests_properties(cli.studio.a_photo PROPERTIES FIXTURES_REQUIRED "cli_dataset;cli_detectors"
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_photo.png \\(640x480\\)")
+add_test(NAME cli.maps.no_face
+         COMMAND $<TARGET_FILE:shr> maps ${CMAKE_CURRENT_SOURCE_DIR}/golden/help_overlay.png
+                 --fp-net ${cli_detectors}/fp/fp_net.json --nfp-net ${cli_detectors}/nfp/nfp_net.json
+                 --out ${SHR_TEST_OUTPUT_DIR}/no_face)
+set_tests_properties(cli.maps.no_face PROPERTIES FIXTURES_REQUIRED cli_detectors
+                     PASS_REGULAR_EXPRESSION "help_overlay.png: no face found \\(give its landmark box")

@@ -201,7 +201,34 @@ TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
   save_reference_database(db, (dir / "refs.json").string());
   const ReferenceDatabase back = load_reference_database((dir / "refs.json").string());
   EXPECT_EQ(back.size(), 30);
+  EXPECT_EQ(back.feature, "map-window");
   EXPECT_LT((back.features[4] - db.features[4]).norm(), 1e-4f);
+  EXPECT_NE(test::error_message([&] { save_reference_database(counted, (dir / "c.json").string()); })
+                .find("a database of a custom feature cannot be saved"),
+            std::string::npos);
+}
+
+TEST(SensiblePoints, FpNetFeatureIsTheSamplesAndDatabasesRecordTheirFeature) {
+  Sample s;
+  s.id = "x";
+  EXPECT_EQ(test::error_message([&] { fp_net_feature(s); }),
+            "sample x has no FP-net feature (its maps were not made by an FP-net with a feature output)");
+  s.fp_feature = Eigen::VectorXf::LinSpaced(4, 1, 4);
+  EXPECT_EQ(retrieval_feature("fp-net")(s), s.fp_feature);
+  EXPECT_EQ(test::error_message([&] { retrieval_feature("eigenfaces"); }),
+            "no retrieval feature 'eigenfaces' (map-window or fp-net)");
+  const auto dir = test::scratch_dir();
+  test::write_text(dir / "old.json", R"({"format": "shr-references", "version": 1, "references": [
+      {"feature": [1, 2], "fp": [)" + [] {
+        std::string pts;
+        for (int k = 0; k < kNumFPs; ++k) pts += std::string(k ? ", " : "") + "[1, 2]";
+        return pts;
+      }() + "]}]}");
+  EXPECT_EQ(load_reference_database((dir / "old.json").string()).feature, "map-window")
+      << "databases written before the field";
+  test::write_text(dir / "bad.json", R"({"format": "shr-references", "feature": "eigenfaces", "references": []})");
+  EXPECT_EQ(test::error_message([&] { load_reference_database((dir / "bad.json").string()); }),
+            (dir / "bad.json").string() + ": no retrieval feature 'eigenfaces' (map-window or fp-net)");
 }
 
 TEST(SensiblePoints, SimilarityAlignmentRecoversAKnownTransform) {

@@ -22,7 +22,9 @@ void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
     maps.map_to_image.col(2) += Eigen::Vector2f(static_cast<float>(crop.x), static_cast<float>(crop.y));
     return maps;
   };
-  s.fp_maps = onto_image(fp.run(pixels).maps);
+  DetectorOutput fp_out = fp.run(pixels);
+  s.fp_maps = onto_image(std::move(fp_out.maps));
+  s.fp_feature = std::move(fp_out.feature);
   s.nfp_maps = onto_image(nfp.run(pixels).maps);
   nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
   if (!p.is_object()) p = nlohmann::json::object();

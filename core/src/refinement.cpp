@@ -88,7 +88,9 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
   trace.fp_all = scorer.baseline(all);
   trace.fp_vis = scorer.baseline(trace.visible);
   trace.init = initialise_sps({in.model, trace.detected_fps, trace.visible, params.sp_fps,
-                               in.sample, in.references, params.retrieval_yaw, in.feature});
+                               in.sample, in.references, params.retrieval_yaw,
+                               in.feature || !in.references ? in.feature
+                                                            : retrieval_feature(in.references->feature)});
   trace.initial = scorer.score(trace.init.positions);
   trace.best = trace.initial;
 

@@ -307,6 +307,7 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   };
   add_maps(sample.fp_maps, "fp", ".fp.npy");
   add_maps(sample.nfp_maps, "nfp", ".nfp.npy");
+  if (sample.fp_feature.size()) doc["maps"]["fp_feature"] = vector_json(sample.fp_feature);
   if (sample.truth) doc["truth"] = truth_json(*sample.truth);
   if (!sample.provenance.empty()) {
     const json provenance = json::parse(sample.provenance, nullptr, false);
@@ -355,6 +356,7 @@ Sample read_sample(const std::string& json_path) {
     r.fail("roi", "must have a positive width and height");
   if (r.find("maps.fp", false)) s.fp_maps = read_maps(r, "maps.fp", kNumFPs, dir);
   if (r.find("maps.nfp", false)) s.nfp_maps = read_maps(r, "maps.nfp", kNumNFPs, dir);
+  s.fp_feature = r.vector("maps.fp_feature");
   if (r.find("truth", false)) {
     GroundTruth t;
     t.fps = r.points("truth.fp", kNumFPs);

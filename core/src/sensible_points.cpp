@@ -63,9 +63,30 @@ Eigen::VectorXf map_window_feature(const Sample& sample) {
   return f;
 }
 
+Eigen::VectorXf fp_net_feature(const Sample& s) {
+  if (!s.fp_feature.size())
+    throw std::invalid_argument("sample " + s.id + " has no FP-net feature (its maps were not made "
+                                "by an FP-net with a feature output)");
+  return s.fp_feature;
+}
+
+RetrievalFeature retrieval_feature(const std::string& name) {
+  if (name == "map-window") return map_window_feature;
+  if (name == "fp-net") return fp_net_feature;
+  throw std::invalid_argument("no retrieval feature '" + name + "' (map-window or fp-net)");
+}
+
+ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
+                                           const std::string& feature) {
+  ReferenceDatabase db = build_reference_database(samples, retrieval_feature(feature));
+  db.feature = feature;
+  return db;
+}
+
 ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
                                            const RetrievalFeature& feature) {
   ReferenceDatabase db;
+  db.feature = "custom";
   for (const Sample& s : samples) {
     if (!s.fp_maps || !s.nfp_maps || !s.truth) continue;
     db.features.push_back(feature(s));
@@ -85,8 +106,12 @@ void save_reference_database(const ReferenceDatabase& db, const std::string& pat
                                                    db.features[i].data() + db.features[i].size())},
                     {"fp", shape}});
   }
+  if (db.feature == "custom")
+    throw std::invalid_argument(path + ": a database of a custom feature cannot be saved");
   std::ofstream out(path);
-  out << nlohmann::json{{"format", "shr-references"}, {"version", 1}, {"references", refs}}.dump()
+  out << nlohmann::json{{"format", "shr-references"}, {"version", 1}, {"feature", db.feature},
+                        {"references", refs}}
+             .dump()
       << '\n';
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
@@ -100,6 +125,8 @@ ReferenceDatabase load_reference_database(const std::string& path) {
   }
   ReferenceDatabase db;
   try {
+    db.feature = doc.value("feature", "map-window");  // files before the field had that one
+    retrieval_feature(db.feature);
     for (const auto& r : doc.at("references")) {
       const auto f = r.at("feature").get<std::vector<float>>();
       db.features.push_back(
@@ -108,6 +135,8 @@ ReferenceDatabase load_reference_database(const std::string& path) {
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": malformed reference (" + e.what() + ")");
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
   }
   if (db.shapes.empty()) throw std::runtime_error(path + ": holds no references");
   return db;

@@ -35,7 +35,7 @@ struct RegistrationInput {
   const RegistrationModel& model;
   const VisibilityModel& visibility;
   const ReferenceDatabase* references = nullptr;
-  RetrievalFeature feature = map_window_feature;  // the one `references` was built with
+  RetrievalFeature feature = {};  // empty: the one `references` records it was built with
 };
 
 // One hypothesis as the refinement scores it: P fitted to the SPs `sp_positions` standing in

@@ -52,6 +52,7 @@ struct Sample {
   cv::Mat image;                           // CV_8UC3, RGB
   std::optional<ConfidenceMaps> fp_maps;   // H_a
   std::optional<ConfidenceMaps> nfp_maps;  // H_b
+  Eigen::VectorXf fp_feature;  // FP-net's retrieval feature f_M of the crop (empty: none)
   cv::Rect2f roi;  // the face ROI: the bounding box of the ground-truth FPs and NFPs
   std::optional<GroundTruth> truth;
   std::string provenance;  // JSON text: what made the sample (generator, seed, settings)

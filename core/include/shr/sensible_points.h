@@ -41,16 +41,30 @@ using RetrievalFeature = std::function<Eigen::VectorXf(const Sample& sample)>;
 // Throws std::invalid_argument for a sample without maps.
 Eigen::VectorXf map_window_feature(const Sample& sample);
 
+// The paper's feature: FP-net's intermediate layer (chosen by LDA, detector_training.h), as
+// the network gave it for the sample's crop (Sample::fp_feature). Throws
+// std::invalid_argument for a sample without one.
+Eigen::VectorXf fp_net_feature(const Sample& sample);
+
+// The features by the names reference databases record: "map-window", "fp-net". Throws
+// std::invalid_argument for another name.
+RetrievalFeature retrieval_feature(const std::string& name);
+
 // Reference shapes for retrieval: a feature and the true 19 FPs of each reference sample.
 struct ReferenceDatabase {
+  std::string feature = "map-window";  // which RetrievalFeature made the features
   std::vector<Eigen::VectorXf> features;
   std::vector<Eigen::Matrix2Xf> shapes;
   int size() const { return static_cast<int>(shapes.size()); }
 };
 
-// From samples with maps and true FPs; throws std::invalid_argument when there are none.
+// From samples with maps and true FPs, with the feature of that name; throws
+// std::invalid_argument when there are none, or as the feature does.
 ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
-                                           const RetrievalFeature& feature = map_window_feature);
+                                           const std::string& feature = "map-window");
+// With a feature of the caller's (recorded as "custom": such a database is not saved).
+ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
+                                           const RetrievalFeature& feature);
 void save_reference_database(const ReferenceDatabase& db, const std::string& path);
 // Throws std::runtime_error naming the file and what is wrong.
 ReferenceDatabase load_reference_database(const std::string& path);

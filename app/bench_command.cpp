@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "detector_input.h"
 #include "registration_options.h"
 #include "shr/synthetic_world.h"
 
@@ -16,7 +17,31 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-void bench(RegistrationOptions options, const std::string& model_ref, int count) {
+// FP-net's and NFP-net's forward pass on a face crop, against the run's baseline.
+void bench_detectors(const DetectorOptions& o, const cv::Mat& crop, int count, int threads,
+                     double baseline_ms) {
+  torch_threads(threads);
+  DetectorContext detectors(o);
+  double fp_ms = 0, nfp_ms = 0;
+  for (int i = -2; i < count; ++i) {  // two warm-up runs
+    auto t0 = Clock::now();
+    detectors.fp().run(crop);
+    const double f = ms_since(t0);
+    t0 = Clock::now();
+    detectors.nfp().run(crop);
+    const double n = ms_since(t0);
+    if (i >= 0) fp_ms += f, nfp_ms += n;
+  }
+  fp_ms /= count, nfp_ms /= count;
+  std::printf("detectors on %d thread%s (a %dx%d crop, resized to the networks' input):\n", threads,
+              threads > 1 ? "s" : "", crop.cols, crop.rows);
+  std::printf("  FP-net  %8.2f ms per face, %5.2f x the baseline (%s)\n", fp_ms, fp_ms / baseline_ms, o.fp_net.c_str());
+  std::printf("  NFP-net %8.2f ms per face, %5.2f x the baseline (%s)\n", nfp_ms, nfp_ms / baseline_ms, o.nfp_net.c_str());
+  std::printf("  both    %8.2f ms per face, %5.2f x the baseline\n", fp_ms + nfp_ms, (fp_ms + nfp_ms) / baseline_ms);
+}
+
+void bench(RegistrationOptions options, const std::string& model_ref, int count,
+           const DetectorOptions* detectors, int detector_threads) {
   options.model = model_ref;
   RegistrationContext ctx(options);
   const FaceModel model = load_face_model(model_ref);
@@ -68,6 +93,8 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count)
   std::printf(
       "(greedy scores 4 look-ahead hypotheses a move; a network scores one and runs its layers; "
       "both compute the state)\n");
+  if (detectors)
+    bench_detectors(*detectors, samples.front().image, count, detector_threads, score_ms / count);
 }
 
 }  // namespace
@@ -86,7 +113,19 @@ void add_bench_command(CLI::App& cli) {
   add_registration_options(*c, *options);
   c->remove_option(c->get_option("--model"));
   c->add_option("--model", *model, "Face model")->capture_default_str();
-  c->callback([options, model, count] { bench(*options, *model, *count); });
+  auto detectors = std::make_shared<DetectorOptions>();
+  auto with_detectors = std::make_shared<bool>(false);
+  auto detector_threads = std::make_shared<int>(2);
+  c->add_flag("--detectors", *with_detectors,
+              "Also time FP-net's and NFP-net's forward pass per face (--fp-net, --nfp-net)");
+  c->add_option("--detector-threads", *detector_threads, "libtorch threads for --detectors")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  c->add_option("--fp-net", detectors->fp_net, "FP-net for --detectors")->capture_default_str();
+  c->add_option("--nfp-net", detectors->nfp_net, "NFP-net for --detectors")->capture_default_str();
+  c->callback([options, model, count, detectors, with_detectors, detector_threads] {
+    bench(*options, *model, *count, *with_detectors ? detectors.get() : nullptr, *detector_threads);
+  });
 }
 
 }  // namespace shr::app

@@ -3,36 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <opencv2/imgproc.hpp>
 
 #include "shr/torchscript_detector.h"
+#include "dot_faces.h"
 #include "test_support.h"
 
 namespace shr {
 namespace {
 
-// A face-like layout (FPs in rows, NFPs along a jaw and a ridge) shifted by `dx`, each FP a
-// bright dot on a dark photo: something a tiny network learns to find in a few epochs.
-Sample dot_face(int index, float dx) {
-  Sample s;
-  s.id = "dots_" + std::to_string(index);
-  s.image = cv::Mat(160, 160, CV_8UC3, cv::Scalar(30, 30, 30));
-  GroundTruth t;
-  t.fps.resize(2, kNumFPs);
-  t.nfps.resize(2, kNumNFPs);
-  for (int k = 0; k < kNumFPs; ++k) t.fps.col(k) << 45.0f + dx + 4.0f * (k % 6) * 3, 50.0f + 12.0f * (k / 6);
-  for (int k = 0; k < kNumNFPs; ++k) t.nfps.col(k) << 40.0f + dx + 4.0f * k, 110.0f - 0.1f * (k - 10) * (k - 10);
-  for (int k = 0; k < kNumFPs; ++k)
-    cv::circle(s.image, cv::Point(cvRound(t.fps(0, k)), cvRound(t.fps(1, k))), 2,
-               cv::Scalar(255, 40 + 11 * k, 255 - 11 * k), cv::FILLED);
-  s.truth = t;
-  s.roi = landmark_roi(t.fps, t.nfps);
-  return s;
-}
-
 std::vector<Sample> dot_faces(int n) {
   std::vector<Sample> out;
-  for (int i = 0; i < n; ++i) out.push_back(dot_face(i, static_cast<float>(i % 3) * 4 - 4));
+  for (int i = 0; i < n; ++i) out.push_back(test::dot_face(i, static_cast<float>(i % 3) * 4 - 4));
   return out;
 }
 
@@ -64,7 +45,7 @@ TEST(DetectorTraining, LearnsWhereTheLandmarksAreAndExportsANetworkShrMapsRuns) 
   const std::vector<DetectorEpoch> h = train_detector(faces, faces, settings, dir, false);
   ASSERT_EQ(h.size(), 12u);
   // 48 steps on four faces: the loss falls to well under half, the maxima move onto the dots
-  // (measured: 804 -> 297, NME 0.29 -> 0.15).
+  // (measured: 804 -> 337, NME 0.29 -> 0.18).
   EXPECT_LT(h.back().train_loss, 0.6 * h.front().train_loss);
   EXPECT_LT(h.back().validation_nme, 0.75 * h.front().validation_nme)
       << "from " << h.front().validation_nme << " to " << h.back().validation_nme;

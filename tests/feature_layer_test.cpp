@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include "shr/detector_training.h"
 #include "shr/torchscript_detector.h"
+#include "dot_faces.h"
 #include "test_support.h"
 
 namespace shr {
@@ -29,26 +28,11 @@ TEST(FeatureLayer, FisherCriterionKnownAnswers) {
             "the LDA criterion needs faces of two pose classes or more");
 }
 
-// Faces whose landmarks sit in two layouts (two "poses"), and an FP-net of shr train-detector.
+// Faces of two layouts (two "poses"), and an FP-net of shr train-detector.
 TEST(FeatureLayer, ChoosesALayerAndSavesItIntoTheNetwork) {
   const auto dir = test::scratch_dir();
   std::vector<Sample> faces;
-  for (int i = 0; i < 6; ++i) {
-    Sample s;
-    s.id = "f_" + std::to_string(i);
-    s.image = cv::Mat(120, 120, CV_8UC3, cv::Scalar(20, 20, 20));
-    GroundTruth t;
-    t.fps.resize(2, kNumFPs);
-    t.nfps.resize(2, kNumNFPs);
-    const float squeeze = i % 2 ? 0.6f : 1.0f;
-    for (int k = 0; k < kNumFPs; ++k) t.fps.col(k) << 60 + squeeze * (3.0f * k - 27), 40 + 2.0f * k;
-    for (int k = 0; k < kNumNFPs; ++k) t.nfps.col(k) << 60 + squeeze * (2.5f * k - 25), 90;
-    for (int k = 0; k < kNumFPs; ++k)
-      cv::circle(s.image, cv::Point(cvRound(t.fps(0, k)), cvRound(t.fps(1, k))), 2, cv::Scalar(250, 200, 90), -1);
-    s.truth = t;
-    s.roi = landmark_roi(t.fps, t.nfps);
-    faces.push_back(std::move(s));
-  }
+  for (int i = 0; i < 6; ++i) faces.push_back(test::dot_face(i, 0, i % 2 ? 0.6f : 1.0f));
   DetectorTrainingSettings settings;
   settings.width = 4;
   settings.epochs = 1;

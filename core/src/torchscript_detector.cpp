@@ -1,7 +1,9 @@
 #include "shr/torchscript_detector.h"
 
+#include <ATen/Parallel.h>
 #include <torch/script.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -47,6 +49,8 @@ std::array<float, 3> triple(const json& j, const char* field, float fallback, co
 }  // namespace
 
 int DetectorDescription::map_count() const { return fp ? kNumFPs : kNumNFPs; }
+
+void torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
 
 std::string default_detector_path(bool fp) {
   return (fs::path(asset_dir()) / "detectors" / (fp ? "fp_net.json" : "nfp_net.json")).string();

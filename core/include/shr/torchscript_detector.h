@@ -48,6 +48,9 @@ struct DetectorDescription {
 // Throws std::runtime_error naming the file and the field that is wrong.
 DetectorDescription load_detector_description(const std::string& path);
 
+// Sets libtorch's intra-op threads (process wide; libtorch's default here is 1).
+void torch_threads(int threads);
+
 // The shipped networks: assets/detectors/fp_net.json or nfp_net.json (assets/README.md).
 std::string default_detector_path(bool fp);
 

@@ -18,6 +18,7 @@ struct BuildReferenceOptions {
   std::vector<std::string> datasets;
   std::string out, feature = "auto";
   bool choose_layer = false;
+  int max_references = 0;
   DetectorOptions detectors;
   SplitOptions split;
 };
@@ -67,14 +68,24 @@ void add_build_reference_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_flag("--choose-layer", o->choose_layer,
               "Choose --fp-net's retrieval layer by the LDA criterion (saves the network)");
+  c->add_option("--max-references", o->max_references,
+                "Keep at most this many references, evenly spread over the entries (0: all; "
+                "the layer choice still sees every entry)")
+      ->check(CLI::NonNegativeNumber);
   add_detector_options(*c, o->detectors);
   add_split_options(*c, o->split);
   c->callback([o] {
     const std::vector<std::string> entries = entries_in_split(o->datasets, o->split);
     if (o->choose_layer) choose_layer(entries, o->detectors.fp_net);
     DetectorContext detectors(o->detectors);
+    std::vector<std::string> kept = entries;
+    if (o->max_references > 0 && static_cast<int>(entries.size()) > o->max_references) {
+      kept.clear();
+      for (int i = 0; i < o->max_references; ++i)
+        kept.push_back(entries[static_cast<size_t>(i) * entries.size() / o->max_references]);
+    }
     const std::vector<Sample> samples =
-        read_all(entries, "maps", [&](const std::string& e) { return detectors.read(e); });
+        read_all(kept, "maps", [&](const std::string& e) { return detectors.read(e); });
     std::string feature = o->feature;
     if (feature == "auto") {
       feature = "fp-net";

@@ -31,8 +31,8 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
                "Visibility model (default: the one the maps' FP-net was trained with, else "
                "assets/visibility/default.json)");
   c.add_option("--references", o.references,
-               "Reference database for SP retrieval (shr build-reference); without one SPs start "
-               "by reprojection");
+               "Reference database for SP retrieval (shr build-reference; default: the one the "
+               "maps' FP-net names); without one SPs start by reprojection");
   c.add_option("--policy", o.policies,
                "network (the trained policy networks), greedy (the best of the four moves by "
                "score) or random; several: one registration with each, side by side")
@@ -69,11 +69,14 @@ class RegistrationContext {
   // The model to register for a sample: its personalised shape when known (unless --generic).
   // Thread-safe: face models are loaded once each, whichever thread asks first.
   RegistrationModel model_for(const Sample& sample);
-  // The visibility model is --visibility's, else the one the sample's maps were made for
-  // (maps_visibility_model), else the shipped one.
+  // The visibility model and references are the options', else the ones the sample's maps
+  // were made with (maps_visibility_model, maps_reference_database), else the shipped
+  // visibility model and none.
   RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const {
     const auto own = options_.visibility.empty() ? maps_visibility_model(sample) : nullptr;
-    return {sample, model, own ? *own : visibility_, references_ ? &*references_ : nullptr};
+    const auto refs = references_ ? nullptr : maps_reference_database(sample);
+    return {sample, model, own ? *own : visibility_,
+            references_ ? &*references_ : refs.get()};
   }
   // A fresh policy of the given name (default: the first of --policy).
   std::unique_ptr<Policy> make_policy(const std::string& name = {}) const;

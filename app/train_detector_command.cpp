@@ -74,6 +74,14 @@ void add_train_detector_command(CLI::App& cli) {
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
   c->add_flag("!--no-mirror", a.mirror, "Augmentation: do not mirror half of the views");
+  c->add_option("--occluded-amplitude", s.occluded_amplitude,
+                "Target peak of a landmark under an occluder (1: as if visible)")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  c->add_option("--occluded-spread", s.occluded_spread, "Its target's width, times --sigma")
+      ->check(CLI::Range(1.0f, 10.0f))
+      ->capture_default_str();
+  c->add_option("--init", s.init, "Start from this network (a .pt of shr train-detector): fine-tuning");
   c->add_option("--seed", s.seed, "Seed of the weights, the order and the augmentation")->capture_default_str();
   c->add_option("--threads", s.threads, "Threads")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "shr/metrics.h"
 #include "shr/synthetic_world.h"
 #include "shr/trace_io.h"
@@ -167,6 +169,17 @@ TEST_F(Refinement, NrmeIsZeroAtTheTruePoseAndGrowsAway) {
   b << 3, 0, 4, 10;
   EXPECT_FLOAT_EQ(nme(a, b, 5.0f), (5.0f + 10.0f) / 2 / 5.0f);
   EXPECT_FLOAT_EQ(failure_rate({0.01f, 0.05f, 0.02f, 0.3f}, 0.04f), 0.5f);
+  EXPECT_TRUE(point_errors(a, b, 5.0f).isApprox(Eigen::Vector2f(1.0f, 2.0f)));
+  // FP-net+SHR: the detections where visible, the model's projection where judged occluded.
+  const Eigen::Matrix2Xf detected = Eigen::Matrix2Xf::Zero(2, kNumFPs);
+  const Eigen::Matrix2Xf projected = Eigen::Matrix2Xf::Ones(2, kNumFPs);
+  std::array<bool, kNumFPs> visible;
+  visible.fill(true);
+  visible[4] = false;
+  const Eigen::Matrix2Xf shr = shr_landmarks(detected, visible, projected);
+  EXPECT_EQ(shr.col(4), Eigen::Vector2f(1, 1));
+  EXPECT_EQ(shr.col(3), Eigen::Vector2f(0, 0));
+  EXPECT_EQ(shr.cwiseAbs().sum(), 2.0f);
 }
 
 TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
@@ -202,7 +215,7 @@ TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
   const ReferenceDatabase back = load_reference_database((dir / "refs.json").string());
   EXPECT_EQ(back.size(), 30);
   EXPECT_EQ(back.feature, "map-window");
-  EXPECT_LT((back.features[4] - db.features[4]).norm(), 1e-4f);
+  EXPECT_LT((back.features[4] - db.features[4]).cwiseAbs().maxCoeff(), 0.5e-4f + 1e-6f) << "four decimals";
   EXPECT_NE(test::error_message([&] { save_reference_database(counted, (dir / "c.json").string()); })
                 .find("a database of a custom feature cannot be saved"),
             std::string::npos);
@@ -257,6 +270,27 @@ TEST(VisibilityModelFile, RoundTripsAndRejectsMalformedFiles) {
               load_visibility_model((dir / "bad.json").string());
             }).find("malformed visibility model"),
             std::string::npos);
+}
+
+// A network run names the files its maps go with in the sample's provenance; registration
+// takes its visibility model and references from there.
+TEST(VisibilityModelFile, TheMapsProvenanceNamesTheirDetectorsModels) {
+  const auto dir = test::scratch_dir();
+  VisibilityModel m;
+  m.t2 = 0.55f;
+  save_visibility_model(m, (dir / "v.json").string());
+  Sample s;
+  EXPECT_EQ(maps_visibility_model(s), nullptr) << "no provenance";
+  s.provenance = R"({"made_by": "shr maps"})";
+  EXPECT_EQ(maps_visibility_model(s), nullptr);
+  EXPECT_EQ(maps_reference_database(s), nullptr);
+  s.provenance = nlohmann::json{{"maps", {{"visibility", (dir / "v.json").string()}}}}.dump();
+  ASSERT_NE(maps_visibility_model(s), nullptr);
+  EXPECT_FLOAT_EQ(maps_visibility_model(s)->t2, 0.55f);
+  EXPECT_EQ(maps_visibility_model(s), maps_visibility_model(s)) << "loaded once";
+  s.provenance = nlohmann::json{{"maps", {{"references", (dir / "none.json").string()}}}}.dump();
+  EXPECT_EQ(test::error_message([&] { maps_reference_database(s); }),
+            (dir / "none.json").string() + ": cannot open the reference database");
 }
 
 TEST_F(Refinement, VisibilityIsLearnedWellAboveChance) {

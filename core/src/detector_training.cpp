@@ -51,24 +51,29 @@ torch::Tensor input_tensor(const std::vector<FaceView>& views) {
   return x;
 }
 
-// Gaussian heatmaps of `sigma` map pixels at each landmark: [n, K, 80, 80].
-torch::Tensor target_tensor(const std::vector<FaceView>& views, bool fp, float sigma) {
+// Gaussian heatmaps of `sigma` map pixels at each landmark, weaker and broader under an
+// occluder: [n, K, 80, 80].
+torch::Tensor target_tensor(const std::vector<FaceView>& views, const DetectorTrainingSettings& s) {
+  const bool fp = s.fp;
   const int n = static_cast<int>(views.size()), k = fp ? kNumFPs : kNumNFPs;
   const Eigen::Matrix<float, 2, 3> to_view =
       covering_transform({kMapSize, kMapSize}, {detail::kNetworkInput, detail::kNetworkInput});
   torch::Tensor t = torch::zeros({n, k, kMapSize, kMapSize});
   auto a = t.accessor<float, 4>();
-  const float inv = 1.0f / (2 * sigma * sigma);
-  const int reach = static_cast<int>(std::ceil(4 * sigma));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < k; ++j) {
+      const bool hidden = fp ? views[i].fp_occluded[j] : views[i].nfp_occluded[j];
+      const float sigma = hidden ? s.sigma * s.occluded_spread : s.sigma;
+      const float peak = hidden ? s.occluded_amplitude : 1.0f;
+      const float inv = 1.0f / (2 * sigma * sigma);
+      const int reach = static_cast<int>(std::ceil(4 * sigma));
       const Eigen::Vector2f p = landmarks(views[i], fp).col(j);
       const float mx = (p.x() - to_view(0, 2)) / to_view(0, 0);
       const float my = (p.y() - to_view(1, 2)) / to_view(1, 1);
       const int cx = static_cast<int>(std::lround(mx)), cy = static_cast<int>(std::lround(my));
       for (int y = std::max(0, cy - reach); y <= std::min(kMapSize - 1, cy + reach); ++y)
         for (int x = std::max(0, cx - reach); x <= std::min(kMapSize - 1, cx + reach); ++x)
-          a[i][j][y][x] = std::exp(-((x - mx) * (x - mx) + (y - my) * (y - my)) * inv);
+          a[i][j][y][x] = peak * std::exp(-((x - mx) * (x - mx) + (y - my) * (y - my)) * inv);
     }
   return t;
 }
@@ -109,6 +114,8 @@ json settings_json(const DetectorTrainingSettings& s) {
           {"batch", s.batch},
           {"learning_rate", s.learning_rate},
           {"sigma", s.sigma},
+          {"occluded_target", {s.occluded_amplitude, s.occluded_spread}},
+          {"init", s.init},
           {"context", s.context},
           {"seed", s.seed},
           {"augmentation",
@@ -214,8 +221,23 @@ class Trainer {
 
  private:
   void start() {
-    net_ = s_.fp ? detail::make_fp_net(s_.width, s_.seed) : detail::make_nfp_net(s_.width, s_.seed);
+    if (s_.init.empty()) {
+      net_ = s_.fp ? detail::make_fp_net(s_.width, s_.seed) : detail::make_nfp_net(s_.width, s_.seed);
+    } else {
+      net_ = load_network(s_.init);
+      if (net_.hasattr("feature_layer") != s_.fp)
+        throw std::invalid_argument(s_.init + ": not an " + std::string(s_.fp ? "FP" : "NFP") +
+                                    "-net of shr train-detector");
+    }
     make_optimizer();
+  }
+
+  static torch::jit::Module load_network(const std::string& path) {
+    try {
+      return torch::jit::load(path);
+    } catch (const c10::Error& e) {
+      throw std::runtime_error(path + ": not a TorchScript network (" + e.msg() + ")");
+    }
   }
 
   void make_optimizer() {
@@ -254,7 +276,7 @@ class Trainer {
       });
       optimizer_->zero_grad();
       const torch::Tensor out = net_.run_method("raw", input_tensor(views)).toTensor();
-      const torch::Tensor loss = heatmap_loss(out, target_tensor(views, s_.fp, s_.sigma)) / count;
+      const torch::Tensor loss = heatmap_loss(out, target_tensor(views, s_)) / count;
       loss.backward();
       optimizer_->step();
       sum += loss.item<double>() * count;
@@ -275,7 +297,7 @@ class Trainer {
       const std::vector<FaceView> views(validation_views_.begin() + start,
                                         validation_views_.begin() + start + count);
       const torch::Tensor out = net_.run_method("raw", input_tensor(views)).toTensor();
-      loss += heatmap_loss(out, target_tensor(views, s_.fp, s_.sigma)).item<double>();
+      loss += heatmap_loss(out, target_tensor(views, s_)).item<double>();
       nme += view_nme(out, views,
                       {validation_samples_.begin() + start, validation_samples_.begin() + start + count},
                       s_.fp);
@@ -334,9 +356,9 @@ class Trainer {
     if (now != then)
       throw std::invalid_argument((dir / "state.json").string() +
                                   ": the checkpoint was made with other settings: " + then.dump());
+    net_ = load_network((dir / "net.pt").string());
+    make_optimizer();
     try {
-      net_ = torch::jit::load((dir / "net.pt").string());
-      make_optimizer();
       torch::load(*optimizer_, (dir / "optimizer.pt").string());
     } catch (const c10::Error& e) {
       throw std::runtime_error(dir.string() + ": the checkpoint does not load: " + e.msg());

@@ -32,6 +32,7 @@ void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
                {"nfp_net", nfp.path()},
                {"crop", {crop.x, crop.y, crop.width, crop.height}}};
   if (!fp.description().visibility.empty()) p["maps"]["visibility"] = fp.description().visibility;
+  if (!fp.description().references.empty()) p["maps"]["references"] = fp.description().references;
   s.provenance = p.dump();
 }
 

@@ -1,6 +1,15 @@
 #include "shr/sample.h"
 
+#include <nlohmann/json.hpp>
+
 namespace shr {
+
+std::string maps_provenance(const Sample& sample, const std::string& key) {
+  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
+  if (!p.is_object() || !p.contains("maps") || !p["maps"].is_object()) return {};
+  const auto v = p["maps"].find(key);
+  return v != p["maps"].end() && v->is_string() ? v->get<std::string>() : std::string();
+}
 
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points) {
   if (points.cols() == 0) return {};

@@ -4,6 +4,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -70,6 +73,17 @@ Eigen::VectorXf fp_net_feature(const Sample& s) {
   return s.fp_feature;
 }
 
+std::shared_ptr<const ReferenceDatabase> maps_reference_database(const Sample& sample) {
+  const std::string path = maps_provenance(sample, "references");
+  if (path.empty()) return nullptr;
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const ReferenceDatabase>> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& db = loaded[path];
+  if (!db) db = std::make_shared<const ReferenceDatabase>(load_reference_database(path));
+  return db;
+}
+
 RetrievalFeature retrieval_feature(const std::string& name) {
   if (name == "map-window") return map_window_feature;
   if (name == "fp-net") return fp_net_feature;
@@ -102,8 +116,11 @@ void save_reference_database(const ReferenceDatabase& db, const std::string& pat
   for (int i = 0; i < db.size(); ++i) {
     nlohmann::json shape = nlohmann::json::array();
     for (int k = 0; k < kNumFPs; ++k) shape.push_back({db.shapes[i](0, k), db.shapes[i](1, k)});
-    refs.push_back({{"feature", std::vector<float>(db.features[i].data(),
-                                                   db.features[i].data() + db.features[i].size())},
+    // Four decimals: features of FP-net's layers are activations of order 1, and a database
+    // of a thousand 1,024-value features stays a few megabytes.
+    std::vector<double> f(db.features[i].size());
+    for (size_t j = 0; j < f.size(); ++j) f[j] = std::round(db.features[i][j] * 1e4) / 1e4;
+    refs.push_back({{"feature", f},
                     {"fp", shape}});
   }
   if (db.feature == "custom")

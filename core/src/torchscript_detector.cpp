@@ -97,10 +97,13 @@ DetectorDescription load_detector_description(const std::string& path) {
     } else {
       for (size_t k = 0; k < names.size(); ++k) d.order.push_back(static_cast<int>(k));
     }
-    if (doc.contains("visibility")) {
-      const fs::path v = doc.at("visibility").get<std::string>();
-      d.visibility = (v.is_absolute() ? v : fs::path(path).parent_path() / v).string();
-    }
+    const auto beside = [&](const char* field) -> std::string {
+      if (!doc.contains(field)) return {};
+      const fs::path v = doc.at(field).get<std::string>();
+      return (v.is_absolute() ? v : fs::path(path).parent_path() / v).string();
+    };
+    d.visibility = beside("visibility");
+    d.references = beside("references");
     if (doc.contains("feature_output")) {
       d.feature_output = doc.at("feature_output").get<int>();
       if (*d.feature_output < 1) throw std::runtime_error("field 'feature_output' must be 1 or more");

@@ -239,11 +239,8 @@ VisibilityModel default_visibility_model() {
 }
 
 std::shared_ptr<const VisibilityModel> maps_visibility_model(const Sample& sample) {
-  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
-  if (!p.is_object() || !p.contains("maps") || !p["maps"].is_object() ||
-      !p["maps"].contains("visibility") || !p["maps"]["visibility"].is_string())
-    return nullptr;
-  const std::string path = p["maps"]["visibility"].get<std::string>();
+  const std::string path = maps_provenance(sample, "visibility");
+  if (path.empty()) return nullptr;
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const VisibilityModel>> loaded;
   const std::lock_guard<std::mutex> lock(mutex);

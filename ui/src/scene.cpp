@@ -77,8 +77,9 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
       const auto own = maps_visibility_model(sample);  // the maps' detector's, if named
+      const auto refs = engine.references ? nullptr : maps_reference_database(sample);
       r.trace = refine({sample, registered, own ? *own : *engine.visibility,
-                        engine.references ? &*engine.references : nullptr},
+                        engine.references ? &*engine.references : refs.get()},
                        *engine.make_policy());
       if (truth && truth->pose) {
         const float omega = sample.omega();

@@ -30,10 +30,18 @@ struct DetectorTrainingSettings {
   int batch = 8;
   float learning_rate = 5e-3f;  // Adam; cosine-decayed to 1/20 of it at the last epoch
   float sigma = 1.5f;           // target Gaussian, map pixels (the synthetic world's 1.3-1.8)
+  // A landmark under an occluder of the view gets a weaker, broader target: this peak and
+  // this many times sigma (1 and 1: as visible, the network "forced to make a prediction").
+  // What the paper's visibility inference reads is that occluded landmarks answer weakly
+  // (its Fig. 2); 300-W marks occluded landmarks where they are, and a network trained to
+  // find them anyway answers as strongly as for visible ones (measured: FP-net's maps then
+  // tell the visibility classifier nothing, held-out accuracy 0.734 at chance 0.731).
+  float occluded_amplitude = 0.3f, occluded_spread = 2.0f;
   float context = kViewContext;
   AugmentationSettings augmentation;
   uint64_t seed = 1;
   int threads = 2;
+  std::string init;  // a network of the same kind (its .pt) to start from; empty: new weights
 };
 
 struct DetectorEpoch {

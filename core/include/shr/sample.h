@@ -61,6 +61,10 @@ struct Sample {
   float omega() const { return std::sqrt(roi.width * roi.height); }
 };
 
+// What the provenance says of the sample's maps: {"maps": {KEY: "text", ...}} (a network run
+// records the files its maps go with there); empty when it says nothing.
+std::string maps_provenance(const Sample& sample, const std::string& key);
+
 // The bounding box of a set of 2D points (2 x N).
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points);
 

@@ -65,9 +65,15 @@ ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
 // With a feature of the caller's (recorded as "custom": such a database is not saved).
 ReferenceDatabase build_reference_database(const std::vector<Sample>& samples,
                                            const RetrievalFeature& feature);
+// Features are written to four decimals.
 void save_reference_database(const ReferenceDatabase& db, const std::string& path);
 // Throws std::runtime_error naming the file and what is wrong.
 ReferenceDatabase load_reference_database(const std::string& path);
+
+// The reference database the sample's maps' FP-net names ({"maps": {"references": PATH}} in
+// its provenance, as for the visibility model), loaded once per path; null when none is named.
+// Throws std::runtime_error when the named file does not load.
+std::shared_ptr<const ReferenceDatabase> maps_reference_database(const Sample& sample);
 
 inline constexpr int kRetrievedShapes = 5;     // the paper's 5 nearest
 inline constexpr float kRetrievalYaw = 30.0f;  // retrieval beyond this |yaw|

@@ -11,8 +11,10 @@
 //                 "order": ["r_brow_outer", ...] },   // optional: the maps' landmark names
 //     "feature_output": 1,              // optional: forward returns a tuple, this element is
 //                                       // the retrieval feature f_M
-//     "visibility": "visibility.json" } // optional, FP-nets: the visibility classifier
+//     "visibility": "visibility.json",  // optional, FP-nets: the visibility classifier
 //                                       // trained on this network's maps (visibility.h)
+//     "references": "references.json" } // optional, FP-nets: the reference database of
+//                                       // its retrieval feature (sensible_points.h)
 //
 // The network takes one RGB crop of the face as float32 [1, 3, H, W], values in [0, 1] then
 // (v - mean) / std per channel, and returns [1, K, h, w] (or a tuple whose element 0 is
@@ -40,7 +42,7 @@ struct DetectorDescription {
   cv::Size output{kDefaultMapSize, kDefaultMapSize};
   std::vector<int> order;  // layout index of each output map, in output order
   std::optional<int> feature_output;
-  std::string visibility;  // resolved against the description's folder; empty: none
+  std::string visibility, references;  // resolved against the description's folder; empty: none
 
   int map_count() const;
 };

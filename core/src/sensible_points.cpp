@@ -3,13 +3,13 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "shr/load_once.h"
 #include "shr/visibility.h"
 
 namespace shr {
@@ -76,12 +76,7 @@ Eigen::VectorXf fp_net_feature(const Sample& s) {
 std::shared_ptr<const ReferenceDatabase> maps_reference_database(const Sample& sample) {
   const std::string path = maps_provenance(sample, "references");
   if (path.empty()) return nullptr;
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const ReferenceDatabase>> loaded;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto& db = loaded[path];
-  if (!db) db = std::make_shared<const ReferenceDatabase>(load_reference_database(path));
-  return db;
+  return load_once<ReferenceDatabase>(path, load_reference_database);
 }
 
 RetrievalFeature retrieval_feature(const std::string& name) {

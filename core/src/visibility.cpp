@@ -5,11 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "shr/load_once.h"
 #include "shr/mediapipe_face.h"
 
 namespace shr {
@@ -241,12 +240,7 @@ VisibilityModel default_visibility_model() {
 std::shared_ptr<const VisibilityModel> maps_visibility_model(const Sample& sample) {
   const std::string path = maps_provenance(sample, "visibility");
   if (path.empty()) return nullptr;
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const VisibilityModel>> loaded;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto& model = loaded[path];
-  if (!model) model = std::make_shared<const VisibilityModel>(load_visibility_model(path));
-  return model;
+  return load_once<VisibilityModel>(path, load_visibility_model);
 }
 
 }  // namespace shr

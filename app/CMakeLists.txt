@@ -1,15 +1,18 @@
 # The executables: shr-studio (viewer, or headless --render-to) and shr (command line).
-add_executable(shr-studio shr_studio_main.cpp command_line.cpp detector_input.cpp)
-target_link_libraries(shr-studio PRIVATE shr_ui shr_learn shr_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# What both executables share of the command line: its record and the detector input.
+add_library(shr_app STATIC command_line.cpp detector_input.cpp)
+target_link_libraries(shr_app PUBLIC shr_learn shr_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(shr_app PRIVATE -Wall -Wextra)
+
+add_executable(shr-studio shr_studio_main.cpp)
+target_link_libraries(shr-studio PRIVATE shr_app shr_ui shr_learn shr_core CLI11::CLI11)
 target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
 add_executable(shr
   shr_main.cpp
   bench_command.cpp
   build_reference_command.cpp
-  command_line.cpp
   dataset_command.cpp
-  detector_input.cpp
   maps_command.cpp
   occlude_command.cpp
   model_info_command.cpp
@@ -21,5 +24,5 @@ add_executable(shr
   train_visibility_command.cpp
   tune_lambda_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_learn shr_dlib shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "detector_network.h"
+#include "network_input.h"
 #include "shr/landmark_layout.h"
 #include "shr/parallel.h"
 #include "shr/visibility.h"
@@ -37,18 +38,12 @@ uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combination
 
 const Eigen::Matrix2Xf& landmarks(const FaceView& v, bool fp) { return fp ? v.fps : v.nfps; }
 
-// The network's input for views [first, first + n): [n, 3, S, S], normalised.
+// The network's input for views.
 torch::Tensor input_tensor(const std::vector<FaceView>& views) {
-  const int n = static_cast<int>(views.size()), size = detail::kNetworkInput;
-  torch::Tensor x = torch::empty({n, 3, size, size});
-  auto a = x.accessor<float, 4>();
-  for (int i = 0; i < n; ++i)
-    for (int y = 0; y < size; ++y)
-      for (int xx = 0; xx < size; ++xx) {
-        const cv::Vec3b p = views[i].image.at<cv::Vec3b>(y, xx);
-        for (int c = 0; c < 3; ++c) a[i][c][y][xx] = (p[c] / 255.0f - kMean) / kStd;
-      }
-  return x;
+  std::vector<cv::Mat> images;
+  for (const FaceView& v : views) images.push_back(v.image);
+  const cv::Size size(detail::kNetworkInput, detail::kNetworkInput);
+  return detail::network_input(images, size, {kMean, kMean, kMean}, {kStd, kStd, kStd});
 }
 
 // Gaussian heatmaps of `sigma` map pixels at each landmark, weaker and broader under an

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "detector_network.h"
+#include "network_input.h"
 #include "shr/face_view.h"
 #include "shr/torchscript_detector.h"
 #include "shr/weak_perspective.h"
@@ -80,11 +81,8 @@ FeatureLayerChoice choose_feature_layer(const std::string& description, const st
   torch::NoGradGuard no_grad;
   std::vector<std::vector<std::vector<float>>> per_layer(detail::kFeatureLayers);
   for (const Sample& s : faces) {
-    const FaceView v = face_view(s, d.input.width);
-    cv::Mat f;
-    v.image.convertTo(f, CV_32FC3, 1.0 / 255);
-    torch::Tensor x = torch::from_blob(f.data, {1, f.rows, f.cols, 3}).permute({0, 3, 1, 2}).clone();
-    for (int c = 0; c < 3; ++c) x[0][c] = (x[0][c] - d.mean[c]) / d.stddev[c];
+    const torch::Tensor x =
+        detail::network_input({face_view(s, d.input.width).image}, d.input, d.mean, d.stddev);
     const auto layers = m.run_method("features", x).toTensorList();
     for (int l = 0; l < detail::kFeatureLayers; ++l) {
       const torch::Tensor t = layers.get(l).flatten().contiguous();

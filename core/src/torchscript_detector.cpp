@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "network_input.h"
 #include "shr/landmark_layout.h"
 #include "shr/mediapipe_face.h"  // asset_dir
 
@@ -51,6 +52,24 @@ std::array<float, 3> triple(const json& j, const char* field, float fallback, co
 int DetectorDescription::map_count() const { return fp ? kNumFPs : kNumNFPs; }
 
 void torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
+
+namespace detail {
+
+torch::Tensor network_input(const std::vector<cv::Mat>& rgb, const cv::Size& size,
+                            const std::array<float, 3>& mean, const std::array<float, 3>& stddev) {
+  torch::Tensor x = torch::empty({static_cast<int64_t>(rgb.size()), 3, size.height, size.width});
+  for (size_t i = 0; i < rgb.size(); ++i) {
+    cv::Mat resized = rgb[i], input;
+    if (rgb[i].size() != size) cv::resize(rgb[i], resized, size, 0, 0, cv::INTER_AREA);
+    resized.convertTo(input, CV_32FC3, 1.0 / 255.0);
+    x[static_cast<int64_t>(i)] =
+        torch::from_blob(input.data, {size.height, size.width, 3}, torch::kFloat32).permute({2, 0, 1});
+  }
+  for (int c = 0; c < 3; ++c) x.select(1, c).sub_(mean[c]).div_(stddev[c]);
+  return x;
+}
+
+}  // namespace detail
 
 std::string default_detector_path(bool fp) {
   return (fs::path(asset_dir()) / "detectors" / (fp ? "fp_net.json" : "nfp_net.json")).string();
@@ -142,13 +161,7 @@ DetectorOutput TorchScriptDetector::run(const cv::Mat& crop_rgb) const {
   if (crop_rgb.empty() || crop_rgb.type() != CV_8UC3)
     throw std::invalid_argument(path_ + ": the detector takes an RGB image (8 bits, 3 channels)");
   const DetectorDescription& d = description_;
-  cv::Mat resized, input;
-  cv::resize(crop_rgb, resized, d.input, 0, 0, cv::INTER_AREA);
-  resized.convertTo(input, CV_32FC3, 1.0 / 255.0);
-  torch::Tensor x = torch::from_blob(input.data, {1, d.input.height, d.input.width, 3}, torch::kFloat32)
-                        .permute({0, 3, 1, 2})
-                        .clone();
-  for (int c = 0; c < 3; ++c) x[0][c].sub_(d.mean[c]).div_(d.stddev[c]);
+  const torch::Tensor x = detail::network_input({crop_rgb}, d.input, d.mean, d.stddev);
 
   torch::jit::IValue out;
   try {

@@ -5,7 +5,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "registration_options.h"
-#include "shr/synthetic_world.h"
+#include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
 

@@ -5,10 +5,10 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
-#include "shr/face_model_io.h"
-#include "shr/feature_layer.h"
-#include "shr/sample_io.h"
-#include "shr/sensible_points.h"
+#include "shr/model/face_model_io.h"
+#include "shr/learn/feature_layer.h"
+#include "shr/data/sample_io.h"
+#include "shr/registration/sensible_points.h"
 
 namespace shr::app {
 

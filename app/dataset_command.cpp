@@ -3,7 +3,7 @@
 
 #include "commands.h"
 #include "progress.h"
-#include "shr/sample_io.h"
+#include "shr/data/sample_io.h"
 
 namespace shr::app {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "progress.h"
-#include "shr/sample_io.h"
+#include "shr/data/sample_io.h"
 
 namespace shr::app {
 

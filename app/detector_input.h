@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "shr/face_detection.h"
-#include "shr/sample.h"
-#include "shr/torchscript_detector.h"
+#include "shr/data/face_detection.h"
+#include "shr/data/sample.h"
+#include "shr/learn/torchscript_detector.h"
 
 namespace shr::app {
 

@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
-#include "shr/sample_io.h"
+#include "shr/data/sample_io.h"
 
 namespace shr::app {
 

@@ -3,7 +3,7 @@
 
 #include "commands.h"
 #include "model_options.h"
-#include "shr/face_model_io.h"
+#include "shr/model/face_model_io.h"
 
 namespace shr::app {
 

@@ -9,8 +9,8 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
-#include "shr/occluders.h"
-#include "shr/sample_io.h"
+#include "shr/data/occluders.h"
+#include "shr/data/sample_io.h"
 
 namespace shr::app {
 

@@ -11,11 +11,11 @@
 #include "detector_input.h"
 #include "progress.h"
 #include "registration_options.h"
-#include "shr/dlib_landmarks.h"
-#include "shr/metrics.h"
-#include "shr/parallel.h"
-#include "shr/sample_io.h"
-#include "shr/trace_io.h"
+#include "shr/baselines/dlib_landmarks.h"
+#include "shr/evaluation/metrics.h"
+#include "shr/common/parallel.h"
+#include "shr/data/sample_io.h"
+#include "shr/registration/trace_io.h"
 
 namespace shr::app {
 

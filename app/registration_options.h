@@ -7,9 +7,9 @@
 #include <mutex>
 #include <string>
 
-#include "shr/face_model_io.h"
-#include "shr/policy_network.h"
-#include "shr/refinement.h"
+#include "shr/model/face_model_io.h"
+#include "shr/registration/policy_network.h"
+#include "shr/registration/refinement.h"
 
 namespace shr::app {
 
@@ -36,7 +36,7 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
   c.add_option("--policy", o.policies,
                "network (the trained policy networks), greedy (the best of the four moves by "
                "score) or random; several: one registration with each, side by side")
-      ->check(CLI::IsMember({"network", "greedy", "random"}))
+      ->check(CLI::IsMember(shr::policy_kind_names()))
       ->capture_default_str();
   c.add_option("--policy-file", o.policy_file,
                "Policy networks (shr train-policy's policy.json; default: "

@@ -11,7 +11,7 @@
 
 #include "detector_input.h"
 #include "model_options.h"
-#include "shr/face_model_io.h"
+#include "shr/model/face_model_io.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/review.h"
 #include "shr/ui/session.h"
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--policy", policy,
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
-      ->check(CLI::IsMember({"network", "greedy", "random"}))
+      ->check(CLI::IsMember(shr::policy_kind_names()))
       ->capture_default_str();
   bool shaded = false;
   cli.add_flag("--shaded", shaded,
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     if (given("--sample")) view.sample_index = sample;
     if (given("--map")) view.map_layer = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
     if (given("--map-index")) view.map_index = map_index;
-    if (given("--policy")) view.policy = *shr::ui::policy_choice_from_name(policy);
+    if (given("--policy")) view.policy = *shr::policy_kind_from_name(policy);
     if (move == "best") {
       view.move = std::numeric_limits<int>::max();
     } else if (move == "fp-all" || move == "fp-vis") {

@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "dataset_loading.h"
 #include "progress.h"
-#include "shr/detector_training.h"
+#include "shr/learn/detector_training.h"
 
 namespace shr::app {
 

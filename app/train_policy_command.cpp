@@ -10,9 +10,9 @@
 #include "dataset_loading.h"
 #include "progress.h"
 #include "registration_options.h"
-#include "shr/parallel.h"
-#include "shr/policy_training.h"
-#include "shr/synthetic_world.h"
+#include "shr/common/parallel.h"
+#include "shr/learn/policy_training.h"
+#include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
 

@@ -3,7 +3,7 @@
 
 #include "commands.h"
 #include "dataset_loading.h"
-#include "shr/visibility.h"
+#include "shr/registration/visibility.h"
 
 namespace shr::app {
 

@@ -1,62 +1,43 @@
-# shr_core: the SHR engine. No OpenGL, no ImGui, no windowing.
-add_library(shr_core
-  src/alignment_score.cpp
-  src/bfm2009_loader.cpp
-  src/bfm2017_loader.cpp
-  src/confidence_maps.cpp
-  src/contour.cpp
-  src/detector_model.cpp
-  src/face_detection.cpp
-  src/face_model.cpp
-  src/face_model_io.cpp
-  src/face_view.cpp
-  src/hypothesis.cpp
-  src/ibug_pts.cpp
-  src/lambda_selection.cpp
-  src/landmark_layout.cpp
-  src/landmark_sidecar.cpp
-  src/landmark_table.cpp
-  src/mediapipe_face.cpp
-  src/mesh_loader.cpp
-  src/metrics.cpp
-  src/npy.cpp
-  src/occluders.cpp
-  src/parallel.cpp
-  src/policy.cpp
-  src/policy_network.cpp
-  src/projected_model.cpp
-  src/refinement.cpp
-  src/sample.cpp
-  src/sample_io.cpp
-  src/sensible_points.cpp
-  src/software_renderer.cpp
-  src/state_descriptor.cpp
-  src/synthetic_world.cpp
-  src/trace_io.cpp
-  src/visibility.cpp
-  src/visibility_features.cpp
-  src/weak_perspective.cpp
-)
-target_include_directories(shr_core PUBLIC include PRIVATE src ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(shr_core PRIVATE
-  SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_compile_options(shr_core PRIVATE -Wall -Wextra)
-target_link_libraries(shr_core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO
-          Threads::Threads)
+# core: the SHR engine, in stage folders that stack (see core/README.md). No OpenGL, no ImGui,
+# no windowing. Each stage is a static library whose public include folder holds
+# shr/<stage>/; it links only the stages below it, so including a header from a stage above
+# does not compile. Sources are the stage's src/*.cpp.
 
-# shr_learn: what trains in libtorch. Apart from shr_core because loading libtorch costs a
-# process ~0.7 s at start: the viewer and inference (policy_network.h) do without it.
-add_library(shr_learn src/detector_network.cpp src/detector_training.cpp src/feature_layer.cpp
-  src/photo_sample.cpp
-  src/policy_training.cpp src/torchscript_detector.cpp)
-target_include_directories(shr_learn PUBLIC include)
-target_compile_options(shr_learn PRIVATE -Wall -Wextra)
-target_link_libraries(shr_learn PUBLIC shr_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+# shr_stage(NAME [USES stage...] [PUBLIC lib...] [PRIVATE lib...])
+function(shr_stage name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES;PUBLIC;PRIVATE")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.cpp)
+  add_library(shr_${name} STATIC ${sources})
+  target_include_directories(shr_${name} PUBLIC ${name}/include PRIVATE ${name}/src)
+  target_compile_options(shr_${name} PRIVATE -Wall -Wextra)
+  list(TRANSFORM arg_USES PREPEND shr_)
+  target_link_libraries(shr_${name} PUBLIC ${arg_USES} ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+endfunction()
 
-# shr_dlib: dlib's 68-point shape predictor, the landmark baseline (dlib_landmarks.h).
-add_library(shr_dlib src/dlib_landmarks.cpp)
-target_include_directories(shr_dlib PUBLIC include)
-target_compile_options(shr_dlib PRIVATE -Wall -Wextra)
-target_link_libraries(shr_dlib PUBLIC Eigen3::Eigen opencv_core PRIVATE dlib::dlib)
+# shr_core: the engine without libtorch or dlib.
+shr_stage(common PRIVATE Threads::Threads)
+target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The JSON reader every file format's reader uses (common/json/): linked privately, so that
+# nlohmann::json stays out of the public headers.
+add_library(shr_json_reader STATIC common/json/json_reader.cpp)
+target_include_directories(shr_json_reader PUBLIC common/json)
+target_compile_options(shr_json_reader PRIVATE -Wall -Wextra)
+target_link_libraries(shr_json_reader PUBLIC nlohmann_json::nlohmann_json)
+shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
+          PRIVATE assimp::assimp shr_json_reader ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
+target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})
+shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json_reader)
+shr_stage(synthetic USES data PRIVATE shr_json_reader)
+shr_stage(registration USES data PRIVATE shr_json_reader)
+shr_stage(evaluation USES registration)
+add_library(shr_core INTERFACE)
+target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
+
+# shr_learn: what trains in libtorch, and the TorchScript detectors. Apart from shr_core
+# because loading libtorch costs a process ~0.7 s at start: the viewer's synthetic samples
+# and the policy networks' inference (registration/policy_network.h, Eigen) do without it.
+shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json_reader)
+
+# shr_dlib: dlib's 68-point shape predictor, the landmark baseline.
+shr_stage(baselines PUBLIC Eigen3::Eigen opencv_core PRIVATE dlib::dlib)
+add_library(shr_dlib ALIAS shr_baselines)

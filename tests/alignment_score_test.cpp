@@ -1,9 +1,9 @@
-#include "shr/alignment_score.h"
+#include "shr/registration/alignment_score.h"
 
 #include <gtest/gtest.h>
 
-#include "shr/state_descriptor.h"
-#include "shr/synthetic_world.h"
+#include "shr/registration/state_descriptor.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
 
 namespace shr {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "shr/face_model_io.h"
+#include "shr/model/face_model_io.h"
 #include "test_support.h"
 
 namespace shr {

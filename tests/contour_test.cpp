@@ -1,10 +1,10 @@
-#include "shr/contour.h"
+#include "shr/model/contour.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "shr/face_model_io.h"
+#include "shr/model/face_model_io.h"
 #include "test_support.h"
 
 namespace shr {

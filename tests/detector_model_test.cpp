@@ -1,11 +1,11 @@
-#include "shr/detector_model.h"
+#include "shr/synthetic/detector_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "shr/visibility_features.h"
+#include "shr/registration/visibility_features.h"
 
 namespace shr {
 namespace {

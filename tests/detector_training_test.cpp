@@ -1,10 +1,10 @@
-#include "shr/detector_training.h"
+#include "shr/learn/detector_training.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "shr/torchscript_detector.h"
+#include "shr/learn/torchscript_detector.h"
 #include "dot_faces.h"
 #include "test_support.h"
 

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "shr/sample.h"
+#include "shr/data/sample.h"
 
 namespace shr::test {
 

@@ -1,4 +1,4 @@
-#include "shr/face_model.h"
+#include "shr/model/face_model.h"
 
 #include <gtest/gtest.h>
 

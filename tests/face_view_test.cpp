@@ -1,4 +1,4 @@
-#include "shr/face_view.h"
+#include "shr/data/face_view.h"
 
 #include <gtest/gtest.h>
 

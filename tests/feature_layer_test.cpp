@@ -1,9 +1,9 @@
-#include "shr/feature_layer.h"
+#include "shr/learn/feature_layer.h"
 
 #include <gtest/gtest.h>
 
-#include "shr/detector_training.h"
-#include "shr/torchscript_detector.h"
+#include "shr/learn/detector_training.h"
+#include "shr/learn/torchscript_detector.h"
 #include "dot_faces.h"
 #include "test_support.h"
 

@@ -12,7 +12,7 @@
 #include "shr/ui/headless.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/sample_source.h"
-#include "shr/synthetic_world.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "ui_test_support.h"
 
 namespace shr {
@@ -194,9 +194,9 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default
-  source_->engine().policy = ui::PolicyChoice::Greedy;
+  source_->engine().policy = ui::PolicyKind::Greedy;
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
-  source_->engine().policy = ui::PolicyChoice::Network;
+  source_->engine().policy = ui::PolicyKind::Network;
   source_->engine().networks.reset();  // no networks: greedy, rather than no registration
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
 }

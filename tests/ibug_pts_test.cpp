@@ -1,8 +1,8 @@
-#include "shr/ibug_pts.h"
+#include "shr/data/ibug_pts.h"
 
 #include <gtest/gtest.h>
 
-#include "shr/sample_io.h"
+#include "shr/data/sample_io.h"
 #include "test_support.h"
 
 namespace shr {

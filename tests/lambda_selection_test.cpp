@@ -1,4 +1,4 @@
-#include "shr/lambda_selection.h"
+#include "shr/evaluation/lambda_selection.h"
 
 #include <gtest/gtest.h>
 

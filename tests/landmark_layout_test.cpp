@@ -1,4 +1,4 @@
-#include "shr/landmark_layout.h"
+#include "shr/model/landmark_layout.h"
 
 #include <gtest/gtest.h>
 

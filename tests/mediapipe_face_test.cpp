@@ -1,4 +1,4 @@
-#include "shr/mediapipe_face.h"
+#include "shr/model/mediapipe_face.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "shr/face_model_io.h"
+#include "shr/model/face_model_io.h"
 #include "test_support.h"
 
 namespace shr {

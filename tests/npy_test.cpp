@@ -1,4 +1,4 @@
-#include "shr/npy.h"
+#include "shr/data/npy.h"
 
 #include <gtest/gtest.h>
 

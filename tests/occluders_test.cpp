@@ -1,9 +1,9 @@
 // The Fig. 4 occluders on a sample with ground truth (as real photos get them).
-#include "shr/occluders.h"
+#include "shr/data/occluders.h"
 
 #include <gtest/gtest.h>
 
-#include "shr/synthetic_world.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
 
 namespace shr {

@@ -1,10 +1,10 @@
-#include "shr/policy_network.h"
+#include "shr/registration/policy_network.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "shr/npy.h"
+#include "shr/data/npy.h"
 #include "test_support.h"
 
 namespace shr {

@@ -1,8 +1,8 @@
-#include "shr/policy_training.h"
+#include "shr/learn/policy_training.h"
 
 #include <gtest/gtest.h>
 
-#include "shr/synthetic_world.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
 
 namespace shr {

@@ -1,4 +1,4 @@
-#include "shr/projected_model.h"
+#include "shr/model/projected_model.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "shr/refinement.h"
+#include "shr/registration/refinement.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "shr/metrics.h"
-#include "shr/synthetic_world.h"
-#include "shr/trace_io.h"
+#include "shr/evaluation/metrics.h"
+#include "shr/synthetic/synthetic_world.h"
+#include "shr/registration/trace_io.h"
 #include "test_support.h"
 
 namespace shr {

@@ -1,11 +1,11 @@
-#include "shr/sample_io.h"
+#include "shr/data/sample_io.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "shr/npy.h"
-#include "shr/synthetic_world.h"
+#include "shr/data/npy.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
 
 namespace shr {

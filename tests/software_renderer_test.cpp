@@ -1,4 +1,4 @@
-#include "shr/software_renderer.h"
+#include "shr/model/software_renderer.h"
 
 #include <gtest/gtest.h>
 

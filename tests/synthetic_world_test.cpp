@@ -1,4 +1,4 @@
-#include "shr/synthetic_world.h"
+#include "shr/synthetic/synthetic_world.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
-#include "shr/face_model_io.h"
-#include "shr/visibility_features.h"
+#include "shr/model/face_model_io.h"
+#include "shr/registration/visibility_features.h"
 #include "test_support.h"
 
 namespace shr {

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "shr/face_model.h"
-#include "shr/face_model_io.h"
-#include "shr/mediapipe_face.h"
+#include "shr/model/face_model.h"
+#include "shr/model/face_model_io.h"
+#include "shr/model/mediapipe_face.h"
 
 namespace shr::test {
 

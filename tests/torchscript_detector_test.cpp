@@ -1,6 +1,6 @@
 // Bringing one's own FP-net / NFP-net: TorchScript modules the test builds and saves itself,
 // loaded through their description files.
-#include "shr/torchscript_detector.h"
+#include "shr/learn/torchscript_detector.h"
 
 #include <gtest/gtest.h>
 #include <torch/script.h>
@@ -8,10 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "shr/face_detection.h"
-#include "shr/ibug_pts.h"
-#include "shr/landmark_layout.h"
-#include "shr/photo_sample.h"
+#include "shr/data/face_detection.h"
+#include "shr/data/ibug_pts.h"
+#include "shr/model/landmark_layout.h"
+#include "shr/learn/photo_sample.h"
 #include "test_support.h"
 
 namespace shr {

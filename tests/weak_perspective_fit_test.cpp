@@ -3,7 +3,7 @@
 #include <Eigen/LU>
 #include <random>
 
-#include "shr/weak_perspective.h"
+#include "shr/model/weak_perspective.h"
 #include "test_support.h"
 
 namespace shr {

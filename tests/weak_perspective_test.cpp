@@ -1,4 +1,4 @@
-#include "shr/weak_perspective.h"
+#include "shr/model/weak_perspective.h"
 
 #include <gtest/gtest.h>
 

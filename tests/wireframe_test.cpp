@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "shr/weak_perspective.h"
+#include "shr/model/weak_perspective.h"
 
 namespace shr {
 namespace {

@@ -111,7 +111,7 @@ void apply(Command command, ViewState& view, const Scene& scene) {
       view.map_blurred = !view.map_blurred;
       break;
     case Command::NextPolicy:
-      view.policy = static_cast<PolicyChoice>((static_cast<int>(view.policy) + 1) % 3);
+      view.policy = static_cast<PolicyKind>((static_cast<int>(view.policy) + 1) % 3);
       break;
     case Command::TogglePlay: {
       const int moves = scene.registration ? static_cast<int>(scene.registration->trace.moves.size()) : 0;

@@ -255,7 +255,7 @@ void registration_section(const PanelInput& in, ViewState& view) {
   int policy = static_cast<int>(view.policy);
   ImGui::SetNextItemWidth(120);
   if (ImGui::Combo("policy (P): register again", &policy, "network\0greedy\0random\0"))
-    view.policy = static_cast<PolicyChoice>(policy);
+    view.policy = static_cast<PolicyKind>(policy);
   const int n = static_cast<int>(t.moves.size());
   const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
   ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());
@@ -645,7 +645,7 @@ void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.92f);
   const std::string title =
-      review ? std::string("Dataset (F2 closes), ") + policy_choice_name(review->policy()) +
+      review ? std::string("Dataset (F2 closes), ") + policy_kind_name(review->policy()) +
                    " policy: flags and notes in " + review->csv_path()
              : std::string("Dataset (F2 closes)");
   if (ImGui::Begin((title + "###review").c_str(), &view.show_review,

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "shr/face_model_io.h"
-#include "shr/sample_io.h"
+#include "shr/model/face_model_io.h"
+#include "shr/data/sample_io.h"
 #include "shr/ui/review.h"
 
 namespace shr::ui {

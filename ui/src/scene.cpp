@@ -5,31 +5,12 @@
 #include <opencv2/imgproc.hpp>
 #include <memory>
 
-#include "shr/metrics.h"
-#include "shr/refinement.h"
-#include "shr/software_renderer.h"
+#include "shr/evaluation/metrics.h"
+#include "shr/registration/refinement.h"
+#include "shr/model/software_renderer.h"
 #include "shr/ui/wireframe.h"
 
 namespace shr::ui {
-
-const char* policy_choice_name(PolicyChoice choice) {
-  switch (choice) {
-    case PolicyChoice::Network:
-      return "network";
-    case PolicyChoice::Greedy:
-      return "greedy";
-    case PolicyChoice::Random:
-      return "random";
-  }
-  return "?";
-}
-
-std::optional<PolicyChoice> policy_choice_from_name(const std::string& name) {
-  for (PolicyChoice c : {PolicyChoice::Network, PolicyChoice::Greedy, PolicyChoice::Random}) {
-    if (name == policy_choice_name(c)) return c;
-  }
-  return std::nullopt;
-}
 
 Engine Engine::shipped() {
   Engine e;
@@ -45,8 +26,8 @@ Engine Engine::shipped() {
 }
 
 std::unique_ptr<Policy> Engine::make_policy() const {
-  if (policy == PolicyChoice::Random) return std::make_unique<RandomPolicy>();
-  if (policy == PolicyChoice::Network && networks)
+  if (policy == PolicyKind::Random) return std::make_unique<RandomPolicy>();
+  if (policy == PolicyKind::Network && networks)
     return std::make_unique<NetworkPolicy>(*networks, default_sp_fps());
   return std::make_unique<GreedyPolicy>();
 }

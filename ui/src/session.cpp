@@ -32,7 +32,7 @@ std::string session_json(const Session& s) {
                   {"seed", s.seed}, {"references", s.references}}},
       {"sample", v.sample_index},
       {"move", v.move},
-      {"policy", policy_choice_name(v.policy)},
+      {"policy", policy_kind_name(v.policy)},
       {"layers",
        {{"panels", v.show_panels}, {"help", v.show_help}, {"image", v.show_image}, {"mesh", v.show_mesh},
         {"shaded", v.show_shaded},
@@ -72,7 +72,7 @@ Session parse_session(const std::string& text, const std::string& what) {
     read(doc, "sample", v.sample_index);
     read(doc, "move", v.move);
     if (doc.contains("policy")) {
-      const auto p = policy_choice_from_name(doc.at("policy").get<std::string>());
+      const auto p = policy_kind_from_name(doc.at("policy").get<std::string>());
       if (!p) throw std::runtime_error(what + ": field 'policy' is not network, greedy or random");
       v.policy = *p;
     }

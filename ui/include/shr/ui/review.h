@@ -79,7 +79,7 @@ class DatasetReview {
   bool finished() const { return registered_ == size_; }
   void wait() const;  // until every sample is registered
   const std::string& csv_path() const { return csv_path_; }
-  PolicyChoice policy() const { return policy_; }  // what it registers with
+  PolicyKind policy() const { return policy_; }  // what it registers with
 
   // Throw std::runtime_error when the CSV cannot be written (the change is kept).
   void set_flag(int index, bool flagged);
@@ -90,7 +90,7 @@ class DatasetReview {
   void run();
   std::unique_ptr<SampleSource> source_;
   std::string csv_path_;
-  PolicyChoice policy_;
+  PolicyKind policy_;
   int size_ = 0;
   mutable std::mutex mutex_;
   std::vector<ReviewRow> rows_;

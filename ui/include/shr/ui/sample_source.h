@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "shr/face_model.h"
-#include "shr/sample_io.h"
-#include "shr/synthetic_world.h"
+#include "shr/model/face_model.h"
+#include "shr/data/sample_io.h"
+#include "shr/synthetic/synthetic_world.h"
 #include "shr/ui/scene.h"
 
 namespace shr::ui {

@@ -8,16 +8,16 @@
 #include <optional>
 #include <string>
 
-#include "shr/alignment_score.h"
-#include "shr/face_model.h"
-#include "shr/hypothesis.h"
-#include "shr/policy_network.h"
-#include "shr/projected_model.h"
-#include "shr/sample.h"
-#include "shr/sensible_points.h"
-#include "shr/state_descriptor.h"
-#include "shr/trace.h"
-#include "shr/visibility.h"
+#include "shr/registration/alignment_score.h"
+#include "shr/model/face_model.h"
+#include "shr/registration/hypothesis.h"
+#include "shr/registration/policy_network.h"
+#include "shr/model/projected_model.h"
+#include "shr/data/sample.h"
+#include "shr/registration/sensible_points.h"
+#include "shr/registration/state_descriptor.h"
+#include "shr/registration/trace.h"
+#include "shr/registration/visibility.h"
 
 namespace shr::ui {
 
@@ -52,17 +52,12 @@ struct Scene {
   std::string note;    // why there is no mesh or registration, when there is none
 };
 
-// Which policy moves the SPs when the viewer registers a sample.
-enum class PolicyChoice { Network, Greedy, Random };
-const char* policy_choice_name(PolicyChoice choice);
-std::optional<PolicyChoice> policy_choice_from_name(const std::string& name);
-
 // What the viewer registers with.
 struct Engine {
   std::optional<VisibilityModel> visibility;  // none: no registration
   std::optional<PolicySet> networks;          // none: Network falls back to greedy
   std::optional<ReferenceDatabase> references;  // none: SPs start by reprojection
-  PolicyChoice policy = PolicyChoice::Network;
+  PolicyKind policy = PolicyKind::Network;
 
   // The shipped visibility model and policy networks, each when it loads.
   static Engine shipped();
@@ -178,7 +173,7 @@ struct ViewState {
   int move = kMoveInitial;  // the hypothesis shown: a reference one (< 0) or a move
   bool show_hypothesis = true;
   std::optional<WhatIf> what_if;  // replaces the shown move's hypothesis; a move clears it
-  PolicyChoice policy = PolicyChoice::Network;  // a change re-registers the sample
+  PolicyKind policy = PolicyKind::Network;  // a change re-registers the sample
   bool playing = false;     // stepping through the moves by itself (the window only)
   float play_speed = 30.0f;  // moves per second
   double play_clock = 0;     // seconds of play not yet turned into moves

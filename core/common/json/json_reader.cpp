@@ -1,0 +1,160 @@
+#include "shr/common/json_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace shr {
+
+using nlohmann::json;
+
+namespace {
+
+const char* type_name(const json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "a list";
+  return "an object";
+}
+
+}  // namespace
+
+JsonValue::JsonValue(const json& value, std::string file, std::string field)
+    : value_(&value), file_(std::move(file)), field_(std::move(field)) {}
+
+void JsonValue::fail(const std::string& why) const {
+  throw std::runtime_error(field_.empty() ? file_ + ": " + why
+                                          : file_ + ": field '" + field_ + "' " + why);
+}
+
+std::optional<JsonValue> JsonValue::find(std::string_view key) const {
+  if (!value_->is_object()) fail(std::string("is ") + type_name(*value_) + ", not an object");
+  const auto it = value_->find(key);
+  if (it == value_->end()) return std::nullopt;
+  const std::string k(key);
+  return JsonValue(*it, file_, field_.empty() ? k : field_ + "." + k);
+}
+
+JsonValue JsonValue::at(std::string_view key) const {
+  if (auto v = find(key)) return *v;
+  const std::string k(key);
+  JsonValue(*value_, file_, field_.empty() ? k : field_ + "." + k).fail("is missing");
+}
+
+bool JsonValue::has(std::string_view key) const { return find(key).has_value(); }
+
+std::vector<JsonValue> JsonValue::elements(int count) const {
+  if (!value_->is_array()) fail(std::string("is ") + type_name(*value_) + ", not a list");
+  if (count >= 0 && value_->size() != static_cast<size_t>(count)) {
+    fail("has " + std::to_string(value_->size()) + " elements, not " + std::to_string(count));
+  }
+  std::vector<JsonValue> out;
+  out.reserve(value_->size());
+  for (size_t i = 0; i < value_->size(); ++i) {
+    out.emplace_back((*value_)[i], file_, field_ + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+double JsonValue::number() const {
+  if (!value_->is_number()) fail(std::string("is ") + type_name(*value_) + ", not a number");
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) fail("is not a finite number");
+  return v;
+}
+
+float JsonValue::real() const {
+  const double v = number();
+  if (std::abs(v) > std::numeric_limits<float>::max()) fail("is out of range");
+  return static_cast<float>(v);
+}
+
+int JsonValue::integer() const {
+  const double v = number();
+  if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max()) {
+    fail("is not a whole number");
+  }
+  return static_cast<int>(v);
+}
+
+bool JsonValue::boolean() const {
+  if (!value_->is_boolean()) fail(std::string("is ") + type_name(*value_) + ", not a boolean");
+  return value_->get<bool>();
+}
+
+std::string JsonValue::text() const {
+  if (!value_->is_string()) fail(std::string("is ") + type_name(*value_) + ", not a string");
+  return value_->get<std::string>();
+}
+
+std::vector<float> JsonValue::reals(int count) const {
+  std::vector<float> out;
+  for (const JsonValue& e : elements(count)) out.push_back(e.real());
+  return out;
+}
+
+std::vector<int> JsonValue::integers(int count) const {
+  std::vector<int> out;
+  for (const JsonValue& e : elements(count)) out.push_back(e.integer());
+  return out;
+}
+
+float JsonValue::real_or(std::string_view key, float fallback) const {
+  const auto v = find(key);
+  return v ? v->real() : fallback;
+}
+
+int JsonValue::integer_or(std::string_view key, int fallback) const {
+  const auto v = find(key);
+  return v ? v->integer() : fallback;
+}
+
+bool JsonValue::boolean_or(std::string_view key, bool fallback) const {
+  const auto v = find(key);
+  return v ? v->boolean() : fallback;
+}
+
+std::string JsonValue::text_or(std::string_view key, const std::string& fallback) const {
+  const auto v = find(key);
+  return v ? v->text() : fallback;
+}
+
+JsonDocument::JsonDocument(json doc, std::string file)
+    : doc_(std::move(doc)), file_(std::move(file)) {}
+
+JsonDocument parse_json(const std::string& text, const std::string& file) {
+  try {
+    return JsonDocument(json::parse(text), file);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(file + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+JsonDocument read_json_file(const std::string& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file + ": cannot open " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json(text.str(), file);
+}
+
+int check_format(const JsonValue& root, std::string_view format, int newest) {
+  const std::string found = root.at("format").text();
+  if (found != format) {
+    root.at("format").fail("is '" + found + "', not '" + std::string(format) + "'");
+  }
+  const JsonValue version = root.at("version");
+  const int v = version.integer();
+  if (v < 1 || v > newest) {
+    version.fail("is " + std::to_string(v) + "; this build reads versions 1 to " +
+                 std::to_string(newest));
+  }
+  return v;
+}
+
+}  // namespace shr

@@ -1,0 +1,77 @@
+// Reading SHR Studio's JSON files with every error naming the file and the field:
+//   "/data/policy.json: field 'networks[2].layers[0].weight' is not a list of numbers".
+// Private to the project's readers (it exposes nlohmann::json): target shr_json_reader.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shr {
+
+// One value of a document and where it is: the file and the field's path ("a.b[3]").
+class JsonValue {
+ public:
+  JsonValue(const nlohmann::json& value, std::string file, std::string field = {});
+
+  // The member `key` of this object; fails when this is no object or `key` is missing.
+  JsonValue at(std::string_view key) const;
+  // The member `key`, or nullopt when it is absent (fails when this is no object).
+  std::optional<JsonValue> find(std::string_view key) const;
+  bool has(std::string_view key) const;
+  // The elements of this list; fails when this is no list, or (count >= 0) a list of
+  // another length.
+  std::vector<JsonValue> elements(int count = -1) const;
+
+  // Typed values; each fails naming the field when the value has another type.
+  double number() const;  // finite
+  float real() const;     // finite, within float's range
+  int integer() const;    // a whole number within int's range
+  bool boolean() const;
+  std::string text() const;
+  // A list of finite numbers (count >= 0: of that length).
+  std::vector<float> reals(int count = -1) const;
+  std::vector<int> integers(int count = -1) const;
+  // A member with a default when absent.
+  float real_or(std::string_view key, float fallback) const;
+  int integer_or(std::string_view key, int fallback) const;
+  bool boolean_or(std::string_view key, bool fallback) const;
+  std::string text_or(std::string_view key, const std::string& fallback) const;
+
+  // Throws std::runtime_error "FILE: field 'FIELD' WHY" (the document: "FILE: WHY").
+  [[noreturn]] void fail(const std::string& why) const;
+
+  const nlohmann::json& raw() const { return *value_; }
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  const nlohmann::json* value_;
+  std::string file_, field_;
+};
+
+// A parsed document that owns its JSON.
+class JsonDocument {
+ public:
+  JsonDocument(nlohmann::json doc, std::string file);
+  JsonValue root() const { return JsonValue(doc_, file_); }
+  const std::string& file() const { return file_; }
+
+ private:
+  nlohmann::json doc_;
+  std::string file_;
+};
+
+// Parses `text` (from `file`, for messages); throws naming the file when it is no JSON.
+JsonDocument parse_json(const std::string& text, const std::string& file);
+// Reads and parses `file`; `what` names the kind of file in the error when it cannot be
+// opened ("FILE: cannot open WHAT").
+JsonDocument read_json_file(const std::string& file, const std::string& what);
+
+// Checks the document's "format" is `format` and its integer "version" lies in
+// [1, newest]; returns the version.
+int check_format(const JsonValue& root, std::string_view format, int newest);
+
+}  // namespace shr

@@ -1,0 +1,21 @@
+// 300-W / iBUG landmark files (.pts) and the photos beside them.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "shr/data/sample.h"
+
+namespace shr {
+
+// The 68 points of a .pts file, with or without the standard header
+// ("version: 1", "n_points: 68", "{" ... "}"), converted from the file's 1-based pixel
+// coordinates to ours (origin at the top-left pixel's centre). Throws std::runtime_error
+// naming the file and the line on anything malformed.
+Eigen::Matrix2Xf read_pts(const std::string& path);
+
+// A Sample from NAME.pts and the image beside it (NAME.jpg, .jpeg or .png): ground-truth FPs
+// and NFPs, the ROI from them, no maps, pose or visibility.
+Sample read_pts_sample(const std::string& pts_path);
+
+}  // namespace shr

@@ -1,0 +1,74 @@
+// A Sample: one face image with its confidence maps, its face ROI and, when known, the
+// ground truth. Synthetic samples know everything; a 300-W photo knows its landmarks only.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shr/data/confidence_maps.h"
+#include "shr/model/landmark_layout.h"
+#include "shr/model/weak_perspective.h"
+
+namespace shr {
+
+// An external occluder (the paper's Fig. 4 patches), in image pixels.
+struct Occluder {
+  cv::Rect2f rect;
+  std::string texture;  // "solid", "noise" or "crop"
+};
+
+struct PoseTruth {
+  WeakPerspective camera;
+  float yaw = 0, pitch = 0, roll = 0;  // degrees, weak_perspective.h conventions
+};
+
+// Per-landmark visibility, split as the paper needs it: self-occlusion (out-of-plane rotation)
+// and external occlusion (an occluder). A landmark is visible when neither holds.
+template <int N>
+struct Visibility {
+  std::array<bool, N> self_occluded{};
+  std::array<bool, N> externally_occluded{};
+  bool visible(int i) const { return !self_occluded[i] && !externally_occluded[i]; }
+};
+
+struct GroundTruth {
+  Eigen::Matrix2Xf fps;   // 2 x 19, image pixels
+  Eigen::Matrix2Xf nfps;  // 2 x 21
+  std::optional<PoseTruth> pose;
+  Eigen::VectorXf identity;    // shape coefficients (empty: the generic model)
+  Eigen::VectorXf expression;  // expression coefficients (empty: none)
+  std::optional<Visibility<kNumFPs>> fp_visibility;
+  std::optional<Visibility<kNumNFPs>> nfp_visibility;
+  std::vector<Occluder> occluders;
+  std::string model;  // the model the sample was made with: "default" or a file path
+};
+
+struct Sample {
+  std::string id;
+  cv::Mat image;                           // CV_8UC3, RGB
+  std::optional<ConfidenceMaps> fp_maps;   // H_a
+  std::optional<ConfidenceMaps> nfp_maps;  // H_b
+  Eigen::VectorXf fp_feature;  // FP-net's retrieval feature f_M of the crop (empty: none)
+  cv::Rect2f roi;  // the face ROI: the bounding box of the ground-truth FPs and NFPs
+  std::optional<GroundTruth> truth;
+  std::string provenance;  // JSON text: what made the sample (generator, seed, settings)
+
+  // ω, the paper's normaliser: the square root of the face ROI's area.
+  float omega() const { return std::sqrt(roi.width * roi.height); }
+};
+
+// What the provenance says of the sample's maps: {"maps": {KEY: "text", ...}} (a network run
+// records the files its maps go with there); empty when it says nothing.
+std::string maps_provenance(const Sample& sample, const std::string& key);
+
+// The bounding box of a set of 2D points (2 x N).
+cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points);
+
+// The ROI of ground-truth landmarks: the box of the FPs and NFPs together.
+cv::Rect2f landmark_roi(const Eigen::Matrix2Xf& fps, const Eigen::Matrix2Xf& nfps);
+
+}  // namespace shr

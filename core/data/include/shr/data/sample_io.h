@@ -1,0 +1,36 @@
+// The sample format on disk. A dataset is one folder; each sample is an entry of files that
+// share its id:
+//   ID.json      everything but pixels (format "shr-sample", version kSampleFormatVersion):
+//                image size, ROI, map files and their map-to-image transform, ground truth,
+//                provenance
+//   ID.png       the image (or ID.jpg; the JSON names it)
+//   ID.fp.npy    H_a as float32 [19, H, W]  (optional)
+//   ID.nfp.npy   H_b as float32 [21, H, W]  (optional)
+// A folder of 300-W files (NAME.pts beside NAME.jpg) is read as a dataset too.
+// Every reader throws std::runtime_error naming the file and the field that is wrong.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "shr/data/sample.h"
+
+namespace shr {
+
+inline constexpr int kSampleFormatVersion = 1;
+
+// Writes the sample's entry into `dir` (which must exist); returns the JSON's path.
+std::string write_sample(const std::string& dir, const Sample& sample);
+
+// Reads one entry from its JSON document (and the files it names).
+Sample read_sample(const std::string& json_path);
+
+// The entries of a dataset folder, sorted: the JSON documents whose "format" is "shr-sample"
+// (and any .json that is not valid JSON, so that reading it reports why), else the .pts
+// files. Throws when the folder does not exist or holds neither.
+std::vector<std::string> list_dataset(const std::string& dir);
+
+// Reads an entry listed by list_dataset (a .json or a .pts path).
+Sample read_dataset_entry(const std::string& path);
+
+}  // namespace shr

@@ -1,0 +1,87 @@
+#include "shr/data/ibug_pts.h"
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace shr {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
+}
+
+}  // namespace
+
+Eigen::Matrix2Xf read_pts(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::vector<Eigen::Vector2f> points;
+  int declared = -1;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = trim(line);
+    if (line.empty() || line == "{" || line == "}" || line.rfind("version:", 0) == 0) continue;
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (line.rfind("n_points:", 0) == 0) {
+      try {
+        declared = std::stoi(line.substr(9));
+      } catch (const std::exception&) {
+        throw std::runtime_error(where + "bad n_points");
+      }
+      continue;
+    }
+    std::istringstream s(line);
+    Eigen::Vector2f p;
+    std::string rest;
+    if (!(s >> p.x() >> p.y()) || (s >> rest) || !p.allFinite()) {
+      throw std::runtime_error(where + "expected two numbers, got '" + line + "'");
+    }
+    points.emplace_back(p - Eigen::Vector2f::Ones());  // 1-based pixel centres
+  }
+  if (declared >= 0 && declared != static_cast<int>(points.size())) {
+    throw std::runtime_error(path + ": n_points says " + std::to_string(declared) +
+                             ", the file has " + std::to_string(points.size()));
+  }
+  if (points.size() != kNumIbug) {
+    throw std::runtime_error(path + ": " + std::to_string(points.size()) +
+                             " points, expected the 68 of the iBUG markup");
+  }
+  Eigen::Matrix2Xf out(2, kNumIbug);
+  for (int i = 0; i < kNumIbug; ++i) out.col(i) = points[i];
+  return out;
+}
+
+Sample read_pts_sample(const std::string& pts_path) {
+  namespace fs = std::filesystem;
+  const Eigen::Matrix2Xf ibug = read_pts(pts_path);
+  Sample s;
+  s.id = fs::path(pts_path).stem().string();
+  for (const char* ext : {".jpg", ".jpeg", ".png", ".JPG", ".PNG"}) {
+    const fs::path image = fs::path(pts_path).replace_extension(ext);
+    if (!fs::exists(image)) continue;
+    const cv::Mat bgr = cv::imread(image.string(), cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error(image.string() + ": not an image OpenCV can read");
+    cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
+    break;
+  }
+  if (s.image.empty()) {
+    throw std::runtime_error(pts_path + ": no image beside it (" + s.id + ".jpg or .png)");
+  }
+  GroundTruth truth;
+  truth.fps = fps_from_ibug68(ibug);
+  truth.nfps = nfps_from_ibug68(ibug);
+  s.roi = landmark_roi(truth.fps, truth.nfps);
+  s.truth = std::move(truth);
+  s.provenance = R"({"source": "300-W .pts"})";
+  return s;
+}
+
+}  // namespace shr

@@ -1,0 +1,26 @@
+#include "shr/data/sample.h"
+
+#include <nlohmann/json.hpp>
+
+namespace shr {
+
+std::string maps_provenance(const Sample& sample, const std::string& key) {
+  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
+  if (!p.is_object() || !p.contains("maps") || !p["maps"].is_object()) return {};
+  const auto v = p["maps"].find(key);
+  return v != p["maps"].end() && v->is_string() ? v->get<std::string>() : std::string();
+}
+
+cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points) {
+  if (points.cols() == 0) return {};
+  const Eigen::Vector2f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+  return {lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y()};
+}
+
+cv::Rect2f landmark_roi(const Eigen::Matrix2Xf& fps, const Eigen::Matrix2Xf& nfps) {
+  Eigen::Matrix2Xf all(2, fps.cols() + nfps.cols());
+  all << fps, nfps;
+  return bounding_box(all);
+}
+
+}  // namespace shr

@@ -1,0 +1,58 @@
+#include "shr/evaluation/evaluation.h"
+
+#include <algorithm>
+
+#include "shr/evaluation/metrics.h"
+
+namespace shr {
+
+namespace {
+
+HypothesisFigures figures(const Sample& s, const RegistrationModel& model, const ScoredPose& p) {
+  HypothesisFigures f;
+  f.valid = p.valid;
+  f.s = p.score.s;
+  if (p.valid && s.truth && s.truth->pose) {
+    f.nrme = nrme(model, p.pose, *s.truth, s.omega());
+    f.nme = nme(p.pose.project(model.fps), s.truth->fps, s.omega());
+  }
+  return f;
+}
+
+}  // namespace
+
+float occluded_fraction(const Sample& s) {
+  if (!s.truth) return 0;
+  float a = 0;
+  for (const Occluder& o : s.truth->occluders) a += o.rect.area();
+  return a / std::max(1.0f, s.roi.area());
+}
+
+Evaluation evaluate(const Sample& s, const RegistrationModel& model, const Trace& t) {
+  Evaluation e;
+  e.occlusion = occluded_fraction(s);
+  e.fp_all = figures(s, model, t.fp_all);
+  e.fp_vis = figures(s, model, t.fp_vis);
+  e.initial = figures(s, model, t.initial);
+  e.best = figures(s, model, t.best);
+  if (!s.truth) return e;
+  const GroundTruth& truth = *s.truth;
+  if (truth.pose) {
+    e.move_nrme.reserve(t.moves.size());
+    for (const Move& m : t.moves) e.move_nrme.push_back(nrme(model, m.pose, truth, s.omega()));
+  }
+  if (truth.fp_visibility) {
+    int errors = 0;
+    for (int k = 0; k < kNumFPs; ++k) {
+      e.occluded[k] = !truth.fp_visibility->visible(k);
+      errors += truth.fp_visibility->visible(k) != t.visible[k];
+    }
+    e.visibility_errors = errors;
+  }
+  e.fp_net_errors = point_errors(t.detected_fps, truth.fps, s.omega());
+  e.shr_errors = point_errors(shr_landmarks(t.detected_fps, t.visible, t.best.pose.project(model.fps)),
+                              truth.fps, s.omega());
+  return e;
+}
+
+}  // namespace shr

@@ -1,0 +1,32 @@
+// A real photo made into a sample the engine registers: the face box (detected, or given),
+// the crop a heatmap network sees, and the user's FP-net and NFP-net maps of it
+// (torchscript_detector.h). In shr_learn: it needs libtorch.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "shr/data/sample.h"
+#include "shr/learn/torchscript_detector.h"
+
+namespace shr {
+
+// Throws std::invalid_argument naming the description file when `fp` is not an FP-net or
+// `nfp` not an NFP-net.
+void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetector& nfp);
+
+// Runs both networks on `crop` (image pixels; it may leave the image) of the sample's image
+// and gives the sample their maps, whose transforms map onto the sample's image. Throws as
+// photo_sample does.
+void detect_maps(Sample& sample, const cv::Rect& crop, const TorchScriptDetector& fp,
+                 const TorchScriptDetector& nfp);
+
+// The pixels of `crop` (network_crop, face_detection.h), their H_a and H_b, and the landmark
+// box (given, or predicted from a face box) as the ROI (ω), in crop pixels. Throws as
+// check_detector_pair does, std::invalid_argument for an empty box, std::runtime_error when a
+// network fails.
+Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& landmark_box,
+                    const cv::Rect& crop, const TorchScriptDetector& fp,
+                    const TorchScriptDetector& nfp);
+
+}  // namespace shr

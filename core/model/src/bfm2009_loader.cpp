@@ -1,0 +1,114 @@
+// BFM2009 01_MorphableModel.mat, read through matio (MATLAB v4, v5 and v7.3 files).
+#include <matio.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+
+#include "loader_common.h"
+#include "shr/model/face_model_io.h"
+
+namespace shr {
+
+namespace {
+
+using MatFile = std::unique_ptr<mat_t, decltype(&Mat_Close)>;
+using MatVar = std::unique_ptr<matvar_t, decltype(&Mat_VarFree)>;
+
+// A numeric 2-D variable as a column-major double matrix (MATLAB's own order).
+Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* name, bool required) {
+  MatVar var(Mat_VarRead(mat, name), Mat_VarFree);
+  if (!var) {
+    if (required) throw std::runtime_error(path + ": missing variable '" + name + "'");
+    return {};
+  }
+  if (var->rank != 2 || var->isComplex || var->class_type == MAT_C_CHAR ||
+      var->class_type == MAT_C_CELL || var->class_type == MAT_C_STRUCT || !var->data) {
+    throw std::runtime_error(path + ": variable '" + name + "' is not a real numeric matrix");
+  }
+  const Eigen::Index rows = static_cast<Eigen::Index>(var->dims[0]);
+  const Eigen::Index cols = static_cast<Eigen::Index>(var->dims[1]);
+  Eigen::MatrixXd m(rows, cols);
+  auto copy = [&](const auto* data) {
+    for (Eigen::Index i = 0; i < rows * cols; ++i) m.data()[i] = static_cast<double>(data[i]);
+  };
+  switch (var->class_type) {
+    case MAT_C_DOUBLE:
+      copy(static_cast<const double*>(var->data));
+      break;
+    case MAT_C_SINGLE:
+      copy(static_cast<const float*>(var->data));
+      break;
+    case MAT_C_INT32:
+      copy(static_cast<const int32_t*>(var->data));
+      break;
+    case MAT_C_UINT32:
+      copy(static_cast<const uint32_t*>(var->data));
+      break;
+    case MAT_C_INT16:
+      copy(static_cast<const int16_t*>(var->data));
+      break;
+    case MAT_C_UINT16:
+      copy(static_cast<const uint16_t*>(var->data));
+      break;
+    case MAT_C_UINT8:
+      copy(static_cast<const uint8_t*>(var->data));
+      break;
+    default:
+      throw std::runtime_error(path + ": variable '" + name + "' has an unsupported type");
+  }
+  return m;
+}
+
+std::string shape_text(const Eigen::MatrixXd& m) {
+  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+}
+
+}  // namespace
+
+FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
+  MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), Mat_Close);
+  if (!mat) throw std::runtime_error(path + ": not a MATLAB .mat file matio can read");
+
+  const Eigen::MatrixXd mu = read_matrix(mat.get(), path, "shapeMU", true);
+  if (mu.cols() != 1 || mu.rows() == 0 || mu.rows() % 3 != 0) {
+    throw std::runtime_error(path + ": 'shapeMU' is " + shape_text(mu) + ", expected 3Nx1");
+  }
+  const Eigen::Index n = mu.rows() / 3;
+  const Eigen::MatrixXd pc = read_matrix(mat.get(), path, "shapePC", true);
+  const Eigen::MatrixXd ev = read_matrix(mat.get(), path, "shapeEV", true);
+  if (ev.cols() != 1 || pc.rows() != mu.rows() || pc.cols() != ev.rows()) {
+    throw std::runtime_error(path + ": 'shapePC' is " + shape_text(pc) + " and 'shapeEV' is " +
+                             shape_text(ev) + ", expected " + std::to_string(mu.rows()) +
+                             "xK and Kx1");
+  }
+  const Eigen::MatrixXd tl = read_matrix(mat.get(), path, "tl", true);
+  if (tl.cols() != 3 || tl.rows() == 0) {
+    throw std::runtime_error(path + ": 'tl' is " + shape_text(tl) + ", expected Mx3");
+  }
+  if (tl.minCoeff() < 1 || tl.maxCoeff() > static_cast<double>(n)) {
+    throw std::runtime_error(path + ": 'tl' holds a vertex index outside [1, " + std::to_string(n) +
+                             "] (it is 1-based)");
+  }
+
+  FaceModel model;
+  model.name = "BFM2009 (" + path + ")";
+  model.source = path;
+  model.mean = Eigen::Map<const Eigen::Matrix3Xd>(mu.data(), 3, n).cast<float>();
+  model.triangles = (tl.transpose().array() - 1.0).matrix().cast<int>();
+  // shapeEV holds standard deviations; the model keeps variances (face_model.h).
+  model.identity = LinearBasis{pc.cast<float>(), ev.col(0).array().square().cast<float>(), {}};
+
+  const Eigen::MatrixXd tex = read_matrix(mat.get(), path, "texMU", false);
+  if (tex.size() > 0) {
+    if (tex.rows() != mu.rows() || tex.cols() != 1) {
+      throw std::runtime_error(path + ": 'texMU' is " + shape_text(tex) + ", expected " +
+                               std::to_string(mu.rows()) + "x1");
+    }
+    model.color = (Eigen::Map<const Eigen::Matrix3Xd>(tex.data(), 3, n) / 255.0).cast<float>();
+  }
+  detail::finish_model(model, landmarks, false);
+  return model;
+}
+
+}  // namespace shr

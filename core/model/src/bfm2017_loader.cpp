@@ -1,0 +1,193 @@
+// BFM2017/2019 model files (HDF5), read through HDF5's C API.
+#include <hdf5.h>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "loader_common.h"
+#include "shr/model/face_model_io.h"
+
+namespace shr {
+
+namespace {
+
+// An HDF5 identifier closed by its own function when it goes out of scope.
+struct Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~Handle() {
+    if (id >= 0) close(id);
+  }
+};
+
+class H5Reader {
+ public:
+  explicit H5Reader(const std::string& path) : path_(path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // we report errors ourselves
+    if (H5Fis_hdf5(path.c_str()) <= 0) {
+      throw std::runtime_error(path + ": not an HDF5 file");
+    }
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error(path + ": cannot open the HDF5 file");
+  }
+  ~H5Reader() { H5Fclose(file_); }
+  H5Reader(const H5Reader&) = delete;
+  H5Reader& operator=(const H5Reader&) = delete;
+
+  bool has(const std::string& name) const {
+    // H5Lexists needs every intermediate group to exist, so walk the path.
+    std::string prefix;
+    size_t start = 0;
+    while (start < name.size()) {
+      const size_t slash = name.find('/', start);
+      prefix = name.substr(0, slash);
+      if (H5Lexists(file_, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+      if (slash == std::string::npos) break;
+      start = slash + 1;
+    }
+    return true;
+  }
+
+  // Reads a dataset as row-major values of type T with its dimensions.
+  template <typename T>
+  std::vector<T> read(const std::string& name, std::vector<hsize_t>& dims) const {
+    if (!has(name)) throw std::runtime_error(path_ + ": missing dataset '" + name + "'");
+    Handle set{H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose};
+    if (set.id < 0) throw std::runtime_error(path_ + ": '" + name + "' is not a dataset");
+    Handle space{H5Dget_space(set.id), H5Sclose};
+    const int rank = H5Sget_simple_extent_ndims(space.id);
+    if (rank < 0 || rank > 2) {
+      throw std::runtime_error(path_ + ": dataset '" + name + "' has rank " + std::to_string(rank) +
+                               ", expected 0, 1 or 2");
+    }
+    dims.assign(rank, 0);
+    H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+    hsize_t count = 1;
+    for (hsize_t d : dims) count *= d;
+    std::vector<T> values(count);
+    const hid_t type = std::is_same_v<T, float> ? H5T_NATIVE_FLOAT : H5T_NATIVE_INT;
+    if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+      throw std::runtime_error(path_ + ": dataset '" + name + "' is not numeric or is corrupt");
+    }
+    return values;
+  }
+
+  std::string string_attribute(const std::string& object, const char* attribute) const {
+    if (!has(object) || H5Aexists_by_name(file_, object.c_str(), attribute, H5P_DEFAULT) <= 0) {
+      return {};
+    }
+    Handle attr{H5Aopen_by_name(file_, object.c_str(), attribute, H5P_DEFAULT, H5P_DEFAULT),
+                H5Aclose};
+    Handle type{H5Aget_type(attr.id), H5Tclose};
+    if (H5Tget_class(type.id) != H5T_STRING) return {};
+    if (H5Tis_variable_str(type.id) > 0) {
+      Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
+      H5Tset_size(mem.id, H5T_VARIABLE);
+      H5Tset_cset(mem.id, H5Tget_cset(type.id));  // h5py writes UTF-8; HDF5 won't convert
+      char* text = nullptr;
+      if (H5Aread(attr.id, mem.id, &text) < 0 || !text) return {};
+      std::string s(text);
+      H5free_memory(text);
+      return s;
+    }
+    std::string s(H5Tget_size(type.id), '\0');
+    if (H5Aread(attr.id, type.id, s.data()) < 0) return {};
+    return s.substr(0, s.find('\0'));
+  }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  hid_t file_ = -1;
+};
+
+std::string dims_text(const std::vector<hsize_t>& dims) {
+  std::string s;
+  for (size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
+  return s.empty() ? "a scalar" : s;
+}
+
+// Reads `group`/model/{mean,pcaBasis,pcaVariance} for a model with n vertices.
+LinearBasis read_basis(const H5Reader& h5, const std::string& group, int n,
+                       Eigen::VectorXf* mean_out) {
+  std::vector<hsize_t> dm, db, dv;
+  auto mean = h5.read<float>(group + "/model/mean", dm);
+  auto basis = h5.read<float>(group + "/model/pcaBasis", db);
+  auto variance = h5.read<float>(group + "/model/pcaVariance", dv);
+  const hsize_t rows = 3 * static_cast<hsize_t>(n);
+  if (mean.size() != rows) {
+    throw std::runtime_error(h5.path() + ": '" + group + "/model/mean' is " + dims_text(dm) +
+                             ", expected " + std::to_string(rows) + " values");
+  }
+  if (db.size() != 2 || db[0] != rows || db[1] != variance.size()) {
+    throw std::runtime_error(h5.path() + ": '" + group + "/model/pcaBasis' is " + dims_text(db) +
+                             ", expected " + std::to_string(rows) + "x" +
+                             std::to_string(variance.size()));
+  }
+  LinearBasis out;
+  out.basis = Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      basis.data(), db[0], db[1]);
+  out.variance = Eigen::Map<Eigen::VectorXf>(variance.data(), variance.size());
+  if (mean_out) *mean_out = Eigen::Map<Eigen::VectorXf>(mean.data(), mean.size());
+  return out;
+}
+
+std::vector<std::string> expression_names(const H5Reader& h5) {
+  const std::string text = h5.string_attribute("expression/model", "names");
+  if (text.empty()) return {};
+  try {
+    return nlohmann::json::parse(text).get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception&) {
+    return {};  // names are a convenience; a model without readable names still loads
+  }
+}
+
+}  // namespace
+
+FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
+  const H5Reader h5(path);
+  FaceModel model;
+  model.name = "BFM2017 (" + path + ")";
+  model.source = path;
+
+  std::vector<hsize_t> dc;
+  auto cells = h5.read<int>("shape/representer/cells", dc);
+  if (dc.size() != 2 || dc[0] != 3) {
+    throw std::runtime_error(path + ": 'shape/representer/cells' is " + dims_text(dc) +
+                             ", expected 3xM");
+  }
+  model.triangles =
+      Eigen::Map<Eigen::Matrix<int, 3, Eigen::Dynamic, Eigen::RowMajor>>(cells.data(), 3, dc[1]);
+
+  std::vector<hsize_t> dm;
+  const auto mean_values = h5.read<float>("shape/model/mean", dm);
+  if (mean_values.empty() || mean_values.size() % 3 != 0) {
+    throw std::runtime_error(path + ": 'shape/model/mean' has " +
+                             std::to_string(mean_values.size()) + " values, not a multiple of 3");
+  }
+  const int n = static_cast<int>(mean_values.size() / 3);
+  Eigen::VectorXf mean;
+  model.identity = read_basis(h5, "shape", n, &mean);
+  model.mean = Eigen::Map<Eigen::Matrix3Xf>(mean.data(), 3, n);
+
+  if (h5.has("expression")) {
+    model.expression = read_basis(h5, "expression", n, nullptr);
+    model.expression->names = expression_names(h5);
+  }
+  if (h5.has("color")) {
+    std::vector<hsize_t> dcol;
+    auto color = h5.read<float>("color/model/mean", dcol);
+    if (color.size() != mean_values.size()) {
+      throw std::runtime_error(path + ": 'color/model/mean' is " + dims_text(dcol) + ", expected " +
+                               std::to_string(mean_values.size()) + " values");
+    }
+    model.color = Eigen::Map<Eigen::Matrix3Xf>(color.data(), 3, n);
+  }
+  detail::finish_model(model, landmarks, false);
+  return model;
+}
+
+}  // namespace shr

@@ -1,0 +1,81 @@
+// What a registration is set up with, for every caller (shr register, shr bench, tune-lambda,
+// the viewer and its dataset table): the face model, the visibility model, the reference
+// database and the policy, chosen by one rule.
+//
+// The rule, for the visibility model and the reference database alike: the file the user
+// named, else the one the sample's maps' detector names in their provenance (the paper's ζ
+// are detector specific), else the shipped visibility model and no references.
+// The face model: the one the user named, else the one the sample names, else the default
+// model; registered in the sample's own shape (identity, expression) when it knows one and
+// neither a model was named nor the mean shape asked for.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shr/model/face_model.h"
+#include "shr/registration/policy.h"
+#include "shr/registration/policy_network.h"
+#include "shr/registration/refinement.h"
+
+namespace shr {
+
+struct RegistrationSettings {
+  std::string model;         // empty: the one each sample names
+  bool generic = false;      // the mean shape even when the sample knows its own
+  std::string visibility;    // empty: the maps' detector's, else the shipped one
+  std::string references;    // empty: the maps' detector's, else none
+  std::string policy_file;   // empty: the shipped networks (default_policy_path)
+  NetworkPolicy::Mode policy_mode = NetworkPolicy::Mode::Argmax;
+  RefinementParams params;
+};
+
+class RegistrationSetup {
+ public:
+  // Loads what the settings name, and the policy networks when `policies` holds Network;
+  // a named file that does not load throws std::runtime_error naming it. A shipped default
+  // that does not load is no error until it is needed (problems() says why).
+  explicit RegistrationSetup(RegistrationSettings settings = {},
+                             const std::vector<PolicyKind>& policies = {kPolicyKinds.begin(),
+                                                                        kPolicyKinds.end()});
+
+  const RegistrationSettings& settings() const { return settings_; }
+
+  // The face model reference for a sample, and the model (loaded once per reference for the
+  // process, thread-safe; throws naming the file when it does not load).
+  std::string model_reference(const Sample& sample) const;
+  std::shared_ptr<const FaceModel> face_model(const Sample& sample) const;
+  // The model and shape a sample is registered with (`model`: the face model to use, as
+  // face_model(sample) gives or the caller already has).
+  RegistrationModel model_for(const Sample& sample) const;
+  RegistrationModel model_for(const Sample& sample, const FaceModel& model) const;
+
+  // The rule above. visibility_for throws std::runtime_error when none can be had.
+  const VisibilityModel& visibility_for(const Sample& sample) const;
+  const ReferenceDatabase* references_for(const Sample& sample) const;
+  RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const;
+
+  bool has_networks() const { return networks_.has_value(); }
+  // A fresh policy of that kind; Network without loaded networks throws saying why.
+  std::unique_ptr<Policy> make_policy(PolicyKind kind) const;
+
+  // Why the shipped defaults that did not load are missing ("" when all loaded).
+  std::string problems() const;
+
+  // Registers `sample` with the policy `kind` (the settings' parameters).
+  Trace register_sample(const Sample& sample, const RegistrationModel& model,
+                        PolicyKind kind) const;
+
+ private:
+  RegistrationSettings settings_;
+  std::optional<VisibilityModel> visibility_;
+  std::optional<ReferenceDatabase> references_;
+  std::optional<PolicySet> networks_;
+  std::string visibility_error_, networks_error_;
+};
+
+}  // namespace shr

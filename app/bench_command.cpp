@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "registration_options.h"
+#include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
@@ -42,26 +43,27 @@ void bench_detectors(const DetectorOptions& o, const cv::Mat& crop, int count, i
 
 void bench(RegistrationOptions options, const std::string& model_ref, int count,
            const DetectorOptions* detectors, int detector_threads) {
-  options.model = model_ref;
-  RegistrationContext ctx(options);
+  options.settings.model = model_ref;
+  const RegistrationSetup setup = options.setup();
   const FaceModel model = load_face_model(model_ref);
   SynthConfig config;
   config.occlusion_levels = {0.16f};
   std::vector<Sample> samples;
   for (int i = 0; i < count; ++i) samples.push_back(synthesize(model, model_ref, config, 1, i));
-  const RefinementParams& p = ctx.options().params;
+  const RefinementParams& p = setup.settings().params;
   const int hypotheses = p.iterations * p.steps * static_cast<int>(p.sp_fps.size());
 
-  const std::vector<std::string>& policies = ctx.options().policies;
+  const std::vector<std::string>& policies = options.policies;
+  const std::vector<PolicyKind> kinds = options.policy_kinds();
   std::vector<double> register_ms(policies.size());
   double score_ms = 0;
   for (const Sample& s : samples) {
-    const RegistrationModel m = ctx.model_for(s);
-    const RegistrationInput in = ctx.input_for(s, m);
+    const RegistrationModel m = setup.model_for(s);
+    const RegistrationInput in = setup.input_for(s, m);
     Trace t;
     for (size_t k = 0; k < policies.size(); ++k) {
-      refine(in, *ctx.make_policy(policies[k]), p);  // warm caches
-      const auto policy = ctx.make_policy(policies[k]);
+      refine(in, *setup.make_policy(kinds[k]), p);  // warm caches
+      const auto policy = setup.make_policy(kinds[k]);
       const auto t0 = Clock::now();
       t = refine(in, *policy, p);
       register_ms[k] += ms_since(t0);

@@ -12,6 +12,7 @@
 #include "progress.h"
 #include "registration_options.h"
 #include "shr/baselines/dlib_landmarks.h"
+#include "shr/evaluation/evaluation.h"
 #include "shr/evaluation/metrics.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
@@ -31,58 +32,12 @@ struct LandmarkErrors {
   std::array<bool, kNumFPs> occluded{};
 };
 
-struct Result {
-  float occlusion = 0;  // the occluded fraction of the ROI
-  float s_all = 0, s_vis = 0, s_shr = 0;
-  float nrme_all = -1, nrme_vis = -1, nrme_shr = -1;  // -1: no ground truth
-  float nme_all = -1, nme_vis = -1, nme_shr = -1;     // of the 19 projected FPs
-};
-
-float occluded_fraction(const Sample& s) {
-  if (!s.truth) return 0;
-  float a = 0;
-  for (const Occluder& o : s.truth->occluders) a += o.rect.area();
-  return a / std::max(1.0f, s.roi.area());
-}
-
 Eigen::VectorXf dlib_errors(const Sample& s, const DlibShapePredictor& dlib) {
   const cv::Rect2f box = landmark_roi(s.truth->fps, s.truth->nfps);
   return point_errors(fps_from_ibug68(dlib.predict(s.image, box)), s.truth->fps, s.omega());
 }
 
-Eigen::VectorXf shr_errors(const Sample& s, const RegistrationModel& model, const Trace& t) {
-  const Eigen::Matrix2Xf fps = shr_landmarks(t.detected_fps, t.visible, t.best.pose.project(model.fps));
-  return point_errors(fps, s.truth->fps, s.omega());
-}
-
-LandmarkErrors landmark_errors(const Sample& s, const Trace& t) {
-  LandmarkErrors e;
-  e.fp_net = point_errors(t.detected_fps, s.truth->fps, s.omega());
-  if (s.truth->fp_visibility)
-    for (int k = 0; k < kNumFPs; ++k) e.occluded[k] = !s.truth->fp_visibility->visible(k);
-  return e;
-}
-
-Result evaluate(const Sample& s, const RegistrationModel& model, const Trace& t) {
-  Result r;
-  r.occlusion = occluded_fraction(s);
-  r.s_all = t.fp_all.score.s, r.s_vis = t.fp_vis.score.s, r.s_shr = t.best.score.s;
-  if (s.truth && s.truth->pose) {
-    const float w = s.omega();
-    const auto fp_nme = [&](const WeakPerspective& p) {
-      return nme(p.project(model.fps), s.truth->fps, w);
-    };
-    if (t.fp_all.valid)
-      r.nrme_all = nrme(model, t.fp_all.pose, *s.truth, w), r.nme_all = fp_nme(t.fp_all.pose);
-    if (t.fp_vis.valid)
-      r.nrme_vis = nrme(model, t.fp_vis.pose, *s.truth, w), r.nme_vis = fp_nme(t.fp_vis.pose);
-    r.nrme_shr = nrme(model, t.best.pose, *s.truth, w);
-    r.nme_shr = fp_nme(t.best.pose);
-  }
-  return r;
-}
-
-void print_pose(const char* what, const ScoredPose& p, float nrme_value, float nme_value) {
+void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {
   if (!p.valid) {
     std::printf("%-14s (too few points)\n", what);
     return;
@@ -90,7 +45,7 @@ void print_pose(const char* what, const ScoredPose& p, float nrme_value, float n
   const Eigen::Vector3f a = p.pose.angles();
   std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
               a[0], a[1], a[2], p.score.s, p.score.s1, p.score.s2, p.score.s3);
-  if (nrme_value >= 0) std::printf("  NRME %.4f  NME(19 FPs) %.4f", nrme_value, nme_value);
+  if (f.nrme) std::printf("  NRME %.4f  NME(19 FPs) %.4f", *f.nrme, *f.nme);
   std::printf("\n");
 }
 
@@ -104,31 +59,30 @@ void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
   std::printf("%-14s NME(19 FPs) %.4f\n", what, errors.mean());
 }
 
-void register_one(RegistrationContext& ctx, DetectorContext& detectors, const DlibShapePredictor* dlib,
+void register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
+                  DetectorContext& detectors, const DlibShapePredictor* dlib,
                   const std::string& path, const std::string& trace_dir) {
   const Sample s = detectors.read(path);
-  const RegistrationModel model = ctx.model_for(s);
-  const std::vector<std::string>& policies = ctx.options().policies;
+  const RegistrationModel model = setup.model_for(s);
+  const std::vector<std::string>& policies = options.policies;
   for (size_t k = 0; k < policies.size(); ++k) {
-    const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(policies[k]),
-                           ctx.options().params);
-    const Result r = evaluate(s, model, t);
+    const Trace t = setup.register_sample(s, model, options.policy_kinds()[k]);
+    const Evaluation r = evaluate(s, model, t);
     if (k == 0) {
       const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
       std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n",
                   s.id.c_str(), visible, t.init.method.c_str(), t.init.yaw);
-      if (s.truth && s.truth->fp_visibility) {
-        int right = 0;
-        for (int f = 0; f < kNumFPs; ++f) right += t.visible[f] == s.truth->fp_visibility->visible(f);
-        std::printf("visibility: %d of 19 decisions agree with the ground truth\n", right);
+      if (r.visibility_errors) {
+        std::printf("visibility: %d of 19 decisions agree with the ground truth\n",
+                    kNumFPs - *r.visibility_errors);
       }
-      print_pose("FP(All)", t.fp_all, r.nrme_all, r.nme_all);
-      print_pose("FP(Vis)", t.fp_vis, r.nrme_vis, r.nme_vis);
-      if (s.truth) print_landmarks("FP-net", landmark_errors(s, t).fp_net);
+      print_pose("FP(All)", t.fp_all, r.fp_all);
+      print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
+      if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
       if (s.truth && dlib) print_landmarks("dlib", dlib_errors(s, *dlib));
     }
-    print_pose(("+SHR " + policies[k]).c_str(), t.best, r.nrme_shr, r.nme_shr);
-    if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), shr_errors(s, model, t));
+    print_pose(("+SHR " + policies[k]).c_str(), t.best, r.best);
+    if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), r.shr_errors);
     std::printf(
         "%-14s %zu hypotheses; the best is %s\n", "", t.moves.size(),
         t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str());
@@ -148,7 +102,8 @@ void register_one(RegistrationContext& ctx, DetectorContext& detectors, const Dl
 // Column c of a table row: FP(All), FP(Vis), then +SHR with each policy.
 struct Row {
   float occlusion = 0;
-  std::vector<float> score, error;  // error -1: no ground truth
+  std::vector<float> score;
+  std::vector<std::optional<float>> error;  // none: no ground truth
   std::optional<LandmarkErrors> landmarks;
 };
 
@@ -217,7 +172,7 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
     for (const Row& r : rows) {
       for (size_t c = 0; c < n; ++c) {
         score[c] += r.score[c];
-        if (r.error[c] >= 0) error[c] += r.error[c], ++known[c];
+        if (r.error[c]) error[c] += *r.error[c], ++known[c];
       }
     }
     std::printf("%7d%%  %7zu  ", level, rows.size());
@@ -234,11 +189,12 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
   }
 }
 
-void register_dataset(RegistrationContext& ctx, DetectorContext& detectors,
-                      const DlibShapePredictor* dlib, const std::string& dir,
-                      const std::string& trace_dir, int threads) {
+void register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
+                      DetectorContext& detectors, const DlibShapePredictor* dlib,
+                      const std::string& dir, const std::string& trace_dir, int threads) {
   const std::vector<std::string> entries = list_dataset(dir);
-  const std::vector<std::string>& policies = ctx.options().policies;
+  const std::vector<std::string>& policies = options.policies;
+  const std::vector<PolicyKind> kinds = options.policy_kinds();
   Progress progress("register", static_cast<int>(entries.size()));
   std::vector<std::optional<Row>> rows(entries.size());
   std::mutex stderr_mutex;
@@ -247,20 +203,20 @@ void register_dataset(RegistrationContext& ctx, DetectorContext& detectors,
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
     try {
       const Sample s = detectors.read(entries[i]);
-      const RegistrationModel model = ctx.model_for(s);
+      const RegistrationModel model = setup.model_for(s);
       Row row;
-      for (const std::string& name : policies) {
-        const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(name), ctx.options().params);
-        const Result r = evaluate(s, model, t);
+      for (size_t k = 0; k < kinds.size(); ++k) {
+        const Trace t = setup.register_sample(s, model, kinds[k]);
+        const Evaluation r = evaluate(s, model, t);
         if (row.score.empty()) {
           row.occlusion = r.occlusion;
-          row.score = {r.s_all, r.s_vis}, row.error = {r.nrme_all, r.nrme_vis};
-          if (s.truth) row.landmarks = landmark_errors(s, t);
+          row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
+          if (s.truth) row.landmarks = LandmarkErrors{r.fp_net_errors, {}, {}, r.occluded};
           if (s.truth && dlib) row.landmarks->dlib = dlib_errors(s, *dlib);
         }
-        row.score.push_back(r.s_shr), row.error.push_back(r.nrme_shr);
-        if (row.landmarks) row.landmarks->shr.push_back(shr_errors(s, model, t));
-        if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, name), t);
+        row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
+        if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
+        if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
       }
       rows[i] = std::move(row);
     } catch (const std::exception& e) {
@@ -306,14 +262,14 @@ void add_register_command(CLI::App& cli) {
       ->capture_default_str();
   add_registration_options(*c, *options);
   c->callback([options, target, trace_dir, threads, detector_options, with_dlib] {
-    RegistrationContext ctx(*options);
+    const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
     if (fs::is_directory(*target)) {
-      register_dataset(ctx, detectors, dlib.get(), *target, *trace_dir, *threads);
+      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads);
     } else {
-      register_one(ctx, detectors, dlib.get(), *target, *trace_dir);
+      register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir);
     }
   });
 }

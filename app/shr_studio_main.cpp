@@ -187,8 +187,11 @@ int main(int argc, char** argv) {
       source = std::make_unique<shr::ui::DatasetSource>(
           session.dataset, [detectors](const std::string& path) { return detectors->read(path); });
     }
-    if (!session.references.empty())
-      source->engine().references = shr::load_reference_database(session.references);
+    if (!session.references.empty()) {
+      shr::RegistrationSettings settings;
+      settings.references = session.references;
+      source->engine().setup = std::make_shared<const shr::RegistrationSetup>(settings);
+    }
     source->engine().policy = view.policy;  // what the table registers with
     if (!session.dataset.empty()) {
       const std::string csv = review_csv.empty()

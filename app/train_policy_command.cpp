@@ -12,6 +12,7 @@
 #include "registration_options.h"
 #include "shr/common/parallel.h"
 #include "shr/learn/policy_training.h"
+#include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
@@ -56,7 +57,7 @@ std::vector<Sample> synthesize_set(const std::string& model_ref, const SynthConf
 }
 
 // Samples without both sets of maps cannot be registered, so they are no episodes.
-Episodes make_episodes(RegistrationContext& ctx, std::vector<Sample> samples, const char* what) {
+Episodes make_episodes(const RegistrationSetup& setup, std::vector<Sample> samples, const char* what) {
   const size_t before = samples.size();
   samples.erase(std::remove_if(samples.begin(), samples.end(),
                                [](const Sample& s) { return !s.fp_maps || !s.nfp_maps; }),
@@ -69,14 +70,14 @@ Episodes make_episodes(RegistrationContext& ctx, std::vector<Sample> samples, co
   Episodes e;
   e.samples = std::move(samples);
   e.models.reserve(e.samples.size());
-  for (const Sample& s : e.samples) e.models.push_back(ctx.model_for(s));
+  for (const Sample& s : e.samples) e.models.push_back(setup.model_for(s));
   for (size_t i = 0; i < e.samples.size(); ++i)
-    e.inputs.push_back(ctx.input_for(e.samples[i], e.models[i]));
+    e.inputs.push_back(setup.input_for(e.samples[i], e.models[i]));
   return e;
 }
 
-std::string provenance(const TrainPolicyOptions& o, const RegistrationContext& ctx, int epochs) {
-  const RefinementParams& p = ctx.options().params;
+std::string provenance(const TrainPolicyOptions& o, const RegistrationSetup& setup, int epochs) {
+  const RefinementParams& p = setup.settings().params;
   nlohmann::json doc = {
       {"trained_by", "shr train-policy"},
       {"command", command_line()},
@@ -106,14 +107,14 @@ void train(TrainPolicyOptions o) {
   if (o.data.empty() && o.synthetic == 0)
     throw std::runtime_error("no training data: give --data DIR and/or --synthetic N");
   const int threads = o.reinforce.threads;
-  o.reinforce.seed = o.registration.params.seed;
+  o.reinforce.seed = o.registration.settings.params.seed;
   o.reinforce.reward =
       o.reward == "best" ? ReinforceParams::Reward::BestSoFar : ReinforceParams::Reward::Paper;
   o.reinforce.baseline = o.baseline == "none"        ? ReinforceParams::Baseline::None
                          : o.baseline == "step-mean" ? ReinforceParams::Baseline::StepMean
                                                      : ReinforceParams::Baseline::PreviousScore;
-  RegistrationContext ctx(o.registration);
-  const RefinementParams& protocol = ctx.options().params;
+  const RegistrationSetup setup = o.registration.setup();
+  const RefinementParams& protocol = setup.settings().params;
 
   SynthConfig config;
   config.occlusion_levels = o.occlusion;
@@ -128,13 +129,13 @@ void train(TrainPolicyOptions o) {
         synthesize_set(o.synth_model, config, o.synth_seed, o.synthetic, threads, "synth");
     std::move(s.begin(), s.end(), std::back_inserter(train_samples));
   }
-  const Episodes train_set = make_episodes(ctx, std::move(train_samples), "training");
+  const Episodes train_set = make_episodes(setup, std::move(train_samples), "training");
   std::optional<Episodes> validation;
   if (!o.validation.empty()) {
-    validation = make_episodes(ctx, load_dataset(o.validation), "validation");
+    validation = make_episodes(setup, load_dataset(o.validation), "validation");
   } else if (o.validation_count > 0) {
     // A different seed: samples the training set never saw.
-    validation = make_episodes(ctx, synthesize_set(o.synth_model, config, o.synth_seed + 7919,
+    validation = make_episodes(setup, synthesize_set(o.synth_model, config, o.synth_seed + 7919,
                                                    o.validation_count, threads, "validation"),
                                "validation");
   }
@@ -201,7 +202,7 @@ void train(TrainPolicyOptions o) {
     log << '\n' << std::flush;
   }
   const std::string policy_path = (out / "policy.json").string();
-  save_policy_set(policy_path, trainer.policies(provenance(o, ctx, trainer.epochs_done())));
+  save_policy_set(policy_path, trainer.policies(provenance(o, setup, trainer.epochs_done())));
   std::printf("wrote %s\n", policy_path.c_str());
 }
 

@@ -6,7 +6,7 @@
 #include "progress.h"
 #include "registration_options.h"
 #include "shr/evaluation/lambda_selection.h"
-#include "shr/evaluation/metrics.h"
+#include "shr/evaluation/evaluation.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
 
@@ -15,7 +15,8 @@ namespace shr::app {
 namespace {
 
 // Every hypothesis of the protocol on every sample with ground truth: s1, s2, s3 and NRME.
-std::vector<ImageHypotheses> collect(RegistrationContext& ctx, const std::string& dir,
+std::vector<ImageHypotheses> collect(const RegistrationSetup& setup, PolicyKind policy,
+                                     const std::string& dir,
                                      int threads) {
   const std::vector<std::string> entries = list_dataset(dir);
   std::vector<ImageHypotheses> images(entries.size());
@@ -24,11 +25,12 @@ std::vector<ImageHypotheses> collect(RegistrationContext& ctx, const std::string
     const Sample s = read_dataset_entry(entries[i]);
     if (!s.truth || !s.truth->pose)
       throw std::runtime_error(entries[i] + ": has no ground-truth pose, which NRME needs");
-    const RegistrationModel model = ctx.model_for(s);
-    const Trace t = refine(ctx.input_for(s, model), *ctx.make_policy(), ctx.options().params);
-    for (const Move& m : t.moves) {
-      images[i].push_back({m.score.s1, m.score.s2, m.score.s3,
-                           nrme(model, m.pose, *s.truth, s.omega())});
+    const RegistrationModel model = setup.model_for(s);
+    const Trace t = setup.register_sample(s, model, policy);
+    const Evaluation e = evaluate(s, model, t);
+    for (size_t m = 0; m < t.moves.size(); ++m) {
+      const AlignmentScore& a = t.moves[m].score;
+      images[i].push_back({a.s1, a.s2, a.s3, e.move_nrme[m]});
     }
     progress.advance();
   });
@@ -36,14 +38,15 @@ std::vector<ImageHypotheses> collect(RegistrationContext& ctx, const std::string
   return images;
 }
 
-void tune(RegistrationContext& ctx, const std::string& first_dir, const std::string& second_dir,
-          int threads) {
-  const std::vector<ImageHypotheses> first = collect(ctx, first_dir, threads);
+void tune(const RegistrationOptions& options, const std::string& first_dir,
+          const std::string& second_dir, int threads) {
+  const RegistrationSetup setup = options.setup();
+  const std::vector<ImageHypotheses> first = collect(setup, options.policy(), first_dir, threads);
   const std::vector<ImageHypotheses> second =
-      second_dir.empty() ? first : collect(ctx, second_dir, threads);
+      second_dir.empty() ? first : collect(setup, options.policy(), second_dir, threads);
   const LambdaSelection sel = select_lambda(first, second);
-  const ScoreWeights& used = ctx.options().params.weights;
-  std::printf("policy %s, %zu + %zu images\n", ctx.options().policies.front().c_str(),
+  const ScoreWeights& used = setup.settings().params.weights;
+  std::printf("policy %s, %zu + %zu images\n", options.policies.front().c_str(),
               first.size(), second.size());
   std::printf("stage 1 (lambda2 = 0), %d images: lambda1 : lambda3 = %.3f : %.3f\n",
               sel.stage1_images, sel.stage1_lambda1, 1 - sel.stage1_lambda1);
@@ -81,8 +84,7 @@ void add_tune_lambda_command(CLI::App& cli) {
       ->capture_default_str();
   add_registration_options(*c, *options);
   c->callback([options, first, second, threads] {
-    RegistrationContext ctx(*options);
-    tune(ctx, *first, *second, *threads);
+    tune(*options, *first, *second, *threads);
   });
 }
 

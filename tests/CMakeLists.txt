@@ -15,6 +15,7 @@ add_executable(shr_core_tests
   bfm2017_loader_test.cpp
   contour_test.cpp
   detector_model_test.cpp
+  evaluation_test.cpp
   face_model_test.cpp
   face_view_test.cpp
   ibug_pts_test.cpp
@@ -27,6 +28,7 @@ add_executable(shr_core_tests
   policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp
+  registration_setup_test.cpp
   sample_io_test.cpp
   software_renderer_test.cpp
   synthetic_world_test.cpp
@@ -267,3 +269,21 @@ add_test(NAME cli.maps.no_face
                  --out ${SHR_TEST_OUTPUT_DIR}/no_face)
 set_tests_properties(cli.maps.no_face PROPERTIES FIXTURES_REQUIRED cli_detectors
                      PASS_REGULAR_EXPRESSION "help_overlay.png: no face found \\(give its landmark box")
+
+# The stages stack (core/README.md): a header of a stage above, or of learn/ from shr_core,
+# is not on the include path. Each target is built by its test only.
+foreach(case learn_from_core:shr_core synthetic_from_registration:shr_registration
+             registration_from_registration:shr_registration)
+  string(REPLACE ":" ";" case ${case})
+  list(GET case 0 name)
+  list(GET case 1 library)
+  add_library(layering_${name} OBJECT EXCLUDE_FROM_ALL layering/${name}.cpp)
+  target_link_libraries(layering_${name} PRIVATE ${library})
+  add_test(NAME layering.${name}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${name})
+  set_tests_properties(layering.${name} PROPERTIES RESOURCE_LOCK build_tree)
+endforeach()
+set_tests_properties(layering.learn_from_core PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr/learn/policy_training.h: No such file")
+set_tests_properties(layering.synthetic_from_registration PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr/synthetic/detector_model.h: No such file")

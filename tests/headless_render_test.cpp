@@ -150,7 +150,11 @@ TEST_F(HeadlessRender, RetrievedShapesAndTheirMedianAreDrawn) {
   c.occlusion_levels = {0.0f};
   std::vector<Sample> refs;
   for (int i = 0; i < 30; ++i) refs.push_back(synthesize(*test::default_model(), "default", c, 404, i));
-  source_->engine().references = build_reference_database(refs);
+  const std::string refs_path = std::string(SHR_TEST_OUTPUT_DIR) + "/retrieval_refs.json";
+  save_reference_database(build_reference_database(refs), refs_path);
+  RegistrationSettings settings;
+  settings.references = refs_path;
+  source_->engine().setup = std::make_shared<const RegistrationSetup>(settings);
   const ui::Scene scene = source_->load(0);
   const SpInitialisation& init = scene.registration->trace.init;
   ASSERT_EQ(init.method, "retrieval");
@@ -184,21 +188,27 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
   EXPECT_EQ(all.score.s, r.trace.fp_all.score.s);
   EXPECT_EQ(ui::hypothesis_at(r, ui::kMoveFpVis).score.s, r.trace.fp_vis.score.s);
   EXPECT_EQ(ui::hypothesis_at(r, ui::kMoveInitial).sps.cols(), 3);
-  ASSERT_TRUE(r.reference_nrme[0] && r.reference_nrme[1] && r.reference_nrme[2]);
-  EXPECT_GT(*r.reference_nrme[0], *r.reference_nrme[1]);  // FP(Vis) fits better than FP(All) here
+  const Evaluation& e = r.figures;
+  ASSERT_TRUE(e.fp_all.nrme && e.fp_vis.nrme && e.initial.nrme);
+  EXPECT_GT(*e.fp_all.nrme, *e.fp_vis.nrme);  // FP(Vis) fits better than FP(All) here
   ui::ViewState view;
   view.move = ui::kMoveFpAll;
   EXPECT_EQ(render(view, 320, 240).error, "");
 }
 
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
-  ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
+  ASSERT_TRUE(source_->engine().setup->has_networks()) << source_->engine().setup->problems();
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default
-  source_->engine().policy = ui::PolicyKind::Greedy;
+  source_->engine().policy = PolicyKind::Greedy;
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
-  source_->engine().policy = ui::PolicyKind::Network;
-  source_->engine().networks.reset();  // no networks: greedy, rather than no registration
-  EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
+  // Without networks the user's choice is not replaced by another policy: no registration,
+  // and the note says why.
+  source_->engine().setup =
+      std::make_shared<const RegistrationSetup>(RegistrationSettings{}, std::vector{PolicyKind::Greedy});
+  source_->engine().policy = PolicyKind::Network;
+  const ui::Scene scene = source_->load(0);
+  EXPECT_FALSE(scene.registration);
+  EXPECT_NE(scene.note.find("no policy networks"), std::string::npos) << scene.note;
 }
 
 TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {

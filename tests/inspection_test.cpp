@@ -58,7 +58,7 @@ TEST_F(Inspection, AWhatIfOfAMoveUnchangedIsThatMove) {
   ASSERT_TRUE(h.valid);
   EXPECT_NEAR(h.score.s, r().trace.moves[m].score.s, 1e-6f);
   ASSERT_TRUE(h.nrme);
-  EXPECT_NEAR(*h.nrme, r().nrme[m], 1e-6f);
+  EXPECT_NEAR(*h.nrme, r().figures.move_nrme[m], 1e-6f);
 }
 
 TEST_F(Inspection, DraggingAnSpRefitsThePose) {

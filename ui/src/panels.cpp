@@ -288,11 +288,12 @@ void registration_section(const PanelInput& in, ViewState& view) {
   const int run = n > 0 ? t.moves.back().step : 0;
   const int iteration = run * static_cast<int>(t.sp_fps.size());
   move_plot("##s", "s", s, 50, run, iteration, view);
-  if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, run, iteration, view);
+  const std::vector<float>& nrme = r.figures.move_nrme;
+  if (!nrme.empty()) move_plot("##nrme", "NRME", nrme, 36, run, iteration, view);
   if (view.what_if && in.hypothesis) what_if_lines(in, view);
   if (view.move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, view.move);
-    const auto& e = r.reference_nrme[static_cast<size_t>(view.move - kMoveFpAll)];
+    const std::optional<float>& e = reference_figures(r.figures, view.move).nrme;
     if (!ref.valid) {
       ImGui::Text("%s: too few points to fit a pose (the initial hypothesis is shown)",
                   reference_name(view.move));
@@ -310,7 +311,7 @@ void registration_section(const PanelInput& in, ViewState& view) {
               m.probabilities[2], m.probabilities[3]);
   ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
               m.reward);
-  if (!r.nrme.empty()) ImGui::Text("NRME %.4f", r.nrme[static_cast<size_t>(view.move)]);
+  if (!nrme.empty()) ImGui::Text("NRME %.4f", nrme[static_cast<size_t>(view.move)]);
   state_grid(m.state);
 }
 
@@ -319,8 +320,8 @@ void registration_section(const PanelInput& in, ViewState& view) {
 void visibility_section(const PanelInput& in, ViewState& view) {
   if (!ImGui::CollapsingHeader("Visibility per FP")) return;
   const Scene& scene = in.scene;
-  const std::optional<VisibilityModel>& model = in.source.engine().visibility;
   const Registration& r = *scene.registration;
+  const VisibilityModel* model = r.visibility;
   const Trace& t = r.trace;
   const auto& truth = scene.sample.truth;
   const bool known = truth && truth->fp_visibility;
@@ -400,7 +401,7 @@ void layers_section(const PanelInput& in, ViewState& view) {
   if (view.show_retrieval && in.scene.registration && in.scene.registration->trace.init.retrieved.empty()) {
     ImGui::TextDisabled("SPs by %s: nothing retrieved%s",
                         in.scene.registration->trace.init.method.c_str(),
-                        in.source.engine().references ? "" : " (no --references)");
+                        in.scene.registration->had_references ? "" : " (no --references)");
   }
   ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
   static const char* const kLayers[] = {"none",           "H_a: one FP",    "H_b: one NFP",

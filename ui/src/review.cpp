@@ -19,21 +19,13 @@ ReviewRow review_row(int index, const Scene& scene) {
     return row;
   }
   const Registration& r = *scene.registration;
-  const Trace& t = r.trace;
-  row.s_best = t.best.score.s;
-  if (t.fp_vis.valid) row.s_fp_vis = t.fp_vis.score.s;
-  if (!r.nrme.empty()) {
-    row.nrme_best = t.best_move >= 0 ? r.nrme[static_cast<size_t>(t.best_move)]
-                                     : r.reference_nrme[kMoveInitial - kMoveFpAll];
-  }
-  row.nrme_fp_all = r.reference_nrme[kMoveFpAll - kMoveFpAll];
-  row.nrme_fp_vis = r.reference_nrme[kMoveFpVis - kMoveFpAll];
-  const auto& truth = scene.sample.truth;
-  if (truth && truth->fp_visibility) {
-    int errors = 0;
-    for (int k = 0; k < kNumFPs; ++k) errors += truth->fp_visibility->visible(k) != t.visible[k];
-    row.visibility_errors = errors;
-  }
+  const Evaluation& e = r.figures;
+  row.s_best = e.best.s;
+  if (e.fp_vis.valid) row.s_fp_vis = e.fp_vis.s;
+  row.nrme_best = e.best.nrme;
+  row.nrme_fp_all = e.fp_all.nrme;
+  row.nrme_fp_vis = e.fp_vis.nrme;
+  row.visibility_errors = e.visibility_errors;
   return row;
 }
 

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "shr/model/face_model_io.h"
 #include "shr/data/sample_io.h"
 #include "shr/ui/review.h"
 
@@ -31,32 +30,21 @@ std::string DatasetSource::label(int index) const {
   return std::filesystem::path(entries_.at(index)).stem().string();
 }
 
-const FaceModel* DatasetSource::model(const std::string& ref, std::string& note) {
-  if (ref.empty()) {
-    note = "no mesh: the sample names no model";
-    return nullptr;
-  }
-  if (!models_.count(ref)) {
-    try {
-      models_[ref] = std::make_shared<FaceModel>(load_face_model(ref));
-    } catch (const std::exception& e) {
-      models_[ref] = nullptr;
-      model_errors_[ref] = e.what();
-    }
-  }
-  if (!models_[ref]) note = "no mesh: " + model_errors_[ref];
-  return models_[ref].get();
-}
-
 Scene DatasetSource::load(int index) {
   Sample sample = reader_(entries_.at(index));
   std::string note;
   // A sample with maps is registered; a known pose is projected. Photos name no model: the
-  // default one registers them.
+  // default one registers them (the set-up's rule, models loaded once each).
   const bool named = sample.truth && !sample.truth->model.empty();
-  const FaceModel* m = named && sample.truth->pose ? model(sample.truth->model, note)
-                       : sample.fp_maps && sample.nfp_maps ? model(named ? sample.truth->model : "default", note)
-                                                          : nullptr;
+  std::shared_ptr<const FaceModel> model;
+  if ((named && sample.truth->pose) || (sample.fp_maps && sample.nfp_maps)) {
+    try {
+      model = engine_.setup->face_model(sample);
+    } catch (const std::exception& e) {
+      note = std::string("no mesh: ") + e.what();
+    }
+  }
+  const FaceModel* m = model.get();
   Scene scene = make_scene(std::move(sample), m, engine_);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;

@@ -6,31 +6,10 @@
 #include <memory>
 
 #include "shr/evaluation/metrics.h"
-#include "shr/registration/refinement.h"
 #include "shr/model/software_renderer.h"
 #include "shr/ui/wireframe.h"
 
 namespace shr::ui {
-
-Engine Engine::shipped() {
-  Engine e;
-  try {
-    e.visibility = default_visibility_model();
-  } catch (const std::exception&) {
-  }
-  try {
-    e.networks = load_policy_set(default_policy_path());
-  } catch (const std::exception&) {
-  }
-  return e;
-}
-
-std::unique_ptr<Policy> Engine::make_policy() const {
-  if (policy == PolicyKind::Random) return std::make_unique<RandomPolicy>();
-  if (policy == PolicyKind::Network && networks)
-    return std::make_unique<NetworkPolicy>(*networks, default_sp_fps());
-  return std::make_unique<GreedyPolicy>();
-}
 
 namespace {
 
@@ -49,27 +28,19 @@ float largest_value(const std::vector<cv::Mat>& maps) {
 Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   Scene scene;
   const auto& truth = sample.truth;
-  if (model && engine.visibility && sample.fp_maps && sample.nfp_maps) {
+  if (model && sample.fp_maps && sample.nfp_maps) {
     Registration r;
     try {
-      const RegistrationModel& registered = r.registered.emplace(
-          *model, truth ? model->shape(truth->identity, truth->expression) : model->mean);
+      const RegistrationSetup& setup = *engine.setup;
+      const RegistrationModel& registered = r.registered.emplace(setup.model_for(sample, *model));
       r.maps = ScoreMaps::from(sample);
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
-      const auto own = maps_visibility_model(sample);  // the maps' detector's, if named
-      const auto refs = engine.references ? nullptr : maps_reference_database(sample);
-      r.trace = refine({sample, registered, own ? *own : *engine.visibility,
-                        engine.references ? &*engine.references : refs.get()},
-                       *engine.make_policy());
-      if (truth && truth->pose) {
-        const float omega = sample.omega();
-        for (int m = kMoveFpAll; m <= kMoveInitial; ++m) {
-          const ScoredPose& p = reference_hypothesis(r.trace, m);
-          if (p.valid) r.reference_nrme[m - kMoveFpAll] = nrme(registered, p.pose, *truth, omega);
-        }
-        for (const Move& m : r.trace.moves) r.nrme.push_back(nrme(registered, m.pose, *truth, omega));
-      }
+      const RegistrationInput input = setup.input_for(sample, registered);
+      r.visibility = &input.visibility;
+      r.had_references = input.references != nullptr;
+      r.trace = refine(input, *setup.make_policy(engine.policy), setup.settings().params);
+      r.figures = evaluate(sample, registered, r.trace);
       scene.registration = std::move(r);
     } catch (const std::exception& e) {
       scene.note = std::string("no registration: ") + e.what();
@@ -87,10 +58,8 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
   } else if (!truth || !truth->pose) {
     scene.note = "no true mesh: the sample has no true pose (Shift+M: the hypothesis's)";
   }
-  if (!scene.registration && scene.note.empty()) {
-    scene.note = !sample.fp_maps || !sample.nfp_maps
-                     ? "no registration: the sample has no maps"
-                     : "no registration: the visibility model (assets/visibility) did not load";
+  if (!scene.registration && scene.note.empty() && (!sample.fp_maps || !sample.nfp_maps)) {
+    scene.note = "no registration: the sample has no maps";
   }
   scene.sample = std::move(sample);
   return scene;
@@ -100,6 +69,12 @@ const ScoredPose& reference_hypothesis(const Trace& t, int move) {
   if (move == kMoveFpAll) return t.fp_all;
   if (move == kMoveFpVis) return t.fp_vis;
   return t.initial;
+}
+
+const HypothesisFigures& reference_figures(const Evaluation& e, int move) {
+  if (move == kMoveFpAll) return e.fp_all;
+  if (move == kMoveFpVis) return e.fp_vis;
+  return e.initial;
 }
 
 const char* reference_name(int move) {

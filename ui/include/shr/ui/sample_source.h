@@ -2,7 +2,6 @@
 #pragma once
 
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,7 +36,7 @@ class SampleSource {
   void attach_review(std::unique_ptr<DatasetReview> review);
 
  protected:
-  Engine engine_ = Engine::shipped();
+  Engine engine_;
 
  private:
   std::unique_ptr<DatasetReview> review_;
@@ -48,9 +47,9 @@ class SampleSource {
 using EntryReader = std::function<Sample(const std::string& path)>;
 
 // The entries of a dataset folder (sample_io.h), or one file (a sample, or a photo with a
-// reader that takes photos). Models named by the samples are loaded once each (the default
-// model for samples that name none); a model that does not load leaves its samples without a
-// mesh, with a note.
+// reader that takes photos). Models are the engine's set-up's (the one a sample names, loaded
+// once each; the default model for samples that name none); a model that does not load leaves
+// its samples without a mesh, with a note.
 class DatasetSource : public SampleSource {
  public:
   // Throws when the folder holds no samples.
@@ -62,12 +61,9 @@ class DatasetSource : public SampleSource {
   std::unique_ptr<SampleSource> worker_copy() const override;
 
  private:
-  const FaceModel* model(const std::string& ref, std::string& note);
   std::string dir_;
   EntryReader reader_;
   std::vector<std::string> entries_;
-  std::map<std::string, std::shared_ptr<FaceModel>> models_;  // null: failed to load
-  std::map<std::string, std::string> model_errors_;
 };
 
 // Samples made on demand by the synthetic world, sample i with (seed, i).

@@ -8,10 +8,11 @@
 #include <optional>
 #include <string>
 
+#include "shr/evaluation/evaluation.h"
 #include "shr/registration/alignment_score.h"
 #include "shr/model/face_model.h"
 #include "shr/registration/hypothesis.h"
-#include "shr/registration/policy_network.h"
+#include "shr/registration/registration_setup.h"
 #include "shr/model/projected_model.h"
 #include "shr/data/sample.h"
 #include "shr/registration/sensible_points.h"
@@ -37,10 +38,9 @@ struct Registration {
   std::optional<RegistrationModel> registered;
   ScoreMaps maps;                    // what the score and τ sample (blurred H_a, H_b^Σ)
   float fp_max = 1, nfp_max = 1;     // their largest values: the samples' colour scales
-  // With a true pose: NRME of each reference hypothesis (kMoveFpAll, kMoveFpVis,
-  // kMoveInitial; nullopt when it has no pose) and of each move (core's metric).
-  std::array<std::optional<float>, 3> reference_nrme;
-  std::vector<float> nrme;
+  const VisibilityModel* visibility = nullptr;  // the one it used (kept by the set-up)
+  bool had_references = false;                   // SPs could start by retrieval
+  Evaluation figures;  // against the ground truth (evaluation.h): NRME per move, ...
 };
 
 // One frame's content.
@@ -52,27 +52,23 @@ struct Scene {
   std::string note;    // why there is no mesh or registration, when there is none
 };
 
-// What the viewer registers with.
+// What the viewer registers with: core's set-up (shared with the dataset table's worker) and
+// the policy the user chose.
 struct Engine {
-  std::optional<VisibilityModel> visibility;  // none: no registration
-  std::optional<PolicySet> networks;          // none: Network falls back to greedy
-  std::optional<ReferenceDatabase> references;  // none: SPs start by reprojection
+  std::shared_ptr<const RegistrationSetup> setup = std::make_shared<const RegistrationSetup>();
   PolicyKind policy = PolicyKind::Network;
-
-  // The shipped visibility model and policy networks, each when it loads.
-  static Engine shipped();
-  std::unique_ptr<Policy> make_policy() const;
 };
 
 // Projects `model` (when given and the sample has a true pose and shape) over the sample and,
-// when the sample has maps and the engine a visibility model, registers it with SHR.
+// when the sample has maps, registers it with SHR (a note says why not when that fails).
 Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine);
 
 // The hypotheses before the moves, as move numbers: the paper's baselines (P from all the
 // detected FPs, from the visible ones) and SHR's initial hypothesis; 0..n-1 are the moves.
 inline constexpr int kMoveFpAll = -3, kMoveFpVis = -2, kMoveInitial = -1;
-// The reference hypothesis of move kMoveFpAll..kMoveInitial, and its name.
+// The reference hypothesis of move kMoveFpAll..kMoveInitial, its figures, and its name.
 const ScoredPose& reference_hypothesis(const Trace& trace, int move);
+const HypothesisFigures& reference_figures(const Evaluation& figures, int move);
 const char* reference_name(int move);
 
 // What the viewer draws of one hypothesis (a reference one or a move; a baseline that could

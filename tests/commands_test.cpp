@@ -133,13 +133,13 @@ TEST(Commands, HelpTogglesAndListsTheKeys) {
 TEST(Commands, NextPolicyCyclesNetworkGreedyRandom) {
   ui::ViewState v;
   const ui::Scene s;
-  EXPECT_EQ(v.policy, ui::PolicyKind::Network);  // the trained networks by default
+  EXPECT_EQ(v.policy, PolicyKind::Network);  // the trained networks by default
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, ui::PolicyKind::Greedy);
+  EXPECT_EQ(v.policy, PolicyKind::Greedy);
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, ui::PolicyKind::Random);
+  EXPECT_EQ(v.policy, PolicyKind::Random);
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, ui::PolicyKind::Network);
+  EXPECT_EQ(v.policy, PolicyKind::Network);
 }
 
 }  // namespace

@@ -194,9 +194,9 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().networks) << "the shipped policy networks did not load";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default
-  source_->engine().policy = ui::PolicyKind::Greedy;
+  source_->engine().policy = PolicyKind::Greedy;
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
-  source_->engine().policy = ui::PolicyKind::Network;
+  source_->engine().policy = PolicyKind::Network;
   source_->engine().networks.reset();  // no networks: greedy, rather than no registration
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");
 }

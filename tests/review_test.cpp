@@ -139,19 +139,19 @@ TEST(Review, AnotherPolicyRegistersTheTableAgain) {
   ui::DatasetSource source(dir.string());
   const std::string csv = (dir / "shr-review.csv").string();
   source.attach_review(std::make_unique<ui::DatasetReview>(source.worker_copy(), csv));
-  ASSERT_EQ(source.review()->policy(), ui::PolicyKind::Network);
+  ASSERT_EQ(source.review()->policy(), PolicyKind::Network);
   source.review()->wait();
   source.review()->set_flag(1, true);
   ui::ViewState view;
   view.show_review = true;
-  view.policy = ui::PolicyKind::Greedy;
+  view.policy = PolicyKind::Greedy;
   ui::render_headless(source, view, 320, 240);
   ui::DatasetReview* again = source.review();
-  ASSERT_EQ(again->policy(), ui::PolicyKind::Greedy);
+  ASSERT_EQ(again->policy(), PolicyKind::Greedy);
   again->wait();
   const auto rows = again->rows();
   EXPECT_TRUE(rows[1].flagged) << "read back from the CSV";
-  source.engine().policy = ui::PolicyKind::Greedy;
+  source.engine().policy = PolicyKind::Greedy;
   const ui::ReviewRow greedy = ui::review_row(0, source.load(0));
   EXPECT_FLOAT_EQ(*rows[0].s_best, *greedy.s_best) << "the rows are greedy's";
 }

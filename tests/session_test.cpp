@@ -26,7 +26,7 @@ ui::Session a_session() {
   v.pan = {-30, 12.5f};
   v.sample_index = 7;
   v.move = 123;
-  v.policy = ui::PolicyKind::Random;
+  v.policy = PolicyKind::Random;
   v.show_descriptors = v.show_retrieval = true;
   v.inspect = ui::LandmarkRef{false, 7};
   s.references = "/data/references.json";

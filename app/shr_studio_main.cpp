@@ -13,6 +13,7 @@
 #include "model_options.h"
 #include "shr/model/face_model_io.h"
 #include "shr/ui/headless.h"
+#include "shr/ui/layers.h"
 #include "shr/ui/review.h"
 #include "shr/ui/session.h"
 #include "shr/ui/window.h"
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   std::string move = "initial";
   std::string policy = "network", session_path;
   uint64_t seed = shr::ui::kDefaultSampleSeed;
-  bool no_panels = false, descriptors = false, sampling_lines = false, retrieval = false;
+  bool no_panels = false;
   std::string inspect, references, review_csv;
   bool table = false, play = false;
   int timed_frames = 0;
@@ -81,9 +82,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
       ->check(CLI::Range(0, 20));
-  bool blurred = false;
-  cli.add_flag("--blurred", blurred,
-               "Show the maps blurred as the alignment score and the state sample them (K)");
   cli.add_option("--move", move,
                  "The hypothesis to show: initial, best, fp-all or fp-vis (the baselines), or a "
                  "move number of the registration (1 to N*T1*T2)")
@@ -92,17 +90,8 @@ int main(int argc, char** argv) {
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
       ->check(CLI::IsMember(shr::policy_kind_names()))
       ->capture_default_str();
-  bool shaded = false;
-  cli.add_flag("--shaded", shaded,
-               "Show the hypothesis's mesh shaded (core's renderer) under the wireframe (Shift+M)");
-  cli.add_flag("--descriptors", descriptors,
-               "Show the state descriptor's samples: each FP's 20-sample pattern in its 14x14 "
-               "neighbourhood, each NFP's 6 samples across its sampling line (D in the window)");
-  cli.add_flag("--sampling-lines", sampling_lines,
-               "Show the sampling lines Theta1 and Theta2 with the score's samples along them (T)");
-  cli.add_flag("--retrieval", retrieval,
-               "Show the retrieved reference shapes and their median, when the SPs were "
-               "initialised by retrieval (G; needs --references)");
+  for (const shr::ui::LayerRow& row : shr::ui::layer_table())
+    if (row.flag) cli.add_flag(row.flag, row.flag_help);  // --shaded, --descriptors, ...
   cli.add_option("--inspect", inspect,
                  "List one landmark's samples and bits in the inspector (top right): fp:K (0-18) or "
                  "nfp:K (0-20)");
@@ -145,37 +134,35 @@ int main(int argc, char** argv) {
     if (given("--seed")) session.seed = seed;
     if (given("--references")) session.references = references;
     shr::ui::ViewState& view = session.view;
-    if (no_panels) view.show_panels = false;
-    if (descriptors) view.show_descriptors = true;
-    if (table) view.show_review = true;
-    if (blurred) view.map_blurred = true;
+    for (const shr::ui::LayerRow& row : shr::ui::layer_table())
+      if (row.flag && given(row.flag)) view.layers.*row.shown = true;
+    if (no_panels) view.layers.panels = false;
+    if (table) view.review.table = true;
     // A photo has no true mesh to draw: show the registered one.
-    if (shaded || (given("INPUT") && shr::app::is_photo(dataset))) view.show_shaded = true;
-    if (play) view.playing = true;
-    if (sampling_lines) view.show_sampling_lines = true;
-    if (retrieval) view.show_retrieval = true;
+    if (given("INPUT") && shr::app::is_photo(dataset)) view.layers.shaded = true;
+    if (play) view.playback.playing = true;
     if (given("--inspect")) {
-      view.inspect = shr::ui::landmark_from_name(inspect);
-      if (!view.inspect)
+      view.nav.inspect = shr::ui::landmark_from_name(inspect);
+      if (!view.nav.inspect)
         throw std::runtime_error("--inspect takes fp:K (K 0-18) or nfp:K (K 0-20), not '" + inspect + "'");
     }
-    if (given("--sample")) view.sample_index = sample;
-    if (given("--map")) view.map_layer = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
-    if (given("--map-index")) view.map_index = map_index;
-    if (given("--policy")) view.policy = *shr::policy_kind_from_name(policy);
+    if (given("--sample")) view.nav.sample_index = sample;
+    if (given("--map")) view.layers.map = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
+    if (given("--map-index")) view.layers.map_index = map_index;
+    if (given("--policy")) view.nav.policy = *shr::policy_kind_from_name(policy);
     if (move == "best") {
-      view.move = std::numeric_limits<int>::max();
+      view.nav.move = std::numeric_limits<int>::max();
     } else if (move == "fp-all" || move == "fp-vis") {
-      view.move = move == "fp-all" ? shr::ui::kMoveFpAll : shr::ui::kMoveFpVis;
+      view.nav.move = move == "fp-all" ? shr::ui::kMoveFpAll : shr::ui::kMoveFpVis;
     } else if (given("--move") && move != "initial") {
       try {
-        view.move = std::stoi(move) - 1;
+        view.nav.move = std::stoi(move) - 1;
       } catch (const std::exception&) {
         throw std::runtime_error("--move takes initial, best, fp-all, fp-vis or a move number, not '" +
                                  move + "'");
       }
     } else if (given("--move")) {
-      view.move = -1;
+      view.nav.move = -1;
     }
     std::unique_ptr<shr::ui::SampleSource> source;
     if (session.dataset.empty()) {
@@ -189,7 +176,7 @@ int main(int argc, char** argv) {
     }
     if (!session.references.empty())
       source->engine().references = shr::load_reference_database(session.references);
-    source->engine().policy = view.policy;  // what the table registers with
+    source->engine().policy = view.nav.policy;  // what the table registers with
     if (!session.dataset.empty()) {
       const std::string csv = review_csv.empty()
                                   ? review_file_for(session.dataset)

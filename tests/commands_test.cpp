@@ -28,9 +28,9 @@ ui::Scene scene_with_moves() {
 int after(std::initializer_list<ui::Command> commands, int start = -1) {
   const ui::Scene s = scene_with_moves();
   ui::ViewState v;
-  v.move = start;
+  v.nav.move = start;
   for (ui::Command c : commands) apply(c, v, s);
-  return v.move;
+  return v.nav.move;
 }
 
 TEST(Commands, StepWithinBounds) {
@@ -58,49 +58,49 @@ TEST(Commands, JumpBySpRunsAndIterations) {
 
 TEST(Commands, WithoutARegistrationMovesDoNothing) {
   ui::ViewState v;
-  v.move = -1;
+  v.nav.move = -1;
   apply(ui::Command::NextMove, v, ui::Scene{});
   apply(ui::Command::BestHypothesis, v, ui::Scene{});
-  EXPECT_EQ(v.move, -1);
+  EXPECT_EQ(v.nav.move, -1);
 }
 
 TEST(Commands, TogglesAndSamples) {
   ui::ViewState v;
   const ui::Scene s;
   apply(ui::Command::ToggleMesh, v, s);
-  EXPECT_FALSE(v.show_mesh);
+  EXPECT_FALSE(v.layers.mesh);
   apply(ui::Command::PreviousSample, v, s);
-  EXPECT_EQ(v.sample_index, 0);
+  EXPECT_EQ(v.nav.sample_index, 0);
   apply(ui::Command::NextSample, v, s);
-  EXPECT_EQ(v.sample_index, 1);
+  EXPECT_EQ(v.nav.sample_index, 1);
   for (int i = 0; i < 6; ++i) apply(ui::Command::NextMapLayer, v, s);
-  EXPECT_EQ(v.map_layer, ui::MapLayer::None);  // six layers, round and back
-  v.zoom = 3;
+  EXPECT_EQ(v.layers.map, ui::MapLayer::None);  // six layers, round and back
+  v.camera.zoom = 3;
   apply(ui::Command::ResetView, v, s);
-  EXPECT_EQ(v.zoom, 1.0f);
+  EXPECT_EQ(v.camera.zoom, 1.0f);
 }
 
 TEST(Commands, PlaybackStepsAtItsSpeedAndStopsAtTheLastMove) {
   const ui::Scene s = scene_with_moves();
   ui::ViewState v;
-  v.play_speed = 10;
+  v.playback.speed = 10;
   apply(ui::Command::TogglePlay, v, s);
-  ASSERT_TRUE(v.playing);
+  ASSERT_TRUE(v.playback.playing);
   advance_playback(v, s, 0.25);  // 2.5 moves: 2 now, half a move kept
-  EXPECT_EQ(v.move, 1);
+  EXPECT_EQ(v.nav.move, 1);
   advance_playback(v, s, 0.05);  // the kept half and this one make move 3
-  EXPECT_EQ(v.move, 2);
+  EXPECT_EQ(v.nav.move, 2);
   advance_playback(v, s, 100);
-  EXPECT_EQ(v.move, 23);
-  EXPECT_FALSE(v.playing);  // stopped at the last move
+  EXPECT_EQ(v.nav.move, 23);
+  EXPECT_FALSE(v.playback.playing);  // stopped at the last move
   apply(ui::Command::TogglePlay, v, s);
-  EXPECT_TRUE(v.playing);
-  EXPECT_EQ(v.move, -1);  // from the last move, play starts over
+  EXPECT_TRUE(v.playback.playing);
+  EXPECT_EQ(v.nav.move, -1);  // from the last move, play starts over
   apply(ui::Command::TogglePlay, v, s);
-  EXPECT_FALSE(v.playing);
+  EXPECT_FALSE(v.playback.playing);
   ui::ViewState empty;
   apply(ui::Command::TogglePlay, empty, ui::Scene{});
-  EXPECT_FALSE(empty.playing);  // nothing to play
+  EXPECT_FALSE(empty.playback.playing);  // nothing to play
 }
 
 TEST(Commands, BaselinesComeBeforeTheInitialHypothesis) {
@@ -111,16 +111,16 @@ TEST(Commands, BaselinesComeBeforeTheInitialHypothesis) {
   EXPECT_EQ(after({C::FpVisHypothesis, C::BestHypothesis}), 10);
   ui::ViewState v;
   apply(C::FpAllHypothesis, v, ui::Scene{});
-  EXPECT_EQ(v.move, ui::kMoveInitial);  // no registration: nothing to show
+  EXPECT_EQ(v.nav.move, ui::kMoveInitial);  // no registration: nothing to show
 }
 
 TEST(Commands, HelpTogglesAndListsTheKeys) {
   ui::ViewState v;
   const ui::Scene s;
   apply(ui::Command::ToggleHelp, v, s);
-  EXPECT_TRUE(v.show_help);
+  EXPECT_TRUE(v.layers.help);
   apply(ui::Command::ToggleHelp, v, s);
-  EXPECT_FALSE(v.show_help);
+  EXPECT_FALSE(v.layers.help);
   bool lists_help = false, lists_policy = false;
   for (const ui::KeyHelp& k : ui::key_help()) {
     lists_help |= std::string(k.keys) == "F1 or ?";
@@ -133,13 +133,13 @@ TEST(Commands, HelpTogglesAndListsTheKeys) {
 TEST(Commands, NextPolicyCyclesNetworkGreedyRandom) {
   ui::ViewState v;
   const ui::Scene s;
-  EXPECT_EQ(v.policy, PolicyKind::Network);  // the trained networks by default
+  EXPECT_EQ(v.nav.policy, PolicyKind::Network);  // the trained networks by default
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, PolicyKind::Greedy);
+  EXPECT_EQ(v.nav.policy, PolicyKind::Greedy);
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, PolicyKind::Random);
+  EXPECT_EQ(v.nav.policy, PolicyKind::Random);
   apply(ui::Command::NextPolicy, v, s);
-  EXPECT_EQ(v.policy, PolicyKind::Network);
+  EXPECT_EQ(v.nav.policy, PolicyKind::Network);
 }
 
 }  // namespace

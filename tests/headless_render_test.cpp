@@ -84,25 +84,25 @@ TEST_F(HeadlessRender, DefaultViewWithPanelsMatchesGolden) {
 
 TEST_F(HeadlessRender, MapLayerWithoutPanelsMatchesGolden) {
   ui::ViewState view;
-  view.show_panels = false;
-  view.map_layer = ui::MapLayer::FpMax;
-  view.move = std::numeric_limits<int>::max();  // the best hypothesis
+  view.layers.panels = false;
+  view.layers.map = ui::MapLayer::FpMax;
+  view.nav.move = std::numeric_limits<int>::max();  // the best hypothesis
   expect_matches_golden(render(view, 640, 480).image, "default_view_fp_maps");
 }
 
 TEST_F(HeadlessRender, MidProtocolMoveMatchesGolden) {
   ui::ViewState view;
-  view.move = 149;  // move 150: iteration 2, SP 2, step 30
-  view.map_layer = ui::MapLayer::NfpSum;
-  view.zoom = 1.6f;
-  view.pan = {60, 40};
+  view.nav.move = 149;  // move 150: iteration 2, SP 2, step 30
+  view.layers.map = ui::MapLayer::NfpSum;
+  view.camera.zoom = 1.6f;
+  view.camera.pan = {60, 40};
   expect_matches_golden(render(view, 1280, 720).image, "mid_protocol_move");
 }
 
 TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
   ui::ViewState view;
-  view.show_panels = false;
-  view.show_help = true;
+  view.layers.panels = false;
+  view.layers.help = true;
   expect_matches_golden(render(view, 800, 560).image, "help_overlay");
 }
 
@@ -110,21 +110,21 @@ TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
 // samples and bits listed in the inspector.
 TEST_F(HeadlessRender, DescriptorsAndSamplingLinesMatchGolden) {
   ui::ViewState view;
-  view.move = 60;
-  view.show_descriptors = view.show_sampling_lines = true;
-  view.show_mesh = false;
-  view.inspect = ui::LandmarkRef{false, 4};
-  view.zoom = 2.2f;
-  view.pan = {-40, -160};
+  view.nav.move = 60;
+  view.layers.descriptors = view.layers.sampling_lines = true;
+  view.layers.mesh = false;
+  view.nav.inspect = ui::LandmarkRef{false, 4};
+  view.camera.zoom = 2.2f;
+  view.camera.pan = {-40, -160};
   expect_matches_golden(render(view, 1280, 720).image, "descriptors_and_lines");
 }
 
 // One FP's map under the best hypothesis, with the map's colour bar and range.
 TEST_F(HeadlessRender, MapWithLegendAtTheBestHypothesisMatchesGolden) {
   ui::ViewState view;
-  view.move = std::numeric_limits<int>::max();
-  view.map_layer = ui::MapLayer::Fp;
-  view.map_index = 13;
+  view.nav.move = std::numeric_limits<int>::max();
+  view.layers.map = ui::MapLayer::Fp;
+  view.layers.map_index = 13;
   expect_matches_golden(render(view, 1280, 720).image, "map_legend_best");
 }
 
@@ -132,14 +132,14 @@ TEST_F(HeadlessRender, MapWithLegendAtTheBestHypothesisMatchesGolden) {
 TEST_F(HeadlessRender, AWhatIfReplacesItsMoveAndAStaleOneIsDropped) {
   const ui::Scene scene = source_->load(0);
   ui::ViewState view;
-  view.show_panels = false;
-  view.move = 30;
+  view.layers.panels = false;
+  view.nav.move = 30;
   const cv::Mat plain = render(view, 400, 300).image;
   ui::WhatIf w = ui::what_if_from(*scene.registration, 30);
   w.sps.col(2) += Eigen::Vector2f(0, 25);
-  view.what_if = w;
+  view.nav.what_if = w;
   EXPECT_GT(cv::norm(render(view, 400, 300).image, plain, cv::NORM_L1), 0.0) << "nothing moved";
-  view.what_if->from_move = 29;  // made on another move
+  view.nav.what_if->from_move = 29;  // made on another move
   EXPECT_EQ(cv::norm(render(view, 400, 300).image, plain, cv::NORM_L1), 0.0);
 }
 
@@ -156,9 +156,9 @@ TEST_F(HeadlessRender, RetrievedShapesAndTheirMedianAreDrawn) {
   ASSERT_EQ(init.method, "retrieval");
   ASSERT_EQ(init.retrieved.size(), static_cast<size_t>(kRetrievedShapes));
   ui::ViewState view;
-  view.show_panels = view.show_mesh = view.show_landmarks = view.show_occluders = false;
-  view.show_hypothesis = false;
-  view.show_retrieval = true;
+  view.layers.panels = view.layers.mesh = view.layers.landmarks = view.layers.occluders = false;
+  view.layers.sps = false;
+  view.layers.retrieval = true;
   const int w = 800, h = 600;
   const cv::Mat frame = render(view, w, h).image;
   const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene.sample.image.size(), view, w, h);
@@ -187,7 +187,7 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
   ASSERT_TRUE(r.reference_nrme[0] && r.reference_nrme[1] && r.reference_nrme[2]);
   EXPECT_GT(*r.reference_nrme[0], *r.reference_nrme[1]);  // FP(Vis) fits better than FP(All) here
   ui::ViewState view;
-  view.move = ui::kMoveFpAll;
+  view.nav.move = ui::kMoveFpAll;
   EXPECT_EQ(render(view, 320, 240).error, "");
 }
 
@@ -203,10 +203,10 @@ TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
 
 TEST_F(HeadlessRender, MarkersAreDrawnWhereTheGroundTruthIs) {
   ui::ViewState view;
-  view.show_panels = false;
-  view.show_mesh = false;
-  view.show_occluders = false;
-  view.show_hypothesis = false;
+  view.layers.panels = false;
+  view.layers.mesh = false;
+  view.layers.occluders = false;
+  view.layers.sps = false;
   const int w = 800, h = 600;
   const cv::Mat frame = render(view, w, h).image;
   const Sample s = source_->load(0).sample;
@@ -241,7 +241,7 @@ TEST_F(HeadlessRender, TheSampleIsRegisteredAndItsSpsAreDrawn) {
   }
   // The SPs are drawn in their colour where the trace put them.
   ui::ViewState view;
-  view.show_panels = view.show_mesh = view.show_landmarks = view.show_occluders = false;
+  view.layers.panels = view.layers.mesh = view.layers.landmarks = view.layers.occluders = false;
   const int w = 800, h = 600;
   const cv::Mat frame = render(view, w, h).image;
   const Eigen::Matrix3f to_fb = ui::image_to_framebuffer(scene.sample.image.size(), view, w, h);
@@ -256,8 +256,8 @@ TEST_F(HeadlessRender, TheSampleIsRegisteredAndItsSpsAreDrawn) {
 
 TEST_F(HeadlessRender, HidingLayersLeavesOnlyTheBackground) {
   ui::ViewState view;
-  view.show_panels = view.show_image = view.show_mesh = view.show_landmarks = false;
-  view.show_occluders = view.show_hypothesis = false;
+  view.layers.panels = view.layers.image = view.layers.mesh = view.layers.landmarks = false;
+  view.layers.occluders = view.layers.sps = false;
   const cv::Mat frame = render(view, 64, 48).image;
   cv::Mat grey;
   cv::cvtColor(frame, grey, cv::COLOR_RGB2GRAY);

@@ -174,10 +174,10 @@ TEST(Commands, InspectionLayersToggleAndWhatIfDrops) {
   apply(ui::Command::ToggleDescriptors, v, s);
   apply(ui::Command::ToggleSamplingLines, v, s);
   apply(ui::Command::ToggleRetrieval, v, s);
-  EXPECT_TRUE(v.show_descriptors && v.show_sampling_lines && v.show_retrieval);
-  v.what_if = ui::WhatIf{};
+  EXPECT_TRUE(v.layers.descriptors && v.layers.sampling_lines && v.layers.retrieval);
+  v.nav.what_if = ui::WhatIf{};
   apply(ui::Command::ClearWhatIf, v, s);
-  EXPECT_FALSE(v.what_if);
+  EXPECT_FALSE(v.nav.what_if);
 }
 
 }  // namespace

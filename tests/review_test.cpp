@@ -143,8 +143,8 @@ TEST(Review, AnotherPolicyRegistersTheTableAgain) {
   source.review()->wait();
   source.review()->set_flag(1, true);
   ui::ViewState view;
-  view.show_review = true;
-  view.policy = PolicyKind::Greedy;
+  view.review.table = true;
+  view.nav.policy = PolicyKind::Greedy;
   ui::render_headless(source, view, 320, 240);
   ui::DatasetReview* again = source.review();
   ASSERT_EQ(again->policy(), PolicyKind::Greedy);
@@ -160,11 +160,11 @@ TEST(Commands, ReviewCommandsAreLeftForTheReviewsOwner) {
   ui::Scene s;
   ui::ViewState v;
   apply(ui::Command::NextFailure, v, s);
-  EXPECT_EQ(v.review_request, ui::Command::NextFailure);
+  EXPECT_EQ(v.requests.review, ui::Command::NextFailure);
   apply(ui::Command::ToggleFlag, v, s);
-  EXPECT_EQ(v.review_request, ui::Command::ToggleFlag);
+  EXPECT_EQ(v.requests.review, ui::Command::ToggleFlag);
   apply(ui::Command::ToggleReview, v, s);
-  EXPECT_TRUE(v.show_review);
+  EXPECT_TRUE(v.review.table);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ add_library(shr_ui
   src/egl_context.cpp
   src/headless.cpp
   src/imgui_setup.cpp
+  src/layers.cpp
   src/overlay_renderer.cpp
   src/panels.cpp
   src/review.cpp
@@ -17,6 +18,7 @@ add_library(shr_ui
   src/scene.cpp
   src/session.cpp
   src/studio.cpp
+  src/view_state.cpp
   src/window.cpp
   src/wireframe.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp

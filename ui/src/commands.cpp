@@ -1,6 +1,9 @@
 #include "shr/ui/commands.h"
 
 #include <algorithm>
+#include <map>
+
+#include "shr/ui/layers.h"
 
 namespace shr::ui {
 
@@ -24,26 +27,30 @@ void apply(Command command, ViewState& view, const Scene& scene) {
   const int steps = t && !t->moves.empty() ? std::max(1, t->moves.back().step) : 1;
   const int per_iteration = t ? steps * static_cast<int>(std::max<size_t>(1, t->sp_fps.size())) : 1;
   const auto set_move = [&](int m) {
-    if (t) view.move = std::clamp(m, -1, last);
+    if (t) view.nav.move = std::clamp(m, -1, last);
   };
+  if (const LayerRow* row = layer_row(command)) {
+    view.layers.*row->shown = !(view.layers.*row->shown);
+    return;
+  }
   switch (command) {
     case Command::NextMove:
-      set_move(view.move + 1);
+      set_move(view.nav.move + 1);
       break;
     case Command::PreviousMove:
-      set_move(view.move - 1);
+      set_move(view.nav.move - 1);
       break;
     case Command::NextRun:
-      set_move(jump(view.move, steps, true));
+      set_move(jump(view.nav.move, steps, true));
       break;
     case Command::PreviousRun:
-      set_move(std::max(-1, jump(view.move, steps, false)));
+      set_move(std::max(-1, jump(view.nav.move, steps, false)));
       break;
     case Command::NextIteration:
-      set_move(jump(view.move, per_iteration, true));
+      set_move(jump(view.nav.move, per_iteration, true));
       break;
     case Command::PreviousIteration:
-      set_move(std::max(-1, jump(view.move, per_iteration, false)));
+      set_move(std::max(-1, jump(view.nav.move, per_iteration, false)));
       break;
     case Command::InitialHypothesis:
       set_move(-1);
@@ -52,121 +59,104 @@ void apply(Command command, ViewState& view, const Scene& scene) {
       if (t) set_move(t->best_move);
       break;
     case Command::FpAllHypothesis:
-      if (t) view.move = kMoveFpAll;
+      if (t) view.nav.move = kMoveFpAll;
       break;
     case Command::FpVisHypothesis:
-      if (t) view.move = kMoveFpVis;
+      if (t) view.nav.move = kMoveFpVis;
       break;
     case Command::NextSample:
-      ++view.sample_index;
+      ++view.nav.sample_index;
       break;
     case Command::PreviousSample:
-      view.sample_index = std::max(0, view.sample_index - 1);
-      break;
-    case Command::TogglePanels:
-      view.show_panels = !view.show_panels;
-      break;
-    case Command::ToggleImage:
-      view.show_image = !view.show_image;
-      break;
-    case Command::ToggleMesh:
-      view.show_mesh = !view.show_mesh;
-      break;
-    case Command::ToggleShaded:
-      view.show_shaded = !view.show_shaded;
-      break;
-    case Command::ToggleLandmarks:
-      view.show_landmarks = !view.show_landmarks;
-      break;
-    case Command::ToggleSensiblePoints:
-      view.show_hypothesis = !view.show_hypothesis;
-      break;
-    case Command::ToggleOccluders:
-      view.show_occluders = !view.show_occluders;
-      break;
-    case Command::ToggleDescriptors:
-      view.show_descriptors = !view.show_descriptors;
-      break;
-    case Command::ToggleSamplingLines:
-      view.show_sampling_lines = !view.show_sampling_lines;
-      break;
-    case Command::ToggleRetrieval:
-      view.show_retrieval = !view.show_retrieval;
+      view.nav.sample_index = std::max(0, view.nav.sample_index - 1);
       break;
     case Command::ClearWhatIf:
-      view.what_if.reset();
+      view.nav.what_if.reset();
       break;
     case Command::ToggleReview:
-      view.show_review = !view.show_review;
+      view.review.table = !view.review.table;
       break;
     case Command::NextFailure:
     case Command::PreviousFailure:
     case Command::ToggleFlag:
-      view.review_request = command;
+      view.requests.review = command;
       break;
     case Command::NextMapLayer:
-      view.map_layer = static_cast<MapLayer>((static_cast<int>(view.map_layer) + 1) % 6);
-      break;
-    case Command::ToggleBlurredMaps:
-      view.map_blurred = !view.map_blurred;
+      view.layers.map = static_cast<MapLayer>((static_cast<int>(view.layers.map) + 1) % 6);
       break;
     case Command::NextPolicy:
-      view.policy = static_cast<PolicyKind>((static_cast<int>(view.policy) + 1) % 3);
+      view.nav.policy = static_cast<PolicyKind>((static_cast<int>(view.nav.policy) + 1) % 3);
       break;
     case Command::TogglePlay: {
       const int moves = scene.registration ? static_cast<int>(scene.registration->trace.moves.size()) : 0;
-      view.playing = !view.playing && moves > 0;
-      if (view.playing && view.move >= moves - 1) view.move = -1;
-      view.play_clock = 0;
+      view.playback.playing = !view.playback.playing && moves > 0;
+      if (view.playback.playing && view.nav.move >= moves - 1) view.nav.move = -1;
+      view.playback.clock = 0;
       break;
     }
-    case Command::ToggleHelp:
-      view.show_help = !view.show_help;
-      break;
     case Command::ResetView:
-      view.zoom = 1.0f;
-      view.pan = Eigen::Vector2f::Zero();
+      view.camera = Camera{};
+      break;
+    default:  // the layers' toggles, above
       break;
   }
 }
 
 void advance_playback(ViewState& view, const Scene& scene, double seconds) {
-  if (!view.playing) return;
+  if (!view.playback.playing) return;
   const int moves = scene.registration ? static_cast<int>(scene.registration->trace.moves.size()) : 0;
-  view.play_clock += seconds * view.play_speed;
-  const int steps = static_cast<int>(view.play_clock);
-  view.play_clock -= steps;
-  view.move = std::min(view.move + steps, moves - 1);
-  if (view.move >= moves - 1) view.playing = false;
+  view.playback.clock += seconds * view.playback.speed;
+  const int steps = static_cast<int>(view.playback.clock);
+  view.playback.clock -= steps;
+  view.nav.move = std::min(view.nav.move + steps, moves - 1);
+  if (view.nav.move >= moves - 1) view.playback.playing = false;
 }
 
 const std::vector<KeyHelp>& key_help() {
-  static const std::vector<KeyHelp> keys{
-      {"Left / Right", "previous / next move"},
-      {"Shift+Left / Right", "previous / next SP run (30 moves)"},
-      {"Down / Up", "previous / next iteration"},
-      {"Home", "the initial hypothesis"},
-      {"Space", "play / pause the moves"},
-      {"B or End", "the best hypothesis"},
-      {"A / V", "the FP(All) / FP(Vis) baseline"},
-      {"PgUp / PgDn, [ / ]", "previous / next sample"},
-      {"P", "next policy (network, greedy, random): register again"},
-      {"H / K", "next map layer / the maps blurred as the score samples them"},
-      {"I  M  L  S  O", "image, mesh, landmarks, SPs, occluders on / off"},
-      {"Shift+M", "the hypothesis's mesh shaded on / off"},
-      {"D  T  G", "tau's samples, sampling lines, retrieved shapes on / off"},
-      {"hover a landmark", "its samples and bits (a click pins them, top right)"},
-      {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
-      {"Backspace", "drop the what-if (any step does too)"},
-      {"F2", "the dataset table (a dataset folder only)"},
-      {"N / Shift+N", "next / previous failure (the table's metric and threshold)"},
-      {"F", "flag the sample, or unflag it (the note is in the table)"},
-      {"Tab", "panels on / off"},
-      {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
-      {"Ctrl+S", "save the session"},
-      {"F1 or ?", "this help"},
-      {"Esc", "quit"},
-  };
+  static const std::vector<KeyHelp> keys = [] {
+    std::vector<KeyHelp> k{
+        {"Left / Right", "previous / next move"},
+        {"Shift+Left / Right", "previous / next SP run (30 moves)"},
+        {"Down / Up", "previous / next iteration"},
+        {"Home", "the initial hypothesis"},
+        {"Space", "play / pause the moves"},
+        {"B or End", "the best hypothesis"},
+        {"A / V", "the FP(All) / FP(Vis) baseline"},
+        {"PgUp / PgDn, [ / ]", "previous / next sample"},
+        {"P", "next policy (network, greedy, random): register again"},
+        {"H / K", "next map layer / the maps blurred as the score samples them"},
+    };
+    // The layers' lines, in the order of their first rows; the help lists letter keys only
+    // (GLFW's codes for letters are their ASCII capitals).
+    std::map<int, size_t> line_at;
+    for (const LayerRow& row : layer_table()) {
+      if (row.help_line == 0) continue;
+      const std::string key = std::string(row.shift ? "Shift+" : "") + static_cast<char>(row.key);
+      const auto [at, first] = line_at.emplace(row.help_line, k.size());
+      if (first) {
+        k.push_back({key, row.help});
+      } else {
+        k[at->second].keys += "  " + key;
+        k[at->second].what += std::string(", ") + row.help;
+      }
+    }
+    for (const auto& line : line_at) k[line.second].what += " on / off";
+    k.insert(k.end(),
+             {
+                 {"hover a landmark", "its samples and bits (a click pins them, top right)"},
+                 {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
+                 {"Backspace", "drop the what-if (any step does too)"},
+                 {"F2", "the dataset table (a dataset folder only)"},
+                 {"N / Shift+N", "next / previous failure (the table's metric and threshold)"},
+                 {"F", "flag the sample, or unflag it (the note is in the table)"},
+                 {"Tab", "panels on / off"},
+                 {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
+                 {"Ctrl+S", "save the session"},
+                 {"F1 or ?", "this help"},
+                 {"Esc", "quit"},
+             });
+    return k;
+  }();
   return keys;
 }
 

@@ -62,7 +62,7 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
   // The table shows every sample's row, as the window does once its review has finished.
-  if (view.show_review && source.review()) source.review()->wait();
+  if (view.review.table && source.review()) source.review()->wait();
   Studio studio(source, view);
   // ImGui lays a window out from the previous frame's sizes: the second frame is the one a
   // window settled into, as a person would see it.
@@ -73,7 +73,7 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
     const auto start = std::chrono::steady_clock::now();
     for (int frame = 0; frame < timed_frames; ++frame) {
       // Playing, each timed frame shows the next move: the cost of a changing hypothesis.
-      advance_playback(studio.view(), studio.scene(), 1.0 / studio.view().play_speed);
+      advance_playback(studio.view(), studio.scene(), 1.0 / studio.view().playback.speed);
       studio.frame(width, height);
       glFinish();
     }
@@ -88,7 +88,7 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   cv::Mat rgb;
   cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   cv::flip(rgb, rgb, 0);  // GL's first row is the bottom one
-  return {rgb, studio.view().error, frame_ms};
+  return {rgb, studio.view().messages.error, frame_ms};
 }
 
 }  // namespace shr::ui

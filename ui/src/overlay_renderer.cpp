@@ -366,21 +366,21 @@ void OverlayRenderer::draw_lines(GLuint vao, Range range, bool indexed,
   }
 }
 
-void OverlayRenderer::draw_markers(GLuint vao, Range range, const ViewState& view,
+void OverlayRenderer::draw_markers(GLuint vao, Range range, const Layers& layers,
                                    const Eigen::Matrix3f& to_ndc) const {
   if (range.count <= 0) return;
   glEnable(GL_PROGRAM_POINT_SIZE);
   glUseProgram(marker_program_);
   set_matrix(marker_program_, "u_image_to_ndc", to_ndc);
-  glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), view.marker_size);
+  glUniform1f(glGetUniformLocation(marker_program_, "u_point_size"), layers.marker_size);
   glBindVertexArray(vao);
   glDrawArrays(GL_POINTS, range.first, range.count);
 }
 
-void OverlayRenderer::draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& m) {
-  const bool shaded = view.show_shaded && has_shaded_, wireframe = view.show_mesh && edges_.count > 0;
+void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& m) {
+  const bool shaded = layers.shaded && has_shaded_, wireframe = layers.mesh && edges_.count > 0;
   if (!shaded && !wireframe) return;
-  const MeshCacheKey key{{w, h}, m, shaded, wireframe, view.shaded_opacity, view.mesh_opacity};
+  const MeshCacheKey key{{w, h}, m, shaded, wireframe, layers.shaded_opacity, layers.mesh_opacity};
   if (!mesh_cache_valid_ || !(key == cached_)) {
     GLint target = 0;  // the framebuffer being drawn, bound again after the cache
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -398,8 +398,8 @@ void OverlayRenderer::draw_mesh(const ViewState& view, int w, int h, const Eigen
     glClear(GL_COLOR_BUFFER_BIT);
     // Premultiplied colour and accumulated coverage, composited below with (1, 1 - alpha).
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    if (shaded) draw_quad(shaded_texture_, unit_to_pixels(image_size_), view.shaded_opacity, m);
-    if (wireframe) draw_lines(mesh_vao_, edges_, true, kMeshColor, view.mesh_opacity, m);
+    if (shaded) draw_quad(shaded_texture_, unit_to_pixels(image_size_), layers.shaded_opacity, m);
+    if (wireframe) draw_lines(mesh_vao_, edges_, true, kMeshColor, layers.mesh_opacity, m);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     cached_ = key;
     mesh_cache_valid_ = true;
@@ -419,26 +419,27 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_DEPTH_TEST);
+  const Layers& layers = view.layers;
 
-  if (view.show_image)
-    draw_quad(image_texture_, unit_to_pixels(image_size_), view.image_opacity, m);
-  if (has_map_ && view.map_layer != MapLayer::None)
-    draw_quad(map_texture_, map_quad_, view.map_opacity, m);
-  draw_mesh(view, w, h, m);
-  if (view.show_occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
-  if (view.show_landmarks) draw_markers(marker_vao_, landmarks_, view, m);
-  if (view.show_retrieval) draw_markers(retrieval_vao_, retrieval_, view, m);
-  if (view.show_sampling_lines) {
+  if (layers.image)
+    draw_quad(image_texture_, unit_to_pixels(image_size_), layers.image_opacity, m);
+  if (has_map_ && layers.map != MapLayer::None)
+    draw_quad(map_texture_, map_quad_, layers.map_opacity, m);
+  draw_mesh(layers, w, h, m);
+  if (layers.occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
+  if (layers.landmarks) draw_markers(marker_vao_, landmarks_, layers, m);
+  if (layers.retrieval) draw_markers(retrieval_vao_, retrieval_, layers, m);
+  if (layers.sampling_lines) {
     draw_lines(sample_line_vao_, sampling_lines_, false, kSamplingLineColor, 0.8f, m);
-    draw_markers(sample_vao_, line_samples_, view, m);
+    draw_markers(sample_vao_, line_samples_, layers, m);
   }
-  if (view.show_descriptors) {
+  if (layers.descriptors) {
     draw_lines(sample_line_vao_, patterns_, false, kPatternColor, 0.45f, m);
-    draw_markers(sample_vao_, descriptor_samples_, view, m);
+    draw_markers(sample_vao_, descriptor_samples_, layers, m);
   }
-  if (view.show_hypothesis) {
+  if (layers.sps) {
     draw_lines(path_vao_, path_, false, kSpColor, 1.0f, m);
-    draw_markers(hypothesis_vao_, hypothesis_markers_, view, m);
+    draw_markers(hypothesis_vao_, hypothesis_markers_, layers, m);
   }
   glBindVertexArray(0);
   glUseProgram(0);

@@ -11,6 +11,7 @@
 
 #include "shr/ui/colormap.h"
 #include "shr/ui/commands.h"
+#include "shr/ui/layers.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/review.h"
 
@@ -65,7 +66,7 @@ void sample_section(const PanelInput& in, const ViewState& view) {
   section("Sample");
   const Sample& s = in.scene.sample;
   ImGui::TextWrapped("%s", in.source.title().c_str());
-  ImGui::Text("%d / %d  %s", view.sample_index + 1, in.source.size(), s.id.c_str());
+  ImGui::Text("%d / %d  %s", view.nav.sample_index + 1, in.source.size(), s.id.c_str());
   if (s.image.empty()) return;
   ImGui::Text("image %dx%d, face ROI omega %.1f px", s.image.cols, s.image.rows, s.omega());
   if (!s.truth) return;
@@ -93,16 +94,16 @@ void browse_section(const PanelInput& in, ViewState& view) {
   ImGui::SameLine();
   if (ImGui::Button("next >")) apply(Command::NextSample, view, in.scene);
   ImGui::SameLine();
-  int shown = view.sample_index + 1;
+  int shown = view.nav.sample_index + 1;
   ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("##index", &shown)) view.sample_index = shown - 1;
+  if (ImGui::InputInt("##index", &shown)) view.nav.sample_index = shown - 1;
   if (in.source.generator_config() || !ImGui::BeginListBox("##samples", ImVec2(-1, 110))) return;
   ImGuiListClipper clipper;
   clipper.Begin(in.source.size());
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-      if (ImGui::Selectable(in.source.label(i).c_str(), i == view.sample_index))
-        view.sample_index = i;
+      if (ImGui::Selectable(in.source.label(i).c_str(), i == view.nav.sample_index))
+        view.nav.sample_index = i;
     }
   }
   ImGui::EndListBox();
@@ -125,7 +126,7 @@ void generator_section(SynthConfig& config, ViewState& view) {
     config.occlusion_levels = {level / 100.0f};
     edited = true;
   }
-  view.reload |= edited;
+  view.requests.reload |= edited;
 }
 
 void map_legend(const MapView& map) {
@@ -165,10 +166,10 @@ void move_plot(const char* id, const char* label, const std::vector<float>& valu
   }
   if (ImGui::IsItemClicked() && n > 1) {
     const float f = (ImGui::GetIO().MousePos.x - at.x) / size.x;
-    view.move = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
+    view.nav.move = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
   }
-  if (view.move >= 0 && n > 1) {
-    const float x = at.x + size.x * static_cast<float>(view.move) / static_cast<float>(n - 1);
+  if (view.nav.move >= 0 && n > 1) {
+    const float x = at.x + size.x * static_cast<float>(view.nav.move) / static_cast<float>(n - 1);
     ImGui::GetWindowDrawList()->AddLine({x, at.y}, {x, at.y + size.y}, IM_COL32(80, 160, 255, 255));
   }
 }
@@ -252,10 +253,10 @@ void registration_section(const PanelInput& in, ViewState& view) {
   const Registration& r = *scene.registration;
   const Trace& t = r.trace;
   section(("Registration (SHR, " + t.policy + " policy)").c_str());
-  int policy = static_cast<int>(view.policy);
+  int policy = static_cast<int>(view.nav.policy);
   ImGui::SetNextItemWidth(120);
   if (ImGui::Combo("policy (P): register again", &policy, "network\0greedy\0random\0"))
-    view.policy = static_cast<PolicyKind>(policy);
+    view.nav.policy = static_cast<PolicyKind>(policy);
   const int n = static_cast<int>(t.moves.size());
   const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
   ImGui::Text("%d of 19 FPs judged visible; SPs by %s", visible, t.init.method.c_str());
@@ -269,19 +270,20 @@ void registration_section(const PanelInput& in, ViewState& view) {
   ImGui::SameLine();
   if (ImGui::Button("best")) apply(Command::BestHypothesis, view, scene);
   ImGui::SameLine();
-  if (ImGui::Button(view.playing ? "||" : "play")) apply(Command::TogglePlay, view, scene);
+  if (ImGui::Button(view.playback.playing ? "||" : "play")) apply(Command::TogglePlay, view, scene);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   // 0 the reference hypothesis shown (initial or a baseline), then moves 1..n as --move counts.
-  int shown = std::max(0, view.move + 1);
-  if (ImGui::SliderInt("##move", &shown, 0, n, shown == 0 ? reference_name(view.move) : "move %d"))
-    view.move = shown - 1;
+  int shown = std::max(0, view.nav.move + 1);
+  const char* shown_format = shown == 0 ? reference_name(view.nav.move) : "move %d";
+  if (ImGui::SliderInt("##move", &shown, 0, n, shown_format)) view.nav.move = shown - 1;
   if (ImGui::Button("FP(All)")) apply(Command::FpAllHypothesis, view, scene);
   ImGui::SameLine();
   if (ImGui::Button("FP(Vis)")) apply(Command::FpVisHypothesis, view, scene);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
-  ImGui::SliderFloat("moves / s", &view.play_speed, 1.0f, 240.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("moves / s", &view.playback.speed, 1.0f, 240.0f, "%.0f",
+                     ImGuiSliderFlags_Logarithmic);
   // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
   std::vector<float> s(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
@@ -289,28 +291,28 @@ void registration_section(const PanelInput& in, ViewState& view) {
   const int iteration = run * static_cast<int>(t.sp_fps.size());
   move_plot("##s", "s", s, 50, run, iteration, view);
   if (!r.nrme.empty()) move_plot("##nrme", "NRME", r.nrme, 36, run, iteration, view);
-  if (view.what_if && in.hypothesis) what_if_lines(in, view);
-  if (view.move < 0) {
-    const ScoredPose& ref = reference_hypothesis(t, view.move);
-    const auto& e = r.reference_nrme[static_cast<size_t>(view.move - kMoveFpAll)];
+  if (view.nav.what_if && in.hypothesis) what_if_lines(in, view);
+  if (view.nav.move < 0) {
+    const ScoredPose& ref = reference_hypothesis(t, view.nav.move);
+    const auto& e = r.reference_nrme[static_cast<size_t>(view.nav.move - kMoveFpAll)];
     if (!ref.valid) {
       ImGui::Text("%s: too few points to fit a pose (the initial hypothesis is shown)",
-                  reference_name(view.move));
+                  reference_name(view.nav.move));
     } else if (e) {
-      ImGui::Text("%s: s %.4f  NRME %.4f", reference_name(view.move), ref.score.s, *e);
+      ImGui::Text("%s: s %.4f  NRME %.4f", reference_name(view.nav.move), ref.score.s, *e);
     } else {
-      ImGui::Text("%s: s %.4f", reference_name(view.move), ref.score.s);
+      ImGui::Text("%s: s %.4f", reference_name(view.nav.move), ref.score.s);
     }
     return;
   }
-  const Move& m = t.moves[static_cast<size_t>(view.move)];
+  const Move& m = t.moves[static_cast<size_t>(view.nav.move)];
   ImGui::Text("iteration %d, SP %d (FP %d), step %d: %s", m.iteration + 1, m.sp + 1,
               t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
   ImGui::Text("p(up down left right) %.2f %.2f %.2f %.2f", m.probabilities[0], m.probabilities[1],
               m.probabilities[2], m.probabilities[3]);
   ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
               m.reward);
-  if (!r.nrme.empty()) ImGui::Text("NRME %.4f", r.nrme[static_cast<size_t>(view.move)]);
+  if (!r.nrme.empty()) ImGui::Text("NRME %.4f", r.nrme[static_cast<size_t>(view.nav.move)]);
   state_grid(m.state);
 }
 
@@ -324,7 +326,7 @@ void visibility_section(const PanelInput& in, ViewState& view) {
   const Trace& t = r.trace;
   const auto& truth = scene.sample.truth;
   const bool known = truth && truth->fp_visibility;
-  const bool can_flip = view.move >= kMoveInitial;  // the baselines have no SPs to refit with
+  const bool can_flip = view.nav.move >= kMoveInitial;  // the baselines have no SPs to refit with
   ImGui::TextWrapped("An FP is judged occluded (vis unticked) where p(occluded) / p(visible) "
                      "exceeds its zeta. GT, the truth: V visible, S self-occluded, P under a patch; red "
                      "where it disagrees.");
@@ -354,15 +356,15 @@ void visibility_section(const PanelInput& in, ViewState& view) {
     ImGui::TableNextColumn();
     if (model) ImGui::Text("%.2g", model->zeta[k]);
     ImGui::TableNextColumn();
-    bool use = view.what_if ? view.what_if->visible[k] : t.visible[k];
+    bool use = view.nav.what_if ? view.nav.what_if->visible[k] : t.visible[k];
     const bool flipped = use != t.visible[k];
     ImGui::PushID(k);
     if (flipped) ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
     if (flipped) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.5f, 0.35f, 0.1f, 1.0f));
     if (!can_flip) ImGui::BeginDisabled();
     if (ImGui::Checkbox("##use", &use)) {
-      if (!view.what_if) view.what_if = what_if_from(r, view.move);
-      view.what_if->visible[k] = use;
+      if (!view.nav.what_if) view.nav.what_if = what_if_from(r, view.nav.move);
+      view.nav.what_if->visible[k] = use;
     }
     if (!can_flip) ImGui::EndDisabled();
     if (flipped) ImGui::PopStyleColor(2);
@@ -377,44 +379,35 @@ void visibility_section(const PanelInput& in, ViewState& view) {
   ImGui::EndTable();
 }
 
-void layers_section(const PanelInput& in, ViewState& view) {
+void layers_section(const PanelInput& in, Layers& layers) {
   section("Layers");
-  ImGui::Checkbox("image", &view.show_image);
-  ImGui::SameLine(120);
-  ImGui::SliderFloat("##image_opacity", &view.image_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("mesh", &view.show_mesh);
-  ImGui::SameLine(120);
-  ImGui::SliderFloat("##mesh_opacity", &view.mesh_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("shaded", &view.show_shaded);
-  ImGui::SameLine(120);
-  ImGui::SliderFloat("##shaded_opacity", &view.shaded_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("landmarks", &view.show_landmarks);
-  ImGui::SameLine(120);
-  ImGui::Checkbox("occluders", &view.show_occluders);
-  ImGui::SameLine(230);
-  ImGui::Checkbox("SPs", &view.show_hypothesis);
-  ImGui::Checkbox("tau samples (D)", &view.show_descriptors);
-  ImGui::SameLine(170);
-  ImGui::Checkbox("sampling lines (T)", &view.show_sampling_lines);
-  ImGui::Checkbox("retrieved shapes (G)", &view.show_retrieval);
-  if (view.show_retrieval && in.scene.registration && in.scene.registration->trace.init.retrieved.empty()) {
-    ImGui::TextDisabled("SPs by %s: nothing retrieved%s",
-                        in.scene.registration->trace.init.method.c_str(),
+  for (const LayerRow& row : layer_table()) {
+    if (!row.label) continue;
+    if (row.panel_x > 0) ImGui::SameLine(row.panel_x);
+    ImGui::Checkbox(row.label, &(layers.*row.shown));
+    if (!row.opacity) continue;
+    ImGui::SameLine(120);
+    ImGui::SliderFloat(("##" + std::string(row.session_key) + "_opacity").c_str(),
+                       &(layers.*row.opacity), 0.0f, 1.0f, "opacity %.2f");
+  }
+  const Registration* r = in.scene.registration ? &*in.scene.registration : nullptr;
+  if (layers.retrieval && r && r->trace.init.retrieved.empty()) {
+    ImGui::TextDisabled("SPs by %s: nothing retrieved%s", r->trace.init.method.c_str(),
                         in.source.engine().references ? "" : " (no --references)");
   }
-  ImGui::SliderFloat("marker size", &view.marker_size, 3.0f, 24.0f, "%.0f px");
+  ImGui::SliderFloat("marker size", &layers.marker_size, 3.0f, 24.0f, "%.0f px");
   static const char* const kLayers[] = {"none",           "H_a: one FP",    "H_b: one NFP",
                                         "H_a: all (max)", "H_b: all (max)", "H_b sum"};
-  int layer = static_cast<int>(view.map_layer);
+  int layer = static_cast<int>(layers.map);
   if (ImGui::Combo("map", &layer, kLayers, IM_ARRAYSIZE(kLayers)))
-    view.map_layer = static_cast<MapLayer>(layer);
-  if (view.map_layer == MapLayer::Fp || view.map_layer == MapLayer::Nfp) {
-    const int count = view.map_layer == MapLayer::Fp ? kNumFPs : kNumNFPs;
-    ImGui::SliderInt("landmark", &view.map_index, 0, count - 1);
+    layers.map = static_cast<MapLayer>(layer);
+  if (layers.map == MapLayer::Fp || layers.map == MapLayer::Nfp) {
+    const int count = layers.map == MapLayer::Fp ? kNumFPs : kNumNFPs;
+    ImGui::SliderInt("landmark", &layers.map_index, 0, count - 1);
   }
-  if (view.map_layer != MapLayer::None) {
-    ImGui::Checkbox("blurred, as the score samples them (K)", &view.map_blurred);
-    ImGui::SliderFloat("map opacity", &view.map_opacity, 0.0f, 1.0f, "%.2f");
+  if (layers.map != MapLayer::None) {
+    ImGui::Checkbox("blurred, as the score samples them (K)", &layers.map_blurred);
+    ImGui::SliderFloat("map opacity", &layers.map_opacity, 0.0f, 1.0f, "%.2f");
     if (in.map.values.empty()) ImGui::TextDisabled("this sample has no such maps");
   }
 }
@@ -446,14 +439,14 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   ImGui::Begin("SHR Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
-  if (!view.status.empty()) {
+  if (!view.messages.status.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("%s", view.status.c_str());
+    ImGui::TextWrapped("%s", view.messages.status.c_str());
     ImGui::PopStyleColor();
   }
-  if (!view.error.empty()) {
+  if (!view.messages.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-    ImGui::TextWrapped("%s", view.error.c_str());
+    ImGui::TextWrapped("%s", view.messages.error.c_str());
     ImGui::PopStyleColor();
   }
   sample_section(in, view);
@@ -463,7 +456,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
     registration_section(in, view);
     visibility_section(in, view);
   }
-  layers_section(in, view);
+  layers_section(in, view.layers);
   legend_section();
   section("Keys");
   ImGui::TextWrapped("F1 or ? lists every key.");
@@ -471,8 +464,8 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
 }
 
 void build_map_legend(const MapView& map, const ViewState& view, int framebuffer_height) {
-  if (view.map_layer == MapLayer::None || map.values.empty()) return;
-  const float left = view.show_panels ? static_cast<float>(kPanelWidth) + 8 : 8;
+  if (view.layers.map == MapLayer::None || map.values.empty()) return;
+  const float left = view.layers.panels ? static_cast<float>(kPanelWidth) + 8 : 8;
   const float bottom = static_cast<float>(framebuffer_height) - 8;
   ImGui::SetNextWindowPos(ImVec2(left, bottom), ImGuiCond_Always, ImVec2(0, 1));
   ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_Always);
@@ -485,7 +478,7 @@ void build_map_legend(const MapView& map, const ViewState& view, int framebuffer
 }
 
 void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view) {
-  if (!hypothesis || !hypothesis->valid || !view.inspect) return;
+  if (!hypothesis || !hypothesis->valid || !view.nav.inspect) return;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
@@ -493,16 +486,16 @@ void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view) {
   if (ImGui::Begin("Landmark (tau of the shown hypothesis)", &open,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                        ImGuiWindowFlags_NoSavedSettings)) {
-    landmark_details(*hypothesis, *view.inspect);
+    landmark_details(*hypothesis, *view.nav.inspect);
   }
   ImGui::End();
-  if (!open) view.inspect.reset();
+  if (!open) view.nav.inspect.reset();
 }
 
 void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view) {
-  if (!hypothesis || !view.hover || !hypothesis->valid) return;
+  if (!hypothesis || !view.nav.hover || !hypothesis->valid) return;
   ImGui::BeginTooltip();
-  landmark_details(*hypothesis, *view.hover);
+  landmark_details(*hypothesis, *view.nav.hover);
   ImGui::EndTooltip();
 }
 
@@ -518,55 +511,55 @@ void optional_cell(const std::optional<float>& v, const char* format) {
 }
 
 // Failure navigation and the shown sample's flag and note.
-void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, ViewState& view) {
+void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, ViewState& view,
+                     PanelState& state) {
   if (!review.finished()) {
     const float done = static_cast<float>(review.registered()) / std::max(1, review.size());
     const std::string label = "registered " + std::to_string(review.registered()) + " / " +
                               std::to_string(review.size());
     ImGui::ProgressBar(done, ImVec2(-1, 0), label.c_str());
   }
-  int metric = static_cast<int>(view.review_metric);
+  int metric = static_cast<int>(view.review.metric);
   ImGui::SetNextItemWidth(190);
-  if (ImGui::BeginCombo("##metric", review_metric_name(view.review_metric))) {
+  if (ImGui::BeginCombo("##metric", review_metric_name(view.review.metric))) {
     for (int m = 0; m < kReviewMetrics; ++m) {
       if (ImGui::Selectable(review_metric_name(static_cast<ReviewMetric>(m)), m == metric))
-        view.review_metric = static_cast<ReviewMetric>(m);
+        view.review.metric = static_cast<ReviewMetric>(m);
     }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  ImGui::InputFloat("##threshold", &view.review_threshold, 0, 0, "%.4g");
+  ImGui::InputFloat("##threshold", &view.review.threshold, 0, 0, "%.4g");
   int failures = 0;
-  for (const ReviewRow& r : rows) failures += is_failure(r, view.review_metric, view.review_threshold);
+  for (const ReviewRow& r : rows)
+    failures += is_failure(r, view.review.metric, view.review.threshold);
   ImGui::SameLine();
   ImGui::Text("%d failing", failures);
   ImGui::SameLine();
-  if (ImGui::SmallButton("< prev (Shift+N)")) view.review_request = Command::PreviousFailure;
+  if (ImGui::SmallButton("< prev (Shift+N)")) view.requests.review = Command::PreviousFailure;
   ImGui::SameLine();
-  if (ImGui::SmallButton("next (N) >")) view.review_request = Command::NextFailure;
+  if (ImGui::SmallButton("next (N) >")) view.requests.review = Command::NextFailure;
 
-  const int at = std::clamp(view.sample_index, 0, static_cast<int>(rows.size()) - 1);
+  const int at = std::clamp(view.nav.sample_index, 0, static_cast<int>(rows.size()) - 1);
   const ReviewRow& row = rows[static_cast<size_t>(at)];
   bool flagged = row.flagged;
-  if (ImGui::Checkbox(("flag " + row.id + " (F)").c_str(), &flagged)) view.review_request = Command::ToggleFlag;
+  if (ImGui::Checkbox(("flag " + row.id + " (F)").c_str(), &flagged))
+    view.requests.review = Command::ToggleFlag;
   ImGui::SameLine();
-  // The note being typed, until it is committed (Enter or leaving the field).
-  static std::string draft;
-  static int draft_for = -1;
-  if (draft_for != at && !ImGui::IsAnyItemActive()) draft = row.note, draft_for = at;
+  if (state.note_for != at && !ImGui::IsAnyItemActive()) state.note = row.note, state.note_for = at;
   ImGui::SetNextItemWidth(-1);
-  ImGui::InputTextWithHint("##note", "note on this sample", &draft);
+  ImGui::InputTextWithHint("##note", "note on this sample", &state.note);
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     try {
-      review.set_note(at, draft);
+      review.set_note(at, state.note);
     } catch (const std::exception& e) {
-      view.error = e.what();
+      view.messages.error = e.what();
     }
   }
 }
 
-void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
+void review_table(const std::vector<ReviewRow>& rows, ViewState& view, PanelState& state) {
   constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
                                      ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
                                      ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
@@ -592,10 +585,9 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
   }
   const std::vector<int> order = sorted_rows(rows, by, ascending);
   // Bring the shown sample's row into view when the sample changes (N, Shift+N, the panel).
-  static int scrolled_to = -1;
-  if (scrolled_to != view.sample_index) {
-    scrolled_to = view.sample_index;
-    const auto at = std::find(order.begin(), order.end(), view.sample_index);
+  if (state.scrolled_to != view.nav.sample_index) {
+    state.scrolled_to = view.nav.sample_index;
+    const auto at = std::find(order.begin(), order.end(), view.nav.sample_index);
     const float row = ImGui::GetTextLineHeight() + 2 * ImGui::GetStyle().CellPadding.y;
     const float y = row * static_cast<float>(at - order.begin());
     if (y < ImGui::GetScrollY() || y > ImGui::GetScrollY() + ImGui::GetWindowHeight() - 2 * row)
@@ -606,13 +598,13 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
       const ReviewRow& r = rows[static_cast<size_t>(order[static_cast<size_t>(i)])];
-      const bool failing = is_failure(r, view.review_metric, view.review_threshold);
+      const bool failing = is_failure(r, view.review.metric, view.review.threshold);
       ImGui::TableNextRow();
       if (failing) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.5f, 0.45f, 1.0f));
       ImGui::TableNextColumn();
-      if (ImGui::Selectable(std::to_string(r.index + 1).c_str(), r.index == view.sample_index,
+      if (ImGui::Selectable(std::to_string(r.index + 1).c_str(), r.index == view.nav.sample_index,
                             ImGuiSelectableFlags_SpanAllColumns)) {
-        view.sample_index = r.index;
+        view.nav.sample_index = r.index;
       }
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(r.id.c_str());
@@ -636,9 +628,10 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view) {
 
 }  // namespace
 
-void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
-  if (!view.show_review) return;
-  const float left = view.show_panels ? static_cast<float>(kPanelWidth) + 8 : 8;
+void build_review(DatasetReview* review, ViewState& view, PanelState& state, int fb_w,
+                  int fb_h) {
+  if (!view.review.table) return;
+  const float left = view.layers.panels ? static_cast<float>(kPanelWidth) + 8 : 8;
   const float width = std::max(320.0f, static_cast<float>(fb_w) - left - 8);
   const float height = std::min(300.0f, 0.45f * static_cast<float>(fb_h));
   ImGui::SetNextWindowPos(ImVec2(left, static_cast<float>(fb_h) - height - 8), ImGuiCond_Always);
@@ -648,15 +641,15 @@ void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
       review ? std::string("Dataset (F2 closes), ") + policy_kind_name(review->policy()) +
                    " policy: flags and notes in " + review->csv_path()
              : std::string("Dataset (F2 closes)");
-  if (ImGui::Begin((title + "###review").c_str(), &view.show_review,
+  if (ImGui::Begin((title + "###review").c_str(), &view.review.table,
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
     if (!review) {
       ImGui::TextWrapped("The table reviews a dataset folder: open one (shr-studio DATASET).");
     } else {
       const std::vector<ReviewRow> rows = review->rows();
       if (!rows.empty()) {
-        review_controls(*review, rows, view);
-        review_table(rows, view);
+        review_controls(*review, rows, view, state);
+        review_table(rows, view, state);
       }
     }
   }
@@ -664,20 +657,20 @@ void build_review(DatasetReview* review, ViewState& view, int fb_w, int fb_h) {
 }
 
 void build_help(ViewState& view) {
-  if (!view.show_help) return;
+  if (!view.layers.help) return;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
                           ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
-  if (ImGui::Begin("Keys (F1 closes)", &view.show_help,
+  if (ImGui::Begin("Keys (F1 closes)", &view.layers.help,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       for (const KeyHelp& k : key_help()) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", k.keys);
+        ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", k.keys.c_str());
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(k.what);
+        ImGui::TextUnformatted(k.what.c_str());
       }
       ImGui::EndTable();
     }

@@ -16,6 +16,7 @@
 #include "shr/ui/commands.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
+#include "shr/ui/layers.h"
 #include "shr/ui/studio.h"
 
 namespace shr::ui {
@@ -59,9 +60,97 @@ class GlfwWindow {
   GLFWwindow* window_ = nullptr;
 };
 
-// Keys the panel does not take, as commands (commands.h); Esc closes the window.
-std::optional<Command> command_for(int key, int mods) {
-  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+// What the key callback reaches through the window's user pointer.
+struct WindowState {
+  Studio* studio;
+  SaveSession save;
+};
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
+  if (key == GLFW_KEY_ESCAPE) {
+    glfwSetWindowShouldClose(window, GLFW_TRUE);
+    return;
+  }
+  auto& state = *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
+  Studio& studio = *state.studio;
+  if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL)) {
+    if (!state.save) return;
+    try {
+      studio.view().messages.status = state.save(studio.view());
+    } catch (const std::exception& e) {
+      studio.view().messages.error = e.what();
+    }
+    return;
+  }
+  if (const auto command = command_for_key(key, (mods & GLFW_MOD_SHIFT) != 0))
+    apply(*command, studio.view(), studio.scene());
+}
+
+// The mouse over the image: the wheel zooms about the cursor; a left drag that starts on an
+// SP moves it (a what-if, refitted by core each frame), any other left drag pans; hovering a
+// landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
+class MouseHandler {
+ public:
+  void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
+    ViewState& view = studio.view();
+    const ImGuiIO& io = ImGui::GetIO();
+    view.nav.hover.reset();
+    if (io.WantCaptureMouse) {
+      dragged_sp_ = -1;
+      return;
+    }
+    const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
+    const Eigen::Matrix3f to_fb = image_to_framebuffer(image, view, fb_w, fb_h);
+    const Eigen::Vector2f under =
+        to_fb.topLeftCorner<2, 2>().inverse() * (cursor - to_fb.topRightCorner<2, 1>());
+    if (io.MouseWheel != 0.0f) {
+      Camera& camera = view.camera;
+      camera.zoom = std::clamp(camera.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
+      const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
+      camera.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());
+    }
+    const HypothesisOverlay* h = studio.hypothesis();
+    const Registration* r = studio.scene().registration ? &*studio.scene().registration : nullptr;
+    // A marker's radius, in image pixels.
+    const float radius = 0.5f * view.layers.marker_size * 1.4f / to_fb(0, 0);
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      dragged_sp_ = h && r && view.nav.move >= kMoveInitial ? nearest_sp(*h, under, radius) : -1;
+      if (h) pressed_on_ = nearest_landmark(*h, under, radius);
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      if (dragged_sp_ >= 0) {
+        if (!view.nav.what_if) view.nav.what_if = what_if_from(*r, view.nav.move);
+        view.nav.what_if->sps.col(dragged_sp_) = under;
+      } else {
+        view.camera.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
+      }
+      pressed_on_.reset();
+    }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+      if (pressed_on_) view.nav.inspect = pressed_on_;
+      dragged_sp_ = -1;
+      pressed_on_.reset();
+    }
+    if (h && h->valid && dragged_sp_ < 0) view.nav.hover = nearest_landmark(*h, under, radius);
+  }
+
+ private:
+  int dragged_sp_ = -1;
+  std::optional<LandmarkRef> pressed_on_;
+};
+
+}  // namespace
+
+std::optional<Command> command_for_key(int key, bool shift) {
+  // A layer's row with Shift takes its key with Shift; one without takes its key otherwise.
+  const LayerRow* plain = nullptr;
+  for (const LayerRow& row : layer_table()) {
+    if (row.key != key) continue;
+    if (row.shift == shift) return row.toggle;
+    if (!row.shift) plain = &row;
+  }
+  if (plain) return plain->toggle;
   switch (key) {
     case GLFW_KEY_RIGHT:
       return shift ? Command::NextRun : Command::NextMove;
@@ -86,24 +175,6 @@ std::optional<Command> command_for(int key, int mods) {
     case GLFW_KEY_PAGE_UP:
     case GLFW_KEY_LEFT_BRACKET:
       return Command::PreviousSample;
-    case GLFW_KEY_TAB:
-      return Command::TogglePanels;
-    case GLFW_KEY_I:
-      return Command::ToggleImage;
-    case GLFW_KEY_M:
-      return shift ? Command::ToggleShaded : Command::ToggleMesh;
-    case GLFW_KEY_L:
-      return Command::ToggleLandmarks;
-    case GLFW_KEY_S:
-      return Command::ToggleSensiblePoints;
-    case GLFW_KEY_O:
-      return Command::ToggleOccluders;
-    case GLFW_KEY_D:
-      return Command::ToggleDescriptors;
-    case GLFW_KEY_T:
-      return Command::ToggleSamplingLines;
-    case GLFW_KEY_G:
-      return Command::ToggleRetrieval;
     case GLFW_KEY_BACKSPACE:
       return Command::ClearWhatIf;
     case GLFW_KEY_F2:
@@ -114,15 +185,11 @@ std::optional<Command> command_for(int key, int mods) {
       return Command::ToggleFlag;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
-    case GLFW_KEY_K:
-      return Command::ToggleBlurredMaps;
     case GLFW_KEY_P:
       return Command::NextPolicy;
     case GLFW_KEY_SPACE:
       return Command::TogglePlay;
-    case GLFW_KEY_F1:
-      return Command::ToggleHelp;
-    case GLFW_KEY_SLASH:
+    case GLFW_KEY_SLASH:  // ?, beside the help's F1
       return shift ? std::optional<Command>(Command::ToggleHelp) : std::nullopt;
     case GLFW_KEY_R:
       return Command::ResetView;
@@ -130,86 +197,6 @@ std::optional<Command> command_for(int key, int mods) {
       return std::nullopt;
   }
 }
-
-// What the key callback reaches through the window's user pointer.
-struct WindowState {
-  Studio* studio;
-  SaveSession save;
-};
-
-void on_key(GLFWwindow* window, int key, int, int action, int mods) {
-  if ((action != GLFW_PRESS && action != GLFW_REPEAT) || ImGui::GetIO().WantCaptureKeyboard) return;
-  if (key == GLFW_KEY_ESCAPE) {
-    glfwSetWindowShouldClose(window, GLFW_TRUE);
-    return;
-  }
-  auto& state = *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
-  Studio& studio = *state.studio;
-  if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL)) {
-    if (!state.save) return;
-    try {
-      studio.view().status = state.save(studio.view());
-    } catch (const std::exception& e) {
-      studio.view().error = e.what();
-    }
-    return;
-  }
-  if (const auto command = command_for(key, mods)) apply(*command, studio.view(), studio.scene());
-}
-
-// The mouse over the image: the wheel zooms about the cursor; a left drag that starts on an
-// SP moves it (a what-if, refitted by core each frame), any other left drag pans; hovering a
-// landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
-class MouseHandler {
- public:
-  void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
-    ViewState& view = studio.view();
-    const ImGuiIO& io = ImGui::GetIO();
-    view.hover.reset();
-    if (io.WantCaptureMouse) {
-      dragged_sp_ = -1;
-      return;
-    }
-    const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
-    const Eigen::Matrix3f to_fb = image_to_framebuffer(image, view, fb_w, fb_h);
-    const Eigen::Vector2f under =
-        to_fb.topLeftCorner<2, 2>().inverse() * (cursor - to_fb.topRightCorner<2, 1>());
-    if (io.MouseWheel != 0.0f) {
-      view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.1f, 40.0f);
-      const Eigen::Matrix3f after = image_to_framebuffer(image, view, fb_w, fb_h);
-      view.pan += cursor - (after.topLeftCorner<2, 2>() * under + after.topRightCorner<2, 1>());
-    }
-    const HypothesisOverlay* h = studio.hypothesis();
-    const Registration* r = studio.scene().registration ? &*studio.scene().registration : nullptr;
-    // A marker's radius, in image pixels.
-    const float radius = 0.5f * view.marker_size * 1.4f / to_fb(0, 0);
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      dragged_sp_ = h && r && view.move >= kMoveInitial ? nearest_sp(*h, under, radius) : -1;
-      if (h) pressed_on_ = nearest_landmark(*h, under, radius);
-    }
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-      if (dragged_sp_ >= 0) {
-        if (!view.what_if) view.what_if = what_if_from(*r, view.move);
-        view.what_if->sps.col(dragged_sp_) = under;
-      } else {
-        view.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
-      }
-      pressed_on_.reset();
-    }
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-      if (pressed_on_) view.inspect = pressed_on_;
-      dragged_sp_ = -1;
-      pressed_on_.reset();
-    }
-    if (h && h->valid && dragged_sp_ < 0) view.hover = nearest_landmark(*h, under, radius);
-  }
-
- private:
-  int dragged_sp_ = -1;
-  std::optional<LandmarkRef> pressed_on_;
-};
-
-}  // namespace
 
 void run_window(SampleSource& source, const ViewState& initial, int width, int height,
                 const SaveSession& save) {

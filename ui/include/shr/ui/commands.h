@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shr/ui/scene.h"
+#include "shr/ui/view_state.h"
 
 namespace shr::ui {
 
@@ -47,20 +48,20 @@ enum class Command {
   TogglePlay,  // play from the shown move (from the start when at the last), or pause
 };
 
-// Playback: turns `seconds` of play into moves at view.play_speed; stops at the last move.
+// Playback: turns `seconds` of play into moves at view.playback.speed; stops at the last move.
 void advance_playback(ViewState& view, const Scene& scene, double seconds);
 
 // The keys of the window and what they do, for the help overlay and the panel (the window's
-// key handler maps the same keys; window.cpp).
+// key handler maps the same keys; window.cpp). The layers' lines come from the layer table.
 struct KeyHelp {
-  const char* keys;
-  const char* what;
+  std::string keys;
+  std::string what;
 };
 const std::vector<KeyHelp>& key_help();
 
 // Applies a command to the view. Moves are bounded by the scene's registration (none: move
 // commands do nothing); sample bounds are the source's (Studio clamps them). The review's
-// commands (failures, flags) are left in view.review_request for the review's owner.
+// commands (failures, flags) are left in view.requests.review for the review's owner.
 void apply(Command command, ViewState& view, const Scene& scene);
 
 }  // namespace shr::ui

@@ -7,6 +7,7 @@
 
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
+#include "shr/ui/view_state.h"
 
 namespace shr::ui {
 
@@ -17,8 +18,8 @@ struct HeadlessFrame {
 };
 
 // Renders the view (two frames: ImGui settles its layout in the first), then `timed_frames`
-// more to measure the frame time (with view.playing, one move further each). Throws std::runtime_error when no headless OpenGL is
-// available or the size is not positive.
+// more to measure the frame time (with view.playback.playing, one move further each). Throws
+// std::runtime_error when no headless OpenGL is available or the size is not positive.
 HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int width, int height,
                               int timed_frames = 0);
 

@@ -9,6 +9,7 @@
 
 #include "shr/ui/gl.h"
 #include "shr/ui/scene.h"
+#include "shr/ui/view_state.h"
 #include "shr/ui/wireframe.h"
 
 namespace shr::ui {
@@ -66,10 +67,10 @@ class OverlayRenderer {
   };
   void draw_lines(GLuint vao, Range range, bool indexed, const std::array<float, 3>& rgb,
                   float opacity, const Eigen::Matrix3f& to_ndc) const;
-  void draw_markers(GLuint vao, Range range, const ViewState& view,
+  void draw_markers(GLuint vao, Range range, const Layers& layers,
                     const Eigen::Matrix3f& to_ndc) const;
   void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
-  void draw_mesh(const ViewState& view, int w, int h, const Eigen::Matrix3f& to_ndc);
+  void draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& to_ndc);
 
   GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
   GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0, shaded_texture_ = 0;

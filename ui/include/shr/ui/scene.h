@@ -1,4 +1,4 @@
-// What the viewer shows, as core computed it, and how the user asked to see it.
+// What the viewer shows, as core computed it (how the user asked to see it: view_state.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -139,64 +139,5 @@ struct MapView {
 // `blurred`: the maps as the score and τ sample them (the registration's blurred H_a and
 // H_b^Σ; the score never blurs single NFP maps, so those layers stay as detected).
 MapView select_map(const Scene& scene, MapLayer layer, int index, bool blurred = false);
-
-enum class Command;       // commands.h
-enum class ReviewMetric;  // review.h
-
-// Display choices; changing them never changes what core computed.
-struct ViewState {
-  bool show_panels = true;
-  bool show_help = false;  // the key overlay
-  bool show_image = true;
-  bool show_mesh = true;
-  bool show_shaded = false;  // the hypothesis's mesh shaded (core's renderer), under the wireframe
-  bool show_landmarks = true;
-  bool show_occluders = true;
-  bool show_descriptors = false;      // τ's samples: FP patterns, NFP normal samples
-  bool show_sampling_lines = false;   // Θ1, Θ2 and s3's samples along them
-  bool show_retrieval = false;        // the retrieved reference shapes and their median
-  std::optional<LandmarkRef> inspect;  // the landmark whose samples the panel lists
-  std::optional<LandmarkRef> hover;    // the landmark under the cursor (the window only)
-  MapLayer map_layer = MapLayer::None;
-  int map_index = 0;
-  bool map_blurred = false;  // the blurred maps the score samples, where there are such
-  float image_opacity = 1.0f;
-  float mesh_opacity = 0.3f;
-  float shaded_opacity = 0.6f;
-  float map_opacity = 0.85f;
-  float marker_size = 9.0f;                       // diameter, framebuffer pixels
-  float zoom = 1.0f;                              // 1 fits the image in the view
-  Eigen::Vector2f pan = Eigen::Vector2f::Zero();  // framebuffer pixels
-  // Requests from the panels and keys, served by the owner of the sample source.
-  int sample_index = 0;
-  bool reload = false;
-  int move = kMoveInitial;  // the hypothesis shown: a reference one (< 0) or a move
-  bool show_hypothesis = true;
-  std::optional<WhatIf> what_if;  // replaces the shown move's hypothesis; a move clears it
-  PolicyKind policy = PolicyKind::Network;  // a change re-registers the sample
-  bool playing = false;     // stepping through the moves by itself (the window only)
-  float play_speed = 30.0f;  // moves per second
-  double play_clock = 0;     // seconds of play not yet turned into moves
-  bool show_review = false;  // the dataset table
-  ReviewMetric review_metric{};  // what a failure is judged by (review.h; NRME of SHR)
-  float review_threshold = 0.02f;
-  std::optional<Command> review_request;  // a review command for the review's owner
-  std::string error;   // the last thing that failed, shown in the panel; the viewer goes on
-  std::string status;  // the last thing done that has no picture (a saved session), likewise
-};
-
-// The area of the framebuffer the image is drawn in: what the panels leave free.
-struct Viewport {
-  int x = 0, y = 0, width = 0, height = 0;  // framebuffer pixels, y down
-};
-
-inline constexpr int kPanelWidth = 340;
-
-Viewport image_viewport(const ViewState& view, int framebuffer_width, int framebuffer_height);
-
-// Image pixel -> framebuffer pixel (homogeneous 2D): the image fitted into the viewport,
-// centred, then zoomed about the viewport centre and panned.
-Eigen::Matrix3f image_to_framebuffer(const cv::Size& image, const ViewState& view,
-                                     int framebuffer_width, int framebuffer_height);
 
 }  // namespace shr::ui

@@ -1,5 +1,6 @@
 // A saved viewer session: where the samples come from and everything the view shows (sample,
-// move, policy, layers, the inspected landmark, opacities, camera, panels; not a what-if), as JSON, format "shr-session" version 1.
+// move, policy, layers, the inspected landmark, opacities, camera, panels; not a what-if), as
+// JSON, format "shr-session" version 1.
 // The window saves one with Ctrl+S; `shr-studio --session FILE` restores it, in the window or
 // headlessly with --render-to, and renders exactly what was on screen.
 #pragma once
@@ -8,7 +9,7 @@
 #include <string>
 
 #include "shr/ui/sample_source.h"
-#include "shr/ui/scene.h"
+#include "shr/ui/view_state.h"
 
 namespace shr::ui {
 
@@ -18,7 +19,7 @@ struct Session {
   std::string landmarks;          // its sidecar, when not the default one
   uint64_t seed = kDefaultSampleSeed;  // the synthetic world's seed
   std::string references;         // a reference database for SP retrieval; empty: none
-  ViewState view;                 // `error` is not saved
+  ViewState view;                 // its messages, requests and playback are not saved
 };
 
 std::string session_json(const Session& session);

@@ -8,8 +8,10 @@
 #include <optional>
 
 #include "shr/ui/overlay_renderer.h"
+#include "shr/ui/panels.h"
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
+#include "shr/ui/view_state.h"
 
 namespace shr::ui {
 
@@ -32,6 +34,7 @@ class Studio {
   void serve_review_request();
   SampleSource& source_;
   ViewState view_;
+  PanelState panels_;
   Scene scene_;
   MapView map_;
   OverlayRenderer renderer_;

@@ -87,6 +87,34 @@ TEST(Session, BadFilesNameTheFieldThatIsWrong) {
             std::string::npos);
 }
 
+TEST(Session, AWrongTypeOrAMissingFieldNamesTheFileAndTheField) {
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"layers":{"mesh":3}})",
+                                "s.json");
+            }),
+            "s.json: field 'layers.mesh' is a number, not a boolean");
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"camera":{"pan":[1]}})",
+                                "s.json");
+            }),
+            "s.json: field 'camera.pan' has 1 elements, not 2");
+  EXPECT_EQ(test::error_message([] { ui::parse_session(R"({"format":"shr-session"})", "s.json"); }),
+            "s.json: field 'version' is missing");
+}
+
+TEST(Session, AnOldSessionFileLoadsItsLayers) {
+  const std::string dir = std::string(SHR_TEST_GOLDEN_DIR) + "/../data";
+  const ui::ViewState v = ui::load_session(dir + "/best_fp_maps.session.json").view;
+  EXPECT_FALSE(v.layers.panels);
+  EXPECT_FALSE(v.layers.occluders);
+  EXPECT_TRUE(v.layers.mesh && v.layers.sps);  // absent: as by default
+  EXPECT_EQ(v.layers.map, ui::MapLayer::FpMax);
+  EXPECT_EQ(v.nav.move, 200);
+  EXPECT_EQ(v.nav.policy, PolicyKind::Greedy);
+  EXPECT_EQ(v.camera.zoom, 1.5f);
+  EXPECT_EQ(v.camera.pan, Eigen::Vector2f(20, -10));
+}
+
 TEST(Session, ARestoredSessionRendersWhatWasShown) {
   const auto source = test::default_sample_source();
   if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
+#include "shr/common/json_reader.h"
 #include "shr/ui/layers.h"
 #include "shr/ui/review.h"
 
@@ -17,9 +19,10 @@ using json = nlohmann::json;
 constexpr const char* kFormat = "shr-session";
 constexpr int kVersion = 1;
 
-template <typename T>
-void read(const json& doc, const char* field, T& into) {
-  if (doc.contains(field)) into = doc.at(field).get<T>();
+// The synthetic world's seed, a uint64 (JsonValue's whole numbers are ints).
+uint64_t seed_of(const JsonValue& v) {
+  if (!v.raw().is_number_unsigned()) v.fail("is not a whole number of 0 or more");
+  return v.raw().get<uint64_t>();
 }
 
 }  // namespace
@@ -49,78 +52,78 @@ std::string session_json(const Session& s) {
 }
 
 Session parse_session(const std::string& text, const std::string& what) {
-  Session s;
-  ViewState& v = s.view;
-  Layers& layers = v.layers;
+  // Parsed here rather than by parse_json: a file that is no JSON is a "malformed session",
+  // as sessions have always said.
+  json parsed;
   try {
-    const json doc = json::parse(text);
-    if (doc.value("format", "") != kFormat)
-      throw std::runtime_error(what + ": not a session file (format is not \"shr-session\")");
-    if (doc.at("version").get<int>() != kVersion)
-      throw std::runtime_error(what + ": session version " + doc.at("version").dump() +
-                               " is not supported");
-    if (doc.contains("source")) {
-      const json& src = doc.at("source");
-      read(src, "dataset", s.dataset);
-      read(src, "model", s.model);
-      read(src, "landmarks", s.landmarks);
-      read(src, "seed", s.seed);
-      read(src, "references", s.references);
-    }
-    read(doc, "sample", v.nav.sample_index);
-    read(doc, "move", v.nav.move);
-    if (doc.contains("policy")) {
-      const auto p = policy_kind_from_name(doc.at("policy").get<std::string>());
-      if (!p) throw std::runtime_error(what + ": field 'policy' is not network, greedy or random");
-      v.nav.policy = *p;
-    }
-    if (doc.contains("layers")) {
-      const json& l = doc.at("layers");
-      for (const LayerRow& row : layer_table()) read(l, row.session_key, layers.*row.shown);
-      read(l, "map_index", layers.map_index);
-      if (l.contains("map")) {
-        const auto m = map_layer_from_name(l.at("map").get<std::string>());
-        if (!m) throw std::runtime_error(what + ": field 'layers.map' names no map layer");
-        layers.map = *m;
-      }
-    }
-    if (doc.contains("inspect") && !doc.at("inspect").is_null()) {
-      v.nav.inspect = landmark_from_name(doc.at("inspect").get<std::string>());
-      if (!v.nav.inspect) throw std::runtime_error(what + ": field 'inspect' is not fp:K or nfp:K");
-    }
-    if (doc.contains("review")) {
-      const json& r = doc.at("review");
-      read(r, "table", v.review.table);
-      read(r, "threshold", v.review.threshold);
-      int metric = static_cast<int>(v.review.metric);
-      read(r, "metric", metric);
-      if (metric < 0 || metric >= kReviewMetrics)
-        throw std::runtime_error(what + ": field 'review.metric' is not 0 to " +
-                                 std::to_string(kReviewMetrics - 1));
-      v.review.metric = static_cast<ReviewMetric>(metric);
-    }
-    if (doc.contains("opacity")) {
-      const json& o = doc.at("opacity");
-      read(o, "image", layers.image_opacity);
-      read(o, "mesh", layers.mesh_opacity);
-      read(o, "shaded", layers.shaded_opacity);
-      read(o, "map", layers.map_opacity);
-    }
-    read(doc, "marker_size", layers.marker_size);
-    if (doc.contains("camera")) {
-      const json& c = doc.at("camera");
-      read(c, "zoom", v.camera.zoom);
-      if (c.contains("pan")) {
-        const auto pan = c.at("pan").get<std::vector<float>>();
-        if (pan.size() != 2) throw std::runtime_error(what + ": field 'camera.pan' is not [x, y]");
-        v.camera.pan = {pan[0], pan[1]};
-      }
-    }
+    parsed = json::parse(text);
   } catch (const json::exception& e) {
     throw std::runtime_error(what + ": malformed session (" + e.what() + ")");
   }
-  if (v.nav.sample_index < 0 || v.nav.move < kMoveFpAll || !(v.camera.zoom > 0) ||
-      layers.map_index < 0)
+  const JsonDocument document(std::move(parsed), what);
+  const JsonValue root = document.root();
+  if (root.text_or("format", "") != kFormat)
+    root.fail("not a session file (format is not \"shr-session\")");
+  check_format(root, kFormat, kVersion);
+
+  Session s;
+  if (const auto source = root.find("source")) {
+    s.dataset = source->text_or("dataset", s.dataset);
+    s.model = source->text_or("model", s.model);
+    s.landmarks = source->text_or("landmarks", s.landmarks);
+    if (const auto seed = source->find("seed")) s.seed = seed_of(*seed);
+    s.references = source->text_or("references", s.references);
+  }
+  Navigation& nav = s.view.nav;
+  nav.sample_index = root.integer_or("sample", nav.sample_index);
+  nav.move = root.integer_or("move", nav.move);
+  if (const auto policy = root.find("policy")) {
+    const auto p = policy_kind_from_name(policy->text());
+    if (!p) policy->fail("is not network, greedy or random");
+    nav.policy = *p;
+  }
+  Layers& layers = s.view.layers;
+  if (const auto l = root.find("layers")) {
+    for (const LayerRow& row : layer_table())
+      layers.*row.shown = l->boolean_or(row.session_key, layers.*row.shown);
+    layers.map_index = l->integer_or("map_index", layers.map_index);
+    if (const auto map = l->find("map")) {
+      const auto m = map_layer_from_name(map->text());
+      if (!m) map->fail("names no map layer");
+      layers.map = *m;
+    }
+  }
+  if (const auto inspect = root.find("inspect"); inspect && !inspect->raw().is_null()) {
+    nav.inspect = landmark_from_name(inspect->text());
+    if (!nav.inspect) inspect->fail("is not fp:K or nfp:K");
+  }
+  if (const auto r = root.find("review")) {
+    ReviewSettings& review = s.view.review;
+    review.table = r->boolean_or("table", review.table);
+    review.threshold = r->real_or("threshold", review.threshold);
+    if (const auto metric = r->find("metric")) {
+      const int m = metric->integer();
+      if (m < 0 || m >= kReviewMetrics)
+        metric->fail("is not 0 to " + std::to_string(kReviewMetrics - 1));
+      review.metric = static_cast<ReviewMetric>(m);
+    }
+  }
+  if (const auto o = root.find("opacity")) {
+    layers.image_opacity = o->real_or("image", layers.image_opacity);
+    layers.mesh_opacity = o->real_or("mesh", layers.mesh_opacity);
+    layers.shaded_opacity = o->real_or("shaded", layers.shaded_opacity);
+    layers.map_opacity = o->real_or("map", layers.map_opacity);
+  }
+  layers.marker_size = root.real_or("marker_size", layers.marker_size);
+  Camera& camera = s.view.camera;
+  if (const auto c = root.find("camera")) {
+    camera.zoom = c->real_or("zoom", camera.zoom);
+    if (const auto pan = c->find("pan")) {
+      const std::vector<float> xy = pan->reals(2);
+      camera.pan = {xy[0], xy[1]};
+    }
+  }
+  if (nav.sample_index < 0 || nav.move < kMoveFpAll || !(camera.zoom > 0) || layers.map_index < 0)
     throw std::runtime_error(what + ": sample, move, map index or zoom out of range");
   return s;
 }

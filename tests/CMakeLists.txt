@@ -48,7 +48,7 @@ gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
-                            review_test.cpp session_test.cpp wireframe_test.cpp)
+                            layers_test.cpp review_test.cpp session_test.cpp wireframe_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)

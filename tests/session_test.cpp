@@ -16,23 +16,23 @@ ui::Session a_session() {
   s.dataset = "/data/occluded25";
   s.seed = 99;
   ui::ViewState& v = s.view;
-  v.show_panels = false;
-  v.show_mesh = false;
-  v.map_layer = ui::MapLayer::NfpSum;
-  v.map_index = 4;
-  v.mesh_opacity = 0.55f;
-  v.marker_size = 12;
-  v.zoom = 2.5f;
-  v.pan = {-30, 12.5f};
-  v.sample_index = 7;
-  v.move = 123;
-  v.policy = PolicyKind::Random;
-  v.show_descriptors = v.show_retrieval = true;
-  v.inspect = ui::LandmarkRef{false, 7};
+  v.layers.panels = false;
+  v.layers.mesh = false;
+  v.layers.map = ui::MapLayer::NfpSum;
+  v.layers.map_index = 4;
+  v.layers.mesh_opacity = 0.55f;
+  v.layers.marker_size = 12;
+  v.camera.zoom = 2.5f;
+  v.camera.pan = {-30, 12.5f};
+  v.nav.sample_index = 7;
+  v.nav.move = 123;
+  v.nav.policy = PolicyKind::Random;
+  v.layers.descriptors = v.layers.retrieval = true;
+  v.nav.inspect = ui::LandmarkRef{false, 7};
   s.references = "/data/references.json";
-  v.show_review = true;
-  v.review_metric = ui::ReviewMetric::ScoreBest;
-  v.review_threshold = 0.25f;
+  v.review.table = true;
+  v.review.metric = ui::ReviewMetric::ScoreBest;
+  v.review.threshold = 0.25f;
   return s;
 }
 
@@ -42,25 +42,25 @@ TEST(Session, RoundTripsEverythingTheViewShows) {
   EXPECT_EQ(back.dataset, s.dataset);
   EXPECT_EQ(back.seed, 99u);
   const ui::ViewState &a = s.view, &b = back.view;
-  EXPECT_EQ(b.show_panels, a.show_panels);
-  EXPECT_EQ(b.show_mesh, a.show_mesh);
-  EXPECT_EQ(b.map_layer, a.map_layer);
-  EXPECT_EQ(b.map_index, a.map_index);
-  EXPECT_EQ(b.mesh_opacity, a.mesh_opacity);
-  EXPECT_EQ(b.marker_size, a.marker_size);
-  EXPECT_EQ(b.zoom, a.zoom);
-  EXPECT_EQ(b.pan, a.pan);
-  EXPECT_EQ(b.sample_index, a.sample_index);
-  EXPECT_EQ(b.move, a.move);
-  EXPECT_EQ(b.policy, a.policy);
-  EXPECT_EQ(b.show_descriptors, a.show_descriptors);
-  EXPECT_EQ(b.show_sampling_lines, a.show_sampling_lines);
-  EXPECT_EQ(b.show_retrieval, a.show_retrieval);
-  EXPECT_EQ(b.inspect, a.inspect);
+  EXPECT_EQ(b.layers.panels, a.layers.panels);
+  EXPECT_EQ(b.layers.mesh, a.layers.mesh);
+  EXPECT_EQ(b.layers.map, a.layers.map);
+  EXPECT_EQ(b.layers.map_index, a.layers.map_index);
+  EXPECT_EQ(b.layers.mesh_opacity, a.layers.mesh_opacity);
+  EXPECT_EQ(b.layers.marker_size, a.layers.marker_size);
+  EXPECT_EQ(b.camera.zoom, a.camera.zoom);
+  EXPECT_EQ(b.camera.pan, a.camera.pan);
+  EXPECT_EQ(b.nav.sample_index, a.nav.sample_index);
+  EXPECT_EQ(b.nav.move, a.nav.move);
+  EXPECT_EQ(b.nav.policy, a.nav.policy);
+  EXPECT_EQ(b.layers.descriptors, a.layers.descriptors);
+  EXPECT_EQ(b.layers.sampling_lines, a.layers.sampling_lines);
+  EXPECT_EQ(b.layers.retrieval, a.layers.retrieval);
+  EXPECT_EQ(b.nav.inspect, a.nav.inspect);
   EXPECT_EQ(back.references, s.references);
-  EXPECT_EQ(b.show_review, a.show_review);
-  EXPECT_EQ(b.review_metric, a.review_metric);
-  EXPECT_EQ(b.review_threshold, a.review_threshold);
+  EXPECT_EQ(b.review.table, a.review.table);
+  EXPECT_EQ(b.review.metric, a.review.metric);
+  EXPECT_EQ(b.review.threshold, a.review.threshold);
 }
 
 TEST(Session, BadFilesNameTheFieldThatIsWrong) {
@@ -87,15 +87,43 @@ TEST(Session, BadFilesNameTheFieldThatIsWrong) {
             std::string::npos);
 }
 
+TEST(Session, AWrongTypeOrAMissingFieldNamesTheFileAndTheField) {
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"layers":{"mesh":3}})",
+                                "s.json");
+            }),
+            "s.json: field 'layers.mesh' is a number, not a boolean");
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"camera":{"pan":[1]}})",
+                                "s.json");
+            }),
+            "s.json: field 'camera.pan' has 1 elements, not 2");
+  EXPECT_EQ(test::error_message([] { ui::parse_session(R"({"format":"shr-session"})", "s.json"); }),
+            "s.json: field 'version' is missing");
+}
+
+TEST(Session, AnOldSessionFileLoadsItsLayers) {
+  const std::string dir = std::string(SHR_TEST_GOLDEN_DIR) + "/../data";
+  const ui::ViewState v = ui::load_session(dir + "/best_fp_maps.session.json").view;
+  EXPECT_FALSE(v.layers.panels);
+  EXPECT_FALSE(v.layers.occluders);
+  EXPECT_TRUE(v.layers.mesh && v.layers.sps);  // absent: as by default
+  EXPECT_EQ(v.layers.map, ui::MapLayer::FpMax);
+  EXPECT_EQ(v.nav.move, 200);
+  EXPECT_EQ(v.nav.policy, PolicyKind::Greedy);
+  EXPECT_EQ(v.camera.zoom, 1.5f);
+  EXPECT_EQ(v.camera.pan, Eigen::Vector2f(20, -10));
+}
+
 TEST(Session, ARestoredSessionRendersWhatWasShown) {
   const auto source = test::default_sample_source();
   if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";
   ui::ViewState view;
-  view.map_layer = ui::MapLayer::FpMax;
-  view.move = 200;
-  view.zoom = 1.7f;
-  view.pan = {25, -10};
-  view.show_occluders = false;
+  view.layers.map = ui::MapLayer::FpMax;
+  view.nav.move = 200;
+  view.camera.zoom = 1.7f;
+  view.camera.pan = {25, -10};
+  view.layers.occluders = false;
   ui::Session s;
   s.view = view;
   const std::string path = (test::scratch_dir() / "view.session.json").string();

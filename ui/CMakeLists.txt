@@ -10,6 +10,7 @@ add_library(shr_ui
   src/egl_context.cpp
   src/headless.cpp
   src/imgui_setup.cpp
+  src/layers.cpp
   src/overlay_renderer.cpp
   src/panels.cpp
   src/review.cpp
@@ -17,6 +18,7 @@ add_library(shr_ui
   src/scene.cpp
   src/session.cpp
   src/studio.cpp
+  src/view_state.cpp
   src/window.cpp
   src/wireframe.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
@@ -25,5 +27,5 @@ target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_
 target_compile_options(shr_ui PRIVATE -Wall -Wextra)
 target_link_libraries(shr_ui
   PUBLIC shr_core
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL Threads::Threads
-          ${CMAKE_DL_LIBS})
+  PRIVATE shr_json_reader nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL
+          OpenGL::EGL Threads::Threads ${CMAKE_DL_LIBS})

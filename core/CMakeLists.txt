@@ -22,7 +22,7 @@ target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SO
 add_library(shr_json_reader STATIC common/json/json_reader.cpp)
 target_include_directories(shr_json_reader PUBLIC common/json)
 target_compile_options(shr_json_reader PRIVATE -Wall -Wextra)
-target_link_libraries(shr_json_reader PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(shr_json_reader PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
           PRIVATE assimp::assimp shr_json_reader ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
 target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -47,6 +47,13 @@ JsonValue JsonValue::at(std::string_view key) const {
 
 bool JsonValue::has(std::string_view key) const { return find(key).has_value(); }
 
+std::vector<std::string> JsonValue::keys() const {
+  if (!value_->is_object()) fail(std::string("is ") + type_name(*value_) + ", not an object");
+  std::vector<std::string> out;
+  for (const auto& item : value_->items()) out.push_back(item.key());
+  return out;
+}
+
 std::vector<JsonValue> JsonValue::elements(int count) const {
   if (!value_->is_array()) fail(std::string("is ") + type_name(*value_) + ", not a list");
   if (count >= 0 && value_->size() != static_cast<size_t>(count)) {
@@ -104,6 +111,50 @@ std::vector<int> JsonValue::integers(int count) const {
   return out;
 }
 
+std::vector<bool> JsonValue::booleans(int count) const {
+  std::vector<bool> out;
+  for (const JsonValue& e : elements(count)) out.push_back(e.boolean());
+  return out;
+}
+
+Eigen::VectorXf JsonValue::vector(int count) const {
+  const std::vector<float> v = reals(count);
+  return Eigen::Map<const Eigen::VectorXf>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+Eigen::Matrix2Xf JsonValue::points(int count) const {
+  if (!value_->is_array() || (count >= 0 && value_->size() != static_cast<size_t>(count))) {
+    fail("must be a list of " + (count >= 0 ? std::to_string(count) + " " : "") +
+         "[x, y] points");
+  }
+  const std::vector<JsonValue> list = elements();
+  Eigen::Matrix2Xf p(2, static_cast<Eigen::Index>(list.size()));
+  for (size_t i = 0; i < list.size(); ++i) {
+    const json& xy = list[i].raw();
+    if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number()) {
+      list[i].fail("is not an [x, y] pair of numbers");
+    }
+    const std::vector<float> v = list[i].reals();
+    p.col(static_cast<Eigen::Index>(i)) << v[0], v[1];
+  }
+  return p;
+}
+
+Eigen::MatrixXf JsonValue::matrix(int rows, int cols) const {
+  const std::string shape = "must be a " + std::to_string(rows) + "x" + std::to_string(cols) +
+                            " matrix (a list of rows)";
+  if (!value_->is_array() || value_->size() != static_cast<size_t>(rows)) fail(shape);
+  Eigen::MatrixXf m(rows, cols);
+  const std::vector<JsonValue> list = elements();
+  for (int r = 0; r < rows; ++r) {
+    const json& row = list[static_cast<size_t>(r)].raw();
+    if (!row.is_array() || row.size() != static_cast<size_t>(cols)) fail(shape);
+    const std::vector<float> v = list[static_cast<size_t>(r)].reals();
+    for (int c = 0; c < cols; ++c) m(r, c) = v[static_cast<size_t>(c)];
+  }
+  return m;
+}
+
 float JsonValue::real_or(std::string_view key, float fallback) const {
   const auto v = find(key);
   return v ? v->real() : fallback;
@@ -144,9 +195,9 @@ JsonDocument read_json_file(const std::string& file, const std::string& what) {
 }
 
 int check_format(const JsonValue& root, std::string_view format, int newest) {
-  const std::string found = root.at("format").text();
-  if (found != format) {
-    root.at("format").fail("is '" + found + "', not '" + std::string(format) + "'");
+  const JsonValue found = root.at("format");
+  if (found.text() != format) {
+    found.fail("is not \"" + std::string(format) + "\" (it is \"" + found.text() + "\")");
   }
   const JsonValue version = root.at("version");
   const int v = version.integer();

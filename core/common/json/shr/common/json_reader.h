@@ -3,6 +3,9 @@
 // Private to the project's readers (it exposes nlohmann::json): target shr_json_reader.
 #pragma once
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -21,6 +24,8 @@ class JsonValue {
   // The member `key`, or nullopt when it is absent (fails when this is no object).
   std::optional<JsonValue> find(std::string_view key) const;
   bool has(std::string_view key) const;
+  // The names of this object's members, sorted (fails when this is no object).
+  std::vector<std::string> keys() const;
   // The elements of this list; fails when this is no list, or (count >= 0) a list of
   // another length.
   std::vector<JsonValue> elements(int count = -1) const;
@@ -34,6 +39,17 @@ class JsonValue {
   // A list of finite numbers (count >= 0: of that length).
   std::vector<float> reals(int count = -1) const;
   std::vector<int> integers(int count = -1) const;
+  std::vector<bool> booleans(int count = -1) const;
+  // Lists of exactly N, as arrays.
+  template <size_t N>
+  std::array<float, N> reals() const { return as_array<N>(reals(static_cast<int>(N))); }
+  template <size_t N>
+  std::array<bool, N> booleans() const { return as_array<N>(booleans(static_cast<int>(N))); }
+  // The Eigen forms of the files' geometry: a list of finite floats; a list of [x, y] pairs
+  // as the columns of a 2xN matrix; a rows x cols matrix written as a list of rows.
+  Eigen::VectorXf vector(int count = -1) const;
+  Eigen::Matrix2Xf points(int count = -1) const;
+  Eigen::MatrixXf matrix(int rows, int cols) const;
   // A member with a default when absent.
   float real_or(std::string_view key, float fallback) const;
   int integer_or(std::string_view key, int fallback) const;
@@ -48,6 +64,13 @@ class JsonValue {
   const std::string& field() const { return field_; }
 
  private:
+  template <size_t N, typename T>
+  static std::array<T, N> as_array(const std::vector<T>& v) {
+    std::array<T, N> out{};
+    std::copy(v.begin(), v.end(), out.begin());
+    return out;
+  }
+
   const nlohmann::json* value_;
   std::string file_, field_;
 };

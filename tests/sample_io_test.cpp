@@ -114,7 +114,7 @@ TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
        },
        "field 'truth.pose.rotation' is not a rotation"},
       {[](json& d) { d["truth"]["fp_visibility"]["self_occluded"][0] = 1; },
-       "field 'truth.fp_visibility.self_occluded' must be a list of 19 booleans"},
+       "field 'truth.fp_visibility.self_occluded[0]' is a number, not a boolean"},
       {[](json& d) { d["truth"]["occluders"][0].erase("width"); },
        "field 'truth.occluders[0].width' is missing"},
   };

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "shr/common/json_reader.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/npy.h"
 
@@ -89,136 +90,33 @@ json transform_json(const Eigen::Matrix<float, 2, 3>& a) {
 
 // ---- reading -------------------------------------------------------------------------
 
-// Reading a document with every error naming the file and the field.
-class Reader {
- public:
-  Reader(const json& doc, std::string path) : doc_(doc), path_(std::move(path)) {}
+template <int N>
+std::optional<Visibility<N>> read_visibility(const JsonValue& truth, std::string_view key) {
+  const auto v = truth.find(key);
+  if (!v) return std::nullopt;
+  return Visibility<N>{v->at("self_occluded").booleans<N>(),
+                       v->at("externally_occluded").booleans<N>()};
+}
 
-  [[noreturn]] void fail(const std::string& field, const std::string& why) const {
-    throw std::runtime_error(path_ + ": field '" + field + "' " + why);
-  }
+Eigen::VectorXf optional_vector(const JsonValue& parent, std::string_view key) {
+  const auto v = parent.find(key);
+  return v ? v->vector() : Eigen::VectorXf();
+}
 
-  // The value at a dotted path ("truth.pose.yaw"); nullptr when absent and optional.
-  const json* find(const std::string& field, bool required = true) const {
-    const json* node = &doc_;
-    size_t start = 0;
-    while (start <= field.size()) {
-      const size_t dot = field.find('.', start);
-      const std::string key = field.substr(start, dot - start);
-      if (!node->is_object() || !node->contains(key)) {
-        if (required) fail(field, "is missing");
-        return nullptr;
-      }
-      node = &(*node)[key];
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-    return node;
-  }
-
-  float number(const std::string& field) const {
-    const json& v = *find(field);
-    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(field, "is not a finite number");
-    return v.get<float>();
-  }
-
-  std::string text(const std::string& field) const {
-    const json& v = *find(field);
-    if (!v.is_string()) fail(field, "is not a string");
-    return v.get<std::string>();
-  }
-
-  Eigen::Matrix2Xf points(const std::string& field, int count) const {
-    const json& v = *find(field);
-    if (!v.is_array() || static_cast<int>(v.size()) != count) {
-      fail(field, "must be a list of " + std::to_string(count) + " [x, y] points");
-    }
-    Eigen::Matrix2Xf p(2, count);
-    for (int i = 0; i < count; ++i) {
-      const json& xy = v[i];
-      if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number()) {
-        fail(field + "[" + std::to_string(i) + "]", "is not an [x, y] pair of numbers");
-      }
-      p(0, i) = xy[0].get<float>();
-      p(1, i) = xy[1].get<float>();
-      if (!p.col(i).allFinite()) fail(field + "[" + std::to_string(i) + "]", "is not finite");
-    }
-    return p;
-  }
-
-  Eigen::VectorXf vector(const std::string& field) const {
-    const json* v = find(field, false);
-    if (!v) return {};
-    if (!v->is_array()) fail(field, "is not a list of numbers");
-    Eigen::VectorXf out(static_cast<Eigen::Index>(v->size()));
-    for (size_t i = 0; i < v->size(); ++i) {
-      if (!(*v)[i].is_number()) fail(field, "is not a list of numbers");
-      out[static_cast<Eigen::Index>(i)] = (*v)[i].get<float>();
-    }
-    if (!out.allFinite()) fail(field, "holds NaN or Inf");
-    return out;
-  }
-
-  template <int N>
-  std::array<bool, N> flags(const std::string& field) const {
-    const json& v = *find(field);
-    if (!v.is_array() || v.size() != N)
-      fail(field, "must be a list of " + std::to_string(N) + " booleans");
-    std::array<bool, N> out{};
-    for (int i = 0; i < N; ++i) {
-      if (!v[i].is_boolean()) fail(field, "must be a list of " + std::to_string(N) + " booleans");
-      out[i] = v[i].get<bool>();
-    }
-    return out;
-  }
-
-  template <int N>
-  std::optional<Visibility<N>> visibility(const std::string& field) const {
-    if (!find(field, false)) return std::nullopt;
-    return Visibility<N>{flags<N>(field + ".self_occluded"),
-                         flags<N>(field + ".externally_occluded")};
-  }
-
-  template <int R, int C>
-  Eigen::Matrix<float, R, C> matrix(const std::string& field) const {
-    const json& v = *find(field);
-    Eigen::Matrix<float, R, C> m;
-    if (!v.is_array() || v.size() != R)
-      fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
-    for (int r = 0; r < R; ++r) {
-      if (!v[r].is_array() || v[r].size() != C)
-        fail(field, "must be a " + std::to_string(R) + "x" + std::to_string(C) + " matrix");
-      for (int c = 0; c < C; ++c) {
-        if (!v[r][c].is_number()) fail(field, "holds something other than a number");
-        m(r, c) = v[r][c].get<float>();
-      }
-    }
-    if (!m.allFinite()) fail(field, "holds NaN or Inf");
-    return m;
-  }
-
-  const std::string& path() const { return path_; }
-
- private:
-  const json& doc_;
-  std::string path_;
-};
-
-ConfidenceMaps read_maps(const Reader& r, const std::string& field, int count,
-                         const fs::path& dir) {
-  const std::string file = r.text(field + ".file");
-  const fs::path npy_path = dir / file;
+ConfidenceMaps read_maps(const JsonValue& m, int count, const fs::path& dir) {
+  const JsonValue file = m.at("file");
+  const fs::path npy_path = dir / file.text();
   NpyArray a;
   try {
     a = read_npy(npy_path.string());
   } catch (const std::runtime_error& e) {
-    r.fail(field + ".file", std::string("cannot be read: ") + e.what());
+    file.fail(std::string("cannot be read: ") + e.what());
   }
   if (a.shape.size() != 3 || static_cast<int>(a.shape[0]) != count) {
     std::string shape;
     for (size_t d : a.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
-    r.fail(field + ".file", "holds an array of shape [" + shape + "], expected [" +
-                                std::to_string(count) + ", H, W]");
+    file.fail("holds an array of shape [" + shape + "], expected [" + std::to_string(count) +
+              ", H, W]");
   }
   ConfidenceMaps maps;
   const int h = static_cast<int>(a.shape[1]), w = static_cast<int>(a.shape[2]);
@@ -226,56 +124,57 @@ ConfidenceMaps read_maps(const Reader& r, const std::string& field, int count,
     maps.maps.push_back(
         cv::Mat(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w).clone());
   }
-  maps.map_to_image = r.matrix<2, 3>(field + ".map_to_image");
+  maps.map_to_image = m.at("map_to_image").matrix(2, 3);
   try {
     maps.validate(npy_path.string(), count);
   } catch (const std::invalid_argument& e) {
-    r.fail(field, e.what());
+    m.fail(e.what());
   }
   return maps;
 }
 
-std::vector<Occluder> read_occluders(const Reader& r) {
+std::vector<Occluder> read_occluders(const JsonValue& truth) {
   std::vector<Occluder> out;
-  const json* list = r.find("truth.occluders", false);
+  const auto list = truth.find("occluders");
   if (!list) return out;
-  if (!list->is_array()) r.fail("truth.occluders", "is not a list");
-  for (size_t i = 0; i < list->size(); ++i) {
-    const std::string field = "truth.occluders[" + std::to_string(i) + "]";
-    const json& o = (*list)[i];
-    float v[4];
-    const char* keys[4] = {"x", "y", "width", "height"};
-    for (int k = 0; k < 4; ++k) {
-      if (!o.is_object() || !o.contains(keys[k]) || !o[keys[k]].is_number()) {
-        r.fail(field + "." + keys[k], "is missing or not a number");
-      }
-      v[k] = o[keys[k]].get<float>();
-    }
-    if (!(v[2] >= 0 && v[3] >= 0)) r.fail(field, "has a negative size");
-    const std::string texture =
-        o.contains("texture") && o["texture"].is_string() ? o["texture"].get<std::string>() : "";
-    out.push_back({cv::Rect2f(v[0], v[1], v[2], v[3]), texture});
+  for (const JsonValue& o : list->elements()) {
+    const cv::Rect2f rect(o.at("x").real(), o.at("y").real(), o.at("width").real(),
+                          o.at("height").real());
+    if (!(rect.width >= 0 && rect.height >= 0)) o.fail("has a negative size");
+    out.push_back({rect, o.text_or("texture", "")});
   }
   return out;
 }
 
-PoseTruth read_pose(const Reader& r) {
+PoseTruth read_pose(const JsonValue& pose) {
   PoseTruth p;
-  p.yaw = r.number("truth.pose.yaw");
-  p.pitch = r.number("truth.pose.pitch");
-  p.roll = r.number("truth.pose.roll");
-  p.camera.scale = r.number("truth.pose.scale");
-  p.camera.rotation = r.matrix<3, 3>("truth.pose.rotation");
-  const Eigen::VectorXf t = r.vector("truth.pose.translation");
-  if (t.size() != 2) r.fail("truth.pose.translation", "must be [x, y]");
-  p.camera.translation = t;
-  if (!(p.camera.scale > 0)) r.fail("truth.pose.scale", "must be positive");
+  p.yaw = pose.at("yaw").real();
+  p.pitch = pose.at("pitch").real();
+  p.roll = pose.at("roll").real();
+  p.camera.scale = pose.at("scale").real();
+  p.camera.rotation = pose.at("rotation").matrix(3, 3);
+  p.camera.translation = pose.at("translation").vector(2);
+  if (!(p.camera.scale > 0)) pose.at("scale").fail("must be positive");
   const float err =
       (p.camera.rotation * p.camera.rotation.transpose() - Eigen::Matrix3f::Identity()).norm();
   if (err > 1e-3f)
-    r.fail("truth.pose.rotation",
-           "is not a rotation (R R^T differs from I by " + std::to_string(err) + ")");
+    pose.at("rotation").fail("is not a rotation (R R^T differs from I by " +
+                             std::to_string(err) + ")");
   return p;
+}
+
+GroundTruth read_truth(const JsonValue& truth) {
+  GroundTruth t;
+  t.fps = truth.at("fp").points(kNumFPs);
+  t.nfps = truth.at("nfp").points(kNumNFPs);
+  if (const auto pose = truth.find("pose")) t.pose = read_pose(*pose);
+  t.identity = optional_vector(truth, "identity");
+  t.expression = optional_vector(truth, "expression");
+  t.fp_visibility = read_visibility<kNumFPs>(truth, "fp_visibility");
+  t.nfp_visibility = read_visibility<kNumNFPs>(truth, "nfp_visibility");
+  t.occluders = read_occluders(truth);
+  t.model = truth.text_or("model", "");
+  return t;
 }
 
 }  // namespace
@@ -321,58 +220,34 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
 }
 
 Sample read_sample(const std::string& json_path) {
-  std::ifstream in(json_path);
-  if (!in) throw std::runtime_error(json_path + ": cannot open");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(json_path + ": not valid JSON (" + e.what() + ")");
-  }
-  const Reader r(doc, json_path);
-  if (r.text("format") != kFormat) r.fail("format", "is not \"" + std::string(kFormat) + "\"");
-  const json& version = *r.find("version");
-  if (!version.is_number_integer() || version.get<int>() < 1 ||
-      version.get<int>() > kSampleFormatVersion) {
-    r.fail("version", "is " + version.dump() + "; this build reads versions 1 to " +
-                          std::to_string(kSampleFormatVersion));
-  }
+  const JsonDocument doc = read_json_file(json_path, "the sample");
+  const JsonValue r = doc.root();
+  check_format(r, kFormat, kSampleFormatVersion);
   const fs::path dir = fs::path(json_path).parent_path();
   Sample s;
-  s.id = r.text("id");
-  const fs::path image_path = dir / r.text("image.file");
+  s.id = r.at("id").text();
+  const JsonValue image = r.at("image");
+  const fs::path image_path = dir / image.at("file").text();
   const cv::Mat bgr = cv::imread(image_path.string(), cv::IMREAD_COLOR);
   if (bgr.empty())
-    r.fail("image.file", "names " + image_path.string() + ", which is not a readable image");
+    image.at("file").fail("names " + image_path.string() + ", which is not a readable image");
   cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
-  if (r.number("image.width") != s.image.cols || r.number("image.height") != s.image.rows) {
-    r.fail("image", "says " + std::to_string(static_cast<int>(r.number("image.width"))) + "x" +
-                        std::to_string(static_cast<int>(r.number("image.height"))) +
-                        ", the file is " + std::to_string(s.image.cols) + "x" +
-                        std::to_string(s.image.rows));
+  const int width = image.at("width").integer(), height = image.at("height").integer();
+  if (width != s.image.cols || height != s.image.rows) {
+    image.fail("says " + std::to_string(width) + "x" + std::to_string(height) + ", the file is " +
+               std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows));
   }
-  s.roi = {r.number("roi.x"), r.number("roi.y"), r.number("roi.width"), r.number("roi.height")};
-  if (!(s.roi.width > 0 && s.roi.height > 0))
-    r.fail("roi", "must have a positive width and height");
-  if (r.find("maps.fp", false)) s.fp_maps = read_maps(r, "maps.fp", kNumFPs, dir);
-  if (r.find("maps.nfp", false)) s.nfp_maps = read_maps(r, "maps.nfp", kNumNFPs, dir);
-  s.fp_feature = r.vector("maps.fp_feature");
-  if (r.find("truth", false)) {
-    GroundTruth t;
-    t.fps = r.points("truth.fp", kNumFPs);
-    t.nfps = r.points("truth.nfp", kNumNFPs);
-    if (r.find("truth.pose", false)) t.pose = read_pose(r);
-    t.identity = r.vector("truth.identity");
-    t.expression = r.vector("truth.expression");
-    t.fp_visibility = r.visibility<kNumFPs>("truth.fp_visibility");
-    t.nfp_visibility = r.visibility<kNumNFPs>("truth.nfp_visibility");
-    t.occluders = read_occluders(r);
-    if (const json* model = r.find("truth.model", false); model && model->is_string()) {
-      t.model = model->get<std::string>();
-    }
-    s.truth = std::move(t);
+  const JsonValue roi = r.at("roi");
+  s.roi = {roi.at("x").real(), roi.at("y").real(), roi.at("width").real(),
+           roi.at("height").real()};
+  if (!(s.roi.width > 0 && s.roi.height > 0)) roi.fail("must have a positive width and height");
+  if (const auto maps = r.find("maps")) {
+    if (const auto fp = maps->find("fp")) s.fp_maps = read_maps(*fp, kNumFPs, dir);
+    if (const auto nfp = maps->find("nfp")) s.nfp_maps = read_maps(*nfp, kNumNFPs, dir);
+    s.fp_feature = optional_vector(*maps, "fp_feature");
   }
-  if (const json* p = r.find("provenance", false)) s.provenance = p->dump();
+  if (const auto truth = r.find("truth")) s.truth = read_truth(*truth);
+  if (const auto p = r.find("provenance")) s.provenance = p->raw().dump();
   return s;
 }
 

@@ -118,7 +118,8 @@ TEST(PolicySetFile, BadFilesAreNamedWithTheirProblem) {
   EXPECT_EQ(test::error_message([&] { load_policy_set(path); }),
             path + ": cannot open policy file");
   test::write_text(path, R"({"format": "shr-sample", "version": 1})");
-  EXPECT_NE(test::error_message([&] { load_policy_set(path); }).find("not a policy file"),
+  EXPECT_NE(test::error_message([&] { load_policy_set(path); })
+                .find(path + ": field 'format' is not \"shr-policy\""),
             std::string::npos);
   save_policy_set(path, three_networks());
   std::filesystem::remove(dir / "p.npy");

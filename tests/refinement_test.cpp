@@ -97,10 +97,9 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
   EXPECT_EQ(r.f2, a.f2);
   EXPECT_EQ(r.init.method, a.init.method);
   EXPECT_LT((r.best.pose.rotation - a.best.pose.rotation).norm(), 1e-5f);
-  test::write_text(dir / "bad.json", R"({"format": "shr-trace", "sample": 3})");
-  EXPECT_NE(
-      test::error_message([&] { read_trace((dir / "bad.json").string()); }).find("malformed trace"),
-      std::string::npos);
+  test::write_text(dir / "bad.json", R"({"format": "shr-trace", "version": 1, "sample": 3})");
+  EXPECT_EQ(test::error_message([&] { read_trace((dir / "bad.json").string()); }),
+            (dir / "bad.json").string() + ": field 'sample' is a number, not a string");
 }
 
 // What-if scoring: SPs and detections at the true FPs recover the true pose and its score;
@@ -239,9 +238,10 @@ TEST(SensiblePoints, FpNetFeatureIsTheSamplesAndDatabasesRecordTheirFeature) {
       }() + "]}]}");
   EXPECT_EQ(load_reference_database((dir / "old.json").string()).feature, "map-window")
       << "databases written before the field";
-  test::write_text(dir / "bad.json", R"({"format": "shr-references", "feature": "eigenfaces", "references": []})");
+  test::write_text(dir / "bad.json", R"({"format": "shr-references", "version": 1, "feature": "eigenfaces", "references": []})");
   EXPECT_EQ(test::error_message([&] { load_reference_database((dir / "bad.json").string()); }),
-            (dir / "bad.json").string() + ": no retrieval feature 'eigenfaces' (map-window or fp-net)");
+            (dir / "bad.json").string() +
+                ": field 'feature' is unknown: no retrieval feature 'eigenfaces' (map-window or fp-net)");
 }
 
 TEST(SensiblePoints, SimilarityAlignmentRecoversAKnownTransform) {
@@ -265,11 +265,9 @@ TEST(VisibilityModelFile, RoundTripsAndRejectsMalformedFiles) {
   EXPECT_FLOAT_EQ(r.t2, 0.35f);
   EXPECT_FLOAT_EQ(r.zeta[4], 2.5f);
   EXPECT_FLOAT_EQ(r.occluded.mean.y(), 0.02f);
-  test::write_text(dir / "bad.json", R"({"format": "shr-visibility", "t2": 0.3})");
-  EXPECT_NE(test::error_message([&] {
-              load_visibility_model((dir / "bad.json").string());
-            }).find("malformed visibility model"),
-            std::string::npos);
+  test::write_text(dir / "bad.json", R"({"format": "shr-visibility", "version": 1, "t2": 0.3})");
+  EXPECT_EQ(test::error_message([&] { load_visibility_model((dir / "bad.json").string()); }),
+            (dir / "bad.json").string() + ": field 'epsilon1' is missing");
 }
 
 // A network run names the files its maps go with in the sample's provenance; registration

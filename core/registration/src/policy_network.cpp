@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "shr/common/asset_dir.h"
+#include "shr/common/json_reader.h"
 #include "shr/data/npy.h"
 
 namespace shr {
@@ -247,45 +248,36 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
 }
 
 PolicySet load_policy_set(const std::string& json_path) {
-  std::ifstream in(json_path);
-  if (!in) throw std::runtime_error(json_path + ": cannot open policy file");
+  const JsonDocument doc = read_json_file(json_path, "policy file");
+  const JsonValue root = doc.root();
+  check_format(root, kFormat, kVersion);
+  const JsonValue a = root.at("architecture");
+  PolicyArchitecture arch;
+  arch.input = a.at("input").integer();
+  arch.hidden = a.at("hidden").integer();
+  arch.fc_layers = a.at("fc_layers").integer();
+  arch.leaky_slope = a.at("leaky_slope").real();
   PolicySet set;
+  set.sp_fps = root.at("sp_fps").integers();
+  set.provenance = root.at("provenance").raw().dump();
+  const fs::path weights = fs::path(json_path).parent_path() / root.at("weights").text();
+  const NpyArray array = read_npy(weights.string());
   try {
-    const json doc = json::parse(in);
-    if (doc.value("format", "") != kFormat)
-      throw std::runtime_error(json_path + ": not a policy file (format is not \"" +
-                               std::string(kFormat) + "\")");
-    if (doc.at("version").get<int>() != kVersion)
-      throw std::runtime_error(json_path + ": policy format version " +
-                               doc.at("version").dump() + " is not supported");
-    const json& a = doc.at("architecture");
-    PolicyArchitecture arch;
-    arch.input = a.at("input").get<int>();
-    arch.hidden = a.at("hidden").get<int>();
-    arch.fc_layers = a.at("fc_layers").get<int>();
-    arch.leaky_slope = a.at("leaky_slope").get<float>();
-    set.sp_fps = doc.at("sp_fps").get<std::vector<int>>();
-    set.provenance = doc.at("provenance").dump();
-    const fs::path weights =
-        fs::path(json_path).parent_path() / doc.at("weights").get<std::string>();
-    const NpyArray array = read_npy(weights.string());
     check_architecture(arch);
-    const size_t per_network = shaped(arch).parameter_count();
-    if (array.shape.size() != 2 || array.shape[0] != set.sp_fps.size() ||
-        array.shape[1] != per_network)
-      throw std::runtime_error(weights.string() + ": expected " +
-                               std::to_string(set.sp_fps.size()) + " x " +
-                               std::to_string(per_network) + " weights for this architecture");
-    if (!std::all_of(array.data.begin(), array.data.end(), [](float v) { return std::isfinite(v); }))
-      throw std::runtime_error(weights.string() + ": holds non-finite weights");
-    for (size_t k = 0; k < set.sp_fps.size(); ++k)
-      set.networks.push_back(
-          PolicyNetworkWeights::unflatten(arch, array.data.data() + k * per_network));
-  } catch (const json::exception& e) {
-    throw std::runtime_error(json_path + ": malformed policy file (" + e.what() + ")");
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(json_path + ": " + e.what());
+    a.fail(std::string("is not valid (") + e.what() + ")");
   }
+  const size_t per_network = shaped(arch).parameter_count();
+  if (array.shape.size() != 2 || array.shape[0] != set.sp_fps.size() ||
+      array.shape[1] != per_network)
+    throw std::runtime_error(weights.string() + ": expected " + std::to_string(set.sp_fps.size()) +
+                             " x " + std::to_string(per_network) +
+                             " weights for this architecture");
+  if (!std::all_of(array.data.begin(), array.data.end(), [](float v) { return std::isfinite(v); }))
+    throw std::runtime_error(weights.string() + ": holds non-finite weights");
+  for (size_t k = 0; k < set.sp_fps.size(); ++k)
+    set.networks.push_back(
+        PolicyNetworkWeights::unflatten(arch, array.data.data() + k * per_network));
   return set;
 }
 

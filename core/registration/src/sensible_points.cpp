@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "shr/common/json_reader.h"
 #include "shr/common/load_once.h"
 #include "shr/registration/visibility.h"
 
@@ -37,13 +38,6 @@ void add_window(Eigen::VectorXf& f, int& at, const cv::Mat& map, const Eigen::Ve
       f[at++] = 0.25f * sum;
     }
   }
-}
-
-Eigen::Matrix2Xf shape_from_json(const nlohmann::json& j) {
-  Eigen::Matrix2Xf s(2, kNumFPs);
-  for (int k = 0; k < kNumFPs; ++k)
-    s.col(k) << j.at(k).at(0).get<float>(), j.at(k).at(1).get<float>();
-  return s;
 }
 
 }  // namespace
@@ -129,28 +123,24 @@ void save_reference_database(const ReferenceDatabase& db, const std::string& pat
 }
 
 ReferenceDatabase load_reference_database(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the reference database");
-  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
-  if (doc.is_discarded() || doc.value("format", "") != "shr-references") {
-    throw std::runtime_error(path + ": not a reference database (format \"shr-references\")");
-  }
+  const JsonDocument doc = read_json_file(path, "the reference database");
+  const JsonValue root = doc.root();
+  check_format(root, "shr-references", 1);
   ReferenceDatabase db;
-  try {
-    db.feature = doc.value("feature", "map-window");  // files before the field had that one
-    retrieval_feature(db.feature);
-    for (const auto& r : doc.at("references")) {
-      const auto f = r.at("feature").get<std::vector<float>>();
-      db.features.push_back(
-          Eigen::Map<const Eigen::VectorXf>(f.data(), static_cast<Eigen::Index>(f.size())));
-      db.shapes.push_back(shape_from_json(r.at("fp")));
+  db.feature = "map-window";  // files before the field had that one
+  if (const auto feature = root.find("feature")) {
+    db.feature = feature->text();
+    try {
+      retrieval_feature(db.feature);
+    } catch (const std::invalid_argument& e) {
+      feature->fail(std::string("is unknown: ") + e.what());
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": malformed reference (" + e.what() + ")");
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path + ": " + e.what());
   }
-  if (db.shapes.empty()) throw std::runtime_error(path + ": holds no references");
+  for (const JsonValue& r : root.at("references").elements()) {
+    db.features.push_back(r.at("feature").vector());
+    db.shapes.push_back(r.at("fp").points(kNumFPs));
+  }
+  if (db.shapes.empty()) root.fail("holds no references");
   return db;
 }
 

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "shr/common/json_reader.h"
+
 namespace shr {
 
 namespace {
@@ -16,13 +18,6 @@ json points(const Eigen::Matrix2Xf& p) {
   return a;
 }
 
-Eigen::Matrix2Xf points(const json& j) {
-  Eigen::Matrix2Xf p(2, static_cast<Eigen::Index>(j.size()));
-  for (size_t i = 0; i < j.size(); ++i)
-    p.col(static_cast<Eigen::Index>(i)) << j[i].at(0).get<float>(), j[i].at(1).get<float>();
-  return p;
-}
-
 json pose(const WeakPerspective& p) {
   const Eigen::Vector3f a = p.angles();
   json r = json::array();
@@ -32,12 +27,11 @@ json pose(const WeakPerspective& p) {
       {"yaw", a[0]},      {"pitch", a[1]}, {"roll", a[2]}};
 }
 
-WeakPerspective pose(const json& j) {
+WeakPerspective pose(const JsonValue& j) {
   WeakPerspective p;
-  p.scale = j.at("scale").get<float>();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) p.rotation(r, c) = j.at("rotation").at(r).at(c).get<float>();
-  p.translation << j.at("translation").at(0).get<float>(), j.at("translation").at(1).get<float>();
+  p.scale = j.at("scale").real();
+  p.rotation = j.at("rotation").matrix(3, 3);
+  p.translation = j.at("translation").vector(2);
   return p;
 }
 
@@ -45,9 +39,8 @@ json score(const AlignmentScore& s) {
   return {{"s1", s.s1}, {"s2", s.s2}, {"s3", s.s3}, {"s", s.s}};
 }
 
-AlignmentScore score(const json& j) {
-  return {j.at("s1").get<float>(), j.at("s2").get<float>(), j.at("s3").get<float>(),
-          j.at("s").get<float>()};
+AlignmentScore score(const JsonValue& j) {
+  return {j.at("s1").real(), j.at("s2").real(), j.at("s3").real(), j.at("s").real()};
 }
 
 json scored(const ScoredPose& p) {
@@ -55,11 +48,19 @@ json scored(const ScoredPose& p) {
   return {{"valid", true}, {"pose", pose(p.pose)}, {"score", score(p.score)}};
 }
 
-ScoredPose scored(const json& j) {
+ScoredPose scored(const JsonValue& j) {
   ScoredPose p;
-  p.valid = j.at("valid").get<bool>();
+  p.valid = j.at("valid").boolean();
   if (p.valid) p.pose = pose(j.at("pose")), p.score = score(j.at("score"));
   return p;
+}
+
+Action action(const JsonValue& j) {
+  const std::string a = j.text();
+  for (int k = 0; k < kNumActions; ++k) {
+    if (a == action_name(static_cast<Action>(k))) return static_cast<Action>(k);
+  }
+  j.fail("is not an action (up, down, left or right)");
 }
 
 }  // namespace
@@ -108,55 +109,43 @@ void write_trace(const std::string& path, const Trace& t) {
 }
 
 Trace read_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the trace");
-  const json doc = json::parse(in, nullptr, false);
-  if (doc.is_discarded() || doc.value("format", "") != "shr-trace") {
-    throw std::runtime_error(path + ": not a trace (format \"shr-trace\")");
-  }
+  const JsonDocument doc = read_json_file(path, "the trace");
+  const JsonValue root = doc.root();
+  check_format(root, "shr-trace", 1);
   Trace t;
-  try {
-    t.sample_id = doc.at("sample").get<std::string>();
-    t.policy = doc.at("policy").get<std::string>();
-    t.sp_fps = doc.at("sp_fps").get<std::vector<int>>();
-    t.detected_fps = points(doc.at("detected_fps"));
-    t.visible = doc.at("visible").get<std::array<bool, kNumFPs>>();
-    t.occlusion_ratio = doc.at("occlusion_ratio").get<std::array<float, kNumFPs>>();
-    t.f1 = doc.at("f1").get<std::array<float, kNumFPs>>();
-    t.f2 = doc.at("f2").get<std::array<float, kNumFPs>>();
-    const json& init = doc.at("init");
-    t.init.method = init.at("method").get<std::string>();
-    t.init.positions = points(init.at("positions"));
-    t.init.yaw = init.at("yaw").get<float>();
-    for (const auto& r : init.at("retrieved")) t.init.retrieved.push_back(points(r));
-    t.init.median = points(init.at("median"));
-    t.fp_all = scored(doc.at("fp_all"));
-    t.fp_vis = scored(doc.at("fp_vis"));
-    t.initial = scored(doc.at("initial"));
-    for (const auto& j : doc.at("moves")) {
-      Move m;
-      m.iteration = j.at("iteration").get<int>();
-      m.sp = j.at("sp").get<int>();
-      m.step = j.at("step").get<int>();
-      const auto state = j.at("state").get<std::vector<float>>();
-      m.state =
-          Eigen::Map<const Eigen::VectorXf>(state.data(), static_cast<Eigen::Index>(state.size()));
-      m.probabilities = j.at("probabilities").get<std::array<float, kNumActions>>();
-      const std::string a = j.at("action").get<std::string>();
-      for (int k = 0; k < kNumActions; ++k) {
-        if (a == action_name(static_cast<Action>(k))) m.action = static_cast<Action>(k);
-      }
-      m.sp_positions = points(j.at("sp_positions"));
-      m.pose = pose(j.at("pose"));
-      m.score = score(j.at("score"));
-      m.reward = j.at("reward").get<float>();
-      t.moves.push_back(std::move(m));
-    }
-    t.best_move = doc.at("best_move").get<int>();
-    t.best = scored(doc.at("best"));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": malformed trace (" + e.what() + ")");
+  t.sample_id = root.at("sample").text();
+  t.policy = root.at("policy").text();
+  t.sp_fps = root.at("sp_fps").integers();
+  t.detected_fps = root.at("detected_fps").points();
+  t.visible = root.at("visible").booleans<kNumFPs>();
+  t.occlusion_ratio = root.at("occlusion_ratio").reals<kNumFPs>();
+  t.f1 = root.at("f1").reals<kNumFPs>();
+  t.f2 = root.at("f2").reals<kNumFPs>();
+  const JsonValue init = root.at("init");
+  t.init.method = init.at("method").text();
+  t.init.positions = init.at("positions").points();
+  t.init.yaw = init.at("yaw").real();
+  for (const JsonValue& r : init.at("retrieved").elements()) t.init.retrieved.push_back(r.points());
+  t.init.median = init.at("median").points();
+  t.fp_all = scored(root.at("fp_all"));
+  t.fp_vis = scored(root.at("fp_vis"));
+  t.initial = scored(root.at("initial"));
+  for (const JsonValue& j : root.at("moves").elements()) {
+    Move m;
+    m.iteration = j.at("iteration").integer();
+    m.sp = j.at("sp").integer();
+    m.step = j.at("step").integer();
+    m.state = j.at("state").vector();
+    m.probabilities = j.at("probabilities").reals<kNumActions>();
+    m.action = action(j.at("action"));
+    m.sp_positions = j.at("sp_positions").points();
+    m.pose = pose(j.at("pose"));
+    m.score = score(j.at("score"));
+    m.reward = j.at("reward").real();
+    t.moves.push_back(std::move(m));
   }
+  t.best_move = root.at("best_move").integer();
+  t.best = scored(root.at("best"));
   return t;
 }
 

@@ -8,8 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "shr/common/load_once.h"
 #include "shr/common/asset_dir.h"
+#include "shr/common/json_reader.h"
+#include "shr/common/load_once.h"
 
 namespace shr {
 
@@ -202,33 +203,19 @@ void save_visibility_model(const VisibilityModel& m, const std::string& path) {
 }
 
 VisibilityModel load_visibility_model(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the visibility model");
-  const json doc = json::parse(in, nullptr, false);
-  const auto fail = [&](const std::string& field, const std::string& why) {
-    throw std::runtime_error(path + ": field '" + field + "' " + why);
-  };
-  if (doc.is_discarded()) throw std::runtime_error(path + ": not valid JSON");
-  if (doc.value("format", "") != "shr-visibility") fail("format", "is not \"shr-visibility\"");
+  const JsonDocument doc = read_json_file(path, "the visibility model");
+  const JsonValue root = doc.root();
+  check_format(root, "shr-visibility", 1);
   VisibilityModel m;
-  try {
-    m.epsilon1 = doc.at("epsilon1").get<float>();
-    m.t2 = doc.at("t2").get<float>();
-    for (auto [name, g] : {std::pair{"visible", &m.visible}, std::pair{"occluded", &m.occluded}}) {
-      const json& j = doc.at(name);
-      g->mean = {j.at("mean").at(0).get<float>(), j.at("mean").at(1).get<float>()};
-      for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c)
-          g->covariance(r, c) = j.at("covariance").at(r).at(c).get<float>();
-      if (!(g->covariance.determinant() > 0))
-        fail(std::string(name) + ".covariance", "is not positive definite");
-    }
-    const auto zeta = doc.at("zeta").get<std::vector<float>>();
-    if (zeta.size() != kNumFPs) fail("zeta", "must hold 19 values");
-    std::copy(zeta.begin(), zeta.end(), m.zeta.begin());
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": malformed visibility model (" + e.what() + ")");
+  m.epsilon1 = root.at("epsilon1").real();
+  m.t2 = root.at("t2").real();
+  for (auto [name, g] : {std::pair{"visible", &m.visible}, std::pair{"occluded", &m.occluded}}) {
+    const JsonValue j = root.at(name);
+    g->mean = j.at("mean").vector(2);
+    g->covariance = j.at("covariance").matrix(2, 2);
+    if (!(g->covariance.determinant() > 0)) j.at("covariance").fail("is not positive definite");
   }
+  m.zeta = root.at("zeta").reals<kNumFPs>();
   return m;
 }
 

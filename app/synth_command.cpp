@@ -57,11 +57,7 @@ void synth(SynthOptions o) {
     std::ifstream in(o.detector);
     if (!in) throw std::runtime_error(o.detector + ": cannot open");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    try {
-      apply_detector_json(o.config.detector, text, o.detector);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());
-    }
+    apply_detector_json(o.config.detector, text, o.detector);
   }
   validate(o.config);
   fs::create_directories(o.out);

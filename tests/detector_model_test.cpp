@@ -105,10 +105,10 @@ TEST(DetectorModel, ParametersReadAndWriteByName) {
   try {
     apply_detector_json(m, R"({"visible_sigmaa": 1})", "d.json");
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "d.json: 'visible_sigmaa' is not a detector parameter");
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "d.json: field 'visible_sigmaa' is not a detector parameter");
   }
-  EXPECT_THROW(apply_detector_json(m, R"({"pixel_noise": -1})", "d.json"), std::invalid_argument);
+  EXPECT_THROW(apply_detector_json(m, R"({"pixel_noise": -1})", "d.json"), std::runtime_error);
 }
 
 TEST(VisibilityFeatures, MatchThePapersDefinitions) {

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "shr/common/json_reader.h"
+
 namespace shr {
 
 namespace {
@@ -117,27 +119,19 @@ std::string detector_json(const DetectorModel& model) {
 
 void apply_detector_json(DetectorModel& model, const std::string& json_text,
                          const std::string& where) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!j.is_object()) throw std::invalid_argument(where + ": expected a JSON object of parameters");
-  for (const auto& [key, value] : j.items()) {
-    if (!value.is_number() || value.get<double>() < 0) {
-      throw std::invalid_argument(where + ": '" + key + "' must be a non-negative number");
-    }
+  const JsonDocument doc = parse_json(json_text, where);
+  const JsonValue root = doc.root();
+  for (const std::string& key : root.keys()) {
+    const JsonValue value = root.at(key);
+    if (!(value.number() >= 0)) value.fail("must be a non-negative number");
     if (key == "clutter_blobs") {
-      model.clutter_blobs = value.get<int>();
+      model.clutter_blobs = value.integer();
       continue;
     }
     const auto* p = std::find_if(std::begin(kParameters), std::end(kParameters),
                                  [&](const Parameter& q) { return key == q.name; });
-    if (p == std::end(kParameters)) {
-      throw std::invalid_argument(where + ": '" + key + "' is not a detector parameter");
-    }
-    model.*p->member = value.get<float>();
+    if (p == std::end(kParameters)) value.fail("is not a detector parameter");
+    model.*p->member = value.real();
   }
 }
 

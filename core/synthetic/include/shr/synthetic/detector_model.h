@@ -66,7 +66,7 @@ struct DetectorModel {
 // The parameters by name, as JSON text ({"visible_sigma": 1.3, ...}).
 std::string detector_json(const DetectorModel& model);
 
-// Sets the parameters a JSON object names (any subset); throws std::invalid_argument naming
+// Sets the parameters a JSON object names (any subset); throws std::runtime_error naming
 // `where` and the key when a key is unknown or a value is not a non-negative number.
 void apply_detector_json(DetectorModel& model, const std::string& json_text,
                          const std::string& where);

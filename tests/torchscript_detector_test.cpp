@@ -118,7 +118,8 @@ TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
   };
   const std::string head = R"({"format": "shr-detector", "version": 1, )";
   const std::string io = R"("input": {"width": 160, "height": 160}, "output": {"width": 80, "height": 80})";
-  EXPECT_NE(bad(R"({"format": "shr-session"})").find("not a detector description"), std::string::npos);
+  EXPECT_NE(bad(R"({"format": "shr-session"})").find("field 'format' is not \"shr-detector\""),
+            std::string::npos);
   EXPECT_NE(bad(head + R"("net": "eyes", "module": "m.pt", )" + io + "}").find("field 'net' is not fp or nfp"),
             std::string::npos);
   EXPECT_NE(bad(head + R"("net": "fp", "module": "missing.pt", )" + io + "}").find("missing.pt does not exist"),
@@ -132,7 +133,7 @@ TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
   EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 9, "height": 9}, "output": {"width": 8, "height": 8, "order": ["nose_tip"]}})")
                 .find("names 1 maps, the layout has 19"),
             std::string::npos);
-  EXPECT_NE(bad(head + R"("net": "fp", )" + io + "}").find("malformed detector description"),
+  EXPECT_NE(bad(head + R"("net": "fp", )" + io + "}").find("d.json: field 'module' is missing"),
             std::string::npos);
   test::write_text(dir / "junk.pt", "not a zip archive");
   EXPECT_NE(bad(head + R"("net": "fp", "module": "junk.pt", )" + io + "}").find("not a TorchScript module"),

@@ -15,8 +15,9 @@
 
 #include "detector_network.h"
 #include "network_input.h"
-#include "shr/model/landmark_layout.h"
+#include "shr/common/json_reader.h"
 #include "shr/common/parallel.h"
+#include "shr/model/landmark_layout.h"
 #include "shr/registration/visibility.h"
 
 namespace shr {
@@ -162,7 +163,7 @@ void write_history(const fs::path& path, const std::vector<DetectorEpoch>& histo
 
 // JSON has no NaN: a figure without validation is null.
 json nullable(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
-double from_nullable(const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); }
+double from_nullable(const JsonValue& v) { return v.raw().is_null() ? std::nan("") : v.number(); }
 
 json history_json(const std::vector<DetectorEpoch>& history) {
   json h = json::array();
@@ -171,11 +172,13 @@ json history_json(const std::vector<DetectorEpoch>& history) {
   return h;
 }
 
-std::vector<DetectorEpoch> history_from(const json& h) {
+std::vector<DetectorEpoch> history_from(const JsonValue& h) {
   std::vector<DetectorEpoch> out;
-  for (const json& e : h)
-    out.push_back({e[0].get<int>(), e[1].get<double>(), from_nullable(e[2]), from_nullable(e[3]),
-                   e[4].get<double>()});
+  for (const JsonValue& epoch : h.elements()) {
+    const std::vector<JsonValue> e = epoch.elements(5);
+    out.push_back({e[0].integer(), e[1].number(), from_nullable(e[2]), from_nullable(e[3]),
+                   e[4].number()});
+  }
   return out;
 }
 
@@ -338,19 +341,21 @@ class Trainer {
   // The epoch to continue from.
   int load_checkpoint() {
     const fs::path dir = out_ / "checkpoint";
-    std::ifstream f(dir / "state.json");
-    if (!f) throw std::runtime_error((dir / "state.json").string() + ": no checkpoint to resume from");
-    json state;
-    try {
-      state = json::parse(f);
-    } catch (const json::exception& e) {
-      throw std::runtime_error((dir / "state.json").string() + ": " + e.what());
-    }
-    json now = settings_json(s_), then = state.at("settings");
+    const std::string state_path = (dir / "state.json").string();
+    if (!fs::is_regular_file(state_path))
+      throw std::runtime_error(state_path + ": no checkpoint to resume from");
+    const JsonDocument state = read_json_file(state_path, "the checkpoint");
+    const JsonValue root = state.root();
+    const JsonValue settings = root.at("settings");
+    if (!settings.raw().is_object()) settings.fail("is not an object");
+    json now = settings_json(s_), then = settings.raw();
     now.erase("epochs"), then.erase("epochs");  // a run may be given more epochs
     if (now != then)
-      throw std::invalid_argument((dir / "state.json").string() +
+      throw std::invalid_argument(state_path +
                                   ": the checkpoint was made with other settings: " + then.dump());
+    // Read before anything changes: a malformed state leaves the trainer as it was.
+    const std::vector<DetectorEpoch> history = history_from(root.at("history"));
+    const int epoch = root.at("epoch").integer();
     net_ = load_network((dir / "net.pt").string());
     make_optimizer();
     try {
@@ -358,8 +363,8 @@ class Trainer {
     } catch (const c10::Error& e) {
       throw std::runtime_error(dir.string() + ": the checkpoint does not load: " + e.msg());
     }
-    history_ = history_from(state.at("history"));
-    return state.at("epoch").get<int>() + 1;
+    history_ = history;
+    return epoch + 1;
   }
 
   const std::vector<Sample>& train_;

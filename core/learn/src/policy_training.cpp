@@ -14,6 +14,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "shr/common/json_reader.h"
 #include "shr/common/parallel.h"
 
 namespace shr {
@@ -406,17 +407,11 @@ void PolicyTrainer::save_checkpoint(const std::string& dir) const {
 
 void PolicyTrainer::load_checkpoint(const std::string& dir) {
   const std::string state_path = (fs::path(dir) / "state.json").string();
-  std::ifstream in(state_path);
-  if (!in) throw std::runtime_error(state_path + ": no checkpoint to resume from");
-  int epochs = 0;
-  try {
-    const nlohmann::json state = nlohmann::json::parse(in);
-    if (state.value("format", "") != "shr-policy-checkpoint")
-      throw std::runtime_error(state_path + ": not a policy checkpoint");
-    epochs = state.at("epochs_done").get<int>();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(state_path + ": malformed checkpoint (" + e.what() + ")");
-  }
+  if (!fs::is_regular_file(state_path))
+    throw std::runtime_error(state_path + ": no checkpoint to resume from");
+  const JsonDocument state = read_json_file(state_path, "the checkpoint");
+  check_format(state.root(), "shr-policy-checkpoint", 1);
+  const int epochs = state.root().at("epochs_done").integer();
   const PolicySet set = load_policy_set((fs::path(dir) / "policy.json").string());
   if (set.sp_fps != impl_->set.sp_fps || set.networks.front().parameter_count() !=
                                              impl_->set.networks.front().parameter_count())

@@ -5,21 +5,19 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "network_input.h"
-#include "shr/model/landmark_layout.h"
 #include "shr/common/asset_dir.h"
+#include "shr/common/json_reader.h"
+#include "shr/model/landmark_layout.h"
 
 namespace shr {
 
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 
 std::vector<std::string> layout_names(bool fp) {
   std::vector<std::string> names;
@@ -31,20 +29,23 @@ std::vector<std::string> layout_names(bool fp) {
   return names;
 }
 
-cv::Size positive_size(const json& j, const std::string& what) {
-  const int w = j.at("width").get<int>(), h = j.at("height").get<int>();
-  if (w < 1 || h < 1 || w > 4096 || h > 4096)
-    throw std::runtime_error(what + " must be 1 to 4096 pixels a side");
+cv::Size positive_size(const JsonValue& j) {
+  const int w = j.at("width").integer(), h = j.at("height").integer();
+  if (w < 1 || h < 1 || w > 4096 || h > 4096) j.fail("must be 1 to 4096 pixels a side");
   return {w, h};
 }
 
-std::array<float, 3> triple(const json& j, const char* field, float fallback, const std::string& what) {
+// An (R, G, B) triple, or `fallback` for each when absent.
+std::array<float, 3> triple(const JsonValue& j, std::string_view field, float fallback) {
   std::array<float, 3> v{fallback, fallback, fallback};
-  if (!j.contains(field)) return v;
-  const auto values = j.at(field).get<std::vector<float>>();
-  if (values.size() != 3) throw std::runtime_error(what + " needs 3 values (R, G, B)");
-  std::copy(values.begin(), values.end(), v.begin());
+  if (const auto values = j.find(field)) v = values->reals<3>();
   return v;
+}
+
+// A file the description names: absolute, or relative to the description's folder.
+std::string beside(const JsonValue& file, const std::string& path) {
+  const fs::path p = file.text();
+  return (p.is_absolute() ? p : fs::path(path).parent_path() / p).string();
 }
 
 }  // namespace
@@ -76,61 +77,46 @@ std::string default_detector_path(bool fp) {
 }
 
 DetectorDescription load_detector_description(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the detector description");
-  const json doc = json::parse(in, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "shr-detector")
-    throw std::runtime_error(path + ": not a detector description (format \"shr-detector\")");
+  const JsonDocument doc = read_json_file(path, "the detector description");
+  const JsonValue root = doc.root();
+  check_format(root, "shr-detector", 1);
   DetectorDescription d;
-  try {
-    if (doc.at("version").get<int>() != 1)
-      throw std::runtime_error("version " + doc.at("version").dump() + " is not supported");
-    const std::string net = doc.at("net").get<std::string>();
-    if (net != "fp" && net != "nfp") throw std::runtime_error("field 'net' is not fp or nfp");
-    d.fp = net == "fp";
-    const fs::path module = doc.at("module").get<std::string>();
-    d.module_path = (module.is_absolute() ? module : fs::path(path).parent_path() / module).string();
-    const json& input = doc.at("input");
-    d.input = positive_size(input, "field 'input'");
-    d.mean = triple(input, "mean", 0.0f, "field 'input.mean'");
-    d.stddev = triple(input, "std", 1.0f, "field 'input.std'");
-    for (float s : d.stddev)
-      if (!(s > 0)) throw std::runtime_error("field 'input.std' must be positive");
-    const json& output = doc.at("output");
-    d.output = positive_size(output, "field 'output'");
-    const std::vector<std::string> names = layout_names(d.fp);
-    if (output.contains("order")) {
-      const auto order = output.at("order").get<std::vector<std::string>>();
-      if (order.size() != names.size())
-        throw std::runtime_error("field 'output.order' names " + std::to_string(order.size()) +
-                                 " maps, the layout has " + std::to_string(names.size()));
-      std::vector<bool> seen(names.size(), false);
-      for (const std::string& name : order) {
-        const auto at = std::find(names.begin(), names.end(), name);
-        if (at == names.end() || seen[static_cast<size_t>(at - names.begin())])
-          throw std::runtime_error("field 'output.order': '" + name + "' is not a landmark of the " +
-                                   net + " layout, or comes twice");
-        seen[static_cast<size_t>(at - names.begin())] = true;
-        d.order.push_back(static_cast<int>(at - names.begin()));
-      }
-    } else {
-      for (size_t k = 0; k < names.size(); ++k) d.order.push_back(static_cast<int>(k));
+  const JsonValue net = root.at("net");
+  if (net.text() != "fp" && net.text() != "nfp") net.fail("is not fp or nfp");
+  d.fp = net.text() == "fp";
+  d.module_path = beside(root.at("module"), path);
+  const JsonValue input = root.at("input");
+  d.input = positive_size(input);
+  d.mean = triple(input, "mean", 0.0f);
+  d.stddev = triple(input, "std", 1.0f);
+  for (float s : d.stddev)
+    if (!(s > 0)) input.at("std").fail("must be positive");
+  const JsonValue output = root.at("output");
+  d.output = positive_size(output);
+  const std::vector<std::string> names = layout_names(d.fp);
+  if (const auto order = output.find("order")) {
+    const std::vector<JsonValue> listed = order->elements();
+    if (listed.size() != names.size())
+      order->fail("names " + std::to_string(listed.size()) + " maps, the layout has " +
+                  std::to_string(names.size()));
+    std::vector<bool> seen(names.size(), false);
+    for (const JsonValue& entry : listed) {
+      const std::string name = entry.text();
+      const auto at = std::find(names.begin(), names.end(), name);
+      if (at == names.end() || seen[static_cast<size_t>(at - names.begin())])
+        entry.fail("is '" + name + "': not a landmark of the " + net.text() +
+                   " layout, or one named before");
+      seen[static_cast<size_t>(at - names.begin())] = true;
+      d.order.push_back(static_cast<int>(at - names.begin()));
     }
-    const auto beside = [&](const char* field) -> std::string {
-      if (!doc.contains(field)) return {};
-      const fs::path v = doc.at(field).get<std::string>();
-      return (v.is_absolute() ? v : fs::path(path).parent_path() / v).string();
-    };
-    d.visibility = beside("visibility");
-    d.references = beside("references");
-    if (doc.contains("feature_output")) {
-      d.feature_output = doc.at("feature_output").get<int>();
-      if (*d.feature_output < 1) throw std::runtime_error("field 'feature_output' must be 1 or more");
-    }
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": malformed detector description (" + e.what() + ")");
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
+  } else {
+    for (size_t k = 0; k < names.size(); ++k) d.order.push_back(static_cast<int>(k));
+  }
+  if (const auto v = root.find("visibility")) d.visibility = beside(*v, path);
+  if (const auto r = root.find("references")) d.references = beside(*r, path);
+  if (const auto feature = root.find("feature_output")) {
+    d.feature_output = feature->integer();
+    if (*d.feature_output < 1) feature->fail("must be 1 or more");
   }
   return d;
 }

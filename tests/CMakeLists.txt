@@ -18,6 +18,7 @@ add_executable(shr_core_tests
   face_model_test.cpp
   face_view_test.cpp
   ibug_pts_test.cpp
+  json_formats_test.cpp
   lambda_selection_test.cpp
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
@@ -35,15 +36,17 @@ add_executable(shr_core_tests
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
 target_include_directories(shr_core_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(shr_core_tests PRIVATE shr_core GTest::gtest_main ${HDF5_C_LIBRARIES}
-                      PkgConfig::MATIO nlohmann_json::nlohmann_json)
+target_link_libraries(shr_core_tests PRIVATE shr_core shr_json_reader GTest::gtest_main
+                      ${HDF5_C_LIBRARIES} PkgConfig::MATIO nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
 
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
-add_executable(shr_learn_tests detector_training_test.cpp feature_layer_test.cpp policy_training_test.cpp
+add_executable(shr_learn_tests detector_training_test.cpp feature_layer_test.cpp
+                               learn_json_formats_test.cpp policy_training_test.cpp
                                torchscript_detector_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
-target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main)
+target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.

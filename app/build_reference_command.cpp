@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
-#include "shr/model/face_model_io.h"
-#include "shr/learn/feature_layer.h"
 #include "shr/data/sample_io.h"
+#include "shr/learn/feature_layer.h"
+#include "shr/model/face_model_io.h"
 #include "shr/registration/sensible_points.h"
 
 namespace shr::app {

@@ -7,9 +7,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_line.h"
+#include "shr/data/sample_io.h"
 #include "shr/learn/detector_training.h"
 #include "shr/learn/photo_sample.h"
-#include "shr/data/sample_io.h"
 
 namespace shr::app {
 

@@ -12,10 +12,10 @@
 #include "progress.h"
 #include "registration_options.h"
 #include "shr/baselines/dlib_landmarks.h"
-#include "shr/evaluation/evaluation.h"
-#include "shr/evaluation/metrics.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
+#include "shr/evaluation/evaluation.h"
+#include "shr/evaluation/metrics.h"
 #include "shr/registration/trace_io.h"
 
 namespace shr::app {

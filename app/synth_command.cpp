@@ -8,9 +8,9 @@
 #include "commands.h"
 #include "model_options.h"
 #include "progress.h"
-#include "shr/model/face_model_io.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
+#include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {

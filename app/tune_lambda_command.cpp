@@ -5,10 +5,10 @@
 #include "commands.h"
 #include "progress.h"
 #include "registration_options.h"
-#include "shr/evaluation/lambda_selection.h"
-#include "shr/evaluation/evaluation.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
+#include "shr/evaluation/evaluation.h"
+#include "shr/evaluation/lambda_selection.h"
 
 namespace shr::app {
 

@@ -24,6 +24,7 @@ add_executable(shr_core_tests
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
+  metrics_test.cpp
   npy_test.cpp
   occluders_test.cpp
   policy_network_test.cpp
@@ -31,8 +32,10 @@ add_executable(shr_core_tests
   refinement_test.cpp
   registration_setup_test.cpp
   sample_io_test.cpp
+  sensible_points_test.cpp
   software_renderer_test.cpp
   synthetic_world_test.cpp
+  visibility_test.cpp
   weak_perspective_fit_test.cpp
   weak_perspective_test.cpp
 )

@@ -9,10 +9,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "shr/synthetic/synthetic_world.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/sample_source.h"
-#include "shr/synthetic/synthetic_world.h"
 #include "ui_test_support.h"
 
 namespace shr {

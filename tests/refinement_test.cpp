@@ -2,35 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
-#include "shr/evaluation/metrics.h"
-#include "shr/synthetic/synthetic_world.h"
 #include "shr/registration/trace_io.h"
-#include "test_support.h"
+#include "synthetic_faces.h"
 
 namespace shr {
 namespace {
 
-class Refinement : public ::testing::Test {
- protected:
-  void SetUp() override {
-    model_ = test::default_model();
-    if (!model_) GTEST_SKIP() << "the default model (npm package) is not available here";
-    visibility_ = default_visibility_model();
-  }
-  Sample sample(uint64_t seed, int index, float occlusion = 0.16f) const {
-    SynthConfig c;
-    c.occlusion_levels = {occlusion};
-    c.pose.yaw_max = 45;
-    return synthesize(*model_, "default", c, seed, index);
-  }
-  RegistrationModel registration_model(const Sample& s) const {
-    return RegistrationModel(*model_, model_->shape(s.truth->identity, s.truth->expression));
-  }
-  std::optional<FaceModel> model_;
-  VisibilityModel visibility_;
-};
+using Refinement = test::SyntheticFaces;
 
 TEST_F(Refinement, VisitsNT1T2HypothesesAndReturnsTheBest) {
   const Sample s = sample(1, 0);
@@ -154,159 +132,6 @@ TEST_F(Refinement, RejectsBadInput) {
   Sample nan_maps = s;
   nan_maps.fp_maps->maps[3].at<float>(2, 2) = std::nanf("");
   EXPECT_THROW(refine({nan_maps, m, visibility_}, greedy), std::invalid_argument);
-}
-
-TEST_F(Refinement, NrmeIsZeroAtTheTruePoseAndGrowsAway) {
-  const Sample s = sample(5, 0);
-  const RegistrationModel m = registration_model(s);
-  EXPECT_NEAR(nrme(m, s.truth->pose->camera, *s.truth, s.omega()), 0.0f, 1e-5f);
-  WeakPerspective off = s.truth->pose->camera;
-  off.translation.x() += 0.05f * s.omega();
-  EXPECT_NEAR(nrme(m, off, *s.truth, s.omega()), 0.05f, 1e-4f);  // every point moved by 0.05 ω
-  Eigen::Matrix2Xf a(2, 2), b(2, 2);
-  a << 0, 0, 0, 0;
-  b << 3, 0, 4, 10;
-  EXPECT_FLOAT_EQ(nme(a, b, 5.0f), (5.0f + 10.0f) / 2 / 5.0f);
-  EXPECT_FLOAT_EQ(failure_rate({0.01f, 0.05f, 0.02f, 0.3f}, 0.04f), 0.5f);
-  EXPECT_TRUE(point_errors(a, b, 5.0f).isApprox(Eigen::Vector2f(1.0f, 2.0f)));
-  // FP-net+SHR: the detections where visible, the model's projection where judged occluded.
-  const Eigen::Matrix2Xf detected = Eigen::Matrix2Xf::Zero(2, kNumFPs);
-  const Eigen::Matrix2Xf projected = Eigen::Matrix2Xf::Ones(2, kNumFPs);
-  std::array<bool, kNumFPs> visible;
-  visible.fill(true);
-  visible[4] = false;
-  const Eigen::Matrix2Xf shr = shr_landmarks(detected, visible, projected);
-  EXPECT_EQ(shr.col(4), Eigen::Vector2f(1, 1));
-  EXPECT_EQ(shr.col(3), Eigen::Vector2f(0, 0));
-  EXPECT_EQ(shr.cwiseAbs().sum(), 2.0f);
-}
-
-TEST_F(Refinement, TurnedFacesInitialiseSpsByRetrieval) {
-  std::vector<Sample> refs;
-  for (int i = 0; i < 30; ++i) refs.push_back(sample(6, i));
-  const ReferenceDatabase db = build_reference_database(refs);
-  EXPECT_EQ(db.size(), 30);
-  SynthConfig c;
-  c.pose.fixed = Eigen::Vector3f(60, 0, 0);
-  c.occlusion_levels = {0.0f};
-  const Sample s = synthesize(*model_, "default", c, 7, 0);
-  const RegistrationModel m = registration_model(s);
-  GreedyPolicy greedy;
-  RefinementParams p;
-  p.iterations = 1;
-  const Trace t = refine({s, m, visibility_, &db}, greedy, p);
-  EXPECT_EQ(t.init.method, "retrieval");
-  EXPECT_EQ(t.init.retrieved.size(), 5u);
-  EXPECT_GT(std::abs(t.init.yaw), 30.0f);
-  // The feature is pluggable: retrieval asks the one it is given.
-  int calls = 0;
-  const RetrievalFeature counting = [&](const Sample& x) {
-    ++calls;
-    return map_window_feature(x);
-  };
-  const ReferenceDatabase counted = build_reference_database(refs, counting);
-  EXPECT_EQ(calls, 30);
-  refine({s, m, visibility_, &counted, counting}, greedy, p);
-  EXPECT_EQ(calls, 31);
-  // The database round trips.
-  const auto dir = test::scratch_dir();
-  save_reference_database(db, (dir / "refs.json").string());
-  const ReferenceDatabase back = load_reference_database((dir / "refs.json").string());
-  EXPECT_EQ(back.size(), 30);
-  EXPECT_EQ(back.feature, "map-window");
-  EXPECT_LT((back.features[4] - db.features[4]).cwiseAbs().maxCoeff(), 0.5e-4f + 1e-6f) << "four decimals";
-  EXPECT_NE(test::error_message([&] { save_reference_database(counted, (dir / "c.json").string()); })
-                .find("a database of a custom feature cannot be saved"),
-            std::string::npos);
-}
-
-TEST(SensiblePoints, FpNetFeatureIsTheSamplesAndDatabasesRecordTheirFeature) {
-  Sample s;
-  s.id = "x";
-  EXPECT_EQ(test::error_message([&] { fp_net_feature(s); }),
-            "sample x has no FP-net feature (its maps were not made by an FP-net with a feature output)");
-  s.fp_feature = Eigen::VectorXf::LinSpaced(4, 1, 4);
-  EXPECT_EQ(retrieval_feature("fp-net")(s), s.fp_feature);
-  EXPECT_EQ(test::error_message([&] { retrieval_feature("eigenfaces"); }),
-            "no retrieval feature 'eigenfaces' (map-window or fp-net)");
-  const auto dir = test::scratch_dir();
-  test::write_text(dir / "old.json", R"({"format": "shr-references", "version": 1, "references": [
-      {"feature": [1, 2], "fp": [)" + [] {
-        std::string pts;
-        for (int k = 0; k < kNumFPs; ++k) pts += std::string(k ? ", " : "") + "[1, 2]";
-        return pts;
-      }() + "]}]}");
-  EXPECT_EQ(load_reference_database((dir / "old.json").string()).feature, "map-window")
-      << "databases written before the field";
-  test::write_text(dir / "bad.json", R"({"format": "shr-references", "version": 1, "feature": "eigenfaces", "references": []})");
-  EXPECT_EQ(test::error_message([&] { load_reference_database((dir / "bad.json").string()); }),
-            (dir / "bad.json").string() +
-                ": field 'feature' is unknown: no retrieval feature 'eigenfaces' (map-window or fp-net)");
-}
-
-TEST(SensiblePoints, SimilarityAlignmentRecoversAKnownTransform) {
-  Eigen::Matrix2Xf a(2, 4);
-  a << 0, 10, 10, 0, 0, 0, 5, 5;
-  const float c = std::cos(0.3f), s = std::sin(0.3f);
-  Eigen::Matrix2f r;
-  r << c, -s, s, c;
-  const Eigen::Matrix2Xf b = ((2.5f * r) * a).colwise() + Eigen::Vector2f(7, -3);
-  EXPECT_LT((align_similarity(a, b, a) - b).norm(), 1e-4f);
-}
-
-TEST(VisibilityModelFile, RoundTripsAndRejectsMalformedFiles) {
-  VisibilityModel m;
-  m.t2 = 0.35f;
-  m.zeta[4] = 2.5f;
-  m.occluded.mean = Eigen::Vector2f(0.1f, 0.02f);
-  const auto dir = test::scratch_dir();
-  save_visibility_model(m, (dir / "v.json").string());
-  const VisibilityModel r = load_visibility_model((dir / "v.json").string());
-  EXPECT_FLOAT_EQ(r.t2, 0.35f);
-  EXPECT_FLOAT_EQ(r.zeta[4], 2.5f);
-  EXPECT_FLOAT_EQ(r.occluded.mean.y(), 0.02f);
-  test::write_text(dir / "bad.json", R"({"format": "shr-visibility", "version": 1, "t2": 0.3})");
-  EXPECT_EQ(test::error_message([&] { load_visibility_model((dir / "bad.json").string()); }),
-            (dir / "bad.json").string() + ": field 'epsilon1' is missing");
-}
-
-// A network run names the files its maps go with in the sample's provenance; registration
-// takes its visibility model and references from there.
-TEST(VisibilityModelFile, TheMapsProvenanceNamesTheirDetectorsModels) {
-  const auto dir = test::scratch_dir();
-  VisibilityModel m;
-  m.t2 = 0.55f;
-  save_visibility_model(m, (dir / "v.json").string());
-  Sample s;
-  EXPECT_EQ(maps_visibility_model(s), nullptr) << "no provenance";
-  s.provenance = R"({"made_by": "shr maps"})";
-  EXPECT_EQ(maps_visibility_model(s), nullptr);
-  EXPECT_EQ(maps_reference_database(s), nullptr);
-  s.provenance = nlohmann::json{{"maps", {{"visibility", (dir / "v.json").string()}}}}.dump();
-  ASSERT_NE(maps_visibility_model(s), nullptr);
-  EXPECT_FLOAT_EQ(maps_visibility_model(s)->t2, 0.55f);
-  EXPECT_EQ(maps_visibility_model(s), maps_visibility_model(s)) << "loaded once";
-  s.provenance = nlohmann::json{{"maps", {{"references", (dir / "none.json").string()}}}}.dump();
-  EXPECT_EQ(test::error_message([&] { maps_reference_database(s); }),
-            (dir / "none.json").string() + ": cannot open the reference database");
-}
-
-TEST_F(Refinement, VisibilityIsLearnedWellAboveChance) {
-  std::vector<Sample> samples;
-  for (int i = 0; i < 60; ++i) samples.push_back(sample(8, i, 0.16f));
-  VisibilityReport report;
-  train_visibility(samples, 0.25f, &report);
-  const float chance = std::max(report.occluded_fraction, 1 - report.occluded_fraction);
-  EXPECT_GT(report.test_accuracy, chance + 0.1f) << "chance " << chance;
-  EXPECT_GT(report.test_maps, 200);
-  // The shipped default model does as well on these.
-  int right = 0, total = 0;
-  for (const Sample& s : samples) {
-    const VisibilityResult v = infer_visibility(visibility_, *s.fp_maps);
-    for (int k = 0; k < kNumFPs; ++k, ++total)
-      right += v.visible[k] == s.truth->fp_visibility->visible(k);
-  }
-  EXPECT_GT(static_cast<float>(right) / total, chance + 0.1f);
 }
 
 }  // namespace

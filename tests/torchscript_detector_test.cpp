@@ -10,8 +10,8 @@
 
 #include "shr/data/face_detection.h"
 #include "shr/data/ibug_pts.h"
-#include "shr/model/landmark_layout.h"
 #include "shr/learn/photo_sample.h"
+#include "shr/model/landmark_layout.h"
 #include "test_support.h"
 
 namespace shr {

@@ -7,8 +7,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "shr/model/contour.h"
 #include "shr/data/occluders.h"
+#include "shr/model/contour.h"
 #include "shr/model/projected_model.h"
 #include "shr/model/software_renderer.h"
 

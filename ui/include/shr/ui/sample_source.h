@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "shr/model/face_model.h"
 #include "shr/data/sample_io.h"
+#include "shr/model/face_model.h"
 #include "shr/synthetic/synthetic_world.h"
 #include "shr/ui/scene.h"
 

@@ -8,13 +8,13 @@
 #include <optional>
 #include <string>
 
+#include "shr/data/sample.h"
 #include "shr/evaluation/evaluation.h"
-#include "shr/registration/alignment_score.h"
 #include "shr/model/face_model.h"
+#include "shr/model/projected_model.h"
+#include "shr/registration/alignment_score.h"
 #include "shr/registration/hypothesis.h"
 #include "shr/registration/registration_setup.h"
-#include "shr/model/projected_model.h"
-#include "shr/data/sample.h"
 #include "shr/registration/sensible_points.h"
 #include "shr/registration/state_descriptor.h"
 #include "shr/registration/trace.h"

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "shr/ui/sample_source.h"
 #include "shr/ui/commands.h"
+#include "shr/ui/sample_source.h"
 #include "shr/ui/view_state.h"
 
 namespace shr::ui {

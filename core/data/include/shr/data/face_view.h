@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "shr/model/landmark_layout.h"
 #include "shr/data/occluders.h"
 #include "shr/data/sample.h"
+#include "shr/model/landmark_layout.h"
 
 namespace shr {
 

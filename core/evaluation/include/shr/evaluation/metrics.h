@@ -5,8 +5,8 @@
 #include <array>
 #include <vector>
 
-#include "shr/registration/hypothesis.h"
 #include "shr/data/sample.h"
+#include "shr/registration/hypothesis.h"
 
 namespace shr {
 

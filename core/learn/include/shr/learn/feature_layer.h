@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "shr/registration/hypothesis.h"
 #include "shr/data/sample.h"
+#include "shr/registration/hypothesis.h"
 
 namespace shr {
 

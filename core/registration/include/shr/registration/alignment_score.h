@@ -8,8 +8,8 @@
 #include <array>
 
 #include "shr/data/confidence_maps.h"
-#include "shr/registration/hypothesis.h"
 #include "shr/data/sample.h"
+#include "shr/registration/hypothesis.h"
 
 namespace shr {
 

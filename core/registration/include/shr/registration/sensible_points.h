@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "shr/data/confidence_maps.h"
-#include "shr/registration/hypothesis.h"
 #include "shr/data/sample.h"
+#include "shr/registration/hypothesis.h"
 #include "shr/registration/trace.h"
 
 namespace shr {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "shr/model/weak_perspective.h"
 #include "shr/registration/alignment_score.h"
 #include "shr/registration/policy.h"
-#include "shr/model/weak_perspective.h"
 
 namespace shr {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "shr/synthetic/detector_model.h"
-#include "shr/model/face_model.h"
 #include "shr/data/sample.h"
+#include "shr/model/face_model.h"
+#include "shr/synthetic/detector_model.h"
 
 namespace shr {
 

@@ -24,5 +24,6 @@ add_executable(shr
   train_visibility_command.cpp
   tune_lambda_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core shr_json CLI11::CLI11 nlohmann_json::nlohmann_json
+                          Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

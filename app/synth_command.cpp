@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "model_options.h"
 #include "progress.h"
+#include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
 #include "shr/model/face_model_io.h"
@@ -44,7 +45,7 @@ void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
                               {"model", o.model.model},
                               {"model_name", model.name},
                               {"config", nlohmann::json::parse(config_json(o.config))}};
-  std::ofstream(fs::path(o.out) / "dataset.json") << doc.dump(1) << '\n';
+  write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
 }
 
 void synth(SynthOptions o) {
@@ -143,7 +144,7 @@ void add_synth_command(CLI::App& cli) {
       ->capture_default_str();
   s->add_option("--detector", o->detector,
                 "JSON file of detector-model parameters to change (names as in a sample's "
-                "provenance.config.detector; see core/include/shr/detector_model.h)");
+                "provenance.config.detector; see core/synthetic/include/shr/synthetic/detector_model.h)");
   s->add_option("--threads", o->threads, "Worker threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();

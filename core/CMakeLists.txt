@@ -19,16 +19,16 @@ shr_stage(common PRIVATE Threads::Threads)
 target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The JSON reader every file format's reader uses (common/json/): linked privately, so that
 # nlohmann::json stays out of the public headers.
-add_library(shr_json_reader STATIC common/json/json_reader.cpp)
-target_include_directories(shr_json_reader PUBLIC common/json)
-target_compile_options(shr_json_reader PRIVATE -Wall -Wextra)
-target_link_libraries(shr_json_reader PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+add_library(shr_json STATIC common/json/json_file.cpp)
+target_include_directories(shr_json PUBLIC common/json)
+target_compile_options(shr_json PRIVATE -Wall -Wextra)
+target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
-          PRIVATE assimp::assimp shr_json_reader ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
+          PRIVATE assimp::assimp shr_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
 target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})
-shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json_reader)
-shr_stage(synthetic USES data PRIVATE shr_json_reader)
-shr_stage(registration USES data PRIVATE shr_json_reader)
+shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json)
+shr_stage(synthetic USES data PRIVATE shr_json)
+shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration)
 add_library(shr_core INTERFACE)
 target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
@@ -36,7 +36,7 @@ target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
 # shr_learn: what trains in libtorch, and the TorchScript detectors. Apart from shr_core
 # because loading libtorch costs a process ~0.7 s at start: the viewer's synthetic samples
 # and the policy networks' inference (registration/policy_network.h, Eigen) do without it.
-shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json_reader)
+shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json)
 
 # shr_dlib: dlib's 68-point shape predictor, the landmark baseline.
 shr_stage(baselines PUBLIC Eigen3::Eigen opencv_core PRIVATE dlib::dlib)

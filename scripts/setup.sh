@@ -14,7 +14,7 @@ packages=(
   libgtest-dev
 )
 mediapipe_package="@mediapipe/face_mesh"
-mediapipe_version="0.4.1657299874"   # keep in step with core/include/shr/mediapipe_face.h
+mediapipe_version="0.4.1657299874"   # keep in step with core/model/include/shr/model/mediapipe_face.h
 deps_dir="${SHR_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/shr-studio}"
 
 say() { printf 'setup: %s\n' "$*"; }

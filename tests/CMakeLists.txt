@@ -41,7 +41,7 @@ add_executable(shr_core_tests
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
 target_include_directories(shr_core_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(shr_core_tests PRIVATE shr_core shr_json_reader GTest::gtest_main
+target_link_libraries(shr_core_tests PRIVATE shr_core shr_json GTest::gtest_main
                       ${HDF5_C_LIBRARIES} PkgConfig::MATIO nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "json_edit.h"
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/data/sample_io.h"
 #include "shr/model/landmark_sidecar.h"
 #include "shr/registration/policy_network.h"
@@ -25,7 +25,7 @@ std::string error_of(const std::function<void()>& f) { return test::error_messag
 
 // ---- the reader ----
 
-TEST(JsonReader, NamesTheFileAndTheNestedFieldWithIndices) {
+TEST(JsonFile, NamesTheFileAndTheNestedFieldWithIndices) {
   const JsonDocument doc = parse_json(
       R"({"networks": [{}, {}, {"layers": [{"weight": "w", "bias": [1, 2]}]}]})", "p.json");
   const JsonValue layer = doc.root().at("networks").elements()[2].at("layers").elements(1)[0];
@@ -46,7 +46,7 @@ TEST(JsonReader, NamesTheFileAndTheNestedFieldWithIndices) {
   EXPECT_EQ(doc.root().keys(), std::vector<std::string>{"networks"});
 }
 
-TEST(JsonReader, TellsWholeNumbersFromFractionsAndFloatsFromOverflow) {
+TEST(JsonFile, TellsWholeNumbersFromFractionsAndFloatsFromOverflow) {
   const JsonDocument doc =
       parse_json(R"({"n": 3.0, "f": 2.5, "big": 1e10, "huge": 1e39, "flags": [true, 0]})", "n.json");
   const JsonValue r = doc.root();
@@ -63,7 +63,7 @@ TEST(JsonReader, TellsWholeNumbersFromFractionsAndFloatsFromOverflow) {
             std::string::npos);
 }
 
-TEST(JsonReader, ReadsPointsVectorsAndMatrices) {
+TEST(JsonFile, ReadsPointsVectorsAndMatrices) {
   const JsonDocument doc = parse_json(
       R"({"p": [[1, 2], [3, 4], [5, 6]], "bad": [[1, 2], [3]], "v": [1, 2],
           "m": [[1, 2, 3], [4, 5, 6]], "short": [[1, 2, 3], [4, 5]], "mixed": [[1, "2"]]})",
@@ -86,7 +86,7 @@ TEST(JsonReader, ReadsPointsVectorsAndMatrices) {
             "g.json: field 'mixed[0][1]' is a string, not a number");
 }
 
-TEST(JsonReader, MissingFilesInvalidJsonFormatsAndVersions) {
+TEST(JsonFile, MissingFilesInvalidJsonFormatsAndVersions) {
   const auto dir = test::scratch_dir();
   const std::string path = (dir / "f.json").string();
   EXPECT_EQ(error_of([&] { read_json_file(path, "the test file"); }),
@@ -111,6 +111,22 @@ TEST(JsonReader, MissingFilesInvalidJsonFormatsAndVersions) {
 }
 
 // ---- the formats ----
+
+TEST(JsonFile, WritesWhatItReadsAndSaysWhenItCannotWrite) {
+  const auto dir = test::scratch_dir();
+  const std::string path = (dir / "doc.json").string();
+  write_json_file(path, {{"a", {1, 2.5}}, {"b", "text"}}, 1);
+  const JsonDocument doc = read_json_file(path, "the document");
+  EXPECT_EQ(doc.root().at("a").reals(), (std::vector<float>{1, 2.5f}));
+  EXPECT_EQ(doc.root().at("b").text(), "text");
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "{") << "indented: one member a line";
+  const std::string nowhere = (dir / "missing" / "doc.json").string();
+  EXPECT_EQ(test::error_message([&] { write_json_file(nowhere, {{"a", 1}}); }),
+            nowhere + ": cannot write");
+}
 
 TEST(JsonFormats, Sample) {
   Sample s;

@@ -27,5 +27,5 @@ target_include_directories(shr_ui PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_
 target_compile_options(shr_ui PRIVATE -Wall -Wextra)
 target_link_libraries(shr_ui
   PUBLIC shr_core
-  PRIVATE shr_json_reader nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL
+  PRIVATE shr_json nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw OpenGL::OpenGL
           OpenGL::EGL Threads::Threads ${CMAKE_DL_LIBS})

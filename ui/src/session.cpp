@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/ui/layers.h"
 #include "shr/ui/review.h"
 

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/npy.h"
 
@@ -213,9 +213,7 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
     doc["provenance"] = provenance.is_discarded() ? json(sample.provenance) : provenance;
   }
   const std::string json_path = base.string() + ".json";
-  std::ofstream out(json_path);
-  out << doc.dump(1) << '\n';
-  if (!out) throw std::runtime_error(json_path + ": cannot write");
+  write_json_file(json_path, doc, 1);
   return json_path;
 }
 

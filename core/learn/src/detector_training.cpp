@@ -15,7 +15,7 @@
 
 #include "detector_network.h"
 #include "network_input.h"
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/model/landmark_layout.h"
 #include "shr/registration/visibility.h"

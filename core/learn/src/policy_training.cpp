@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <limits>
 #include <numeric>
@@ -14,7 +13,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 
 namespace shr {
@@ -402,7 +401,7 @@ void PolicyTrainer::save_checkpoint(const std::string& dir) const {
                                 {"version", 1},
                                 {"epochs_done", epochs_done_},
                                 {"seed", impl_->params.seed}};
-  std::ofstream((fs::path(dir) / "state.json").string()) << state.dump(1) << '\n';
+  write_json_file((fs::path(dir) / "state.json").string(), state, 1);
 }
 
 void PolicyTrainer::load_checkpoint(const std::string& dir) {

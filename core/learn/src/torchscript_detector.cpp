@@ -10,7 +10,7 @@
 
 #include "network_input.h"
 #include "shr/common/asset_dir.h"
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/model/landmark_layout.h"
 
 namespace shr {

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/model/landmark_layout.h"
 
 namespace shr {

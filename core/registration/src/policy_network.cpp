@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
 
 #include "shr/common/asset_dir.h"
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/data/npy.h"
 
 namespace shr {
@@ -243,8 +242,7 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
       {"tensors", tensors},
       {"provenance", set.provenance.empty() ? json::object() : json::parse(set.provenance)}};
   write_npy(weights.string(), array);
-  std::ofstream out(json_path);
-  if (!(out << doc.dump(1) << '\n')) throw std::runtime_error(json_path + ": cannot write");
+  write_json_file(json_path, doc, 1);
 }
 
 PolicySet load_policy_set(const std::string& json_path) {

@@ -4,12 +4,11 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/common/load_once.h"
 #include "shr/registration/visibility.h"
 
@@ -114,12 +113,8 @@ void save_reference_database(const ReferenceDatabase& db, const std::string& pat
   }
   if (db.feature == "custom")
     throw std::invalid_argument(path + ": a database of a custom feature cannot be saved");
-  std::ofstream out(path);
-  out << nlohmann::json{{"format", "shr-references"}, {"version", 1}, {"feature", db.feature},
-                        {"references", refs}}
-             .dump()
-      << '\n';
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  write_json_file(path, {{"format", "shr-references"}, {"version", 1}, {"feature", db.feature},
+                         {"references", refs}});
 }
 
 ReferenceDatabase load_reference_database(const std::string& path) {

@@ -1,10 +1,9 @@
 #include "shr/registration/trace_io.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 
 namespace shr {
 
@@ -103,9 +102,7 @@ void write_trace(const std::string& path, const Trace& t) {
                     {"moves", moves},
                     {"best_move", t.best_move},
                     {"best", scored(t.best)}};
-  std::ofstream out(path);
-  out << doc.dump() << '\n';
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  write_json_file(path, doc);
 }
 
 Trace read_trace(const std::string& path) {

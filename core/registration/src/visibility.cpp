@@ -4,12 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "shr/common/asset_dir.h"
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 #include "shr/common/load_once.h"
 
 namespace shr {
@@ -197,9 +196,7 @@ void save_visibility_model(const VisibilityModel& m, const std::string& path) {
                     {"visible", gaussian(m.visible)},
                     {"occluded", gaussian(m.occluded)},
                     {"zeta", m.zeta}};
-  std::ofstream out(path);
-  out << doc.dump(1) << '\n';
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  write_json_file(path, doc, 1);
 }
 
 VisibilityModel load_visibility_model(const std::string& path) {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 
 namespace shr {
 

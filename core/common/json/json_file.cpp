@@ -1,4 +1,4 @@
-#include "shr/common/json_reader.h"
+#include "shr/common/json_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -192,6 +192,12 @@ JsonDocument read_json_file(const std::string& file, const std::string& what) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_json(text.str(), file);
+}
+
+void write_json_file(const std::string& file, const json& doc, int indent) {
+  std::ofstream out(file, std::ios::binary);
+  out << doc.dump(indent) << '\n';
+  if (!out) throw std::runtime_error(file + ": cannot write");
 }
 
 int check_format(const JsonValue& root, std::string_view format, int newest) {

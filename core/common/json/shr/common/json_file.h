@@ -1,6 +1,7 @@
-// Reading SHR Studio's JSON files with every error naming the file and the field:
-//   "/data/policy.json: field 'networks[2].layers[0].weight' is not a list of numbers".
-// Private to the project's readers (it exposes nlohmann::json): target shr_json_reader.
+// SHR Studio's JSON files: reading them with every error naming the file and the field,
+//   "/data/policy.json: field 'networks[2].layers[0].weight' is not a list of numbers",
+// and writing them. Private to the project's readers and writers (it exposes nlohmann::json):
+// target shr_json.
 #pragma once
 
 #include <Eigen/Core>
@@ -92,6 +93,10 @@ JsonDocument parse_json(const std::string& text, const std::string& file);
 // Reads and parses `file`; `what` names the kind of file in the error when it cannot be
 // opened ("FILE: cannot open WHAT").
 JsonDocument read_json_file(const std::string& file, const std::string& what);
+
+// Writes `doc` and a newline to `file`, indented by `indent` spaces (-1: on one line); throws
+// std::runtime_error "FILE: cannot write" when that fails.
+void write_json_file(const std::string& file, const nlohmann::json& doc, int indent = -1);
 
 // Checks the document's "format" is `format` and its integer "version" lies in
 // [1, newest]; returns the version.

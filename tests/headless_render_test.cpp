@@ -198,6 +198,7 @@ TEST_F(HeadlessRender, BaselineHypothesesShowTheirPoseWithoutSps) {
 
 TEST_F(HeadlessRender, RegistersWithTheChosenPolicy) {
   ASSERT_TRUE(source_->engine().setup->has_networks()) << source_->engine().setup->problems();
+  EXPECT_EQ(source_->engine().setup, ui::shipped_setup()) << "loaded once, shared by every source";
   EXPECT_EQ(source_->load(0).registration->trace.policy, "network");  // the default
   source_->engine().policy = PolicyKind::Greedy;
   EXPECT_EQ(source_->load(0).registration->trace.policy, "greedy");

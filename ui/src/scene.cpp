@@ -11,6 +11,11 @@
 
 namespace shr::ui {
 
+std::shared_ptr<const RegistrationSetup> shipped_setup() {
+  static const auto setup = std::make_shared<const RegistrationSetup>();
+  return setup;
+}
+
 namespace {
 
 float largest_value(const std::vector<cv::Mat>& maps) {

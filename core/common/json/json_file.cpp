@@ -1,6 +1,7 @@
 #include "shr/common/json_file.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -99,22 +100,56 @@ std::string JsonValue::text() const {
   return value_->get<std::string>();
 }
 
-std::vector<float> JsonValue::reals(int count) const {
-  std::vector<float> out;
-  for (const JsonValue& e : elements(count)) out.push_back(e.real());
+template <typename T, typename Fast, typename Checked>
+std::vector<T> JsonValue::converted(int count, Fast fast, Checked checked) const {
+  if (!value_->is_array() || (count >= 0 && value_->size() != static_cast<size_t>(count))) {
+    elements(count);  // fails saying which
+  }
+  std::vector<T> out;
+  out.reserve(value_->size());
+  for (size_t i = 0; i < value_->size(); ++i) {
+    const json& e = (*value_)[i];
+    if (const std::optional<T> v = fast(e)) {
+      out.push_back(*v);
+    } else {
+      out.push_back(checked(JsonValue(e, file_, field_ + "[" + std::to_string(i) + "]")));
+    }
+  }
   return out;
+}
+
+std::vector<float> JsonValue::reals(int count) const {
+  return converted<float>(
+      count,
+      [](const json& e) -> std::optional<float> {
+        if (!e.is_number()) return std::nullopt;
+        const double v = e.get<double>();
+        const bool ok = std::isfinite(v) && std::abs(v) <= std::numeric_limits<float>::max();
+        return ok ? std::optional<float>(static_cast<float>(v)) : std::nullopt;
+      },
+      [](const JsonValue& e) { return e.real(); });
 }
 
 std::vector<int> JsonValue::integers(int count) const {
-  std::vector<int> out;
-  for (const JsonValue& e : elements(count)) out.push_back(e.integer());
-  return out;
+  return converted<int>(
+      count,
+      [](const json& e) -> std::optional<int> {
+        if (!e.is_number_integer()) return std::nullopt;
+        const auto v = e.get<int64_t>();
+        using limits = std::numeric_limits<int>;
+        const bool ok = v >= limits::min() && v <= limits::max();
+        return ok ? std::optional<int>(static_cast<int>(v)) : std::nullopt;
+      },
+      [](const JsonValue& e) { return e.integer(); });
 }
 
 std::vector<bool> JsonValue::booleans(int count) const {
-  std::vector<bool> out;
-  for (const JsonValue& e : elements(count)) out.push_back(e.boolean());
-  return out;
+  return converted<bool>(
+      count,
+      [](const json& e) {
+        return e.is_boolean() ? std::optional<bool>(e.get<bool>()) : std::nullopt;
+      },
+      [](const JsonValue& e) { return e.boolean(); });
 }
 
 Eigen::VectorXf JsonValue::vector(int count) const {

@@ -52,10 +52,14 @@ struct Scene {
   std::string note;    // why there is no mesh or registration, when there is none
 };
 
+// The set-up of the shipped models (default settings, every policy), loaded once for the
+// process: every sample source and the dataset table's workers share it.
+std::shared_ptr<const RegistrationSetup> shipped_setup();
+
 // What the viewer registers with: core's set-up (shared with the dataset table's worker) and
 // the policy the user chose.
 struct Engine {
-  std::shared_ptr<const RegistrationSetup> setup = std::make_shared<const RegistrationSetup>();
+  std::shared_ptr<const RegistrationSetup> setup = shipped_setup();
   PolicyKind policy = PolicyKind::Network;
 };
 

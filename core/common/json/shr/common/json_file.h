@@ -65,6 +65,11 @@ class JsonValue {
   const std::string& field() const { return field_; }
 
  private:
+  // The elements of this list (count >= 0: of that length), each by `fast` where it is
+  // well-formed, else by its checked accessor `checked`, which names it and fails: a list
+  // of thousands of features makes no field paths while it reads well.
+  template <typename T, typename Fast, typename Checked>
+  std::vector<T> converted(int count, Fast fast, Checked checked) const;
   template <size_t N, typename T>
   static std::array<T, N> as_array(const std::vector<T>& v) {
     std::array<T, N> out{};

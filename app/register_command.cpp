@@ -38,14 +38,11 @@ Eigen::VectorXf dlib_errors(const Sample& s, const DlibShapePredictor& dlib) {
 }
 
 void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {
-  if (!p.valid) {
-    std::printf("%-14s (too few points)\n", what);
-    return;
-  }
   const Eigen::Vector3f a = p.pose.angles();
   std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
               a[0], a[1], a[2], p.score.s, p.score.s1, p.score.s2, p.score.s3);
   if (f.nrme) std::printf("  NRME %.4f  NME(19 FPs) %.4f", *f.nrme, *f.nme);
+  if (p.fallback) std::printf("  (FP(All)'s: fewer than 4 FPs judged visible)");
   std::printf("\n");
 }
 
@@ -104,8 +101,17 @@ struct Row {
   float occlusion = 0;
   std::vector<float> score;
   std::vector<std::optional<float>> error;  // none: no ground truth
+  bool fallback = false;  // too few FPs judged visible: FP(Vis) and +SHR are FP(All)
+  std::optional<OcclusionDecisions> visibility;  // against the truth's, where it has one
   std::optional<LandmarkErrors> landmarks;
 };
+
+std::string percent(const std::optional<float>& v) {
+  if (!v) return "-";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f%%", 100 * *v);
+  return text;
+}
 
 // One line of the landmark table: a method's faces at one occlusion level.
 void print_landmark_line(int level, const std::string& method,
@@ -157,8 +163,8 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
   std::vector<std::string> columns{"FP(All)", "FP(Vis)"};
   for (const std::string& p : policies) columns.push_back(policies.size() > 1 ? "+" + p : "+SHR");
   const int width = 9 * static_cast<int>(columns.size());
-  std::printf("\n%-9s %7s  %-*s  %-*s\n", "occluded", "samples", width, "mean score s", width,
-              "mean NRME");
+  std::printf("\n%-9s %7s  %-*s  %-*s  %9s  %s\n", "occluded", "samples", width, "mean score s",
+              width, "mean NRME", "fallback", "judged occluded: precision recall");
   std::printf("%-9s %7s ", "", "");
   for (int twice = 0; twice < 2; ++twice) {
     std::printf(" ");
@@ -169,11 +175,15 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
     const size_t n = columns.size();
     std::vector<double> score(n), error(n);
     std::vector<int> known(n);
+    int fallbacks = 0;
+    std::optional<OcclusionDecisions> visibility;
     for (const Row& r : rows) {
       for (size_t c = 0; c < n; ++c) {
         score[c] += r.score[c];
         if (r.error[c]) error[c] += *r.error[c], ++known[c];
       }
+      fallbacks += r.fallback;
+      if (r.visibility) (visibility ? *visibility : visibility.emplace()) += *r.visibility;
     }
     std::printf("%7d%%  %7zu  ", level, rows.size());
     for (size_t c = 0; c < n; ++c) std::printf(" %8.4f", score[c] / rows.size());
@@ -185,8 +195,13 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
         std::printf(" %8s", "-");
       }
     }
+    std::printf("  %9d", fallbacks);
+    if (visibility)
+      std::printf("  %9s %6s", percent(visibility->precision()).c_str(), percent(visibility->recall()).c_str());
     std::printf("\n");
   }
+  std::printf("(fallback: faces with fewer than 4 FPs judged visible, where FP(Vis) and +SHR are "
+              "FP(All))\n");
 }
 
 void register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
@@ -211,6 +226,8 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
         if (row.score.empty()) {
           row.occlusion = r.occlusion;
           row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
+          row.fallback = r.fp_vis.fallback || r.best.fallback;
+          row.visibility = r.visibility_decisions;
           if (s.truth) row.landmarks = LandmarkErrors{r.fp_net_errors, {}, {}, r.occluded};
           if (s.truth && dlib) row.landmarks->dlib = dlib_errors(s, *dlib);
         }

@@ -134,5 +134,35 @@ TEST_F(Refinement, RejectsBadInput) {
   EXPECT_THROW(refine({nan_maps, m, visibility_}, greedy), std::invalid_argument);
 }
 
+// Too few FPs judged visible to fit FP(Vis) or any SP hypothesis: FP(All) answers for both,
+// says so, and the trace keeps it; nothing is -inf. Before, the registration aborted.
+TEST_F(Refinement, FallsBackToFpAllWhenTooFewFPsAreJudgedVisible) {
+  const Sample s = sample(5, 0, 0.25f);
+  const RegistrationModel m = registration_model(s);
+  VisibilityModel all_occluded = visibility_;
+  all_occluded.zeta.fill(0.0f);  // any likelihood ratio is above it
+  GreedyPolicy greedy;
+  const Trace t = refine({s, m, all_occluded}, greedy);
+  EXPECT_EQ(std::count(t.visible.begin(), t.visible.end(), true), 0);
+  ASSERT_TRUE(t.fp_all.valid);
+  EXPECT_FALSE(t.fp_all.fallback);
+  for (const ScoredPose* p : {&t.fp_vis, &t.initial, &t.best}) {
+    EXPECT_TRUE(p->valid && p->fallback);
+    EXPECT_EQ(p->pose.matrix(), t.fp_all.pose.matrix());
+    EXPECT_EQ(p->score.s, t.fp_all.score.s);
+    EXPECT_TRUE(std::isfinite(p->score.s));
+  }
+  EXPECT_TRUE(t.moves.empty());
+  EXPECT_EQ(t.best_move, -1);
+  const auto path = test::scratch_dir() / "fallback.trace.json";
+  write_trace(path.string(), t);
+  const Trace r = read_trace(path.string());
+  EXPECT_TRUE(r.best.fallback && r.fp_vis.fallback && !r.fp_all.fallback);
+  // With the shipped model the same face registers as usual, and says it did not fall back.
+  const Trace usual = refine({s, m, visibility_}, greedy);
+  EXPECT_FALSE(usual.best.fallback || usual.fp_vis.fallback);
+  EXPECT_EQ(usual.moves.size(), 360u);
+}
+
 }  // namespace
 }  // namespace shr

@@ -11,6 +11,7 @@ namespace {
 HypothesisFigures figures(const Sample& s, const RegistrationModel& model, const ScoredPose& p) {
   HypothesisFigures f;
   f.valid = p.valid;
+  f.fallback = p.fallback;
   f.s = p.score.s;
   if (p.valid && s.truth && s.truth->pose) {
     f.nrme = nrme(model, p.pose, *s.truth, s.omega());
@@ -42,12 +43,12 @@ Evaluation evaluate(const Sample& s, const RegistrationModel& model, const Trace
     for (const Move& m : t.moves) e.move_nrme.push_back(nrme(model, m.pose, truth, s.omega()));
   }
   if (truth.fp_visibility) {
-    int errors = 0;
+    OcclusionDecisions& d = e.visibility_decisions.emplace();
     for (int k = 0; k < kNumFPs; ++k) {
       e.occluded[k] = !truth.fp_visibility->visible(k);
-      errors += truth.fp_visibility->visible(k) != t.visible[k];
+      d.add(!t.visible[k], e.occluded[k]);
     }
-    e.visibility_errors = errors;
+    e.visibility_errors = d.errors();
   }
   e.fp_net_errors = point_errors(t.detected_fps, truth.fps, s.omega());
   e.shr_errors = point_errors(shr_landmarks(t.detected_fps, t.visible, t.best.pose.project(model.fps)),

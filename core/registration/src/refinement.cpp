@@ -52,6 +52,14 @@ void check(const RefinementParams& p) {
   }
 }
 
+// A hypothesis with too few visible points to fit is answered by FP(All), and says so.
+ScoredPose or_fp_all(const ScoredPose& p, const ScoredPose& fp_all) {
+  if (p.valid) return p;
+  ScoredPose f = fp_all;
+  f.fallback = true;
+  return f;
+}
+
 }  // namespace
 
 ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
@@ -86,13 +94,18 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
   std::array<bool, kNumFPs> all;
   all.fill(true);
   trace.fp_all = scorer.baseline(all);
-  trace.fp_vis = scorer.baseline(trace.visible);
+  if (!trace.fp_all.valid) {
+    throw std::invalid_argument("sample " + in.sample.id +
+                                ": no pose fits even all 19 detected FPs (the FP maps are degenerate)");
+  }
+  trace.fp_vis = or_fp_all(scorer.baseline(trace.visible), trace.fp_all);
   trace.init = initialise_sps({in.model, trace.detected_fps, trace.visible, params.sp_fps,
                                in.sample, in.references, params.retrieval_yaw,
                                in.feature || !in.references ? in.feature
                                                             : retrieval_feature(in.references->feature)});
-  trace.initial = scorer.score(trace.init.positions);
+  trace.initial = or_fp_all(scorer.score(trace.init.positions), trace.fp_all);
   trace.best = trace.initial;
+  if (trace.initial.fallback) return trace;  // every move would have as few points
 
   const float step = params.step_fraction * in.sample.omega();
   std::mt19937_64 rng(params.seed);
@@ -136,8 +149,6 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
     }
     if (trace.best_move >= 0) seed_positions = trace.moves[trace.best_move].sp_positions;
   }
-  if (!trace.best.valid)
-    throw std::invalid_argument("sample " + in.sample.id + ": no pose could be fitted");
   return trace;
 }
 

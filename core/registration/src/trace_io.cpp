@@ -44,13 +44,16 @@ AlignmentScore score(const JsonValue& j) {
 
 json scored(const ScoredPose& p) {
   if (!p.valid) return {{"valid", false}};
-  return {{"valid", true}, {"pose", pose(p.pose)}, {"score", score(p.score)}};
+  json j = {{"valid", true}, {"pose", pose(p.pose)}, {"score", score(p.score)}};
+  if (p.fallback) j["fallback"] = true;  // written only when true: older traces read the same
+  return j;
 }
 
 ScoredPose scored(const JsonValue& j) {
   ScoredPose p;
   p.valid = j.at("valid").boolean();
   if (p.valid) p.pose = pose(j.at("pose")), p.score = score(j.at("score"));
+  p.fallback = j.has("fallback") && j.at("fallback").boolean();
   return p;
 }
 

@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
 #include "shr/common/load_once.h"
+#include "shr/model/weak_perspective.h"
 
 namespace shr {
 
@@ -28,12 +31,13 @@ Gaussian2 fit_gaussian(const std::vector<Eigen::Vector2f>& x) {
   return g;
 }
 
-// One training observation: a map's features at every t2 of the search, its label, and
-// FP-net's error on it (for ζ).
+// One training observation: a map's features at every t2 of the search, its label, FP-net's
+// error on it, and the replacement's (for ζ).
 struct Observation {
   int fp = 0;
   bool occluded = false;
-  float nme = 0;
+  float nme = 0;       // FP-net's prediction (the map's maximum), over ω
+  float replaced = 0;  // the model's projection fitted to the other visible detections
   float f1 = 0;
   std::vector<float> f2;  // per t2 candidate
 };
@@ -46,16 +50,50 @@ float ratio(const VisibilityModel& m, const VisibilityFeatures& f) {
   return std::exp(std::clamp(m.occluded.log_density(x) - m.visible.log_density(x), -60.0f, 60.0f));
 }
 
-std::vector<Observation> observe(const std::vector<Sample>& samples, size_t begin, size_t end) {
+// FP k projected by the pose fitted to the detections of the FPs in `use` but k; nullopt when
+// they are too few or degenerate.
+std::optional<Eigen::Vector2f> leave_one_out(const Eigen::Matrix2Xf& detected,
+                                             const Eigen::Matrix3Xf& model_fps,
+                                             std::array<bool, kNumFPs> use, int k) {
+  use[k] = false;
+  Eigen::Matrix2Xf x(2, kNumFPs);
+  Eigen::Matrix3Xf y(3, kNumFPs);
+  int n = 0;
+  for (int i = 0; i < kNumFPs; ++i)
+    if (use[i]) x.col(n) = detected.col(i), y.col(n++) = model_fps.col(i);
+  try {
+    return fit_weak_perspective(x.leftCols(n), y.leftCols(n)).project(model_fps.col(k));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+// Where FP k would be put if judged occluded: the fit to the truly visible FPs, else to all.
+Eigen::Vector2f replacement(const Eigen::Matrix2Xf& detected, const Eigen::Matrix3Xf& model_fps,
+                            const Visibility<kNumFPs>& truth, int k) {
+  std::array<bool, kNumFPs> use;
+  for (int i = 0; i < kNumFPs; ++i) use[i] = truth.visible(i);
+  if (const auto p = leave_one_out(detected, model_fps, use, k)) return *p;
+  use.fill(true);
+  if (const auto p = leave_one_out(detected, model_fps, use, k)) return *p;
+  return detected.col(k);
+}
+
+std::vector<Observation> observe(const std::vector<Sample>& samples, size_t begin, size_t end,
+                                 const VisibilityTraining& settings) {
   std::vector<Observation> out;
   for (size_t i = begin; i < end; ++i) {
     const Sample& s = samples[i];
     const Eigen::Matrix2Xf predicted = detected_fps(*s.fp_maps);
+    const Eigen::Matrix3Xf model_fps = settings.model_fps(s);
+    const Visibility<kNumFPs>& truth = *s.truth->fp_visibility;
+    const float omega = std::max(1e-6f, s.omega());
     for (int k = 0; k < kNumFPs; ++k) {
       Observation o;
       o.fp = k;
-      o.occluded = !s.truth->fp_visibility->visible(k);
-      o.nme = (predicted.col(k) - s.truth->fps.col(k)).norm() / std::max(1e-6f, s.omega());
+      o.occluded = !truth.visible(k);
+      o.nme = (predicted.col(k) - s.truth->fps.col(k)).norm() / omega;
+      o.replaced = (replacement(predicted, model_fps, truth, k) - s.truth->fps.col(k)).norm() / omega;
       const cv::Mat& map = s.fp_maps->maps[k];
       o.f1 = visibility_features(map, 1.0f).f1;
       for (int t = 0; t < kT2Steps; ++t)
@@ -66,13 +104,14 @@ std::vector<Observation> observe(const std::vector<Sample>& samples, size_t begi
   return out;
 }
 
+bool judged_occluded(const VisibilityModel& m, const Observation& o, int t, bool use_zeta) {
+  return ratio(m, {o.f1, o.f2[t]}) > (use_zeta ? m.zeta[o.fp] : 1.0f);
+}
+
 float accuracy(const VisibilityModel& m, const std::vector<Observation>& obs, int t,
                bool use_zeta) {
   int right = 0;
-  for (const Observation& o : obs) {
-    const float r = ratio(m, {o.f1, o.f2[t]});
-    right += (r > (use_zeta ? m.zeta[o.fp] : 1.0f)) == o.occluded;
-  }
+  for (const Observation& o : obs) right += judged_occluded(m, o, t, use_zeta) == o.occluded;
   return obs.empty() ? 0.0f : static_cast<float>(right) / static_cast<float>(obs.size());
 }
 
@@ -83,27 +122,64 @@ void fit_classes(VisibilityModel& m, const std::vector<Observation>& obs, int t)
   m.occluded = fit_gaussian(occ);
 }
 
-// ζ_k maximising φ_ṽ − φ_v over 10^[-2, 2].
+// ζ_k minimising FP k's mean error with the replacement where judged occluded (visibility.h).
 float line_search_zeta(const VisibilityModel& m, const std::vector<Observation>& obs, int k,
-                       int t) {
-  float best_zeta = 1.0f, best_gap = -std::numeric_limits<float>::infinity();
-  for (int step = 0; step <= 40; ++step) {
-    const float zeta = std::pow(10.0f, -2.0f + 0.1f * step);
-    double sum_v = 0, sum_o = 0;
-    int n_v = 0, n_o = 0;
-    for (const Observation& o : obs) {
-      if (o.fp != k) continue;
-      if (ratio(m, {o.f1, o.f2[t]}) > zeta) {
-        sum_o += o.nme, ++n_o;
-      } else {
-        sum_v += o.nme, ++n_v;
-      }
-    }
-    if (!n_v || !n_o) continue;
-    const float gap = static_cast<float>(sum_o / n_o - sum_v / n_v);
-    if (gap > best_gap) best_gap = gap, best_zeta = zeta;
+                       int t, const VisibilityTraining& settings) {
+  constexpr int kSteps = 40;
+  const float lo = std::log10(settings.zeta_min), hi = std::log10(settings.zeta_max);
+  float best_zeta = std::clamp(1.0f, settings.zeta_min, settings.zeta_max);
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int step = 0; step <= kSteps; ++step) {
+    const float zeta = std::pow(10.0f, lo + (hi - lo) * step / kSteps);
+    double cost = 0;
+    for (const Observation& o : obs)
+      if (o.fp == k) cost += ratio(m, {o.f1, o.f2[t]}) > zeta ? o.replaced : o.nme;
+    const bool nearer_one = std::abs(std::log(zeta)) < std::abs(std::log(best_zeta));
+    if (cost < best_cost - 1e-9 || (cost <= best_cost + 1e-9 && nearer_one))
+      best_cost = std::min(best_cost, cost), best_zeta = zeta;
   }
   return best_zeta;
+}
+
+void check(const VisibilityTraining& s) {
+  if (!(s.test_fraction >= 0 && s.test_fraction < 1))
+    throw std::invalid_argument("visibility training: the test fraction must be in [0, 1)");
+  if (!(s.zeta_min > 0 && s.zeta_min <= s.zeta_max && std::isfinite(s.zeta_max)))
+    throw std::invalid_argument("visibility training: zeta's bounds must satisfy 0 < min <= max");
+  if (!s.model_fps)
+    throw std::invalid_argument("visibility training: the registration model's FPs are needed");
+}
+
+ReplacementErrors replacement_errors(const VisibilityModel& m, const std::vector<Observation>& obs,
+                                     int t) {
+  double fp_net = 0, replaced = 0, replaced_ml = 0, oracle = 0;
+  for (const Observation& o : obs) {
+    fp_net += o.nme;
+    replaced += judged_occluded(m, o, t, true) ? o.replaced : o.nme;
+    replaced_ml += judged_occluded(m, o, t, false) ? o.replaced : o.nme;
+    oracle += o.occluded ? o.replaced : o.nme;
+  }
+  const double n = static_cast<double>(std::max<size_t>(1, obs.size()));
+  return {static_cast<float>(fp_net / n), static_cast<float>(replaced / n),
+          static_cast<float>(replaced_ml / n), static_cast<float>(oracle / n)};
+}
+
+void fill_report(const VisibilityModel& m, const std::vector<Observation>& train,
+                 const std::vector<Observation>& test, int t, VisibilityReport& r) {
+  r.training_maps = static_cast<int>(train.size());
+  r.test_maps = static_cast<int>(test.size());
+  r.training_accuracy = accuracy(m, train, t, true);
+  r.test_accuracy = accuracy(m, test, t, true);
+  r.test_accuracy_ml = accuracy(m, test, t, false);
+  int occluded = 0;
+  for (const Observation& o : test) {
+    r.test_decisions[o.fp].add(judged_occluded(m, o, t, true), o.occluded);
+    occluded += o.occluded;
+  }
+  r.occluded_fraction =
+      test.empty() ? 0.0f : static_cast<float>(occluded) / static_cast<float>(test.size());
+  r.training_errors = replacement_errors(m, train, t);
+  r.test_errors = replacement_errors(m, test, t);
 }
 
 }  // namespace
@@ -137,8 +213,37 @@ VisibilityResult infer_visibility(const VisibilityModel& m, const ConfidenceMaps
   return r;
 }
 
-VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_fraction,
-                                 VisibilityReport* report) {
+void OcclusionDecisions::add(bool judged_occluded, bool occluded) {
+  (judged_occluded ? (occluded ? true_positive : false_positive)
+                   : (occluded ? false_negative : true_negative))++;
+}
+
+OcclusionDecisions& OcclusionDecisions::operator+=(const OcclusionDecisions& o) {
+  true_positive += o.true_positive, false_positive += o.false_positive;
+  false_negative += o.false_negative, true_negative += o.true_negative;
+  return *this;
+}
+
+std::optional<float> OcclusionDecisions::precision() const {
+  const int judged = true_positive + false_positive;
+  if (!judged) return std::nullopt;
+  return static_cast<float>(true_positive) / static_cast<float>(judged);
+}
+
+std::optional<float> OcclusionDecisions::recall() const {
+  const int occluded = true_positive + false_negative;
+  if (!occluded) return std::nullopt;
+  return static_cast<float>(true_positive) / static_cast<float>(occluded);
+}
+
+float OcclusionDecisions::accuracy() const {
+  const int n = true_positive + false_positive + false_negative + true_negative;
+  return n ? static_cast<float>(true_positive + true_negative) / static_cast<float>(n) : 0.0f;
+}
+
+VisibilityModel train_visibility(const std::vector<Sample>& samples,
+                                 const VisibilityTraining& settings, VisibilityReport* report) {
+  check(settings);
   std::vector<Sample> usable;
   for (const Sample& s : samples) {
     if (s.fp_maps && s.truth && s.truth->fp_visibility) usable.push_back(s);
@@ -148,9 +253,10 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_
         "visibility training needs samples with H_a and visibility ground truth");
   }
   const size_t split = std::clamp<size_t>(
-      static_cast<size_t>(std::lround((1.0f - test_fraction) * usable.size())), 1, usable.size());
-  const std::vector<Observation> train = observe(usable, 0, split),
-                                 test = observe(usable, split, usable.size());
+      static_cast<size_t>(std::lround((1.0f - settings.test_fraction) * usable.size())), 1,
+      usable.size());
+  const std::vector<Observation> train = observe(usable, 0, split, settings),
+                                 test = observe(usable, split, usable.size(), settings);
   const auto occluded =
       std::count_if(train.begin(), train.end(), [](const Observation& o) { return o.occluded; });
   if (occluded == 0 || occluded == static_cast<long>(train.size())) {
@@ -166,18 +272,9 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_
     const float a = accuracy(m, train, t, false);
     if (a > best_accuracy) best_accuracy = a, best = m, best_t = t;
   }
-  for (int k = 0; k < kNumFPs; ++k) best.zeta[k] = line_search_zeta(best, train, k, best_t);
-  if (report) {
-    report->training_maps = static_cast<int>(train.size());
-    report->test_maps = static_cast<int>(test.size());
-    report->training_accuracy = accuracy(best, train, best_t, true);
-    report->test_accuracy = accuracy(best, test, best_t, true);
-    report->test_accuracy_ml = accuracy(best, test, best_t, false);
-    const auto test_occluded =
-        std::count_if(test.begin(), test.end(), [](const Observation& o) { return o.occluded; });
-    report->occluded_fraction =
-        test.empty() ? 0.0f : static_cast<float>(test_occluded) / static_cast<float>(test.size());
-  }
+  for (int k = 0; k < kNumFPs; ++k)
+    best.zeta[k] = line_search_zeta(best, train, k, best_t, settings);
+  if (report) fill_report(best, train, test, best_t, *report);
   return best;
 }
 

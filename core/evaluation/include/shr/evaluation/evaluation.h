@@ -10,13 +10,15 @@
 #include "shr/data/sample.h"
 #include "shr/registration/hypothesis.h"
 #include "shr/registration/trace.h"
+#include "shr/registration/visibility.h"
 
 namespace shr {
 
 // One hypothesis: its score, and its errors over ω where the truth has a pose.
 struct HypothesisFigures {
   bool valid = false;          // a pose could be fitted
-  float s = 0;                 // the trace's score (-inf when no pose could be fitted)
+  bool fallback = false;       // too few visible points: FP(All)'s figures stand in
+  float s = 0;                 // the trace's score
   std::optional<float> nrme;   // the 38 landmarks (metrics.h), valid and with a true pose
   std::optional<float> nme;    // the 19 projected FPs, likewise
 };
@@ -27,6 +29,7 @@ struct Evaluation {
   HypothesisFigures fp_all, fp_vis, initial, best;
   std::vector<float> move_nrme;  // NRME after each move, with a true pose (else empty)
   std::optional<int> visibility_errors;  // decisions that disagree with the truth's visibility
+  std::optional<OcclusionDecisions> visibility_decisions;  // the same, by kind
   // The paper's Table 2, with true FPs: each FP's error over ω of FP-net's detection and of
   // FP-net+SHR (the registered projection where an FP is judged occluded); empty otherwise.
   Eigen::VectorXf fp_net_errors, shr_errors;

@@ -28,6 +28,8 @@ struct ScoredPose {
   WeakPerspective pose;
   AlignmentScore score;
   bool valid = false;  // false when too few points were left to fit a pose
+  // FP(All)'s pose and score stand in: fewer than 4 points were judged visible for this one.
+  bool fallback = false;
 };
 
 struct SpInitialisation {
@@ -48,7 +50,7 @@ struct Trace {
   SpInitialisation init;
   ScoredPose fp_all, fp_vis;  // the baselines: P from all detected FPs, from the visible ones
   ScoredPose initial;         // x_h with the initial SPs
-  std::vector<Move> moves;    // N · T1 · T2 of them
+  std::vector<Move> moves;    // N · T1 · T2 of them; none when the initial one fell back
   int best_move = -1;         // index into moves; -1: the initial hypothesis was never beaten
   ScoredPose best;
 };

@@ -4,14 +4,25 @@
 //
 // Class likelihoods are 2D Gaussians over (f1, f2), fitted per class on training maps;
 // t2 (f2's threshold) is chosen by a line search over [0.05, 0.95] for the best training
-// accuracy; each ζ_k by a line search over 10^[-2, 2] maximising φ_ṽ − φ_v, the mean NME of
-// FP-net's prediction (its map's maximum) when predicted occluded minus when predicted
-// visible (ζ_k = 1 where either group would be empty).
+// accuracy.
+//
+// ζ_k: the paper chooses it by a line search maximising φ_ṽ − φ_v, the mean error of FP-net's
+// prediction when judged occluded minus when judged visible. That gap is largest at the
+// search's ends (a handful of maps judged occluded, or all but a handful), so it chose ζ at
+// the grid's bounds on real maps (one FP judged occluded on nearly every clean face, eight
+// never). Here ζ_k minimises what the decision costs instead: the mean error of FP-net+SHR's
+// FP k on the training maps, which is FP-net's error where FP k is judged visible and the
+// registered model's error where it is judged occluded (that error estimated by the pose fitted
+// to the other truly visible detections, leave-one-out: what the replacement is when visibility
+// is right). ζ is searched on a log grid inside [zeta_min, zeta_max]; among equal costs the one
+// nearest 1 (the plain likelihood ratio) wins, so a flat cost does not drift to a bound.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,17 +54,44 @@ struct VisibilityResult {
 // Throws std::invalid_argument when the maps are not 19 valid maps.
 VisibilityResult infer_visibility(const VisibilityModel& model, const ConfidenceMaps& fp_maps);
 
+// How well "occluded" is decided: precision and recall of the occluded class.
+struct OcclusionDecisions {
+  int true_positive = 0, false_positive = 0, false_negative = 0, true_negative = 0;
+  void add(bool judged_occluded, bool occluded);
+  OcclusionDecisions& operator+=(const OcclusionDecisions& o);
+  int errors() const { return false_positive + false_negative; }
+  std::optional<float> precision() const;  // none when nothing was judged occluded
+  std::optional<float> recall() const;     // none when nothing was occluded
+  float accuracy() const;
+};
+
+struct VisibilityTraining {
+  float test_fraction = 0.2f;  // the last fraction of the samples, held out for the report
+  float zeta_min = 0.1f, zeta_max = 10.0f;  // ζ's bounds (see above)
+  // The 3D FPs (3 x 19) of the model a sample is registered with: the replacement's error.
+  std::function<Eigen::Matrix3Xf(const Sample&)> model_fps;
+};
+
+// The FPs' mean error over ω on a set of maps: FP-net's; with the replacement (leave-one-out,
+// as above) where judged occluded, by the learned ζ and by ζ = 1; and where truly occluded (an
+// oracle's visibility).
+struct ReplacementErrors {
+  float fp_net = 0, replaced = 0, replaced_ml = 0, oracle = 0;
+};
+
 struct VisibilityReport {
   int training_maps = 0, test_maps = 0;
   float training_accuracy = 0, test_accuracy = 0;  // with the learned ζ
   float test_accuracy_ml = 0;                      // ζ = 1: the plain ML classifier
   float occluded_fraction = 0;                     // of the test maps: chance is max(p, 1 - p)
+  std::array<OcclusionDecisions, kNumFPs> test_decisions;  // per FP, with the learned ζ
+  ReplacementErrors training_errors, test_errors;
 };
 
-// Trains on samples with maps and visibility ground truth; the last `test_fraction` of them
-// are held out for the report. Throws std::invalid_argument when there are no such samples
-// or one class never occurs.
-VisibilityModel train_visibility(const std::vector<Sample>& samples, float test_fraction,
+// Trains on samples with maps and visibility ground truth. Throws std::invalid_argument when
+// there are no such samples, one class never occurs, or the settings are invalid.
+VisibilityModel train_visibility(const std::vector<Sample>& samples,
+                                 const VisibilityTraining& settings,
                                  VisibilityReport* report = nullptr);
 
 void save_visibility_model(const VisibilityModel& model, const std::string& path);

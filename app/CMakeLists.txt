@@ -10,6 +10,7 @@ target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
 add_executable(shr
   shr_main.cpp
+  ablation_command.cpp
   bench_command.cpp
   build_reference_command.cpp
   dataset_command.cpp

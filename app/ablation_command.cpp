@@ -1,0 +1,152 @@
+// shr ablation DATASET... --arm "NAME: OPTIONS" ...: the same faces registered with several
+// configurations (arms), each given as `shr register` options, and one table of what each
+// changes: the 19 FPs' NME, the occluded FPs' NME and the failures of FP-net and FP-net+SHR,
+// and NRME where the truth has a pose, by occlusion level. The maps are made once a face.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "commands.h"
+#include "detector_input.h"
+#include "progress.h"
+#include "registration_options.h"
+#include "shr/common/parallel.h"
+#include "shr/evaluation/summary.h"
+
+namespace shr::app {
+
+namespace {
+
+struct Arm {
+  std::string name;
+  RegistrationOptions options;
+};
+
+// "NAME: --option value ..." (the options of shr register that set up a registration).
+Arm parse_arm(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos || colon == 0)
+    throw CLI::ValidationError("--arm", "'" + text + "' is not NAME: OPTIONS");
+  Arm arm{text.substr(0, colon), {}};
+  CLI::App parser("arm " + arm.name);
+  add_registration_options(parser, arm.options);
+  try {
+    parser.parse(text.substr(colon + 1), false);
+  } catch (const CLI::ParseError& e) {
+    throw CLI::ValidationError("--arm", "'" + arm.name + "': " + e.what());
+  }
+  return arm;
+}
+
+std::string cell(const LandmarkSummary& s) {
+  char occluded[16] = "–", text[64];
+  if (s.occluded_nme) std::snprintf(occluded, sizeof occluded, "%.4f", *s.occluded_nme);
+  std::snprintf(text, sizeof text, "%.4f / %s / %.1f %%", s.nme, occluded, 100 * s.failures);
+  return text;
+}
+
+std::string nrme_cell(const Summary& s) {
+  if (!s.nrme_best) return "–";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4f / %.4f / %.4f", *s.nrme_fp_all, *s.nrme_fp_vis, *s.nrme_best);
+  return text;
+}
+
+using ByLevel = std::map<int, std::vector<Evaluation>>;  // occlusion in whole percent
+
+void print_tables(const std::vector<Arm>& arms, const std::vector<ByLevel>& results) {
+  const ByLevel& first = results.front();
+  std::printf("\n| 19 FPs: NME / occluded FPs' NME / failures |");
+  for (const auto& [level, e] : first) std::printf(" %d %% (%zu faces) |", level, e.size());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
+  std::printf("\n| FP-net |");
+  for (const auto& [level, e] : first) std::printf(" %s |", cell(summarise(e).fp_net).c_str());
+  for (size_t a = 0; a < arms.size(); ++a) {
+    std::printf("\n| FP-net+SHR, %s |", arms[a].name.c_str());
+    for (const auto& [level, e] : results[a]) std::printf(" %s |", cell(summarise(e).shr).c_str());
+  }
+  std::printf("\n");
+  if (!summarise(first.begin()->second).nrme_best) return;
+  std::printf("\n| NRME: FP(All) / FP(Vis) / +SHR |");
+  for (const auto& [level, e] : first) std::printf(" %d %% |", level);
+  std::printf("\n|---|");
+  for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
+  for (size_t a = 0; a < arms.size(); ++a) {
+    std::printf("\n| %s |", arms[a].name.c_str());
+    for (const auto& [level, e] : results[a]) std::printf(" %s |", nrme_cell(summarise(e)).c_str());
+  }
+  std::printf("\n\nfallbacks to FP(All) (fewer than 4 FPs judged visible), per arm:");
+  for (size_t a = 0; a < arms.size(); ++a) {
+    int n = 0;
+    for (const auto& [level, e] : results[a]) n += summarise(e).fallbacks;
+    std::printf(" %s %d;", arms[a].name.c_str(), n);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+void add_ablation_command(CLI::App& cli) {
+  struct Options {
+    std::vector<std::string> inputs, arms;
+    DetectorOptions detectors;
+    SplitOptions split;
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* c = cli.add_subcommand(
+      "ablation",
+      "Register the same faces with several configurations (arms) and print one Markdown table "
+      "of each arm's effect by occlusion level: the 19 FPs' NME, the occluded FPs' NME and the "
+      "failures (NME > 0.04) of FP-net and of FP-net+SHR, and NRME where the truth has a pose");
+  c->add_option("DATASET", o->inputs, "Dataset folders (entries without maps get the networks')")
+      ->required();
+  c->add_option("--arm", o->arms,
+                "NAME: OPTIONS, OPTIONS being shr register's registration options (--visibility, "
+                "--policy, --policy-file, --lambda, --model, --generic, ...); repeat for each arm")
+      ->required();
+  add_detector_options(*c, o->detectors);
+  add_split_options(*c, o->split);
+  c->add_option("--threads", o->threads, "Faces registered at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  c->callback([o] {
+    std::vector<Arm> arms;
+    for (const std::string& a : o->arms) arms.push_back(parse_arm(a));
+    std::vector<RegistrationSetup> setups;
+    for (const Arm& a : arms) setups.push_back(a.options.setup());
+    DetectorContext detectors(o->detectors);
+    const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
+    std::vector<ByLevel> results(arms.size());
+    std::mutex mutex;
+    int failed = 0;
+    Progress progress("ablation", static_cast<int>(entries.size()));
+    parallel_for(static_cast<int>(entries.size()), o->threads, [&](int i) {
+      try {
+        const Sample s = detectors.read(entries[i]);
+        std::vector<Evaluation> e;
+        for (size_t a = 0; a < arms.size(); ++a) {
+          const RegistrationModel model = setups[a].model_for(s);
+          e.push_back(evaluate(s, model, setups[a].register_sample(s, model, arms[a].options.policy())));
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        for (size_t a = 0; a < arms.size(); ++a)
+          results[a][static_cast<int>(std::lround(100 * e[a].occlusion))].push_back(std::move(e[a]));
+      } catch (const std::exception& ex) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        std::fprintf(stderr, "error: %s\n", ex.what());
+        ++failed;
+      }
+      progress.advance();
+    });
+    progress.finish();
+    if (results.front().empty()) throw std::runtime_error("no face could be registered");
+    print_tables(arms, results);
+    if (failed) throw std::runtime_error(std::to_string(failed) + " faces could not be registered");
+  });
+}
+
+}  // namespace shr::app

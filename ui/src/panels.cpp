@@ -304,6 +304,7 @@ void registration_section(const PanelInput& in, ViewState& view) {
     } else {
       ImGui::Text("%s: s %.4f", reference_name(view.nav.move), ref.score.s);
     }
+    if (ref.fallback) ImGui::TextDisabled("FP(All)'s pose: fewer than 4 FPs judged visible");
     return;
   }
   const Move& m = t.moves[static_cast<size_t>(view.nav.move)];

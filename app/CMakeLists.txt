@@ -14,6 +14,7 @@ add_executable(shr
   build_reference_command.cpp
   dataset_command.cpp
   maps_command.cpp
+  measure_boxes_command.cpp
   occlude_command.cpp
   model_info_command.cpp
   progress.cpp

@@ -17,5 +17,6 @@ void add_tune_lambda_command(CLI::App& cli);
 void add_maps_command(CLI::App& cli);
 void add_occlude_command(CLI::App& cli);
 void add_train_detector_command(CLI::App& cli);
+void add_measure_boxes_command(CLI::App& cli);
 
 }  // namespace shr::app

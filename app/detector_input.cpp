@@ -1,6 +1,7 @@
 #include "detector_input.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -28,6 +29,27 @@ void add_detector_options(CLI::App& c, DetectorOptions& o) {
       ->check(CLI::Range(1.0f, 4.0f))
       ->capture_default_str();
   c.add_option("--cascade", o.cascade, "OpenCV face cascade (XML)")->capture_default_str();
+  c.add_option("--crop", o.crop,
+               "Of dataset entries with ground truth: crop around the face detector's face that "
+               "matches the annotation (the true landmark box where it finds none), or around "
+               "the true landmarks (an oracle: no user has them)")
+      ->check(CLI::IsMember({"detector", "truth"}))
+      ->capture_default_str();
+}
+
+std::string crop_rule(const std::string& crop) {
+  if (crop == "truth") return "TRUE LANDMARKS (oracle)";
+  char rule[160];
+  std::snprintf(rule, sizeof rule,
+                "face detector (OpenCV cascade): the face whose landmark box overlaps the true one "
+                "best, IoU >= %.2g; else the true landmark box",
+                kMatchingIou);
+  return rule;
+}
+
+std::string box_from(const Sample& s) {
+  const nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
+  return p.is_object() ? p.value("box_from", "") : "";
 }
 
 void add_split_options(CLI::App& c, SplitOptions& o) {
@@ -78,8 +100,20 @@ Sample DetectorContext::read(const std::string& path) {
   if (!is_photo(path) || fs::exists(pts)) {
     Sample s = read_dataset_entry(is_photo(path) ? pts.string() : path);
     if ((s.fp_maps && s.nfp_maps && !options_.replace_maps) || !s.truth || s.image.empty()) return s;
-    const cv::Rect crop = network_crop(landmark_roi(s.truth->fps, s.truth->nfps), options_.context);
-    detect_maps(s, crop, fp(), nfp());
+    const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
+    cv::Rect2f box = truth;
+    std::string from = "truth";
+    if (options_.crop == "detector") {
+      const std::vector<cv::Rect> found = detect_faces(s.image, options_.cascade);
+      const auto face = matching_face({found.begin(), found.end()}, kCascadeOffsets, truth);
+      box = face ? landmark_box_of_face(*face) : truth, from = face ? "detected" : kNoDetection;
+    }
+    detect_maps(s, network_crop(box, options_.context), fp(), nfp());
+    nlohmann::json p = nlohmann::json::parse(s.provenance);  // detect_maps': an object
+    p.update({{"landmark_box", {box.x, box.y, box.width, box.height}},
+              {"box_from", from},
+              {"crop_rule", crop_rule(options_.crop)}});
+    s.provenance = p.dump();
     return s;
   }
   const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);

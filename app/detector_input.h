@@ -1,8 +1,9 @@
 // What `shr register`, `shr maps` and the dataset commands share for real photos: the FP-net
 // and NFP-net (the shipped ones unless given), and how a photo or a dataset entry without
-// maps gets them. The face's landmark box is, in this order: the ground truth's when the
-// entry has landmarks (the datasets' protocol: their boxes come from their annotation),
-// --box, or the face detector's box (face_detection.h).
+// maps gets them. The face's landmark box is, in this order: for an entry with ground truth,
+// the face detector's face that matches the annotation (face_detection.h's matching_face;
+// the true landmark box where it finds none, counted), or with --crop truth the true
+// landmark box itself (an oracle no user has); --box; or the face detector's largest face.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -22,8 +23,17 @@ struct DetectorOptions {
   std::vector<float> box;
   float context = kViewContext;
   std::string cascade = default_face_cascade();
+  std::string crop = "detector";  // of entries with ground truth: "detector" or "truth"
   bool replace_maps = false;  // run the networks on entries that have maps of their own too
 };
+
+// How the crops of entries with ground truth are chosen (DetectorOptions::crop's rule), for
+// provenance and table labels.
+std::string crop_rule(const std::string& crop);
+// Where a sample's landmark box came from (its provenance's box_from: "detected", "truth
+// (no detection)", "truth", "given"), or "" for a sample that came with its maps.
+std::string box_from(const Sample& s);
+inline constexpr const char* kNoDetection = "truth (no detection)";
 
 void add_detector_options(CLI::App& c, DetectorOptions& o);
 

@@ -2,7 +2,8 @@
 // NFP-net's maps. A photo's face is found (or given with --box), cropped as the networks were
 // trained to see it, and written as the crop with its maps; an entry of a dataset with
 // ground truth (300-W .pts, or samples from shr occlude) keeps its image and truth and gets
-// the maps of the crop of its true landmarks. `shr register` and `shr-studio` open the result.
+// the maps of the crop of the detected face that matches its annotation (--crop, as
+// detector_input.h says). `shr register` and `shr-studio` open the result.
 #include <cstdio>
 #include <filesystem>
 

@@ -11,6 +11,7 @@
 #include "detector_input.h"
 #include "progress.h"
 #include "registration_options.h"
+#include "shr/baselines/dlib_face_detector.h"
 #include "shr/baselines/dlib_landmarks.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
@@ -25,16 +26,34 @@ namespace {
 namespace fs = std::filesystem;
 
 // The 19 FPs' errors over ω of one face (the paper's Table 2): FP-net's detections, FP-net+SHR
-// with each policy, dlib's when asked; and which FPs the truth says are occluded.
+// with each policy, dlib's when asked; and which FPs the truth says are occluded. Where the
+// networks' crop came from (detector_input.h's box_from), and whether it and dlib's box were
+// the true landmark box's (a fallback, or --crop truth).
 struct LandmarkErrors {
   Eigen::VectorXf fp_net, dlib;
   std::vector<Eigen::VectorXf> shr;
   std::array<bool, kNumFPs> occluded{};
+  std::string box_from;
+  bool crop_from_truth = false, dlib_from_truth = false;
 };
 
-Eigen::VectorXf dlib_errors(const Sample& s, const DlibShapePredictor& dlib) {
-  const cv::Rect2f box = landmark_roi(s.truth->fps, s.truth->nfps);
-  return point_errors(fps_from_ibug68(dlib.predict(s.image, box)), s.truth->fps, s.omega());
+LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
+  const std::string from = box_from(s);
+  return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth" || from == kNoDetection, false};
+}
+
+// dlib's box for a face, what its predictor was trained from: its own detector's face that
+// matches the annotation (the same rule as the networks' crops), else the true landmark box
+// in that detector's convention; with --crop truth, the true landmark box itself.
+void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle, LandmarkErrors& e) {
+  const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
+  cv::Rect2f box = truth;
+  e.dlib_from_truth = true;
+  if (!oracle) {
+    const DlibFace face = dlib_face_of_annotation(s.image, truth);
+    box = face.box, e.dlib_from_truth = !face.detected;
+  }
+  e.dlib = point_errors(fps_from_ibug68(dlib.predict(s.image, box)), s.truth->fps, s.omega());
 }
 
 void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {
@@ -79,7 +98,11 @@ void register_one(const RegistrationOptions& options, const RegistrationSetup& s
       print_pose("FP(All)", t.fp_all, r.fp_all);
       print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
       if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
-      if (s.truth && dlib) print_landmarks("dlib", dlib_errors(s, *dlib));
+      if (s.truth && dlib) {
+        LandmarkErrors e;
+        add_dlib_errors(s, *dlib, detectors.options().crop == "truth", e);
+        print_landmarks(e.dlib_from_truth ? "dlib (true box)" : "dlib", e.dlib);
+      }
     }
     print_pose(("+SHR " + policies[k]).c_str(), t.best, r.best);
     if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), r.shr_errors);
@@ -107,48 +130,80 @@ struct Row {
   std::optional<LandmarkErrors> landmarks;
 };
 
-// One line of the landmark table: a method's faces at one occlusion level.
+// One line of the landmark table: a method's faces at one occlusion level, and how many of
+// them it was given the true landmark box for.
 void print_landmark_line(int level, const std::string& method,
                          const std::vector<const LandmarkErrors*>& faces,
-                         const std::function<const Eigen::VectorXf&(const LandmarkErrors&)>& errors) {
+                         const std::function<const Eigen::VectorXf&(const LandmarkErrors&)>& errors,
+                         bool LandmarkErrors::*from_truth) {
   double all = 0, occluded = 0;
-  int occluded_count = 0;
+  int occluded_count = 0, true_boxes = 0;
   std::vector<float> per_face;
   for (const LandmarkErrors* f : faces) {
     const Eigen::VectorXf& e = errors(*f);
     per_face.push_back(e.mean());
     all += e.mean();
+    true_boxes += f->*from_truth;
     for (int k = 0; k < kNumFPs; ++k)
       if (f->occluded[k]) occluded += e[k], ++occluded_count;
   }
   std::printf("%7d%%  %-26s %6zu  %8.4f  ", level, method.c_str(), faces.size(), all / faces.size());
   if (occluded_count) std::printf("%8.4f (%5d)", occluded / occluded_count, occluded_count);
   else std::printf("%8s %7s", "-", "");
-  std::printf("  %6.1f%%\n", 100.0 * failure_rate(per_face, kFailureNme));
+  std::printf("  %6.1f%%%13d\n", 100.0 * failure_rate(per_face, kFailureNme), true_boxes);
+}
+
+// What the networks' crops (as each sample's provenance says) and dlib's boxes were, over the
+// table's faces.
+void print_box_rules(const std::vector<const LandmarkErrors*>& faces, const DetectorOptions& o, bool dlib) {
+  int own = 0, oracle = 0, fell_back = 0, dlib_truth = 0;
+  for (const LandmarkErrors* f : faces) {
+    own += f->box_from.empty(), oracle += f->box_from == "truth", fell_back += f->box_from == kNoDetection;
+    dlib_truth += f->dlib_from_truth;
+  }
+  const int n = static_cast<int>(faces.size()), cropped = n - own - oracle;
+  if (own == n) std::printf("crops: the samples' own maps");
+  else if (oracle == n - own) std::printf("crops: %s", crop_rule("truth").c_str());
+  else std::printf("crops: %s (%d of %d faces fell back to the true box)", crop_rule("detector").c_str(), fell_back, cropped);
+  if (oracle && cropped) std::printf("; %d faces by the TRUE LANDMARKS (oracle)", oracle);
+  if (own && own < n) std::printf("; %d faces came with their own maps", own);
+  std::printf("\n");
+  if (!dlib) return;
+  if (o.crop == "truth") {
+    std::printf("dlib's box: TRUE LANDMARKS (oracle)\n");
+  } else {
+    std::printf("dlib's box: its HOG face detector's (image upsampled %dx), chosen by the same rule; "
+                "else the true box by its offsets (side %.3g, drop %.3g): %d of %d faces missed\n",
+                kDlibUpsample, kDlibLandmarkSide, kDlibLandmarkDrop, dlib_truth, n);
+  }
 }
 
 void print_landmark_table(const std::map<int, std::vector<Row>>& by_level,
-                          const std::vector<std::string>& policies) {
-  bool any = false;
+                          const std::vector<std::string>& policies, const DetectorOptions& options) {
+  std::vector<const LandmarkErrors*> all;
   for (const auto& [level, rows] : by_level)
-    for (const Row& r : rows) any = any || r.landmarks.has_value();
-  if (!any) return;
+    for (const Row& r : rows)
+      if (r.landmarks) all.push_back(&*r.landmarks);
+  if (all.empty()) return;
   std::printf("\nlandmarks: the 19 FPs' NME over sqrt(w h) of the true landmark box; FP-net+SHR "
               "puts the registered model's projection where an FP is judged occluded\n");
-  std::printf("%-9s %-26s %6s  %8s  %-16s  %s\n", "occluded", "method", "faces", "NME",
-              "NME occluded FPs", "failure (NME > 0.04)");
+  print_box_rules(all, options, all.front()->dlib.size() > 0);
+  std::printf("%-9s %-26s %6s  %8s  %-16s  %s  %s\n", "occluded", "method", "faces", "NME",
+              "NME occluded FPs", "failure (NME > 0.04)", "true box");
   for (const auto& [level, rows] : by_level) {
     std::vector<const LandmarkErrors*> faces;
     for (const Row& r : rows)
       if (r.landmarks) faces.push_back(&*r.landmarks);
     if (faces.empty()) continue;
-    print_landmark_line(level, "FP-net", faces, [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.fp_net; });
+    const auto crop = &LandmarkErrors::crop_from_truth;
+    print_landmark_line(level, "FP-net", faces, [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.fp_net; }, crop);
     for (size_t k = 0; k < policies.size(); ++k)
       print_landmark_line(level, policies.size() > 1 ? "FP-net+SHR " + policies[k] : "FP-net+SHR", faces,
-                          [k](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.shr[k]; });
+                          [k](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.shr[k]; }, crop);
     if (faces.front()->dlib.size())
       print_landmark_line(level, "dlib (68-point predictor)", faces,
-                          [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib; });
+                          [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib; },
+                          &LandmarkErrors::dlib_from_truth);
   }
 }
 
@@ -211,8 +266,8 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
         if (row.score.empty()) {
           row.occlusion = r.occlusion;
           row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
-          if (s.truth) row.landmarks = LandmarkErrors{r.fp_net_errors, {}, {}, r.occluded};
-          if (s.truth && dlib) row.landmarks->dlib = dlib_errors(s, *dlib);
+          if (s.truth) row.landmarks = landmark_errors(s, r);
+          if (s.truth && dlib) add_dlib_errors(s, *dlib, detectors.options().crop == "truth", *row.landmarks);
         }
         row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
         if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
@@ -232,7 +287,7 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
     if (r) by_level[static_cast<int>(std::lround(100 * r->occlusion))].push_back(std::move(*r));
   }
   print_table(by_level, policies);
-  print_landmark_table(by_level, policies);
+  print_landmark_table(by_level, policies, detectors.options());
   if (failed) throw std::runtime_error(std::to_string(failed) + " samples could not be registered");
 }
 
@@ -253,8 +308,11 @@ void add_register_command(CLI::App& cli) {
       "19 FPs' NME of FP-net and FP-net+SHR where the landmarks are (a dataset: tables by "
       "occlusion level, one +SHR column per --policy)");
   c->add_option("INPUT", *target, "A photo, a sample's .json or .pts, or a dataset folder")->required();
-  c->add_flag("--dlib", *with_dlib, "Also measure dlib's 68-point shape predictor (libdlib-data) "
-              "on the true landmark boxes, as the landmark baseline");
+  c->add_flag("--dlib", *with_dlib,
+              "Also measure dlib's 68-point shape predictor (libdlib-data), the landmark baseline, "
+              "on the box of dlib's own HOG face detector as its users run it (the face matching "
+              "the annotation; the true landmark box in its detector's convention where it finds "
+              "none); with --crop truth, on the true landmark box");
   add_detector_options(*c, *detector_options);
   c->add_option("--trace", *trace_dir, "Folder to write each sample's trace into (ID.trace.json)");
   c->add_option("--threads", *threads, "Samples registered at once (a dataset)")

@@ -38,6 +38,6 @@ target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
 # and the policy networks' inference (registration/policy_network.h, Eigen) do without it.
 shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json)
 
-# shr_dlib: dlib's 68-point shape predictor, the landmark baseline.
-shr_stage(baselines PUBLIC Eigen3::Eigen opencv_core PRIVATE dlib::dlib)
+# shr_dlib: dlib's face detector and 68-point shape predictor, the landmark baseline.
+shr_stage(baselines USES data PRIVATE dlib::dlib)
 add_library(shr_dlib ALIAS shr_baselines)

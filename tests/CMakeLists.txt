@@ -16,6 +16,7 @@ add_executable(shr_core_tests
   contour_test.cpp
   detector_model_test.cpp
   evaluation_test.cpp
+  face_detection_test.cpp
   face_model_test.cpp
   face_view_test.cpp
   ibug_pts_test.cpp
@@ -46,13 +47,20 @@ target_link_libraries(shr_core_tests PRIVATE shr_core shr_json GTest::gtest_main
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
 
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
-add_executable(shr_learn_tests detector_training_test.cpp feature_layer_test.cpp
-                               learn_json_formats_test.cpp policy_training_test.cpp
-                               torchscript_detector_test.cpp)
+add_executable(shr_learn_tests detector_input_test.cpp detector_training_test.cpp
+                               feature_layer_test.cpp learn_json_formats_test.cpp
+                               policy_training_test.cpp torchscript_detector_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
-target_link_libraries(shr_learn_tests PRIVATE shr_learn shr_core GTest::gtest_main
+target_include_directories(shr_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(shr_learn_tests PRIVATE shr_app shr_learn shr_core GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
+
+# The dlib baseline (dlib is linked by shr_dlib alone).
+add_executable(shr_baselines_tests dlib_baseline_test.cpp)
+target_compile_definitions(shr_baselines_tests PRIVATE ${shr_test_definitions})
+target_link_libraries(shr_baselines_tests PRIVATE shr_dlib GTest::gtest_main)
+gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
@@ -261,7 +269,17 @@ set_tests_properties(cli.maps.a_dataset PROPERTIES FIXTURES_REQUIRED "cli_datase
 add_test(NAME cli.register.landmark_table
          COMMAND $<TARGET_FILE:shr> register ${SHR_TEST_OUTPUT_DIR}/cli_maps --policy greedy --dlib)
 set_tests_properties(cli.register.landmark_table PROPERTIES FIXTURES_REQUIRED cli_maps
-                     PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*FP-net\\+SHR .*dlib \\(68-point predictor\\)")
+                     PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*crops: face detector.*\\([0-9]+ of [0-9]+ faces fell back to the true box\\).*dlib's box: its HOG face detector's.*faces missed.*FP-net\\+SHR .*dlib \\(68-point predictor\\)")
+# --crop truth: the old oracle protocol, and the table says so.
+add_test(NAME cli.maps.truth_crops
+         COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --crop truth --fp-net ${cli_detectors}/fp/fp_net.json
+                 --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth)
+set_tests_properties(cli.maps.truth_crops PROPERTIES FIXTURES_REQUIRED "cli_dataset;cli_detectors"
+                     FIXTURES_SETUP cli_maps_truth PASS_REGULAR_EXPRESSION "wrote 6 samples")
+add_test(NAME cli.register.oracle_table_says_so
+         COMMAND $<TARGET_FILE:shr> register ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth --policy greedy --dlib --crop truth)
+set_tests_properties(cli.register.oracle_table_says_so PROPERTIES FIXTURES_REQUIRED cli_maps_truth
+                     PASS_REGULAR_EXPRESSION "crops: TRUE LANDMARKS \\(oracle\\)\ndlib's box: TRUE LANDMARKS \\(oracle\\)")
 add_test(NAME cli.studio.a_photo
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
                  ${cli_dataset}/000000.png --box 60 60 130 130

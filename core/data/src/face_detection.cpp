@@ -1,6 +1,7 @@
 #include "shr/data/face_detection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -15,7 +16,7 @@ std::string default_face_cascade() {
   return "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
 }
 
-std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade) {
+std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade) {
   if (rgb.empty() || rgb.type() != CV_8UC3)
     throw std::invalid_argument("face detection takes an RGB image (8 bits, 3 channels)");
   cv::CascadeClassifier classifier;
@@ -30,16 +31,67 @@ std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& casca
   std::vector<cv::Rect> faces;
   const int smallest = std::max(24, std::min(rgb.cols, rgb.rows) / 10);
   classifier.detectMultiScale(grey, faces, 1.1, 4, 0, cv::Size(smallest, smallest));
+  return faces;
+}
+
+std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade) {
+  const std::vector<cv::Rect> faces = detect_faces(rgb, cascade);
   if (faces.empty()) return std::nullopt;
   return *std::max_element(faces.begin(), faces.end(),
                            [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
 }
 
-cv::Rect2f landmark_box_of_face(const cv::Rect& face) {
-  const float s = static_cast<float>(std::max(face.width, face.height));
-  const float side = kCascadeLandmarkSide * s;
-  const float cx = face.x + 0.5f * face.width, cy = face.y + 0.5f * face.height + kCascadeLandmarkDrop * s;
-  return {cx - 0.5f * side, cy - 0.5f * side, side, side};
+namespace {
+
+cv::Rect2f square(float cx, float cy, float side) { return {cx - 0.5f * side, cy - 0.5f * side, side, side}; }
+float face_side(const cv::Rect2f& face) { return std::max(face.width, face.height); }
+float landmark_side(const cv::Rect2f& box) { return std::sqrt(box.width * box.height); }
+cv::Point2f centre(const cv::Rect2f& box) { return {box.x + 0.5f * box.width, box.y + 0.5f * box.height}; }
+
+float median(std::vector<float> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+cv::Rect2f landmark_box_of_face(const cv::Rect2f& face, FaceBoxOffsets o) {
+  const float s = face_side(face);
+  const cv::Point2f c = centre(face);
+  return square(c.x, c.y + o.drop * s, o.side * s);
+}
+
+cv::Rect2f face_box_of_landmarks(const cv::Rect2f& landmark_box, FaceBoxOffsets o) {
+  const float s = landmark_side(landmark_box) / o.side;
+  const cv::Point2f c = centre(landmark_box);
+  return square(c.x, c.y - o.drop * s, s);
+}
+
+FaceBoxOffsets measure_face_box_offsets(const std::vector<std::pair<cv::Rect2f, cv::Rect2f>>& pairs) {
+  if (pairs.empty()) throw std::invalid_argument("no faces to measure the face box offsets on");
+  std::vector<float> sides, drops;
+  for (const auto& [face, landmarks] : pairs) {
+    const float s = face_side(face);
+    sides.push_back(landmark_side(landmarks) / s);
+    drops.push_back((centre(landmarks).y - centre(face).y) / s);
+  }
+  return {median(sides), median(drops)};
+}
+
+float box_iou(const cv::Rect2f& a, const cv::Rect2f& b) {
+  const float both = (a & b).area(), either = a.area() + b.area() - both;
+  return either > 0 ? both / either : 0.0f;
+}
+
+std::optional<cv::Rect2f> matching_face(const std::vector<cv::Rect2f>& faces, FaceBoxOffsets o,
+                                        const cv::Rect2f& truth) {
+  std::optional<cv::Rect2f> best;
+  float best_iou = kMatchingIou;
+  for (const cv::Rect2f& f : faces) {
+    const float iou = box_iou(landmark_box_of_face(f, o), truth);
+    if (iou >= best_iou) best = f, best_iou = iou;
+  }
+  return best;
 }
 
 cv::Rect network_crop(const cv::Rect2f& landmark_box, float context) {

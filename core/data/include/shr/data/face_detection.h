@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "shr/data/face_view.h"
 
@@ -14,15 +15,47 @@ namespace shr {
 // SHR_FACE_CASCADE overrides it.
 std::string default_face_cascade();
 
-// The largest face in an RGB image, or nullopt when there is none. Throws std::runtime_error
-// naming the cascade file when it does not load.
+// Every face the cascade finds in an RGB image. Throws std::runtime_error naming the cascade
+// file when it does not load.
+std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
+// The largest of them, or nullopt when there is none.
 std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
 
-// Where the cascade's face box puts the landmarks (brows to chin, the box of the FPs and NFPs):
-// measured on the 1,076 faces of ../shared/data/300w it finds (of 1,207), their box's side is
-// 0.93 times the face box's (sd 0.10) and its centre 0.15 sides lower.
+// Where a face detector's box puts the landmark box (brows to chin, ear to ear: the box of the
+// FPs and NFPs): its side, sqrt(w h), in face box sides (the box's larger side), and how far its
+// centre lies below the face box's, in face box sides.
+struct FaceBoxOffsets {
+  float side = 1, drop = 0;
+};
+
+// The cascade's: measured on the 1,076 faces of ../shared/data/300w it finds (of 1,207), the
+// landmark box's side is 0.93 face box sides (sd 0.10) and its centre 0.15 sides lower (with
+// the landmark box's larger side, which network_crop scales; by sqrt(w h), `shr measure-boxes
+// ... --split train` gives 0.886 and 0.148 on the 914 of 1,018 training faces it finds).
 inline constexpr float kCascadeLandmarkSide = 0.93f, kCascadeLandmarkDrop = 0.15f;
-cv::Rect2f landmark_box_of_face(const cv::Rect& face);
+inline constexpr FaceBoxOffsets kCascadeOffsets{kCascadeLandmarkSide, kCascadeLandmarkDrop};
+
+// The landmark box (a square) a face box puts the landmarks in, and its inverse: the face box
+// (a square) a detector with those offsets would give for a landmark box.
+cv::Rect2f landmark_box_of_face(const cv::Rect2f& face, FaceBoxOffsets offsets = kCascadeOffsets);
+cv::Rect2f face_box_of_landmarks(const cv::Rect2f& landmark_box, FaceBoxOffsets offsets);
+
+// The offsets of pairs of (face box, true landmark box): the medians of each face's side ratio
+// and drop (a few faces the detector boxes badly move a median little). Throws
+// std::invalid_argument when there are none.
+FaceBoxOffsets measure_face_box_offsets(const std::vector<std::pair<cv::Rect2f, cv::Rect2f>>& face_and_landmarks);
+
+float box_iou(const cv::Rect2f& a, const cv::Rect2f& b);
+
+// The face of a ground-truth annotation among a detector's faces, as 300-W's evaluations choose
+// it: the face whose landmark box (by the detector's offsets) overlaps the true landmark box
+// best, if by at least kMatchingIou; nullopt when none does (the detector missed that face).
+// 0.3: a face box mapped by the median offsets still varies 0.10 sides per face, and more for
+// profile faces, whose landmark box is narrow; another face's box in the photo overlaps the
+// annotated one's hardly at all.
+inline constexpr float kMatchingIou = 0.3f;
+std::optional<cv::Rect2f> matching_face(const std::vector<cv::Rect2f>& faces, FaceBoxOffsets offsets,
+                                        const cv::Rect2f& true_landmark_box);
 
 // The square the networks see, in whole image pixels: `context` times the larger side of the
 // landmark box (face_view.h's square_crop: the networks were trained on such views); it may

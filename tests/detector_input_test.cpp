@@ -1,0 +1,80 @@
+// Dataset entries with ground truth through the shipped networks: cropped around the face
+// detector's face that matches the annotation (the provenance says so), around the true box
+// where it finds none, and with --crop truth exactly as before (the oracle crop).
+#include "detector_input.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "shr/data/sample_io.h"
+#include "shr/learn/photo_sample.h"
+#include "test_support.h"
+
+namespace shr {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A grey photo (no face for the cascade) and its .pts: 68 points on an ellipse.
+std::string faceless_entry() {
+  const fs::path dir = test::scratch_dir();
+  cv::imwrite((dir / "grey.png").string(), cv::Mat(200, 200, CV_8UC3, cv::Scalar(90, 90, 90)));
+  std::ofstream pts(dir / "grey.pts");
+  pts << "version: 1\nn_points: 68\n{\n";
+  for (int i = 0; i < 68; ++i)
+    pts << 100 + 40 * std::cos(i * 0.0924) << " " << 100 + 50 * std::sin(i * 0.0924) << "\n";
+  pts << "}\n";
+  return (dir / "grey.pts").string();
+}
+
+nlohmann::json provenance(const Sample& s) { return nlohmann::json::parse(s.provenance); }
+
+cv::Rect truth_crop(const Sample& s) { return network_crop(landmark_roi(s.truth->fps, s.truth->nfps)); }
+
+TEST(DetectorInput, CropTruthIsTheOldOracleCrop) {
+  const std::string entry = faceless_entry();
+  app::DetectorOptions o;
+  o.crop = "truth";
+  app::DetectorContext context(o);
+  const Sample s = context.read(entry);
+  EXPECT_EQ(app::box_from(s), "truth");
+  EXPECT_EQ(provenance(s)["crop_rule"], "TRUE LANDMARKS (oracle)");
+  Sample old = read_dataset_entry(entry);  // what `read` did before: the true landmarks' crop
+  detect_maps(old, truth_crop(old), context.fp(), context.nfp());
+  EXPECT_EQ(provenance(s)["maps"]["crop"], provenance(old)["maps"]["crop"]);
+  ASSERT_TRUE(s.fp_maps && old.fp_maps);
+  EXPECT_EQ(cv::norm(s.fp_maps->maps[3], old.fp_maps->maps[3], cv::NORM_INF), 0.0);
+}
+
+TEST(DetectorInput, NoFaceFoundFallsBackToTheTrueBoxAndSaysSo) {
+  const std::string entry = faceless_entry();
+  app::DetectorContext context{app::DetectorOptions{}};
+  const Sample s = context.read(entry);
+  EXPECT_EQ(app::box_from(s), app::kNoDetection);
+  const cv::Rect crop = truth_crop(s);
+  EXPECT_EQ(provenance(s)["maps"]["crop"], nlohmann::json({crop.x, crop.y, crop.width, crop.height}));
+  EXPECT_NE(provenance(s)["crop_rule"].get<std::string>().find("face detector"), std::string::npos);
+}
+
+// A real 300-W photo: the cascade's face is used, near the truth but not the truth's box.
+TEST(DetectorInput, ARealPhotoIsCroppedAroundTheDetectedFace) {
+  const fs::path pts = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw/1051618982_1.pts";
+  if (!fs::exists(pts)) GTEST_SKIP() << "../shared/data is not here";
+  if (!fs::exists(default_face_cascade())) GTEST_SKIP() << default_face_cascade() << " is not here";
+  app::DetectorContext context{app::DetectorOptions{}};
+  const Sample s = context.read(pts.string());
+  ASSERT_EQ(app::box_from(s), "detected");
+  const auto b = provenance(s)["landmark_box"].get<std::vector<float>>();
+  const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
+  EXPECT_GE(box_iou(cv::Rect2f(b[0], b[1], b[2], b[3]), truth), kMatchingIou);
+  EXPECT_NE(provenance(s)["maps"]["crop"], nlohmann::json::array({truth_crop(s).x, truth_crop(s).y,
+                                                                  truth_crop(s).width, truth_crop(s).height}));
+}
+
+}  // namespace
+}  // namespace shr

@@ -1,0 +1,58 @@
+// The dlib baseline as its users run it: dlib's own face detector's box, chosen by the
+// annotation, into its 68-point predictor. Needs libdlib-data's predictor and ../shared's 300-W
+// photos for the real-photo checks; they skip without them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "shr/baselines/dlib_face_detector.h"
+#include "shr/baselines/dlib_landmarks.h"
+#include "shr/data/ibug_pts.h"
+
+namespace shr {
+namespace {
+
+namespace fs = std::filesystem;
+
+cv::Rect2f box_of(const Eigen::Matrix2Xf& points) {
+  const Eigen::Vector2f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+  return {lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y()};
+}
+
+TEST(DlibFaceDetector, AMissFallsBackToTheTrueBoxInDlibsConvention) {
+  const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  EXPECT_TRUE(detect_dlib_faces(blank).empty());
+  const cv::Rect2f truth(100, 60, 80, 80);
+  const DlibFace face = dlib_face_of_annotation(blank, truth);
+  EXPECT_FALSE(face.detected);
+  const float side = 80 / kDlibLandmarkSide;  // centred on (140, 100), raised by the drop
+  EXPECT_NEAR(face.box.width, side, 1e-3f);
+  EXPECT_NEAR(face.box.height, side, 1e-3f);
+  EXPECT_NEAR(face.box.x, 140 - side / 2, 1e-3f);
+  EXPECT_NEAR(face.box.y, 100 - kDlibLandmarkDrop * side - side / 2, 1e-3f);
+  EXPECT_THROW(detect_dlib_faces(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
+}
+
+// A real 300-W photo: dlib finds the annotated face, its box mapped by kDlibOffsets lies on the
+// true landmark box, and the predictor from that box lands near the truth.
+TEST(DlibFaceDetector, FindsTheAnnotatedFaceOfARealPhoto) {
+  const fs::path dir = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw";
+  const fs::path photo = dir / "1051618982_1.jpg";
+  if (!fs::exists(photo)) GTEST_SKIP() << "../shared/data is not here";
+  cv::Mat rgb;
+  cv::cvtColor(cv::imread(photo.string()), rgb, cv::COLOR_BGR2RGB);
+  const Eigen::Matrix2Xf truth = read_pts((dir / "1051618982_1.pts").string());
+  const cv::Rect2f truth_box = box_of(truth);
+  const DlibFace face = dlib_face_of_annotation(rgb, truth_box);
+  ASSERT_TRUE(face.detected);
+  EXPECT_GT(box_iou(landmark_box_of_face(face.box, kDlibOffsets), truth_box), 0.6f);
+  if (!fs::exists(default_dlib_predictor())) GTEST_SKIP() << default_dlib_predictor() << " is not here";
+  const Eigen::Matrix2Xf points = DlibShapePredictor().predict(rgb, face.box);
+  const float nme = (points - truth).colwise().norm().mean() / std::sqrt(truth_box.area());
+  EXPECT_LT(nme, 0.05f) << "its training data: dlib should be close";
+}
+
+}  // namespace
+}  // namespace shr

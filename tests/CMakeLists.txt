@@ -33,6 +33,7 @@ add_executable(shr_core_tests
   registration_setup_test.cpp
   sample_io_test.cpp
   sensible_points_test.cpp
+  shape_fitting_test.cpp
   software_renderer_test.cpp
   synthetic_world_test.cpp
   visibility_test.cpp

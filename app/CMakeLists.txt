@@ -15,6 +15,7 @@ add_executable(shr
   dataset_command.cpp
   maps_command.cpp
   occlude_command.cpp
+  reconstruct_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp

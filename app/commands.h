@@ -16,6 +16,7 @@ void add_train_policy_command(CLI::App& cli);
 void add_tune_lambda_command(CLI::App& cli);
 void add_maps_command(CLI::App& cli);
 void add_occlude_command(CLI::App& cli);
+void add_reconstruct_command(CLI::App& cli);
 void add_train_detector_command(CLI::App& cli);
 
 }  // namespace shr::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   shr::app::add_tune_lambda_command(cli);
   shr::app::add_maps_command(cli);
   shr::app::add_occlude_command(cli);
+  shr::app::add_reconstruct_command(cli);
   shr::app::add_train_detector_command(cli);
   shr::app::set_command_line(argc, argv);
   try {

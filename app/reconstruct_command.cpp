@@ -113,10 +113,10 @@ void check_unique_ids(const std::vector<std::string>& entries) {
 }
 
 void run(const Options& o) {
-  const std::vector<std::string> entries = entries_in_split(o.datasets, o.split);
-  check_unique_ids(entries);
   const std::string model_ref = model_reference(o.model);
   const FaceModel model = load_face_model(model_ref);
+  const std::vector<std::string> entries = entries_in_split(o.datasets, o.split);
+  check_unique_ids(entries);
   fs::create_directories(o.out);
 
   const int n = static_cast<int>(entries.size());

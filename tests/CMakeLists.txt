@@ -111,6 +111,18 @@ add_test(NAME cli.dataset.validate_reports_a_broken_entry
          COMMAND $<TARGET_FILE:shr> dataset validate ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_dataset)
 set_tests_properties(cli.dataset.validate_reports_a_broken_entry PROPERTIES
                      PASS_REGULAR_EXPRESSION "000001.json: field 'truth.fp' is missing.*1 bad")
+# shr reconstruct on faces of the default model (no bases: the pose alone) fits them exactly.
+add_test(NAME cli.reconstruct.fits_the_synthetic_faces
+         COMMAND $<TARGET_FILE:shr> reconstruct ${cli_dataset} --model default
+                 --out ${SHR_TEST_OUTPUT_DIR}/cli_reconstructed)
+set_tests_properties(cli.reconstruct.fits_the_synthetic_faces PROPERTIES
+                     FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "reconstructed 6 samples.*mean 0\\.000[0-9]  median")
+add_test(NAME cli.reconstruct.missing_model_is_one_clear_line
+         COMMAND $<TARGET_FILE:shr> reconstruct ${cli_dataset} --model /nonexistent/face.h5
+                 --out ${SHR_TEST_OUTPUT_DIR}/cli_reconstructed_none)
+set_tests_properties(cli.reconstruct.missing_model_is_one_clear_line PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^shr: /nonexistent/face.h5: no such file\n$")
 # The same seed gives the same files whatever the number of threads.
 set(cli_dataset_1t ${SHR_TEST_OUTPUT_DIR}/cli_dataset_one_thread)
 add_test(NAME cli.synth.one_thread

@@ -17,6 +17,7 @@ add_executable(shr
   maps_command.cpp
   measure_boxes_command.cpp
   occlude_command.cpp
+  reconstruct_command.cpp
   model_info_command.cpp
   progress.cpp
   register_command.cpp

@@ -62,8 +62,8 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
     const RegistrationInput in = setup.input_for(s, m);
     Trace t;
     for (size_t k = 0; k < policies.size(); ++k) {
-      refine(in, *setup.make_policy(kinds[k]), p);  // warm caches
-      const auto policy = setup.make_policy(kinds[k]);
+      refine(in, *setup.make_policy(kinds[k], &s), p);  // warm caches
+      const auto policy = setup.make_policy(kinds[k], &s);
       const auto t0 = Clock::now();
       t = refine(in, *policy, p);
       register_ms[k] += ms_since(t0);

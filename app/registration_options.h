@@ -60,6 +60,10 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
   c.add_option("--sps", s.params.sp_fps, "FP indices of the SensiblePoints (default 6 11 18)")
       ->check(CLI::Range(0, 18));
   c.add_option("--seed", s.params.seed, "Seed for the random policy")->capture_default_str();
+  c.add_flag("--fit-shape", s.params.fit_shape,
+             "Beyond the paper: fit the model's identity to the visible FPs and "
+             "the SPs of the registered hypothesis, so that FPs judged occluded get the "
+             "personalised shape's projection (needs a model with bases, e.g. BFM or ICT)");
 }
 
 inline std::vector<PolicyKind> RegistrationOptions::policy_kinds() const {

@@ -31,11 +31,13 @@ add_executable(shr_core_tests
   policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp
+  registered_shape_test.cpp
   registration_setup_test.cpp
   sample_io_test.cpp
   sensible_points_test.cpp
   shape_fitting_test.cpp
   software_renderer_test.cpp
+  summary_test.cpp
   synthetic_world_test.cpp
   visibility_test.cpp
   weak_perspective_fit_test.cpp

@@ -65,6 +65,26 @@ TEST_F(Setup, ReferencesAreTheUsersElseTheDetectorsElseNone) {
   EXPECT_NE(user.references_for(sample_), from_maps);
 }
 
+// Networks told apart by one bias of the first network.
+TEST_F(Setup, PolicyNetworksAreTheUsersElseTheDetectorsElseTheShippedOnes) {
+  const auto networks_file = [&](const std::string& name, float bias) {
+    PolicySet set = load_policy_set(default_policy_path());
+    set.networks.front().fc_bias.front()[0] = bias;
+    const std::string path = (dir_ / name).string();
+    save_policy_set(path, set);
+    return path;
+  };
+  const auto bias = [](const PolicySet& set) { return set.networks.front().fc_bias.front()[0]; };
+  const float shipped = bias(load_policy_set(default_policy_path()));
+  EXPECT_FLOAT_EQ(bias(RegistrationSetup().networks_for(&sample_)), shipped);
+  sample_.provenance = nlohmann::json{{"maps", {{"policy", networks_file("detector.json", 7.5f)}}}}.dump();
+  EXPECT_FLOAT_EQ(bias(RegistrationSetup().networks_for(&sample_)), 7.5f);
+  EXPECT_FLOAT_EQ(bias(RegistrationSetup().networks_for(nullptr)), shipped);
+  RegistrationSettings named;
+  named.policy_file = networks_file("user.json", -2.5f);
+  EXPECT_FLOAT_EQ(bias(RegistrationSetup(named).networks_for(&sample_)), -2.5f);
+}
+
 TEST_F(Setup, NamedFilesThatDoNotLoadAreErrorsNamingThem) {
   RegistrationSettings s;
   s.visibility = "/nonexistent/v.json";

@@ -44,7 +44,7 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
       const RegistrationInput input = setup.input_for(sample, registered);
       r.visibility = &input.visibility;
       r.had_references = input.references != nullptr;
-      r.trace = refine(input, *setup.make_policy(engine.policy), setup.settings().params);
+      r.trace = refine(input, *setup.make_policy(engine.policy, &sample), setup.settings().params);
       r.figures = evaluate(sample, registered, r.trace);
       scene.registration = std::move(r);
     } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "shr/evaluation/metrics.h"
+#include "shr/registration/registered_shape.h"
 
 namespace shr {
 
@@ -51,7 +52,7 @@ Evaluation evaluate(const Sample& s, const RegistrationModel& model, const Trace
     e.visibility_errors = d.errors();
   }
   e.fp_net_errors = point_errors(t.detected_fps, truth.fps, s.omega());
-  e.shr_errors = point_errors(shr_landmarks(t.detected_fps, t.visible, t.best.pose.project(model.fps)),
+  e.shr_errors = point_errors(shr_landmarks(t.detected_fps, t.visible, registered_fps(model, t)),
                               truth.fps, s.omega());
   return e;
 }

@@ -33,6 +33,7 @@ void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
                {"crop", {crop.x, crop.y, crop.width, crop.height}}};
   if (!fp.description().visibility.empty()) p["maps"]["visibility"] = fp.description().visibility;
   if (!fp.description().references.empty()) p["maps"]["references"] = fp.description().references;
+  if (!fp.description().policy.empty()) p["maps"]["policy"] = fp.description().policy;
   s.provenance = p.dump();
 }
 

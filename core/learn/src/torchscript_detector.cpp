@@ -114,6 +114,7 @@ DetectorDescription load_detector_description(const std::string& path) {
   }
   if (const auto v = root.find("visibility")) d.visibility = beside(*v, path);
   if (const auto r = root.find("references")) d.references = beside(*r, path);
+  if (const auto p = root.find("policy")) d.policy = beside(*p, path);
   if (const auto feature = root.find("feature_output")) {
     d.feature_output = feature->integer();
     if (*d.feature_output < 1) feature->fail("must be 1 or more");

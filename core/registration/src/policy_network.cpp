@@ -9,6 +9,7 @@
 
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
+#include "shr/common/load_once.h"
 #include "shr/data/npy.h"
 
 namespace shr {
@@ -211,6 +212,12 @@ std::array<float, kNumActions> softmax(const Eigen::Vector4f& logits) {
 
 std::string default_policy_path() {
   return (fs::path(asset_dir()) / "policy" / "default.json").string();
+}
+
+std::shared_ptr<const PolicySet> maps_policy_set(const Sample& sample) {
+  const std::string path = maps_provenance(sample, "policy");
+  if (path.empty()) return nullptr;
+  return load_once<PolicySet>(path, load_policy_set);
 }
 
 void save_policy_set(const std::string& json_path, const PolicySet& set) {

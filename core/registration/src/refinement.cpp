@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "shr/registration/registered_shape.h"
 #include "shr/registration/state_descriptor.h"
 
 namespace shr {
@@ -60,6 +61,53 @@ ScoredPose or_fp_all(const ScoredPose& p, const ScoredPose& fp_all) {
   return f;
 }
 
+// The N · T1 · T2 moves of Algorithm 1, from the initial hypothesis.
+void run_moves(const RegistrationInput& in, Policy& policy, const RefinementParams& params,
+               const Scorer& scorer, Trace& trace) {
+  const float step = params.step_fraction * in.sample.omega();
+  std::mt19937_64 rng(params.seed);
+  Eigen::Matrix2Xf seed_positions = trace.init.positions;
+  const int n = static_cast<int>(params.sp_fps.size());
+  trace.moves.reserve(static_cast<size_t>(params.iterations * params.steps * n));
+  for (int it = 0; it < params.iterations; ++it) {
+    for (int j = 0; j < n; ++j) {
+      Eigen::Matrix2Xf sps = seed_positions;
+      ScoredPose current = scorer.score(sps);
+      const float s0 = current.score.s;  // s^{j,0}
+      policy.begin(j);
+      for (int t = 1; t <= params.steps; ++t) {
+        Move m;
+        m.iteration = it, m.sp = j, m.step = t;
+        m.state = scorer.state(current);
+        // What the policy looked ahead at is kept: the move it picks is not scored twice.
+        std::array<std::optional<ScoredPose>, kNumActions> looked_at;
+        const std::function<float(Action)> score_after = [&](Action a) {
+          Eigen::Matrix2Xf moved = sps;
+          moved.col(j) += action_offset(a, step);
+          looked_at[static_cast<int>(a)] = scorer.score(moved);
+          return looked_at[static_cast<int>(a)]->score.s;
+        };
+        const PolicyDecision d = policy.decide({m.state, score_after}, rng);
+        m.probabilities = d.probabilities;
+        m.action = d.action;
+        sps.col(j) += action_offset(d.action, step);
+        const auto& seen = looked_at[static_cast<int>(d.action)];
+        current = seen ? *seen : scorer.score(sps);
+        m.sp_positions = sps;
+        m.pose = current.pose;
+        m.score = current.score;
+        m.reward = current.score.s - s0;
+        if (current.valid && current.score.s > trace.best.score.s) {
+          trace.best = current;
+          trace.best_move = static_cast<int>(trace.moves.size());
+        }
+        trace.moves.push_back(std::move(m));
+      }
+    }
+    if (trace.best_move >= 0) seed_positions = trace.moves[trace.best_move].sp_positions;
+  }
+}
+
 }  // namespace
 
 ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
@@ -105,50 +153,8 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
                                                             : retrieval_feature(in.references->feature)});
   trace.initial = or_fp_all(scorer.score(trace.init.positions), trace.fp_all);
   trace.best = trace.initial;
-  if (trace.initial.fallback) return trace;  // every move would have as few points
-
-  const float step = params.step_fraction * in.sample.omega();
-  std::mt19937_64 rng(params.seed);
-  Eigen::Matrix2Xf seed_positions = trace.init.positions;
-  const int n = static_cast<int>(params.sp_fps.size());
-  trace.moves.reserve(static_cast<size_t>(params.iterations * params.steps * n));
-  for (int it = 0; it < params.iterations; ++it) {
-    for (int j = 0; j < n; ++j) {
-      Eigen::Matrix2Xf sps = seed_positions;
-      ScoredPose current = scorer.score(sps);
-      const float s0 = current.score.s;  // s^{j,0}
-      policy.begin(j);
-      for (int t = 1; t <= params.steps; ++t) {
-        Move m;
-        m.iteration = it, m.sp = j, m.step = t;
-        m.state = scorer.state(current);
-        // What the policy looked ahead at is kept: the move it picks is not scored twice.
-        std::array<std::optional<ScoredPose>, kNumActions> looked_at;
-        const std::function<float(Action)> score_after = [&](Action a) {
-          Eigen::Matrix2Xf moved = sps;
-          moved.col(j) += action_offset(a, step);
-          looked_at[static_cast<int>(a)] = scorer.score(moved);
-          return looked_at[static_cast<int>(a)]->score.s;
-        };
-        const PolicyDecision d = policy.decide({m.state, score_after}, rng);
-        m.probabilities = d.probabilities;
-        m.action = d.action;
-        sps.col(j) += action_offset(d.action, step);
-        const auto& seen = looked_at[static_cast<int>(d.action)];
-        current = seen ? *seen : scorer.score(sps);
-        m.sp_positions = sps;
-        m.pose = current.pose;
-        m.score = current.score;
-        m.reward = current.score.s - s0;
-        if (current.valid && current.score.s > trace.best.score.s) {
-          trace.best = current;
-          trace.best_move = static_cast<int>(trace.moves.size());
-        }
-        trace.moves.push_back(std::move(m));
-      }
-    }
-    if (trace.best_move >= 0) seed_positions = trace.moves[trace.best_move].sp_positions;
-  }
+  if (!trace.initial.fallback) run_moves(in, policy, params, scorer, trace);
+  if (params.fit_shape) trace.shape = fit_registered_shape(in.model, trace, params.shape);
   return trace;
 }
 

@@ -70,14 +70,21 @@ RegistrationInput RegistrationSetup::input_for(const Sample& s, const Registrati
   return {s, m, visibility_for(s), references_for(s)};
 }
 
-std::unique_ptr<Policy> RegistrationSetup::make_policy(PolicyKind kind) const {
+const PolicySet& RegistrationSetup::networks_for(const Sample* s) const {
+  if (settings_.policy_file.empty() && s) {
+    if (const auto own = maps_policy_set(*s)) return *own;  // kept for the process
+  }
+  if (!networks_) {
+    throw std::runtime_error(networks_error_.empty() ? "no policy networks were loaded"
+                                                     : networks_error_);
+  }
+  return *networks_;
+}
+
+std::unique_ptr<Policy> RegistrationSetup::make_policy(PolicyKind kind, const Sample* s) const {
   switch (kind) {
     case PolicyKind::Network:
-      if (!networks_) {
-        throw std::runtime_error(networks_error_.empty() ? "no policy networks were loaded"
-                                                         : networks_error_);
-      }
-      return std::make_unique<NetworkPolicy>(*networks_, settings_.params.sp_fps,
+      return std::make_unique<NetworkPolicy>(networks_for(s), settings_.params.sp_fps,
                                              settings_.policy_mode);
     case PolicyKind::Greedy:
       return std::make_unique<GreedyPolicy>();
@@ -95,7 +102,7 @@ std::string RegistrationSetup::problems() const {
 
 Trace RegistrationSetup::register_sample(const Sample& s, const RegistrationModel& m,
                                          PolicyKind kind) const {
-  return refine(input_for(s, m), *make_policy(kind), settings_.params);
+  return refine(input_for(s, m), *make_policy(kind, &s), settings_.params);
 }
 
 }  // namespace shr

@@ -83,7 +83,7 @@ void write_trace(const std::string& path, const Trace& t) {
   }
   json retrieved = json::array();
   for (const auto& r : t.init.retrieved) retrieved.push_back(points(r));
-  const json doc = {{"format", "shr-trace"},
+  json doc = {{"format", "shr-trace"},
                     {"version", 1},
                     {"sample", t.sample_id},
                     {"policy", t.policy},
@@ -105,6 +105,13 @@ void write_trace(const std::string& path, const Trace& t) {
                     {"moves", moves},
                     {"best_move", t.best_move},
                     {"best", scored(t.best)}};
+  if (t.shape) {
+    const auto values = [](const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); };
+    doc["shape"] = {{"identity", values(t.shape->identity)},
+                    {"expression", values(t.shape->expression)},
+                    {"pose", pose(t.shape->pose)},
+                    {"fps", points(t.shape->fps)}};
+  }
   write_json_file(path, doc);
 }
 
@@ -146,6 +153,10 @@ Trace read_trace(const std::string& path) {
   }
   t.best_move = root.at("best_move").integer();
   t.best = scored(root.at("best"));
+  if (const auto j = root.find("shape")) {
+    t.shape = RegisteredShape{j->at("identity").vector(), j->at("expression").vector(),
+                              pose(j->at("pose")), j->at("fps").points()};
+  }
   return t;
 }
 

@@ -13,8 +13,10 @@
 //                                       // the retrieval feature f_M
 //     "visibility": "visibility.json",  // optional, FP-nets: the visibility classifier
 //                                       // trained on this network's maps (visibility.h)
-//     "references": "references.json" } // optional, FP-nets: the reference database of
+//     "references": "references.json",  // optional, FP-nets: the reference database of
 //                                       // its retrieval feature (sensible_points.h)
+//     "policy": "policy.json" }         // optional, FP-nets: the policy networks trained
+//                                       // on this network's maps (policy_network.h)
 //
 // The network takes one RGB crop of the face as float32 [1, 3, H, W], values in [0, 1] then
 // (v - mean) / std per channel, and returns [1, K, h, w] (or a tuple whose element 0 is
@@ -42,7 +44,7 @@ struct DetectorDescription {
   cv::Size output{kDefaultMapSize, kDefaultMapSize};
   std::vector<int> order;  // layout index of each output map, in output order
   std::optional<int> feature_output;
-  std::string visibility, references;  // resolved against the description's folder; empty: none
+  std::string visibility, references, policy;  // resolved against the description's folder; empty: none
 
   int map_count() const;
 };

@@ -12,10 +12,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "shr/data/sample.h"
 #include "shr/registration/policy.h"
 #include "shr/registration/state_descriptor.h"
 
@@ -78,6 +80,11 @@ PolicySet load_policy_set(const std::string& json_path);
 void save_policy_set(const std::string& json_path, const PolicySet& set);
 // assets/policy/default.json: the shipped networks.
 std::string default_policy_path();
+
+// The policy networks trained on the maps of the sample's detector, which its maps'
+// provenance names ({"maps": {"policy": PATH}}; loaded once per path), or null when it names
+// none. Throws std::runtime_error when the named file does not load.
+std::shared_ptr<const PolicySet> maps_policy_set(const Sample& sample);
 
 // Picks each move with the network of the SP being moved: argmax of the softmax (the
 // default: a trained network's most likely action, deterministic), or a sample from it (as

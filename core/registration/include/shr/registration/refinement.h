@@ -13,6 +13,7 @@
 #include "shr/registration/alignment_score.h"
 #include "shr/registration/hypothesis.h"
 #include "shr/registration/policy.h"
+#include "shr/registration/registered_shape.h"
 #include "shr/registration/sensible_points.h"
 #include "shr/registration/trace.h"
 #include "shr/registration/visibility.h"
@@ -28,6 +29,8 @@ struct RefinementParams {
   std::vector<int> sp_fps = default_sp_fps();
   float retrieval_yaw = kRetrievalYaw;
   uint64_t seed = 0;  // for stochastic policies
+  bool fit_shape = false;  // beyond the paper: registered_shape.h
+  ShapeFitSettings shape = registered_shape_settings();
 };
 
 struct RegistrationInput {

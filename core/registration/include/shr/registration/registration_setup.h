@@ -2,9 +2,10 @@
 // the viewer and its dataset table): the face model, the visibility model, the reference
 // database and the policy, chosen by one rule.
 //
-// The rule, for the visibility model and the reference database alike: the file the user
-// named, else the one the sample's maps' detector names in their provenance (the paper's ζ
-// are detector specific), else the shipped visibility model and no references.
+// The rule, for the visibility model, the reference database and the policy networks alike:
+// the file the user named, else the one the sample's maps' detector names in their provenance
+// (the paper's ζ are detector specific, and so are networks trained on its maps), else the
+// shipped visibility model, no references and the shipped (synthetic-world) networks.
 // The face model: the one the user named, else the one the sample names, else the default
 // model; registered in the sample's own shape (identity, expression) when it knows one and
 // neither a model was named nor the mean shape asked for.
@@ -60,8 +61,12 @@ class RegistrationSetup {
   RegistrationInput input_for(const Sample& sample, const RegistrationModel& model) const;
 
   bool has_networks() const { return networks_.has_value(); }
-  // A fresh policy of that kind; Network without loaded networks throws saying why.
-  std::unique_ptr<Policy> make_policy(PolicyKind kind) const;
+  // The policy networks, by the rule above (the maps' detector's: {"maps": {"policy": PATH}});
+  // throws std::runtime_error saying why when there are none.
+  const PolicySet& networks_for(const Sample* sample) const;
+  // A fresh policy of that kind for `sample` (null: the named or shipped networks); Network
+  // without networks throws saying why.
+  std::unique_ptr<Policy> make_policy(PolicyKind kind, const Sample* sample = nullptr) const;
 
   // Why the shipped defaults that did not load are missing ("" when all loaded).
   std::string problems() const;

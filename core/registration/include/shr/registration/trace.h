@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,15 @@ struct SpInitialisation {
   float yaw = 0;                            // the head pose estimate that chose the method
 };
 
+// Beyond the paper (registered_shape.h): the model's shape fitted to the registered
+// hypothesis's visible FPs and SPs, and its FPs in the image (which replace those judged
+// occluded in FP-net+SHR's landmarks).
+struct RegisteredShape {
+  Eigen::VectorXf identity, expression;  // the model's coefficients (empty: no basis)
+  WeakPerspective pose;
+  Eigen::Matrix2Xf fps;  // 2 x 19
+};
+
 struct Trace {
   std::string sample_id, policy;
   std::vector<int> sp_fps;              // which FPs the SPs stand for
@@ -53,6 +63,7 @@ struct Trace {
   std::vector<Move> moves;    // N · T1 · T2 of them; none when the initial one fell back
   int best_move = -1;         // index into moves; -1: the initial hypothesis was never beaten
   ScoredPose best;
+  std::optional<RegisteredShape> shape;  // with RefinementParams::fit_shape
 };
 
 }  // namespace shr

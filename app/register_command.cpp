@@ -1,4 +1,5 @@
 // shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/evaluation/metrics.h"
+#include "shr/evaluation/summary.h"
 #include "shr/registration/trace_io.h"
 
 namespace shr::app {
@@ -142,21 +144,19 @@ void print_landmark_line(int level, const std::string& method,
                          const std::vector<const LandmarkErrors*>& faces,
                          const std::function<const Eigen::VectorXf&(const LandmarkErrors&)>& errors,
                          bool LandmarkErrors::*from_truth) {
-  double all = 0, occluded = 0;
+  std::vector<Eigen::VectorXf> per_face;
+  std::vector<std::array<bool, kNumFPs>> occluded;
   int occluded_count = 0, true_boxes = 0;
-  std::vector<float> per_face;
   for (const LandmarkErrors* f : faces) {
-    const Eigen::VectorXf& e = errors(*f);
-    per_face.push_back(e.mean());
-    all += e.mean();
+    per_face.push_back(errors(*f)), occluded.push_back(f->occluded);
+    occluded_count += static_cast<int>(std::count(f->occluded.begin(), f->occluded.end(), true));
     true_boxes += f->*from_truth;
-    for (int k = 0; k < kNumFPs; ++k)
-      if (f->occluded[k]) occluded += e[k], ++occluded_count;
   }
-  std::printf("%7d%%  %-26s %6zu  %8.4f  ", level, method.c_str(), faces.size(), all / faces.size());
-  if (occluded_count) std::printf("%8.4f (%5d)", occluded / occluded_count, occluded_count);
+  const LandmarkSummary s = summarise_landmarks(per_face, occluded);
+  std::printf("%7d%%  %-26s %6zu  %8.4f  ", level, method.c_str(), faces.size(), s.nme);
+  if (s.occluded_nme) std::printf("%8.4f (%5d)", *s.occluded_nme, occluded_count);
   else std::printf("%8s %7s", "-", "");
-  std::printf("  %6.1f%%%13d\n", 100.0 * failure_rate(per_face, kFailureNme), true_boxes);
+  std::printf("  %6.1f%%%13d\n", 100.0 * s.failures, true_boxes);
 }
 
 // What the networks' crops (as each sample's provenance says) and dlib's boxes were, over the

@@ -154,10 +154,19 @@ set_tests_properties(cli.register.sample PROPERTIES FIXTURES_REQUIRED cli_datase
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "25%        6")
+add_test(NAME cli.ablation.arms
+         COMMAND $<TARGET_FILE:shr> ablation ${cli_dataset} --arm "greedy: --policy greedy"
+                 --arm "random, seed 3: --policy random --seed 3")
+set_tests_properties(cli.ablation.arms PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "\\| FP-net \\| 0\\.[0-9]+ / 0\\.[0-9]+ / [0-9.]+ % \\|\n\\| FP-net\\+SHR, greedy \\|.*\\| random, seed 3 \\| 0\\.[0-9]+ / 0\\.[0-9]+ / 0\\.[0-9]+ \\|")
+add_test(NAME cli.ablation.bad_arm
+         COMMAND $<TARGET_FILE:shr> ablation ${cli_dataset} --arm "fast: --lambda 1")
+set_tests_properties(cli.ablation.bad_arm PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "--arm: 'fast': --lambda: At least 3 required")
 add_test(NAME cli.train_visibility
          COMMAND $<TARGET_FILE:shr> train-visibility ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_visibility.json)
 set_tests_properties(cli.train_visibility PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "held out: 19 maps, accuracy")
+                     PASS_REGULAR_EXPRESSION "held out: 19 maps, accuracy.*zeta +occluded +precision +recall\n0 +r_brow_outer +[0-9.]+ ")
 add_test(NAME cli.build_reference
          COMMAND $<TARGET_FILE:shr> build-reference ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_references.json)
 set_tests_properties(cli.build_reference PROPERTIES FIXTURES_REQUIRED cli_dataset

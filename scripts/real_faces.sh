@@ -1,0 +1,42 @@
+#!/bin/sh
+# The README's tables on real faces, made anew: the validation split of ../shared/data/300w
+# (189 faces no network, classifier, policy or reference trained on), reconstructed with the
+# ICT model (shr reconstruct: the 3D truth NRME needs), occluded by shr occlude at the six
+# levels of the paper, FP-net's and NFP-net's maps from face-detector crops (shr maps), then
+# shr ablation (each lever's effect) and shr register --dlib (against dlib as its users run
+# it). About 15 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR]
+set -eu
+cd "$(dirname "$0")/.."
+W=${1:-/tmp/shr-real-faces}
+S=../shared/data/300w
+B=build/app/shr
+ICT=../shared/models/ict-facekit/ict_face_bfm2017.h5
+LEVELS="0 0.01 0.04 0.09 0.16 0.25"
+mkdir -p "$W"
+$B reconstruct $S/helen-train $S/afw --split validation --model $ICT --out "$W/recon"
+seed=40
+for l in $LEVELS; do
+  seed=$((seed + 1))
+  $B occlude "$W/recon" --level $l --seed $seed --out "$W/occ_$l"
+  $B maps "$W/occ_$l" --out "$W/maps_$l"
+done
+# The previous release's visibility classifier (ζ by the paper's error gap), for its arm.
+git show f225750:assets/detectors/visibility.json > "$W/visibility.gap.json"
+previous="--model default --visibility $W/visibility.gap.json --policy-file assets/policy/default.json"
+maps=""
+for l in $LEVELS; do maps="$maps $W/maps_$l"; done
+$B ablation $maps \
+  --arm "previous release (ζ by the error gap, synthetic-world networks): $previous" \
+  --arm "previous + ζ by cost: --model default --policy-file assets/policy/default.json" \
+  --arm "previous + networks trained on real maps: --model default --visibility $W/visibility.gap.json" \
+  --arm "previous + λ tuned on real maps: $previous --lambda 0.34 0.49 0.17" \
+  --arm "previous + ICT model: --model $ICT --visibility $W/visibility.gap.json --policy-file assets/policy/default.json" \
+  --arm "shipped (ζ by cost, real-map networks): --model default" \
+  --arm "shipped, greedy policy: --model default --policy greedy" \
+  --arm "shipped + λ tuned on real maps: --model default --lambda 0.34 0.49 0.17" \
+  --arm "shipped + ICT model: --model $ICT" \
+  --arm "shipped + ICT model + --fit-shape: --model $ICT --fit-shape" \
+  --arm "shipped, reconstructed model (oracle shape; Fig. 7 protocol): " | tee "$W/ablation.md"
+for l in $LEVELS; do
+  $B register "$W/maps_$l" --model default --policy network greedy --dlib | tee "$W/register_$l.txt"
+done

@@ -4,7 +4,7 @@
 # ICT model (shr reconstruct: the 3D truth NRME needs), occluded by shr occlude at the six
 # levels of the paper, FP-net's and NFP-net's maps from face-detector crops (shr maps), then
 # shr ablation (each lever's effect) and shr register --dlib (against dlib as its users run
-# it). About 15 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR]
+# it). About 5 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR]
 set -eu
 cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-real-faces}

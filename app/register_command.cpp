@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "detector_input.h"
+#include "percent.h"
 #include "progress.h"
 #include "registration_options.h"
 #include "shr/baselines/dlib_face_detector.h"
@@ -127,16 +128,10 @@ struct Row {
   std::vector<float> score;
   std::vector<std::optional<float>> error;  // none: no ground truth
   bool fallback = false;  // too few FPs judged visible: FP(Vis) and +SHR are FP(All)
-  std::optional<OcclusionDecisions> visibility;  // against the truth's, where it has one
+  // Each FP's decision against the truth's, where it has visibility.
+  std::optional<std::array<OcclusionDecisions, kNumFPs>> visibility;
   std::optional<LandmarkErrors> landmarks;
 };
-
-std::string percent(const std::optional<float>& v) {
-  if (!v) return "-";
-  char text[16];
-  std::snprintf(text, sizeof text, "%.1f%%", 100 * *v);
-  return text;
-}
 
 // One line of the landmark table: a method's faces at one occlusion level, and how many of
 // them it was given the true landmark box for.
@@ -238,7 +233,8 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
         if (r.error[c]) error[c] += *r.error[c], ++known[c];
       }
       fallbacks += r.fallback;
-      if (r.visibility) (visibility ? *visibility : visibility.emplace()) += *r.visibility;
+      if (r.visibility)
+        for (const OcclusionDecisions& d : *r.visibility) (visibility ? *visibility : visibility.emplace()) += d;
     }
     std::printf("%7d%%  %7zu  ", level, rows.size());
     for (size_t c = 0; c < n; ++c) std::printf(" %8.4f", score[c] / rows.size());
@@ -259,9 +255,28 @@ void print_table(const std::map<int, std::vector<Row>>& by_level,
               "FP(All))\n");
 }
 
+// Each FP's precision and recall of "occluded" at each occlusion level.
+void print_fp_visibility(const std::map<int, std::vector<Row>>& by_level) {
+  std::printf("\nvisibility per FP: precision / recall of 'occluded' (\"-\": none judged / none occluded)\n%-3s %-16s",
+              "FP", "name");
+  for (const auto& [level, rows] : by_level) std::printf(" %13d%%", level);
+  std::printf("\n");
+  for (int k = 0; k < kNumFPs; ++k) {
+    std::printf("%-3d %-16s", k, std::string(fp_layout()[k].name).c_str());
+    for (const auto& [level, rows] : by_level) {
+      OcclusionDecisions d;
+      for (const Row& r : rows)
+        if (r.visibility) d += (*r.visibility)[k];
+      std::printf(" %6s /%6s", percent(d.precision()).c_str(), percent(d.recall()).c_str());
+    }
+    std::printf("\n");
+  }
+}
+
 void register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
                       DetectorContext& detectors, const DlibShapePredictor* dlib,
-                      const std::string& dir, const std::string& trace_dir, int threads) {
+                      const std::string& dir, const std::string& trace_dir, int threads,
+                      bool per_fp) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
@@ -282,7 +297,10 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
           row.occlusion = r.occlusion;
           row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
           row.fallback = r.fp_vis.fallback || r.best.fallback;
-          row.visibility = r.visibility_decisions;
+          if (r.visibility_decisions) {
+            auto& per_fp = row.visibility.emplace();
+            for (int f = 0; f < kNumFPs; ++f) per_fp[f].add(!t.visible[f], r.occluded[f]);
+          }
           if (s.truth) row.landmarks = landmark_errors(s, r);
           if (s.truth && dlib) add_dlib_errors(s, *dlib, detectors.options().crop == "truth", *row.landmarks);
         }
@@ -305,6 +323,7 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
   }
   print_table(by_level, policies);
   print_landmark_table(by_level, policies, detectors.options());
+  if (per_fp) print_fp_visibility(by_level);
   if (failed) throw std::runtime_error(std::to_string(failed) + " samples could not be registered");
 }
 
@@ -316,6 +335,7 @@ void add_register_command(CLI::App& cli) {
   auto trace_dir = std::make_shared<std::string>();
   auto detector_options = std::make_shared<DetectorOptions>();
   auto with_dlib = std::make_shared<bool>(false);
+  auto per_fp = std::make_shared<bool>(false);
   auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CLI::App* c = cli.add_subcommand(
       "register",
@@ -330,19 +350,22 @@ void add_register_command(CLI::App& cli) {
               "on the box of dlib's own HOG face detector as its users run it (the face matching "
               "the annotation; the true landmark box in its detector's convention where it finds "
               "none); with --crop truth, on the true landmark box");
+  c->add_flag("--per-fp", *per_fp,
+              "A dataset with visibility ground truth: also each FP's precision and recall of "
+              "'occluded', by occlusion level");
   add_detector_options(*c, *detector_options);
   c->add_option("--trace", *trace_dir, "Folder to write each sample's trace into (ID.trace.json)");
   c->add_option("--threads", *threads, "Samples registered at once (a dataset)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   add_registration_options(*c, *options);
-  c->callback([options, target, trace_dir, threads, detector_options, with_dlib] {
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp] {
     const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
     if (fs::is_directory(*target)) {
-      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads);
+      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp);
     } else {
       register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir);
     }

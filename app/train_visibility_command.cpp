@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "dataset_loading.h"
+#include "percent.h"
 #include "shr/model/landmark_layout.h"
 #include "shr/registration/registration_setup.h"
 #include "shr/registration/visibility.h"
@@ -10,13 +11,6 @@
 namespace shr::app {
 
 namespace {
-
-std::string percent(const std::optional<float>& v) {
-  char text[16];
-  if (!v) return "-";
-  std::snprintf(text, sizeof text, "%.1f%%", 100 * *v);
-  return text;
-}
 
 void print_report(const VisibilityModel& m, const VisibilityReport& r) {
   std::printf("t2 = %.2f\n", m.t2);

@@ -154,6 +154,10 @@ set_tests_properties(cli.register.sample PROPERTIES FIXTURES_REQUIRED cli_datase
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "25%        6")
+add_test(NAME cli.register.visibility_per_fp
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy --per-fp)
+set_tests_properties(cli.register.visibility_per_fp PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "visibility per FP: precision / recall[^\n]*\nFP +name +25%\n0 +r_brow_outer +([0-9.]+%|-) / *([0-9.]+%|-)\n")
 add_test(NAME cli.ablation.arms
          COMMAND $<TARGET_FILE:shr> ablation ${cli_dataset} --arm "greedy: --policy greedy"
                  --arm "random, seed 3: --policy random --seed 3")

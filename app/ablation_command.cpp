@@ -55,33 +55,35 @@ std::string nrme_cell(const Summary& s) {
 }
 
 using ByLevel = std::map<int, std::vector<Evaluation>>;  // occlusion in whole percent
+using Summaries = std::map<int, Summary>;                 // the same levels
 
-void print_tables(const std::vector<Arm>& arms, const std::vector<ByLevel>& results) {
-  const ByLevel& first = results.front();
+// Row 0 of the landmark table is FP-net's, the same in every arm: the first arm's.
+void print_tables(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
+  const Summaries& first = results.front();
   std::printf("\n| 19 FPs: NME / occluded FPs' NME / failures |");
-  for (const auto& [level, e] : first) std::printf(" %d %% (%zu faces) |", level, e.size());
+  for (const auto& [level, s] : first) std::printf(" %d %% (%d faces) |", level, s.faces);
   std::printf("\n|---|");
   for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
   std::printf("\n| FP-net |");
-  for (const auto& [level, e] : first) std::printf(" %s |", cell(summarise(e).fp_net).c_str());
+  for (const auto& [level, s] : first) std::printf(" %s |", cell(s.fp_net).c_str());
   for (size_t a = 0; a < arms.size(); ++a) {
     std::printf("\n| FP-net+SHR, %s |", arms[a].name.c_str());
-    for (const auto& [level, e] : results[a]) std::printf(" %s |", cell(summarise(e).shr).c_str());
+    for (const auto& [level, s] : results[a]) std::printf(" %s |", cell(s.shr).c_str());
   }
   std::printf("\n");
-  if (!summarise(first.begin()->second).nrme_best) return;
+  if (!first.begin()->second.nrme_best) return;
   std::printf("\n| NRME: FP(All) / FP(Vis) / +SHR |");
-  for (const auto& [level, e] : first) std::printf(" %d %% |", level);
+  for (const auto& [level, s] : first) std::printf(" %d %% |", level);
   std::printf("\n|---|");
   for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
   for (size_t a = 0; a < arms.size(); ++a) {
     std::printf("\n| %s |", arms[a].name.c_str());
-    for (const auto& [level, e] : results[a]) std::printf(" %s |", nrme_cell(summarise(e)).c_str());
+    for (const auto& [level, s] : results[a]) std::printf(" %s |", nrme_cell(s).c_str());
   }
   std::printf("\n\nfallbacks to FP(All) (fewer than 4 FPs judged visible), per arm:");
   for (size_t a = 0; a < arms.size(); ++a) {
     int n = 0;
-    for (const auto& [level, e] : results[a]) n += summarise(e).fallbacks;
+    for (const auto& [level, s] : results[a]) n += s.fallbacks;
     std::printf(" %s %d;", arms[a].name.c_str(), n);
   }
   std::printf("\n");
@@ -144,7 +146,10 @@ void add_ablation_command(CLI::App& cli) {
     });
     progress.finish();
     if (results.front().empty()) throw std::runtime_error("no face could be registered");
-    print_tables(arms, results);
+    std::vector<Summaries> summaries(arms.size());
+    for (size_t a = 0; a < arms.size(); ++a)
+      for (const auto& [level, e] : results[a]) summaries[a][level] = summarise(e);
+    print_tables(arms, summaries);
     if (failed) throw std::runtime_error(std::to_string(failed) + " faces could not be registered");
   });
 }

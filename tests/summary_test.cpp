@@ -13,7 +13,6 @@ Evaluation face(float fp_net, float shr, std::optional<float> nrme_best = {}) {
   e.fp_net_errors = Eigen::VectorXf::Constant(kNumFPs, fp_net);
   e.shr_errors = Eigen::VectorXf::Constant(kNumFPs, shr);
   e.occluded[0] = true;
-  e.fp_all.s = 0.1f, e.fp_vis.s = 0.2f, e.best.s = 0.3f;
   e.best.nrme = nrme_best;
   return e;
 }
@@ -24,7 +23,6 @@ TEST(Summary, AveragesFacesCountsFailuresAndTheOccludedFPs) {
   faces[1].best.fallback = true;
   const Summary s = summarise(faces);
   EXPECT_EQ(s.faces, 2);
-  EXPECT_EQ(s.occluded_fps, 2);
   EXPECT_EQ(s.fallbacks, 1);
   EXPECT_NEAR(s.fp_net.nme, (0.02f + (18 * 0.06f + 0.25f) / 19) / 2, 1e-6f);
   EXPECT_NEAR(*s.fp_net.occluded_nme, (0.02f + 0.25f) / 2, 1e-6f);
@@ -32,7 +30,6 @@ TEST(Summary, AveragesFacesCountsFailuresAndTheOccludedFPs) {
   EXPECT_FLOAT_EQ(s.shr.failures, 0.0f);
   EXPECT_NEAR(*s.nrme_best, 0.04f, 1e-6f);
   EXPECT_FALSE(s.nrme_fp_all.has_value()) << "no truth pose: no NRME";
-  EXPECT_FLOAT_EQ(s.s_best, 0.3f);
 }
 
 TEST(Summary, OfNothingIsEmptyAndMismatchedFlagsAreAnError) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <stdexcept>
@@ -16,15 +17,28 @@ std::string default_face_cascade() {
   return "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
 }
 
-std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade) {
-  if (rgb.empty() || rgb.type() != CV_8UC3)
-    throw std::invalid_argument("face detection takes an RGB image (8 bits, 3 channels)");
+namespace {
+
+// The cascade of a file, loaded once per thread (about 12 ms a load; a classifier is not to be
+// shared between threads while it detects).
+cv::CascadeClassifier& cascade_classifier(const std::string& cascade) {
+  thread_local std::map<std::string, cv::CascadeClassifier> loaded;
+  if (const auto it = loaded.find(cascade); it != loaded.end()) return it->second;
   cv::CascadeClassifier classifier;
   if (!std::filesystem::exists(cascade) || !classifier.load(cascade)) {
     throw std::runtime_error(cascade +
                              ": cannot load the face cascade (Debian's opencv-data package has "
                              "it; or give the face box yourself)");
   }
+  return loaded.emplace(cascade, std::move(classifier)).first->second;
+}
+
+}  // namespace
+
+std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade) {
+  if (rgb.empty() || rgb.type() != CV_8UC3)
+    throw std::invalid_argument("face detection takes an RGB image (8 bits, 3 channels)");
+  cv::CascadeClassifier& classifier = cascade_classifier(cascade);
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   cv::equalizeHist(grey, grey);

@@ -53,22 +53,12 @@ Summary summarise(const std::vector<Evaluation>& evaluations) {
   std::vector<Eigen::VectorXf> fp_net, shr;
   std::vector<std::array<bool, kNumFPs>> occluded;
   Mean nrme_all, nrme_vis, nrme_best;
-  double s_all = 0, s_vis = 0, s_best = 0;
   for (const Evaluation& e : evaluations) {
-    s_all += e.fp_all.s, s_vis += e.fp_vis.s, s_best += e.best.s;
     nrme_all.add(e.fp_all.nrme), nrme_vis.add(e.fp_vis.nrme), nrme_best.add(e.best.nrme);
     r.fallbacks += e.fp_vis.fallback || e.best.fallback;
-    if (e.visibility_decisions)
-      (r.visibility ? *r.visibility : r.visibility.emplace()) += *e.visibility_decisions;
-    if (e.fp_net_errors.size()) {
+    if (e.fp_net_errors.size())
       fp_net.push_back(e.fp_net_errors), shr.push_back(e.shr_errors), occluded.push_back(e.occluded);
-      for (bool o : e.occluded) r.occluded_fps += o;
-    }
   }
-  const double n = static_cast<double>(evaluations.size());
-  r.s_fp_all = static_cast<float>(s_all / n);
-  r.s_fp_vis = static_cast<float>(s_vis / n);
-  r.s_best = static_cast<float>(s_best / n);
   r.nrme_fp_all = nrme_all.value(), r.nrme_fp_vis = nrme_vis.value(), r.nrme_best = nrme_best.value();
   r.fp_net = summarise_landmarks(fp_net, occluded);
   r.shr = summarise_landmarks(shr, occluded);

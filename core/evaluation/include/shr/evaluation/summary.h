@@ -1,5 +1,5 @@
 // The figures of many registrations at once: what a table's row shows (the paper's Table 2
-// for landmarks, Fig. 6 and 7 for scores and NRME), from their evaluations.
+// for landmarks, Fig. 7 for NRME), from their evaluations.
 #pragma once
 
 #include <optional>
@@ -20,13 +20,10 @@ struct LandmarkSummary {
 
 struct Summary {
   int faces = 0;
-  int occluded_fps = 0;
   int fallbacks = 0;  // faces where FP(Vis) or +SHR fell back to FP(All)
-  LandmarkSummary fp_net, shr;  // empty (faces = 0) without true FPs
-  // Mean score and, where the truth has a pose, NRME of FP(All), FP(Vis) and +SHR.
-  float s_fp_all = 0, s_fp_vis = 0, s_best = 0;
+  LandmarkSummary fp_net, shr;  // zero without true FPs
+  // Where the truth has a pose: the mean NRME of FP(All), FP(Vis) and +SHR.
   std::optional<float> nrme_fp_all, nrme_fp_vis, nrme_best;
-  std::optional<OcclusionDecisions> visibility;  // where the truth has visibility
 };
 
 // The landmark figures of per-FP errors over ω (one vector of 19 a face) with the truth's

@@ -23,7 +23,7 @@ ShapeFitSettings registered_shape_settings();
 // The shape fitted to `trace`'s best hypothesis; nullopt when fewer than 4 points take part.
 std::optional<RegisteredShape> fit_registered_shape(const RegistrationModel& model,
                                                     const Trace& trace,
-                                                    const ShapeFitSettings& settings = {});
+                                                    const ShapeFitSettings& settings = registered_shape_settings());
 
 // Where FP-net+SHR puts the FPs judged occluded: the fitted shape's FPs when there is one,
 // else the best hypothesis's projection of the model's (2 x 19).

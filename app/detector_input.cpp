@@ -95,15 +95,18 @@ void DetectorContext::load() {
 const TorchScriptDetector& DetectorContext::fp() { return load(), *fp_; }
 const TorchScriptDetector& DetectorContext::nfp() { return load(), *nfp_; }
 
-Sample DetectorContext::read(const std::string& path) {
+Sample DetectorContext::read(const std::string& path, const std::optional<cv::Rect2f>& given) {
   const fs::path pts = fs::path(path).replace_extension(".pts");
   if (!is_photo(path) || fs::exists(pts)) {
     Sample s = read_dataset_entry(is_photo(path) ? pts.string() : path);
-    if ((s.fp_maps && s.nfp_maps && !options_.replace_maps) || !s.truth || s.image.empty()) return s;
+    const bool own_maps = s.fp_maps && s.nfp_maps && !options_.replace_maps && !given;
+    if (own_maps || !s.truth || s.image.empty()) return s;
     const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
     cv::Rect2f box = truth;
     std::string from = "truth";
-    if (options_.crop == "detector") {
+    if (given) {
+      box = *given, from = "given";
+    } else if (options_.crop == "detector") {
       const std::vector<cv::Rect> found = detect_faces(s.image, options_.cascade);
       const auto face = matching_face({found.begin(), found.end()}, kCascadeOffsets, truth);
       box = face ? landmark_box_of_face(*face) : truth, from = face ? "detected" : kNoDetection;
@@ -122,12 +125,14 @@ Sample DetectorContext::read(const std::string& path) {
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   cv::Rect2f box;
   std::string from = "given";
-  if (!options_.box.empty()) {
+  if (given) {
+    box = *given;
+  } else if (!options_.box.empty()) {
     box = cv::Rect2f(options_.box[0], options_.box[1], options_.box[2], options_.box[3]);
   } else if (const auto face = detect_face(rgb, options_.cascade)) {
     box = landmark_box_of_face(*face), from = "detected";
   } else {
-    throw std::runtime_error(path + ": no face found (give its landmark box with --box X Y W H)");
+    throw NoFaceFound(path + ": no face found (give its landmark box with --box X Y W H)", rgb);
   }
   const cv::Rect crop = network_crop(box, options_.context);
   Sample s = photo_sample(rgb, fs::path(path).stem().string(), box, crop, fp(), nfp());

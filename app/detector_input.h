@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,9 +54,10 @@ class DetectorContext {
  public:
   explicit DetectorContext(DetectorOptions options) : options_(std::move(options)) {}
   // A dataset entry (.json, .pts) or a photo, with its maps: the entry's own, or the
-  // networks' (loaded on first use). Thread-safe. Throws naming the path when the image does
-  // not load or no face is found.
-  Sample read(const std::string& path);
+  // networks' (loaded on first use), detected around `box` when given (a landmark box in image
+  // pixels, as --box; the viewer's hand-drawn one). Thread-safe. Throws naming the path when
+  // the image does not load, NoFaceFound (face_detection.h) when no face is found.
+  Sample read(const std::string& path, const std::optional<cv::Rect2f>& box = std::nullopt);
   // The networks, loaded on first use.
   const TorchScriptDetector& fp();
   const TorchScriptDetector& nfp();

@@ -50,8 +50,9 @@ int main(int argc, char** argv) {
       "(the state's samples, the sampling lines, the retrieved shapes, what-ifs); for a "
       "dataset, a table of every sample's scores and errors with flags and notes.\n"
       "INPUT may be a photo: its face is found, FP-net and NFP-net give its maps and SHR "
-      "registers the default model to it; a 300-W folder's entries get the networks' maps "
-      "too.\n"
+      "registers the face model to it (--model; the default face unless named), drawn as the "
+      "hypothesis's mesh over the whole photo with the face box; a 300-W folder's entries get "
+      "the networks' maps too, and --model registers them with that model.\n"
       "With no INPUT it shows the synthetic world's built-in sample: the default face "
       "(MediaPipe's canonical mesh) at yaw 35, pitch -8, roll 6, with 16% of the face occluded.",
       "shr-studio"};
@@ -90,6 +91,13 @@ int main(int argc, char** argv) {
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
       ->check(CLI::IsMember(shr::policy_kind_names()))
       ->capture_default_str();
+  std::string compare;
+  cli.add_option("--compare", compare,
+                 "Overlay another hypothesis of the sample (orange): previous (move t-1), fp-all, "
+                 "fp-vis, initial, best, or a policy (network, greedy, random: the same move of "
+                 "the sample registered by that policy)")
+      ->check(CLI::IsMember({"previous", "fp-all", "fp-vis", "initial", "best", "network",
+                             "greedy", "random"}));
   for (const shr::ui::LayerRow& row : shr::ui::layer_table())
     if (row.flag) cli.add_flag(row.flag, row.flag_help);  // --shaded, --descriptors, ...
   cli.add_option("--inspect", inspect,
@@ -138,8 +146,8 @@ int main(int argc, char** argv) {
       if (row.flag && given(row.flag)) view.layers.*row.shown = true;
     if (no_panels) view.layers.panels = false;
     if (table) view.review.table = true;
-    // A photo has no true mesh to draw: show the registered one.
-    if (given("INPUT") && shr::app::is_photo(dataset)) view.layers.shaded = true;
+    // Real data: where the face was found (or given) matters as much as the mesh.
+    if (given("INPUT")) view.layers.face_box = true;
     if (play) view.playback.playing = true;
     if (given("--inspect")) {
       view.nav.inspect = shr::ui::landmark_from_name(inspect);
@@ -150,6 +158,11 @@ int main(int argc, char** argv) {
     if (given("--map")) view.layers.map = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
     if (given("--map-index")) view.layers.map_index = map_index;
     if (given("--policy")) view.nav.policy = *shr::policy_kind_from_name(policy);
+    if (const auto other = shr::policy_kind_from_name(compare)) {
+      view.compare = {shr::ui::CompareWith::OtherPolicy, *other};
+    } else if (given("--compare")) {
+      view.compare.with = *shr::ui::compare_from_name(compare);  // CLI11 checked it
+    }
     if (move == "best") {
       view.nav.move = std::numeric_limits<int>::max();
     } else if (move == "fp-all" || move == "fp-vis") {
@@ -172,11 +185,18 @@ int main(int argc, char** argv) {
     } else {
       auto detectors = std::make_shared<shr::app::DetectorContext>(detector_options);
       source = std::make_unique<shr::ui::DatasetSource>(
-          session.dataset, [detectors](const std::string& path) { return detectors->read(path); });
+          session.dataset, [detectors](const std::string& path, const std::optional<cv::Rect2f>& box) {
+            return detectors->read(path, box);
+          });
     }
-    if (!session.references.empty()) {
+    // A dataset's samples name their own models; --model registers them with another (their
+    // true meshes keep their own).
+    const bool named_model =
+        !session.dataset.empty() && (given("--model") || session.model != "default");
+    if (!session.references.empty() || named_model) {
       shr::RegistrationSettings settings;
       settings.references = session.references;
+      if (named_model) settings.model = session.model;
       source->engine().setup = std::make_shared<const shr::RegistrationSetup>(settings);
     }
     source->engine().policy = view.nav.policy;  // what the table registers with

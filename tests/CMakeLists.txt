@@ -67,6 +67,7 @@ gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
+                            compare_test.cpp face_box_test.cpp mesh_layers_test.cpp
                             layers_test.cpp review_test.cpp session_test.cpp wireframe_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
@@ -78,6 +79,16 @@ add_test(NAME cli.studio_renders_without_display
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_render.png --width 320 --height 240)
 set_tests_properties(cli.studio_renders_without_display PROPERTIES
                      PASS_REGULAR_EXPRESSION "wrote .*cli_render.png \\(320x240\\)")
+add_test(NAME cli.studio_compares_and_draws_residuals
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
+                 --compare greedy --residuals --true-mesh --face-box --move 40
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_compare.png --width 320 --height 240)
+set_tests_properties(cli.studio_compares_and_draws_residuals PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_compare.png \\(320x240\\)")
+add_test(NAME cli.studio_compare_takes_known_hypotheses
+         COMMAND $<TARGET_FILE:shr-studio> --compare sideways --render-to ${SHR_TEST_OUTPUT_DIR}/x.png)
+set_tests_properties(cli.studio_compare_takes_known_hypotheses PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--compare: sideways not in")
 add_test(NAME cli.studio_window_without_display_says_so
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
                  $<TARGET_FILE:shr-studio>)

@@ -128,6 +128,17 @@ TEST_F(HeadlessRender, MapWithLegendAtTheBestHypothesisMatchesGolden) {
   expect_matches_golden(render(view, 1280, 720).image, "map_legend_best");
 }
 
+// A mid-protocol move compared with FP(All) (orange: it fits the occluded FPs too), the
+// residuals to the truth as arrows, and the comparison's figures in the panel.
+TEST_F(HeadlessRender, CompareWithFpAllAndResidualsMatchesGolden) {
+  ui::ViewState view;
+  view.nav.move = 149;
+  view.compare.with = ui::CompareWith::FpAll;
+  view.layers.residuals = true;
+  view.layers.image_opacity = 0.6f;
+  expect_matches_golden(render(view, 1280, 900).image, "compare_fp_all");
+}
+
 // A what-if is drawn instead of its move; one left behind by a step is dropped.
 TEST_F(HeadlessRender, AWhatIfReplacesItsMoveAndAStaleOneIsDropped) {
   const ui::Scene scene = source_->load(0);

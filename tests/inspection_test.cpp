@@ -136,26 +136,6 @@ TEST_F(Inspection, BlurredMapsAreTheOnesTheScoreSamples) {
   EXPECT_EQ(cv::norm(ui::select_map(bare, ui::MapLayer::Fp, 13, true).values, raw.values, cv::NORM_INF), 0.0);
 }
 
-TEST_F(Inspection, ShadedMeshCoversTheFaceAtTheHypothesisPose) {
-  const ui::HypothesisOverlay h = ui::hypothesis_at(r(), 100);
-  const cv::Size size = scene_.sample.image.size();
-  const cv::Mat rgba = ui::shaded_mesh(r(), h.pose, size);
-  ASSERT_EQ(rgba.type(), CV_8UC4);
-  ASSERT_EQ(rgba.size(), size);
-  const Eigen::Vector2f nose = h.projected.fps.col(13);
-  EXPECT_EQ(rgba.at<cv::Vec4b>(static_cast<int>(nose.y()), static_cast<int>(nose.x()))[3], 255);
-  EXPECT_EQ(rgba.at<cv::Vec4b>(0, 0)[3], 0) << "the corner is off the face";
-  // Moved with the pose: shifted 20 pixels, the face's coverage moves with it.
-  WeakPerspective moved = h.pose;
-  moved.translation.x() += 20;
-  const cv::Mat shifted = ui::shaded_mesh(r(), moved, size);
-  std::vector<cv::Mat> a, b;
-  cv::split(rgba, a);
-  cv::split(shifted, b);
-  const cv::Moments ma = cv::moments(a[3], true), mb = cv::moments(b[3], true);
-  EXPECT_NEAR(mb.m10 / mb.m00 - ma.m10 / ma.m00, 20.0, 1.0);
-}
-
 TEST(LandmarkNames, ParseWhatTheCommandLineTakes) {
   const auto fp = ui::landmark_from_name("fp:13");
   ASSERT_TRUE(fp);

@@ -179,7 +179,7 @@ TEST(FaceDetection, FindsTheFaceOfARealPhoto) {
       << "eye corners (iBUG 36, 45)";
 }
 
-TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
+TEST(PhotoSample, KeepsThePhotoAndGivesTheCropsMapsInPhotoPixels) {
   const auto dir = test::scratch_dir();
   save_module((dir / "fp.pt").string(), kNumFPs, false);
   save_module((dir / "nfp.pt").string(), kNumNFPs, false);
@@ -187,14 +187,18 @@ TEST(PhotoSample, CropsTheFaceAndGivesItsMaps) {
   const cv::Mat photo = half_red(400);
   const cv::Rect face(150, 150, 100, 100);
   const Sample s = photo_sample(photo, "p", face, network_crop(face, 1.4f), fp, nfp);
-  EXPECT_EQ(s.image.size(), cv::Size(140, 140));
-  EXPECT_EQ(s.roi, cv::Rect2f(20, 20, 100, 100)) << "the landmark box in crop pixels";
+  EXPECT_EQ(s.image.size(), photo.size()) << "the whole photo";
+  EXPECT_EQ(s.roi, cv::Rect2f(face)) << "the landmark box in photo pixels";
   ASSERT_TRUE(s.fp_maps && s.nfp_maps);
   EXPECT_EQ(s.fp_maps->count(), kNumFPs);
   EXPECT_EQ(s.nfp_maps->count(), kNumNFPs);
   // The crop spans photo columns 130-269; red ends at column 200, the crop's column 70.
   EXPECT_GT(s.fp_maps->maps[0].at<float>(40, 30), 0.0f);
   EXPECT_LT(s.fp_maps->maps[0].at<float>(40, 50), 0.0f);
+  // The maps' transform lands on the photo: the map's origin at the crop's corner.
+  const Eigen::Vector2f corner = s.fp_maps->map_to_image * Eigen::Vector3f(-0.5f, -0.5f, 1.0f);
+  EXPECT_NEAR(corner.x(), 130.0f, 1.0f);
+  EXPECT_NEAR(corner.y(), 130.0f, 1.0f);
   EXPECT_EQ(test::error_message([&] { photo_sample(photo, "p", face, network_crop(face, 1.4f), nfp, fp); }),
             nfp.path() + ": describes an NFP-net, not an FP-net");
 }

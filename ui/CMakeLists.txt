@@ -7,10 +7,13 @@ shr_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
 add_library(shr_ui
   src/colormap.cpp
   src/commands.cpp
+  src/compare.cpp
   src/egl_context.cpp
+  src/gl_helpers.cpp
   src/headless.cpp
   src/imgui_setup.cpp
   src/layers.cpp
+  src/mesh_layer.cpp
   src/overlay_renderer.cpp
   src/panels.cpp
   src/review.cpp

@@ -8,74 +8,24 @@
 
 #include "shader_sources.h"
 #include "shr/ui/colormap.h"
+#include "shr/ui/gl_helpers.h"
 
 namespace shr::ui {
 
+using gl::make_2d_vao;
+using gl::new_vao;
+using gl::set_matrix;
+using gl::unit_to_pixels;
+using gl::upload_buffer;
+using gl::upload_texture;
+
 namespace {
-
-GLuint compile(GLenum type, const char* source, const char* name) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::runtime_error(std::string("shader ") + name + " does not compile: " + log);
-  }
-  return shader;
-}
-
-GLuint link(const char* vertex, const char* fragment, const char* name) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, name);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw std::runtime_error(std::string("shader program ") + name + " does not link: " + log);
-  }
-  return program;
-}
-
-void set_matrix(GLuint program, const char* name, const Eigen::Matrix3f& m) {
-  glUniformMatrix3fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
-}
 
 // Image pixels -> normalised device coordinates for the current framebuffer.
 Eigen::Matrix3f image_to_ndc(const cv::Size& image, const ViewState& view, int w, int h) {
   Eigen::Matrix3f to_ndc;
   to_ndc << 2.0f / w, 0, -1, 0, -2.0f / h, 1, 0, 0, 1;
   return to_ndc * image_to_framebuffer(image, view, w, h);
-}
-
-// The unit square onto a grid of `size` pixels whose centres sit at integer coordinates.
-Eigen::Matrix3f unit_to_pixels(const cv::Size& size) {
-  Eigen::Matrix3f m;
-  m << static_cast<float>(size.width), 0, -0.5f, 0, static_cast<float>(size.height), -0.5f, 0, 0, 1;
-  return m;
-}
-
-void upload_texture(GLuint texture, const cv::Mat& pixels, GLenum format, GLenum min_filter) {
-  const cv::Mat p = pixels.isContinuous() ? pixels : pixels.clone();
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, format == GL_RGB ? GL_RGB8 : GL_RGBA8, p.cols, p.rows, 0, format,
-               GL_UNSIGNED_BYTE, p.data);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // zoomed pixels stay sharp
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 struct Marker {
@@ -108,6 +58,19 @@ void add_segments(std::vector<float>& out, const Eigen::Matrix2Xf& p, bool close
   }
 }
 
+// An arrow from `from` to `to` as GL_LINES vertices: the shaft and a head of two strokes a
+// quarter of its length (at most 6 image pixels) long.
+void add_arrow(std::vector<float>& out, const Eigen::Vector2f& from, const Eigen::Vector2f& to) {
+  const Eigen::Vector2f d = to - from;
+  const float length = d.norm();
+  if (!(length > 1e-3f)) return;
+  out.insert(out.end(), {from.x(), from.y(), to.x(), to.y()});
+  const Eigen::Vector2f back = -d / length * std::min(6.0f, 0.25f * length);
+  const Eigen::Vector2f side(-back.y() * 0.5f, back.x() * 0.5f);
+  for (const Eigen::Vector2f& stroke : {Eigen::Vector2f(back + side), Eigen::Vector2f(back - side)})
+    out.insert(out.end(), {to.x(), to.y(), to.x() + stroke.x(), to.y() + stroke.y()});
+}
+
 // One of τ's or s3's samples: coloured by value on the maps' scale; a disc where its bit is
 // 1 (the map rises that way), a ring where it is 0; grey for an occluded FP's unused samples.
 Marker sample_marker(const Eigen::Vector2f& p, float value, float max, bool bit, bool used,
@@ -126,32 +89,23 @@ void add_descriptor_samples(std::vector<Marker>& out, const DescriptorSamples& d
     out.push_back(sample_marker(d.points.col(i), d.values[i], max, d.bits[i] > 0.5f, d.used, 0.7f));
 }
 
-// The four edges of each occluder as GL_LINES vertices.
-std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
+// A rectangle's four edges as GL_LINES vertices.
+std::vector<float> rectangle_lines(const cv::Rect2f& r) {
   std::vector<float> v;
-  for (const Occluder& o : occluders) {
-    Eigen::Matrix2Xf corners(2, 4);
-    corners << o.rect.x, o.rect.br().x, o.rect.br().x, o.rect.x, o.rect.y, o.rect.y, o.rect.br().y,
-        o.rect.br().y;
-    add_segments(v, corners, true);
-  }
+  if (r.area() <= 0) return v;
+  Eigen::Matrix2Xf corners(2, 4);
+  corners << r.x, r.br().x, r.br().x, r.x, r.y, r.y, r.br().y, r.br().y;
+  add_segments(v, corners, true);
   return v;
 }
 
-// A new vertex array reading `vbo`, left bound.
-GLuint new_vao(GLuint vbo) {
-  GLuint vao = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  return vao;
-}
-
-GLuint make_2d_vao(GLuint vbo) {
-  const GLuint vao = new_vao(vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-  return vao;
+std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
+  std::vector<float> v;
+  for (const Occluder& o : occluders) {
+    const std::vector<float> edges = rectangle_lines(o.rect);
+    v.insert(v.end(), edges.begin(), edges.end());
+  }
+  return v;
 }
 
 GLuint make_marker_vao(GLuint vbo) {
@@ -167,29 +121,21 @@ GLuint make_marker_vao(GLuint vbo) {
   return vao;
 }
 
-void upload_buffer(GLuint vbo, const void* data, size_t bytes) {
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_DYNAMIC_DRAW);
-}
-
 }  // namespace
 
 OverlayRenderer::OverlayRenderer() {
-  quad_program_ = link(shaders::image_vert, shaders::image_frag, "image");
-  line_program_ = link(shaders::lines_vert, shaders::lines_frag, "lines");
-  marker_program_ = link(shaders::markers_vert, shaders::markers_frag, "markers");
+  quad_program_ = gl::link_program(shaders::image_vert, shaders::image_frag, "image");
+  line_program_ = gl::link_program(shaders::lines_vert, shaders::lines_frag, "lines");
+  marker_program_ = gl::link_program(shaders::markers_vert, shaders::markers_frag, "markers");
+  shaded_program_ = gl::link_program(shaders::shaded_vert, shaders::shaded_frag, "shaded");
   glGenVertexArrays(1, &empty_vao_);
   glGenTextures(1, &image_texture_);
   glGenTextures(1, &map_texture_);
   glGenTextures(1, &mesh_cache_texture_);
-  glGenTextures(1, &shaded_texture_);
   glGenFramebuffers(1, &mesh_cache_fbo_);
-  glGenBuffers(1, &mesh_vbo_);
-  glGenBuffers(1, &mesh_ibo_);
+  glGenRenderbuffers(1, &mesh_cache_depth_);
   glGenBuffers(1, &occluder_vbo_);
   glGenBuffers(1, &marker_vbo_);
-  mesh_vao_ = make_2d_vao(mesh_vbo_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo_);
   occluder_vao_ = make_2d_vao(occluder_vbo_);
 
   glGenBuffers(1, &hypothesis_vbo_);
@@ -203,6 +149,10 @@ OverlayRenderer::OverlayRenderer() {
   sample_vao_ = make_marker_vao(sample_vbo_);
   sample_line_vao_ = make_2d_vao(sample_line_vbo_);
   retrieval_vao_ = make_marker_vao(retrieval_vbo_);
+  glGenBuffers(1, &compared_vbo_);
+  glGenBuffers(1, &residual_vbo_);
+  compared_vao_ = make_marker_vao(compared_vbo_);
+  residual_vao_ = make_2d_vao(residual_vbo_);
   glBindVertexArray(0);
 }
 
@@ -210,17 +160,19 @@ OverlayRenderer::~OverlayRenderer() {
   glDeleteProgram(quad_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(marker_program_);
-  const GLuint buffers[] = {mesh_vbo_,       mesh_ibo_,   occluder_vbo_,    marker_vbo_,
-                            hypothesis_vbo_, path_vbo_,   sample_vbo_,      sample_line_vbo_,
-                            retrieval_vbo_};
+  glDeleteProgram(shaded_program_);
+  const GLuint buffers[] = {occluder_vbo_,    marker_vbo_,    hypothesis_vbo_, path_vbo_,
+                            sample_vbo_,      sample_line_vbo_, retrieval_vbo_, compared_vbo_,
+                            residual_vbo_};
   glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
-  const GLuint arrays[] = {empty_vao_,      mesh_vao_,  occluder_vao_, marker_vao_,
-                           hypothesis_vao_, path_vao_,  sample_vao_,   sample_line_vao_,
-                           retrieval_vao_};
+  const GLuint arrays[] = {empty_vao_,  occluder_vao_, marker_vao_,      hypothesis_vao_,
+                           path_vao_,   sample_vao_,   sample_line_vao_, retrieval_vao_,
+                           compared_vao_, residual_vao_};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
-  const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_, shaded_texture_};
-  glDeleteTextures(4, textures);
+  const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_};
+  glDeleteTextures(3, textures);
   glDeleteFramebuffers(1, &mesh_cache_fbo_);
+  glDeleteRenderbuffers(1, &mesh_cache_depth_);
 }
 
 void OverlayRenderer::upload(const Scene& scene) {
@@ -228,16 +180,23 @@ void OverlayRenderer::upload(const Scene& scene) {
   image_size_ = s.image.size();
   upload_texture(image_texture_, s.image, GL_RGB, GL_LINEAR);
 
-  edges_ = {};
-  true_mesh_.resize(2, 0);
-  wireframe_ = Wireframe();
+  mesh_cache_valid_ = false;
+  true_mesh_.clear();
   if (scene.mesh) {
-    true_mesh_ = scene.mesh->projected.vertices;
-    wireframe_ = Wireframe(scene.mesh->triangles, scene.mesh->front_winding);
-    set_mesh_positions(true_mesh_);
+    true_mesh_.set_shape(scene.mesh->shape, scene.mesh->triangles);
+    true_mesh_.set_pose(&scene.mesh->pose);
   }
+  hypothesis_mesh_.clear();
+  compared_mesh_.clear();
+  if (scene.registration) {
+    const RegistrationModel& m = *scene.registration->registered;
+    hypothesis_mesh_.set_shape(m.vertices, m.model->triangles);
+    compared_mesh_.set_shape(m.vertices, m.model->triangles);  // another policy: the same shape
+  }
+  true_fps_ = s.truth ? s.truth->fps : Eigen::Matrix2Xf(2, 0);
+  residual_lines_.clear();
   upload_hypothesis(nullptr);
-  upload_shaded(cv::Mat());
+  upload_compared(nullptr);
 
   std::vector<Marker> markers;
   std::vector<float> lines;
@@ -246,9 +205,12 @@ void OverlayRenderer::upload(const Scene& scene) {
     add_markers(markers, s.truth->fps, s.truth->fp_visibility, kFpColor, 1.0f);
     lines = occluder_lines(s.truth->occluders);
   }
+  occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
+  const std::vector<float> box = rectangle_lines(face_box(s));
+  lines.insert(lines.end(), box.begin(), box.end());
+  face_box_ = {occluder_lines_.count, static_cast<GLsizei>(box.size() / 2)};
   landmarks_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
-  occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
   upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
 
   // The SP initialisation's retrieved shapes and their median, when it retrieved.
@@ -265,25 +227,13 @@ void OverlayRenderer::upload(const Scene& scene) {
   glBindVertexArray(0);
 }
 
-void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {
-  mesh_cache_valid_ = false;
-  upload_buffer(mesh_vbo_, v.data(), static_cast<size_t>(v.size()) * sizeof(float));
-  const std::vector<uint32_t> edges = wireframe_.visible_edges(v);
-  edges_ = {0, static_cast<GLsizei>(edges.size())};
-  glBindVertexArray(mesh_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(uint32_t)),
-               edges.data(), GL_DYNAMIC_DRAW);
-  glBindVertexArray(0);
-}
-
 void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   hypothesis_markers_ = path_ = descriptor_samples_ = line_samples_ = patterns_ =
       sampling_lines_ = {};
-  if (!h) {
-    if (true_mesh_.cols() > 0) set_mesh_positions(true_mesh_);
-    return;
-  }
-  if (h->projected.vertices.cols() == true_mesh_.cols()) set_mesh_positions(h->projected.vertices);
+  mesh_cache_valid_ = false;
+  hypothesis_mesh_.set_pose(h && h->valid ? &h->pose : nullptr);
+  set_residuals(h, false);
+  if (!h) return;
   std::vector<Marker> markers;
   add_markers<kNumFPs>(markers, h->initial_sps, std::nullopt, kSpColor, 1.1f);
   for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Ring);
@@ -319,10 +269,30 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   upload_buffer(sample_line_vbo_, lines.data(), lines.size() * sizeof(float));
 }
 
-void OverlayRenderer::upload_shaded(const cv::Mat& rgba) {
-  has_shaded_ = !rgba.empty();
+void OverlayRenderer::upload_compared(const HypothesisOverlay* c) {
   mesh_cache_valid_ = false;
-  if (has_shaded_) upload_texture(shaded_texture_, rgba, GL_RGBA, GL_LINEAR);
+  compared_mesh_.set_pose(c && c->valid ? &c->pose : nullptr);
+  std::vector<Marker> markers;
+  if (c && c->valid) add_markers<kNumFPs>(markers, c->projected.fps, std::nullopt, kCompareColor, 0.6f);
+  compared_markers_ = {0, static_cast<GLsizei>(markers.size())};
+  upload_buffer(compared_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  set_residuals(c, true);
+}
+
+void OverlayRenderer::set_residuals(const HypothesisOverlay* h, bool compared) {
+  // The shown hypothesis's arrows come first in the buffer, the compared one's after them.
+  std::vector<float> shown(residual_lines_.begin(), residual_lines_.begin() + 2 * residuals_.count);
+  std::vector<float> other(residual_lines_.begin() + 2 * residuals_.count, residual_lines_.end());
+  std::vector<float>& mine = compared ? other : shown;
+  mine.clear();
+  if (h && h->valid && true_fps_.cols() == h->projected.fps.cols()) {
+    for (Eigen::Index k = 0; k < true_fps_.cols(); ++k) add_arrow(mine, h->projected.fps.col(k), true_fps_.col(k));
+  }
+  residuals_ = {0, static_cast<GLsizei>(shown.size() / 2)};
+  compared_residuals_ = {residuals_.count, static_cast<GLsizei>(other.size() / 2)};
+  residual_lines_ = shown;
+  residual_lines_.insert(residual_lines_.end(), other.begin(), other.end());
+  upload_buffer(residual_vbo_, residual_lines_.data(), residual_lines_.size() * sizeof(float));
 }
 
 void OverlayRenderer::upload_map(const MapView& map) {
@@ -378,9 +348,20 @@ void OverlayRenderer::draw_markers(GLuint vao, Range range, const Layers& layers
 }
 
 void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& m) {
-  const bool shaded = layers.shaded && has_shaded_, wireframe = layers.mesh && edges_.count > 0;
-  if (!shaded && !wireframe) return;
-  const MeshCacheKey key{{w, h}, m, shaded, wireframe, layers.shaded_opacity, layers.mesh_opacity};
+  MeshLook hypothesis, truth;
+  hypothesis.wireframe = layers.mesh, hypothesis.shaded = layers.shaded;
+  hypothesis.wire_color = kMeshColor, hypothesis.wire_opacity = layers.mesh_opacity;
+  hypothesis.shaded_opacity = layers.shaded_opacity;
+  truth.wireframe = layers.true_mesh, truth.shaded = false;
+  truth.wire_color = kTrueMeshColor, truth.wire_opacity = layers.mesh_opacity;
+  MeshLook compared = truth;
+  compared.wireframe = true;  // whenever there is one: it was asked for, so it stands out
+  compared.wire_color = kCompareColor, compared.wire_opacity = std::max(0.7f, layers.mesh_opacity);
+  const bool any = (hypothesis_mesh_.shown() && (hypothesis.wireframe || hypothesis.shaded)) ||
+                   (true_mesh_.shown() && truth.wireframe) || compared_mesh_.shown();
+  if (!any) return;
+  const MeshCacheKey key{{w, h}, m, layers.mesh, layers.shaded, layers.true_mesh,
+                         compared_mesh_.shown(), layers.shaded_opacity, layers.mesh_opacity};
   if (!mesh_cache_valid_ || !(key == cached_)) {
     GLint target = 0;  // the framebuffer being drawn, bound again after the cache
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -389,17 +370,25 @@ void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen:
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glBindRenderbuffer(GL_RENDERBUFFER, mesh_cache_depth_);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
       glBindFramebuffer(GL_FRAMEBUFFER, mesh_cache_fbo_);
       glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                              mesh_cache_texture_, 0);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                mesh_cache_depth_);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, mesh_cache_fbo_);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     // Premultiplied colour and accumulated coverage, composited below with (1, 1 - alpha).
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    if (shaded) draw_quad(shaded_texture_, unit_to_pixels(image_size_), layers.shaded_opacity, m);
-    if (wireframe) draw_lines(mesh_vao_, edges_, true, kMeshColor, layers.mesh_opacity, m);
+    const MeshPrograms programs{line_program_, shaded_program_};
+    // The surface under both wireframes: the truth's shows through where they differ.
+    hypothesis_mesh_.draw_surface(programs, hypothesis, m);
+    true_mesh_.draw_wireframe(programs, truth, m);
+    compared_mesh_.draw_wireframe(programs, compared, m);
+    hypothesis_mesh_.draw_wireframe(programs, hypothesis, m);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     cached_ = key;
     mesh_cache_valid_ = true;
@@ -427,6 +416,7 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
     draw_quad(map_texture_, map_quad_, layers.map_opacity, m);
   draw_mesh(layers, w, h, m);
   if (layers.occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
+  if (layers.face_box) draw_lines(occluder_vao_, face_box_, false, kFaceBoxColor, 1.0f, m);
   if (layers.landmarks) draw_markers(marker_vao_, landmarks_, layers, m);
   if (layers.retrieval) draw_markers(retrieval_vao_, retrieval_, layers, m);
   if (layers.sampling_lines) {
@@ -437,6 +427,11 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
     draw_lines(sample_line_vao_, patterns_, false, kPatternColor, 0.45f, m);
     draw_markers(sample_vao_, descriptor_samples_, layers, m);
   }
+  if (layers.residuals) {
+    draw_lines(residual_vao_, residuals_, false, kHypothesisFpColor, 1.0f, m);
+    draw_lines(residual_vao_, compared_residuals_, false, kCompareColor, 1.0f, m);
+  }
+  draw_markers(compared_vao_, compared_markers_, layers, m);
   if (layers.sps) {
     draw_lines(path_vao_, path_, false, kSpColor, 1.0f, m);
     draw_markers(hypothesis_vao_, hypothesis_markers_, layers, m);

@@ -21,6 +21,12 @@ namespace {
 
 ImVec4 color(const std::array<float, 3>& rgb) { return {rgb[0], rgb[1], rgb[2], 1.0f}; }
 
+std::string format_float(const char* format, float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
 // A titled section (ImGui 1.86 has no SeparatorText).
 void section(const char* title) {
   ImGui::Spacing();
@@ -381,6 +387,44 @@ void visibility_section(const PanelInput& in, ViewState& view) {
   ImGui::EndTable();
 }
 
+// What the shown hypothesis is compared with, and both one's figures (compare.h).
+void compare_section(const PanelInput& in, ViewState& view) {
+  section("Compare");
+  Comparison& c = view.compare;
+  int with = static_cast<int>(c.with);
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::Combo("with##compare", &with,
+                   "nothing\0previous move\0FP(All)\0FP(Vis)\0initial\0best\0another policy\0"))
+    c.with = static_cast<CompareWith>(with);
+  if (c.with == CompareWith::OtherPolicy) {
+    ImGui::SameLine();
+    int policy = static_cast<int>(c.policy);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::Combo("##comparepolicy", &policy, "network\0greedy\0random\0"))
+      c.policy = static_cast<PolicyKind>(policy);
+  }
+  if (c.with == CompareWith::None || !in.hypothesis) return;
+  if (!in.compared) {
+    ImGui::TextDisabled("nothing to compare with here");
+    return;
+  }
+  const Registration& r = *in.scene.registration;
+  const HypothesisErrors shown = hypothesis_errors(*in.hypothesis, in.scene.sample, r);
+  const HypothesisErrors other = hypothesis_errors(*in.compared, in.scene.sample, r);
+  const auto line = [](const char* name, const HypothesisErrors& e, const ImVec4& colour) {
+    std::string text = std::string(name) + ": s " + format_float("%.4f", e.s);
+    if (e.nme) text += "  NME " + format_float("%.4f", *e.nme);
+    if (e.nrme) text += "  NRME " + format_float("%.4f", *e.nrme);
+    ImGui::TextColored(colour, "%s", text.c_str());
+  };
+  line("shown", shown, color(kMeshColor));
+  line(in.compared_label.c_str(), other, color(kCompareColor));
+  std::string delta = "shown - compared: s " + format_float("%+.4f", shown.s - other.s);
+  if (shown.nme && other.nme) delta += "  NME " + format_float("%+.4f", *shown.nme - *other.nme);
+  if (shown.nrme && other.nrme) delta += "  NRME " + format_float("%+.4f", *shown.nrme - *other.nrme);
+  ImGui::TextWrapped("%s", delta.c_str());
+}
+
 void layers_section(const PanelInput& in, Layers& layers) {
   section("Layers");
   for (const LayerRow& row : layer_table()) {
@@ -457,6 +501,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   if (in.scene.registration) {
     registration_section(in, view);
     visibility_section(in, view);
+    compare_section(in, view);
   }
   layers_section(in, view.layers);
   legend_section();

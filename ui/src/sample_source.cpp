@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "shr/data/face_detection.h"
 #include "shr/data/sample_io.h"
 #include "shr/ui/review.h"
 
@@ -10,14 +11,41 @@ namespace shr::ui {
 SampleSource::SampleSource() = default;
 SampleSource::~SampleSource() = default;  // here, where DatasetReview is complete
 
+Scene SampleSource::load_with(int index, const Engine& engine) {
+  const Engine own = engine_;
+  engine_ = engine;
+  try {
+    Scene scene = load(index);
+    engine_ = own;
+    return scene;
+  } catch (...) {
+    engine_ = own;
+    throw;
+  }
+}
+
 void SampleSource::attach_review(std::unique_ptr<DatasetReview> review) {
   review_ = std::move(review);
+}
+
+Sample read_entry_as_saved(const std::string& path, const std::optional<cv::Rect2f>& box) {
+  if (box) {
+    throw std::runtime_error(path + ": its maps are read as saved; detecting them around another "
+                             "box needs the detector networks (shr-studio's reader)");
+  }
+  return read_dataset_entry(path);
 }
 
 std::unique_ptr<SampleSource> DatasetSource::worker_copy() const {
   auto copy = std::make_unique<DatasetSource>(dir_, reader_);
   copy->engine() = engine_;
+  copy->boxes_ = boxes_;
   return copy;
+}
+
+bool DatasetSource::set_face_box(int index, const cv::Rect2f& box) {
+  boxes_[index] = box;
+  return true;
 }
 
 DatasetSource::DatasetSource(std::string dir, EntryReader reader)
@@ -31,21 +59,36 @@ std::string DatasetSource::label(int index) const {
 }
 
 Scene DatasetSource::load(int index) {
-  Sample sample = reader_(entries_.at(index));
+  const auto box = boxes_.find(index);
+  Sample sample;
+  try {
+    sample = reader_(entries_.at(index), box == boxes_.end() ? std::nullopt
+                                                              : std::optional<cv::Rect2f>(box->second));
+  } catch (const NoFaceFound& e) {
+    // The photo as it is, for the user to give the face's box.
+    Scene scene;
+    scene.sample.id = std::filesystem::path(entries_.at(index)).stem().string();
+    scene.sample.image = e.image;
+    scene.source = dir_;
+    scene.note = std::string(e.what()) + "; or draw it: Shift+drag over the face";
+    return scene;
+  }
+  // A sample with maps is registered, with the model the user named or the one it names (the
+  // set-up's rule, models loaded once each); a known pose is projected with its own model.
   std::string note;
-  // A sample with maps is registered; a known pose is projected. Photos name no model: the
-  // default one registers them (the set-up's rule, models loaded once each).
-  const bool named = sample.truth && !sample.truth->model.empty();
-  std::shared_ptr<const FaceModel> model;
-  if ((named && sample.truth->pose) || (sample.fp_maps && sample.nfp_maps)) {
+  const auto load = [&](auto&& which) -> std::shared_ptr<const FaceModel> {
     try {
-      model = engine_.setup->face_model(sample);
+      return (engine_.setup.get()->*which)(sample);
     } catch (const std::exception& e) {
       note = std::string("no mesh: ") + e.what();
+      return nullptr;
     }
-  }
-  const FaceModel* m = model.get();
-  Scene scene = make_scene(std::move(sample), m, engine_);
+  };
+  const bool maps = sample.fp_maps && sample.nfp_maps;
+  const bool pose = sample.truth && sample.truth->pose;
+  const auto model = maps ? load(&RegistrationSetup::face_model) : nullptr;
+  const auto truth = pose ? load(&RegistrationSetup::truth_model) : nullptr;
+  Scene scene = make_scene(std::move(sample), model.get(), truth.get(), engine_);
   scene.source = dir_;
   if (!note.empty()) scene.note = note;
   return scene;
@@ -59,7 +102,8 @@ GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthCo
       seed_(seed) {}
 
 Scene GeneratorSource::load(int index) {
-  Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_, engine_);
+  Scene scene =
+      make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_, &model_, engine_);
   scene.source = title();
   return scene;
 }

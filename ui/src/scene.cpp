@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <memory>
 
 #include "shr/evaluation/metrics.h"
-#include "shr/model/software_renderer.h"
-#include "shr/ui/wireframe.h"
 
 namespace shr::ui {
 
@@ -30,7 +27,8 @@ float largest_value(const std::vector<cv::Mat>& maps) {
 
 }  // namespace
 
-Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
+Scene make_scene(Sample sample, const FaceModel* model, const FaceModel* true_model,
+                 const Engine& engine) {
   Scene scene;
   const auto& truth = sample.truth;
   if (model && sample.fp_maps && sample.nfp_maps) {
@@ -51,17 +49,15 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
       scene.note = std::string("no registration: ") + e.what();
     }
   }
-  if (model && truth && truth->pose) {
+  if (true_model && truth && truth->pose) {
     MeshOverlay mesh;
-    mesh.model_name = model->name;
-    mesh.vertex_count = model->vertex_count();
-    mesh.triangles = model->triangles;
-    mesh.front_winding = front_winding(model->mean, model->triangles);
-    mesh.projected = project_model(*model, model->shape(truth->identity, truth->expression),
-                                   truth->pose->camera);
+    mesh.model_name = true_model->name;
+    mesh.vertex_count = true_model->vertex_count();
+    mesh.shape = true_model->shape(truth->identity, truth->expression);
+    mesh.triangles = true_model->triangles;
+    mesh.pose = truth->pose->camera;
+    mesh.projected = project_model(*true_model, mesh.shape, mesh.pose);
     scene.mesh = std::move(mesh);
-  } else if (!truth || !truth->pose) {
-    scene.note = "no true mesh: the sample has no true pose (Shift+M: the hypothesis's)";
   }
   if (!scene.registration && scene.note.empty() && (!sample.fp_maps || !sample.nfp_maps)) {
     scene.note = "no registration: the sample has no maps";
@@ -137,22 +133,6 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     h.sp_path.col(i - first) = t.moves[static_cast<size_t>(i)].sp_positions.col(m.sp);
   add_samples(h, r, m.pose, t.visible);
   return h;
-}
-
-cv::Mat shaded_mesh(const Registration& r, const WeakPerspective& pose, const cv::Size& size) {
-  RenderOptions options;
-  options.size = size;
-  options.albedo = {0.55f, 0.8f, 0.95f};  // a clay tint of the wireframe's cyan, unlike skin
-  const RenderedFace face = render_face(r.registered->vertices, r.registered->model->triangles,
-                                        std::nullopt, pose, options);
-  cv::Mat rgba;
-  cv::cvtColor(face.image, rgba, cv::COLOR_RGB2RGBA);
-  for (int y = 0; y < size.height; ++y) {
-    for (int x = 0; x < size.width; ++x) {
-      if (!std::isfinite(face.depth.at<float>(y, x))) rgba.at<cv::Vec4b>(y, x)[3] = 0;
-    }
-  }
-  return rgba;
 }
 
 WhatIf what_if_from(const Registration& r, int move) {

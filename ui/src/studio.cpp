@@ -85,6 +85,17 @@ void Studio::serve_requests() {
       view_.messages.error = e.what();
     }
     renderer_.upload(scene_);
+    compared_for_.reset();
+    other_for_.reset();
+  }
+  // After loading, so that its message outlives the load; the reload is the next frame's.
+  if (const auto box = view_.requests.face_box) {
+    view_.requests.face_box.reset();
+    if (source_.set_face_box(nav.sample_index, *box)) {
+      view_.requests.reload = true;
+    } else {
+      view_.messages.error = "these samples take no face box (the synthetic world knows its faces)";
+    }
   }
   if (scene_.registration) {
     // Below 0 the reference hypotheses; past the last move means the best one.
@@ -98,17 +109,11 @@ void Studio::serve_requests() {
       hypothesis_ = nav.what_if ? what_if_at(*scene_.registration, scene_.sample, *nav.what_if)
                                 : hypothesis_at(*scene_.registration, nav.move);
       renderer_.upload_hypothesis(&*hypothesis_);
-      shaded_uploaded_ = false;
-    }
-    // Shading costs a CPU render: only when the layer is on, once per hypothesis.
-    if (layers.shaded && hypothesis_->valid && !shaded_uploaded_) {
-      renderer_.upload_shaded(shaded_mesh(*scene_.registration, hypothesis_->pose,
-                                          scene_.sample.image.size()));
-      shaded_uploaded_ = true;
     }
   } else {
     hypothesis_.reset();
   }
+  serve_comparison();
   if (layers.map != loaded_layer_ || layers.map_index != loaded_map_index_ ||
       layers.map_blurred != loaded_map_blurred_) {
     loaded_layer_ = layers.map;
@@ -119,12 +124,49 @@ void Studio::serve_requests() {
   }
 }
 
+void Studio::serve_comparison() {
+  const Comparison& c = view_.compare;
+  const ComparedKey key{c, loaded_index_, view_.nav.move};
+  if (compared_for_ && *compared_for_ == key) return;
+  compared_for_ = key;
+  compared_.reset();
+  compared_label_.clear();
+  if (scene_.registration && c.with == CompareWith::OtherPolicy) {
+    const ComparedKey registered{{c.with, c.policy}, loaded_index_, 0};
+    if (!other_for_ || !(*other_for_ == registered)) {
+      other_for_ = registered;
+      Engine engine = source_.engine();
+      engine.policy = c.policy;
+      try {
+        other_ = source_.load_with(loaded_index_, engine).registration;
+      } catch (const std::exception& e) {
+        other_.reset();
+        view_.messages.error = std::string("cannot compare: ") + e.what();
+      }
+    }
+    if (other_) {
+      // The same move of the other registration (its last when it made fewer).
+      const int move = std::clamp(view_.nav.move, kMoveFpAll,
+                                  static_cast<int>(other_->trace.moves.size()) - 1);
+      compared_ = hypothesis_at(*other_, move);
+      compared_label_ = comparison_label(c, move);
+    }
+  } else if (scene_.registration) {
+    if (const auto move = compared_move(*scene_.registration, view_.nav.move, c.with)) {
+      compared_ = hypothesis_at(*scene_.registration, *move);
+      compared_label_ = comparison_label(c, *move);
+    }
+  }
+  renderer_.upload_compared(compared_ ? &*compared_ : nullptr);
+}
+
 void Studio::frame(int w, int h) {
   serve_requests();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
-  if (view_.layers.panels) build_panels({scene_, map_, source_, shown}, view_, h);
+  if (view_.layers.panels)
+    build_panels({scene_, map_, source_, shown, compared(), compared_label_}, view_, h);
   build_map_legend(map_, view_, h);
   build_inspector(shown, view_);
   build_review(source_.review(), view_, panels_, w, h);

@@ -87,9 +87,10 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     apply(*command, studio.view(), studio.scene());
 }
 
-// The mouse over the image: the wheel zooms about the cursor; a left drag that starts on an
-// SP moves it (a what-if, refitted by core each frame), any other left drag pans; hovering a
-// landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
+// The mouse over the image: the wheel zooms about the cursor; a left drag with Shift draws the
+// face's landmark box (the sample is detected and registered again around it), one that
+// starts on an SP moves it (a what-if, refitted by core each frame), any other pans; hovering
+// a landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
 class MouseHandler {
  public:
   void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
@@ -115,8 +116,19 @@ class MouseHandler {
     // A marker's radius, in image pixels.
     const float radius = 0.5f * view.layers.marker_size * 1.4f / to_fb(0, 0);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      dragged_sp_ = h && r && view.nav.move >= kMoveInitial ? nearest_sp(*h, under, radius) : -1;
+      box_from_.reset();
+      if (io.KeyShift) box_from_ = under;
+      dragged_sp_ = h && r && view.nav.move >= kMoveInitial && !box_from_ ? nearest_sp(*h, under, radius) : -1;
       if (h) pressed_on_ = nearest_landmark(*h, under, radius);
+    }
+    if (box_from_) {
+      draw_face_box(*box_from_, under, to_fb, fb_scale);
+      if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+        const cv::Rect2f box(cv::Point2f(box_from_->x(), box_from_->y()), cv::Point2f(under.x(), under.y()));
+        if (box.width >= 4 && box.height >= 4) view.requests.face_box = box;
+        box_from_.reset();
+      }
+      return;
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
       if (dragged_sp_ >= 0) {
@@ -136,7 +148,18 @@ class MouseHandler {
   }
 
  private:
+  // The box being drawn, from where the drag started to the cursor (image pixels).
+  static void draw_face_box(const Eigen::Vector2f& from, const Eigen::Vector2f& to,
+                            const Eigen::Matrix3f& to_fb, float fb_scale) {
+    const auto screen = [&](const Eigen::Vector2f& p) {
+      const Eigen::Vector2f q = (to_fb.topLeftCorner<2, 2>() * p + to_fb.topRightCorner<2, 1>()) / fb_scale;
+      return ImVec2(q.x(), q.y());
+    };
+    ImGui::GetForegroundDrawList()->AddRect(screen(from), screen(to),
+                                            IM_COL32(90, 255, 90, 255), 0.0f, 0, 2.0f);
+  }
   int dragged_sp_ = -1;
+  std::optional<Eigen::Vector2f> box_from_;
   std::optional<LandmarkRef> pressed_on_;
 };
 

@@ -43,9 +43,9 @@ Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f&
   if (!(box.width >= 1 && box.height >= 1)) throw std::invalid_argument("the face box is empty");
   Sample s;
   s.id = id;
-  s.image = crop_with_border(rgb, crop);
-  detect_maps(s, cv::Rect(0, 0, crop.width, crop.height), fp, nfp);
-  s.roi = cv::Rect2f(box.x - crop.x, box.y - crop.y, box.width, box.height);
+  s.image = rgb.clone();
+  detect_maps(s, crop, fp, nfp);
+  s.roi = box;
   return s;
 }
 

@@ -8,9 +8,6 @@
 
 namespace shr {
 
-namespace {
-
-// Area-weighted vertex normals in camera space.
 Eigen::Matrix3Xf camera_normals(const Eigen::Matrix3Xf& camera, const Eigen::Matrix3Xi& tris) {
   Eigen::Matrix3Xf normals = Eigen::Matrix3Xf::Zero(3, camera.cols());
   for (Eigen::Index t = 0; t < tris.cols(); ++t) {
@@ -22,6 +19,8 @@ Eigen::Matrix3Xf camera_normals(const Eigen::Matrix3Xf& camera, const Eigen::Mat
   normals.colwise().normalize();
   return normals;
 }
+
+namespace {
 
 void fill_background(cv::Mat& image, const RenderOptions& o) {
   for (int y = 0; y < image.rows; ++y) {

@@ -34,15 +34,31 @@ RegistrationSetup::RegistrationSetup(RegistrationSettings settings,
   if (networks_) NetworkPolicy(*networks_, settings_.params.sp_fps);  // throws: an SP has no network
 }
 
-std::string RegistrationSetup::model_reference(const Sample& s) const {
-  if (!settings_.model.empty()) return settings_.model;
+namespace {
+
+std::string own_model_reference(const Sample& s) {
   return s.truth && !s.truth->model.empty() ? s.truth->model : "default";
 }
 
-std::shared_ptr<const FaceModel> RegistrationSetup::face_model(const Sample& s) const {
-  return load_once<FaceModel>(model_reference(s),
-                              [](const std::string& ref) { return load_face_model(ref); });
+// Each model once for the process, whichever set-up asks.
+std::shared_ptr<const FaceModel> load_model(const std::string& ref) {
+  return load_once<FaceModel>(ref, [](const std::string& r) { return load_face_model(r); });
 }
+
+}  // namespace
+
+std::string RegistrationSetup::model_reference(const Sample& s) const {
+  return settings_.model.empty() ? own_model_reference(s) : settings_.model;
+}
+
+std::shared_ptr<const FaceModel> RegistrationSetup::face_model(const Sample& s) const {
+  return load_model(model_reference(s));
+}
+
+std::shared_ptr<const FaceModel> RegistrationSetup::truth_model(const Sample& s) const {
+  return load_model(own_model_reference(s));
+}
+
 
 RegistrationModel RegistrationSetup::model_for(const Sample& s) const {
   return model_for(s, *face_model(s));

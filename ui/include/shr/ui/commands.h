@@ -27,14 +27,17 @@ enum class Command {
   PreviousSample,
   TogglePanels,
   ToggleImage,
-  ToggleMesh,
-  ToggleShaded,  // the hypothesis's mesh shaded by core's renderer
+  ToggleMesh,      // the hypothesis's registered mesh (wireframe)
+  ToggleShaded,    // the hypothesis's mesh shaded
+  ToggleTrueMesh,  // the true mesh (the sample's own model at the true pose)
+  ToggleFaceBox,   // the face's landmark box
   ToggleLandmarks,
   ToggleSensiblePoints,
   ToggleOccluders,
   ToggleDescriptors,    // τ's samples
   ToggleSamplingLines,  // Θ1, Θ2 and s3's samples
   ToggleRetrieval,      // the retrieved reference shapes and their median
+  ToggleResiduals,      // arrows from the hypotheses' FPs to the truth's
   ClearWhatIf,          // back to the trace's hypothesis (any move or sample change does too)
   ToggleReview,         // the dataset table
   NextFailure,          // the next / previous sample failing by the review's metric and

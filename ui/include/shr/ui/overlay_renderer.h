@@ -1,5 +1,6 @@
-// Draws a Scene with OpenGL 3.3 core: the image, a confidence map, the projected mesh as a
-// wireframe, the occluders' outlines, the ground-truth landmarks (discs when visible, rings
+// Draws a Scene with OpenGL 3.3 core: the image, a confidence map, the hypothesis's registered
+// mesh (wireframe, and shaded by OpenGL) and the true mesh, the occluders' outlines, the face
+// box, the ground-truth landmarks (discs when visible, rings
 // when self-occluded, squares when externally occluded), the hypothesis with its SPs, τ's
 // samples (coloured by value; a disc where the bit is 1, a ring where it is 0), the sampling
 // lines with s3's samples, and the retrieved reference shapes. It computes nothing of SHR.
@@ -8,16 +9,19 @@
 #include <array>
 
 #include "shr/ui/gl.h"
+#include "shr/ui/mesh_layer.h"
 #include "shr/ui/scene.h"
 #include "shr/ui/view_state.h"
-#include "shr/ui/wireframe.h"
 
 namespace shr::ui {
 
 // Colours (RGB): FPs yellow and NFPs red, as in the paper's Fig. 3.
 inline constexpr std::array<float, 3> kFpColor{1.0f, 0.86f, 0.1f};
 inline constexpr std::array<float, 3> kNfpColor{0.95f, 0.22f, 0.2f};
-inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};
+inline constexpr std::array<float, 3> kMeshColor{0.55f, 0.95f, 1.0f};      // the hypothesis's
+inline constexpr std::array<float, 3> kTrueMeshColor{1.0f, 0.92f, 0.55f};  // the truth's
+inline constexpr std::array<float, 3> kFaceBoxColor{0.35f, 1.0f, 0.35f};
+inline constexpr std::array<float, 3> kCompareColor{1.0f, 0.5f, 0.15f};  // the compared hypothesis
 inline constexpr std::array<float, 3> kOccluderColor{1.0f, 0.3f, 1.0f};
 inline constexpr std::array<float, 3> kHypothesisFpColor{1.0f, 1.0f, 1.0f};
 inline constexpr std::array<float, 3> kHypothesisNfpColor{1.0f, 0.72f, 0.72f};
@@ -42,18 +46,19 @@ class OverlayRenderer {
 
   // Uploads what `scene` shows; call again whenever the scene changes.
   void upload(const Scene& scene);
-  // Uploads the shaded mesh (RGBA of the image's size; empty: none).
-  void upload_shaded(const cv::Mat& rgba);
   // Uploads the map layer (empty values: none); the range is the map's own.
   void upload_map(const MapView& map);
-  // Uploads a hypothesis: its mesh replaces the true-pose mesh, its FPs, SPs and the SP's
-  // path are drawn over the ground truth. nullptr: none.
+  // Uploads a hypothesis: its mesh (the registered shape at its pose), its FPs, SPs and the
+  // SP's path, drawn over the ground truth. nullptr: none.
   void upload_hypothesis(const HypothesisOverlay* hypothesis);
+  // Uploads the hypothesis the shown one is compared with (compare.h): its mesh and FPs in
+  // their own colour, over the shown one's. nullptr: none.
+  void upload_compared(const HypothesisOverlay* compared);
 
-  // Draws the uploaded scene into the current framebuffer (already cleared). The mesh layer
-  // (the wireframe, by far the costliest layer on a software renderer: 33k lines for the ICT
-  // model, ~12 ms of llvmpipe a frame, measured; and the shaded mesh under it) is drawn into
-  // a texture of the framebuffer's size only when the mesh, its shading, the camera or the
+  // Draws the uploaded scene into the current framebuffer (already cleared). The mesh layers
+  // (the wireframes, by far the costliest layers on a software renderer: 33k lines for the ICT
+  // model, ~12 ms of llvmpipe a frame, measured; and the shaded surface under them) are drawn
+  // into a texture of the framebuffer's size only when a mesh, its look, the camera or the
   // size changes, and composited from it in one pass otherwise.
   void draw(const ViewState& view, int framebuffer_width, int framebuffer_height);
 
@@ -69,13 +74,17 @@ class OverlayRenderer {
                   float opacity, const Eigen::Matrix3f& to_ndc) const;
   void draw_markers(GLuint vao, Range range, const Layers& layers,
                     const Eigen::Matrix3f& to_ndc) const;
-  void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
   void draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& to_ndc);
+  // The arrows from `h`'s FPs to the truth's, as the shown (or the compared) hypothesis's.
+  void set_residuals(const HypothesisOverlay* h, bool compared);
 
-  GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0;
-  GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0, shaded_texture_ = 0;
-  bool has_shaded_ = false;
-  GLuint mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ibo_ = 0;
+  GLuint quad_program_ = 0, line_program_ = 0, marker_program_ = 0, shaded_program_ = 0;
+  GLuint empty_vao_ = 0, image_texture_ = 0, map_texture_ = 0;
+  MeshLayer hypothesis_mesh_, true_mesh_, compared_mesh_;
+  Eigen::Matrix2Xf true_fps_;  // where the residuals point (empty: no truth)
+  GLuint compared_vao_ = 0, compared_vbo_ = 0, residual_vao_ = 0, residual_vbo_ = 0;
+  Range compared_markers_, residuals_, compared_residuals_;  // residuals: shown, then compared
+  std::vector<float> residual_lines_;  // the shown hypothesis's, then the compared one's
   GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
   GLuint hypothesis_vao_ = 0, hypothesis_vbo_ = 0, path_vao_ = 0, path_vbo_ = 0;
@@ -85,23 +94,20 @@ class OverlayRenderer {
   Range descriptor_samples_, line_samples_;  // in the sample markers
   Range patterns_, sampling_lines_;          // in the sample lines
   Range retrieval_;
-  Eigen::Matrix2Xf true_mesh_;  // restored when there is no hypothesis
-  Wireframe wireframe_;
-  Range edges_, occluder_lines_, landmarks_;
-  // The mesh layer's cache (shaded and wireframe): valid for what `cached_` says until the
-  // mesh moves or the shading changes.
+  Range occluder_lines_, face_box_, landmarks_;  // the face box in the occluders' buffer
+  // The mesh layers' cache: valid for what `cached_` says until a mesh moves.
   struct MeshCacheKey {
     cv::Size size;
     Eigen::Matrix3f to_ndc = Eigen::Matrix3f::Zero();
-    bool shaded = false, wireframe = false;
+    bool wireframe = false, shaded = false, true_mesh = false, compared = false;
     float shaded_opacity = 0, mesh_opacity = 0;
     bool operator==(const MeshCacheKey& o) const {
-      return size == o.size && to_ndc == o.to_ndc && shaded == o.shaded &&
-             wireframe == o.wireframe && shaded_opacity == o.shaded_opacity &&
-             mesh_opacity == o.mesh_opacity;
+      return size == o.size && to_ndc == o.to_ndc && wireframe == o.wireframe &&
+             shaded == o.shaded && true_mesh == o.true_mesh && compared == o.compared &&
+             shaded_opacity == o.shaded_opacity && mesh_opacity == o.mesh_opacity;
     }
   };
-  GLuint mesh_cache_fbo_ = 0, mesh_cache_texture_ = 0;
+  GLuint mesh_cache_fbo_ = 0, mesh_cache_texture_ = 0, mesh_cache_depth_ = 0;
   MeshCacheKey cached_;
   bool mesh_cache_valid_ = false;
   cv::Size image_size_;

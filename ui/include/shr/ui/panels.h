@@ -14,6 +14,8 @@ struct PanelInput {
   const MapView& map;
   SampleSource& source;
   const HypothesisOverlay* hypothesis;  // the one shown; null without a registration
+  const HypothesisOverlay* compared = nullptr;  // the one it is compared with (compare.h)
+  std::string compared_label;
 };
 
 // What the panels keep from one frame to the next; their owner (Studio) keeps it.

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,11 @@ class SampleSource {
   virtual SynthConfig* generator_config() { return nullptr; }
   // What load() registers with (the shipped models; the policy is the viewer's choice).
   Engine& engine() { return engine_; }
+  // load() with another engine (another policy, to compare registrations); this one's stays.
+  Scene load_with(int index, const Engine& engine);
+  // Detects sample `index`'s maps around `box` (a landmark box in image pixels, drawn by the
+  // user) from now on; false for sources whose samples take no box (the synthetic world).
+  virtual bool set_face_box(int /*index*/, const cv::Rect2f& /*box*/) { return false; }
   // A source of the same samples for a worker thread (with this engine), for sources that
   // can be reviewed as a whole; null for the others.
   virtual std::unique_ptr<SampleSource> worker_copy() const { return nullptr; }
@@ -43,27 +50,33 @@ class SampleSource {
 };
 
 // How an entry is read: read_dataset_entry, or the app's reader, which also gives photos and
-// entries without maps FP-net's and NFP-net's (they need libtorch, which ui does without).
-using EntryReader = std::function<Sample(const std::string& path)>;
+// entries without maps FP-net's and NFP-net's (they need libtorch, which ui does without),
+// around the landmark box given (else the face detector's); it throws NoFaceFound
+// (face_detection.h) for a photo with no face found.
+using EntryReader = std::function<Sample(const std::string& path, const std::optional<cv::Rect2f>& box)>;
+Sample read_entry_as_saved(const std::string& path, const std::optional<cv::Rect2f>& box);
 
 // The entries of a dataset folder (sample_io.h), or one file (a sample, or a photo with a
 // reader that takes photos). Models are the engine's set-up's (the one a sample names, loaded
 // once each; the default model for samples that name none); a model that does not load leaves
-// its samples without a mesh, with a note.
+// its samples without a mesh, with a note. A photo with no face found is shown as it is, with
+// a note, for the user to draw its box.
 class DatasetSource : public SampleSource {
  public:
   // Throws when the folder holds no samples.
-  explicit DatasetSource(std::string dir, EntryReader reader = read_dataset_entry);
+  explicit DatasetSource(std::string dir, EntryReader reader = read_entry_as_saved);
   std::string title() const override { return dir_; }
   int size() const override { return static_cast<int>(entries_.size()); }
   std::string label(int index) const override;
   Scene load(int index) override;
+  bool set_face_box(int index, const cv::Rect2f& box) override;
   std::unique_ptr<SampleSource> worker_copy() const override;
 
  private:
   std::string dir_;
   EntryReader reader_;
   std::vector<std::string> entries_;
+  std::map<int, cv::Rect2f> boxes_;  // given by hand, by entry
 };
 
 // Samples made on demand by the synthetic world, sample i with (seed, i).

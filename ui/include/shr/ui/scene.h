@@ -22,12 +22,14 @@
 
 namespace shr::ui {
 
-// The sample's model projected at its true pose (core's projection, contour marched).
+// The sample's own model at its true pose (core's projection, contour marched): the truth's
+// mesh, drawn apart from the registered one.
 struct MeshOverlay {
   std::string model_name;
   int vertex_count = 0;
+  Eigen::Matrix3Xf shape;  // the true shape (identity, expression), model space
   Eigen::Matrix3Xi triangles;
-  float front_winding = 1.0f;  // wireframe.h
+  WeakPerspective pose;    // the true pose
   ProjectedModel projected;
 };
 
@@ -63,9 +65,11 @@ struct Engine {
   PolicyKind policy = PolicyKind::Network;
 };
 
-// Projects `model` (when given and the sample has a true pose and shape) over the sample and,
-// when the sample has maps, registers it with SHR (a note says why not when that fails).
-Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine);
+// Registers `model` (when given) to the sample with SHR when it has maps, and projects
+// `true_model` (when given: the model the sample's truth is a shape of) at the true pose when
+// it has one; a note says why there is no registration or true mesh.
+Scene make_scene(Sample sample, const FaceModel* model, const FaceModel* true_model,
+                 const Engine& engine);
 
 // The hypotheses before the moves, as move numbers: the paper's baselines (P from all the
 // detected FPs, from the visible ones) and SHR's initial hypothesis; 0..n-1 are the moves.
@@ -94,10 +98,6 @@ struct HypothesisOverlay {
   float fp_max = 1, nfp_max = 1;     // the samples' colour scales (Registration's)
 };
 HypothesisOverlay hypothesis_at(const Registration& r, int move);
-
-// The registered shape shaded at `pose` by core's renderer in a clay tint (not skin, so that
-// it stands out from the photo), as RGBA of the image's `size`: transparent off the face.
-cv::Mat shaded_mesh(const Registration& r, const WeakPerspective& pose, const cv::Size& size);
 
 // A what-if: the SPs moved by hand and the visibility decisions flipped by hand, started from
 // a hypothesis of the trace; core fits, projects and scores it as the refinement would.

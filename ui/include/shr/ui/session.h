@@ -15,7 +15,7 @@ namespace shr::ui {
 
 struct Session {
   std::string dataset;         // empty: the synthetic world
-  std::string model = "default";  // the synthetic world's face model
+  std::string model = "default";  // the synthetic world's face model, or a dataset's (--model)
   std::string landmarks;          // its sidecar, when not the default one
   uint64_t seed = kDefaultSampleSeed;  // the synthetic world's seed
   std::string references;         // a reference database for SP retrieval; empty: none

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/panels.h"
@@ -28,10 +29,14 @@ class Studio {
   const Scene& scene() const { return scene_; }
   // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
   const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
+  // The hypothesis it is compared with (view.compare), and what it is; none when not comparing.
+  const HypothesisOverlay* compared() const { return compared_ ? &*compared_ : nullptr; }
+  const std::string& compared_label() const { return compared_label_; }
 
  private:
   void serve_requests();
   void serve_review_request();
+  void serve_comparison();
   SampleSource& source_;
   ViewState view_;
   PanelState panels_;
@@ -46,7 +51,21 @@ class Studio {
   int loaded_move_ = kNoMove;
   std::optional<WhatIf> loaded_what_if_;
   std::optional<HypothesisOverlay> hypothesis_;
-  bool shaded_uploaded_ = false;  // of the hypothesis shown
+  // The comparison: what was compared last (to redo it only on a change), the other policy's
+  // registration of the sample, and the compared hypothesis.
+  struct ComparedKey {
+    Comparison with;
+    int sample = -1, move = kNoMove;
+    bool operator==(const ComparedKey& o) const {
+      return with.with == o.with.with && with.policy == o.with.policy && sample == o.sample &&
+             move == o.move;
+    }
+  };
+  std::optional<ComparedKey> compared_for_;
+  std::optional<Registration> other_;
+  std::optional<ComparedKey> other_for_;  // its sample and policy
+  std::optional<HypothesisOverlay> compared_;
+  std::string compared_label_;
 };
 
 }  // namespace shr::ui

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "shr/ui/compare.h"
 #include "shr/ui/scene.h"
 
 namespace shr::ui {
@@ -20,14 +21,17 @@ struct Layers {
   bool panels = true;
   bool help = false;  // the key overlay
   bool image = true;
-  bool mesh = true;
-  bool shaded = false;  // the hypothesis's mesh shaded (core's renderer), under the wireframe
+  bool mesh = true;       // the hypothesis's registered mesh, as a wireframe
+  bool shaded = false;    // the hypothesis's mesh shaded, under the wireframe
+  bool true_mesh = false;  // the sample's own model at the true pose (where it has one)
+  bool face_box = false;   // the face's landmark box (the detector's, or the one given)
   bool landmarks = true;
   bool sps = true;  // the hypothesis's SensiblePoints and the moved one's path
   bool occluders = true;
   bool descriptors = false;     // τ's samples: FP patterns, NFP normal samples
   bool sampling_lines = false;  // Θ1, Θ2 and s3's samples along them
   bool retrieval = false;       // the retrieved reference shapes and their median
+  bool residuals = false;       // arrows from the hypothesis's FPs (and the compared one's) to the truth
   MapLayer map = MapLayer::None;
   int map_index = 0;
   bool map_blurred = false;  // the blurred maps the score samples, where there are such
@@ -71,6 +75,7 @@ struct ReviewSettings {
 // One-frame requests from the panels and keys, served (and cleared) by the view's owner.
 struct Requests {
   bool reload = false;
+  std::optional<cv::Rect2f> face_box;  // a landmark box drawn by hand for the sample shown
   std::optional<Command> review;  // a review command for the review's owner
 };
 
@@ -82,6 +87,7 @@ struct Messages {
 
 struct ViewState {
   Layers layers;
+  Comparison compare;
   Camera camera;
   Navigation nav;
   Playback playback;

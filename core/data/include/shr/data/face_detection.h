@@ -4,7 +4,9 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shr/data/face_view.h"
@@ -20,6 +22,15 @@ std::string default_face_cascade();
 std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
 // The largest of them, or nullopt when there is none.
 std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
+
+// What a photo's reader throws when the face detector finds no face in it, with the photo, so
+// that the viewer can show it and let the user give the face's box.
+class NoFaceFound : public std::runtime_error {
+ public:
+  NoFaceFound(const std::string& what, cv::Mat rgb)
+      : std::runtime_error(what), image(std::move(rgb)) {}
+  cv::Mat image;  // RGB
+};
 
 // Where a face detector's box puts the landmark box (brows to chin, ear to ear: the box of the
 // FPs and NFPs): its side, sqrt(w h), in face box sides (the box's larger side), and how far its

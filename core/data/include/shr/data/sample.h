@@ -65,6 +65,10 @@ struct Sample {
 // records the files its maps go with there); empty when it says nothing.
 std::string maps_provenance(const Sample& sample, const std::string& key);
 
+// The landmark box the sample's maps were detected around: its provenance's landmark_box (the
+// face detector's, or the one the user gave) where it records one, else the ROI.
+cv::Rect2f face_box(const Sample& sample);
+
 // The bounding box of a set of 2D points (2 x N).
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points);
 

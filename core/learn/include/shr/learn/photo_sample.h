@@ -21,8 +21,10 @@ void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetecto
 void detect_maps(Sample& sample, const cv::Rect& crop, const TorchScriptDetector& fp,
                  const TorchScriptDetector& nfp);
 
-// The pixels of `crop` (network_crop, face_detection.h), their H_a and H_b, and the landmark
-// box (given, or predicted from a face box) as the ROI (ω), in crop pixels. Throws as
+// The whole photo, FP-net's and NFP-net's maps of its `crop` (network_crop,
+// face_detection.h), and the landmark box (given, or predicted from a face box) as the ROI
+// (ω): all in the photo's own pixels, so that a registration, a trace and the viewer speak
+// of the photo, not of the networks' crop. Throws as
 // check_detector_pair does, std::invalid_argument for an empty box, std::runtime_error when a
 // network fails.
 Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& landmark_box,

@@ -20,6 +20,10 @@ struct RenderedFace {
   bool visible(const Eigen::Vector2f& p, float d, float tolerance) const;
 };
 
+// Area-weighted vertex normals of `camera` (3 x N, camera space: the pose's rotation applied),
+// unit length; the viewer's OpenGL shading lights them as render_face does.
+Eigen::Matrix3Xf camera_normals(const Eigen::Matrix3Xf& camera, const Eigen::Matrix3Xi& triangles);
+
 struct RenderOptions {
   cv::Size size{640, 480};
   cv::Vec3b background_top{54, 60, 72};  // RGB, a vertical gradient behind the face

@@ -50,6 +50,9 @@ class RegistrationSetup {
   // process, thread-safe; throws naming the file when it does not load).
   std::string model_reference(const Sample& sample) const;
   std::shared_ptr<const FaceModel> face_model(const Sample& sample) const;
+  // The model the sample's truth is a shape of (the one it names, else the default model),
+  // whatever model the user named: what its true mesh is drawn with. Loaded as face_model.
+  std::shared_ptr<const FaceModel> truth_model(const Sample& sample) const;
   // The model and shape a sample is registered with (`model`: the face model to use, as
   // face_model(sample) gives or the caller already has).
   RegistrationModel model_for(const Sample& sample) const;

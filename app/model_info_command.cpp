@@ -4,6 +4,8 @@
 #include "commands.h"
 #include "model_options.h"
 #include "shr/model/face_model_io.h"
+#include "shr/model/yaw_limit.h"
+#include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
 
@@ -38,6 +40,9 @@ void model_info(const std::string& path, const std::string& landmarks, bool tabl
   print_basis("identity", model.identity);
   print_basis("expression", model.expression);
   std::printf("color        %s\n", model.color ? "per vertex" : "none");
+  const float pitch = PoseDistribution{}.pitch_max;
+  std::printf("yaw limit    %.0f degrees (pitched up to %.0f and turned further, it shows its "
+              "inside; shr synth's default yaw range)\n", yaw_limit(model, pitch), pitch);
   if (!table) return;
   print_table(
       "FP", fp_layout(), [](const FaceModel& m, int i) { return &m.landmarks.fp[i]; }, model);

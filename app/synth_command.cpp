@@ -72,6 +72,8 @@ void synth(SynthOptions o) {
     throw std::runtime_error(o.out + ": holds samples already; pass --overwrite to replace them");
   }
   const FaceModel model = load_face_model(o.model.model, o.model.landmarks);
+  o.config = for_model(o.config, model);
+  if (!o.config.pose.fixed) std::printf("yaw drawn in +-%.0f degrees\n", *o.config.pose.yaw_max);
   write_dataset_document(o, model);
 
   Progress progress("synth", o.count);
@@ -118,9 +120,12 @@ void add_synth_command(CLI::App& cli) {
                 "uniform: angles ~ U(-max, max); normal: ~ N(0, (max/2)^2) truncated")
       ->check(CLI::IsMember({"uniform", "normal"}))
       ->capture_default_str();
-  s->add_option("--yaw-max", c.pose.yaw_max, "Largest |yaw| in degrees")
-      ->check(CLI::Range(0.0f, 90.0f))
-      ->capture_default_str();
+  s->add_option_function<float>(
+       "--yaw-max", [o](float yaw) { o->config.pose.yaw_max = yaw; },
+       "Largest |yaw| in degrees. Default: the model's yaw limit, the largest yaw at which it "
+       "shows none of its inside (a back-less face turned further is a hollow mask, which no "
+       "photo shows; the default face: 50, so it is +-50; shr model-info prints a model's). The paper: 90")
+      ->check(CLI::Range(0.0f, 90.0f));
   s->add_option("--pitch-max", c.pose.pitch_max, "Largest |pitch| in degrees")
       ->check(CLI::Range(0.0f, 90.0f))
       ->capture_default_str();

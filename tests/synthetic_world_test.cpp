@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "shr/model/face_model_io.h"
+#include "shr/model/yaw_limit.h"
 #include "shr/registration/visibility_features.h"
 #include "test_support.h"
 
@@ -136,6 +137,30 @@ TEST_F(SyntheticWorld, PosesStayInTheRangeAndFrameTheFace) {
     EXPECT_LE(side, 256.0f / 1.6f * 1.1f + 0.5f);
   }
   EXPECT_GT(largest_yaw, 30.0f);
+}
+
+// By default the yaw is drawn within the model's limit, where it shows none of its inside
+// (the default face is a back-less mask: turned further it is a hollow mask); the paper's
+// +-90 is there when asked for.
+TEST_F(SyntheticWorld, TheDefaultYawRangeIsTheModelsLimit) {
+  const float limit = yaw_limit(*model_, PoseDistribution{}.pitch_max);
+  ASSERT_LT(limit, 90.0f);
+  const auto largest_yaw = [&](const SynthConfig& c) {
+    float largest = 0;
+    for (int i = 0; i < 40; ++i) largest = std::max(largest, std::abs(make(c, 3, i).truth->pose->yaw));
+    return largest;
+  };
+  const float by_default = largest_yaw(SynthConfig{});
+  EXPECT_LE(by_default, limit);
+  EXPECT_GT(by_default, limit - 15);  // the range is used, not just its middle
+  SynthConfig paper;
+  paper.pose.yaw_max = 90;
+  EXPECT_GT(largest_yaw(paper), limit);
+  // Resolving the range once for many samples makes the same samples.
+  const SynthConfig resolved = for_model(SynthConfig{}, *model_);
+  ASSERT_TRUE(resolved.pose.yaw_max);
+  EXPECT_EQ(*resolved.pose.yaw_max, limit);
+  EXPECT_EQ(cv::norm(make(resolved, 3, 1).image, make(SynthConfig{}, 3, 1).image, cv::NORM_INF), 0.0);
 }
 
 TEST_F(SyntheticWorld, GenericModelWhenThereIsNoBasis) {

@@ -11,6 +11,7 @@
 #include "shr/model/contour.h"
 #include "shr/model/projected_model.h"
 #include "shr/model/software_renderer.h"
+#include "shr/model/yaw_limit.h"
 
 namespace shr {
 
@@ -122,7 +123,8 @@ void validate(const SynthConfig& c) {
   };
   require(c.image.width >= 16 && c.image.height >= 16, "the image must be at least 16x16");
   require(c.maps.width >= 4 && c.maps.height >= 4, "the maps must be at least 4x4");
-  require(c.pose.yaw_max >= 0 && c.pose.yaw_max <= 90, "yaw_max must be in [0, 90]");
+  require(!c.pose.yaw_max || (*c.pose.yaw_max >= 0 && *c.pose.yaw_max <= 90),
+          "yaw_max must be in [0, 90]");
   require(c.pose.pitch_max >= 0 && c.pose.pitch_max <= 90, "pitch_max must be in [0, 90]");
   require(c.pose.roll_max >= 0 && c.pose.roll_max <= 180, "roll_max must be in [0, 180]");
   require(!c.pose.fixed || c.pose.fixed->allFinite(), "the fixed pose must be finite");
@@ -139,13 +141,20 @@ void validate(const SynthConfig& c) {
           "shape_truncation and expression_sigma must be >= 0");
 }
 
+SynthConfig for_model(SynthConfig config, const FaceModel& model) {
+  if (!config.pose.yaw_max) config.pose.yaw_max = yaw_limit(model, config.pose.pitch_max);
+  return config;
+}
+
 Sample synthesize(const FaceModel& model, const std::string& model_ref, const SynthConfig& c,
                   uint64_t seed, int index) {
   validate(c);
+  if (!c.pose.fixed && !c.pose.yaw_max)
+    return synthesize(model, model_ref, for_model(c, model), seed, index);
   Rng rng(sample_seed(seed, index));
   const Eigen::Vector3f angles =
       c.pose.fixed ? *c.pose.fixed
-                   : Eigen::Vector3f(draw_angle(rng, c.pose.kind, c.pose.yaw_max),
+                   : Eigen::Vector3f(draw_angle(rng, c.pose.kind, *c.pose.yaw_max),
                                      draw_angle(rng, c.pose.kind, c.pose.pitch_max),
                                      draw_angle(rng, c.pose.kind, c.pose.roll_max));
   GroundTruth truth;
@@ -204,7 +213,7 @@ std::string config_json(const SynthConfig& c) {
       {"maps", {c.maps.width, c.maps.height}},
       {"pose",
        {{"distribution", c.pose.kind == PoseDistribution::Kind::Uniform ? "uniform" : "normal"},
-        {"yaw_max", c.pose.yaw_max},
+        {"yaw_max", c.pose.yaw_max ? nlohmann::json(*c.pose.yaw_max) : nlohmann::json("model")},
         {"pitch_max", c.pose.pitch_max},
         {"roll_max", c.pose.roll_max}}},
       {"face_fraction", c.face_fraction},

@@ -20,7 +20,10 @@ struct PoseDistribution {
   enum class Kind { Uniform, Normal };
   // Uniform: each angle ~ U(-max, max). Normal: ~ N(0, (max / 2)^2), truncated to +-max.
   Kind kind = Kind::Uniform;
-  float yaw_max = 90.0f, pitch_max = 30.0f, roll_max = 30.0f;  // the paper's range
+  // The paper draws yaw in +-90; unset, it is the model's yaw limit (yaw_limit.h): a back-less
+  // face (the default one) turned further shows its hollow inside, which no photo does.
+  std::optional<float> yaw_max;
+  float pitch_max = 30.0f, roll_max = 30.0f;  // the paper's range
   std::optional<Eigen::Vector3f> fixed;  // yaw, pitch, roll: every sample at this pose
 };
 
@@ -51,6 +54,10 @@ struct SynthConfig {
 
 // Throws std::invalid_argument naming the setting that is out of range.
 void validate(const SynthConfig& config);
+
+// The config with an unset yaw_max set to the model's yaw limit: resolve it once for many
+// samples (synthesize resolves it for each sample otherwise, at the cost of measuring it).
+SynthConfig for_model(SynthConfig config, const FaceModel& model);
 
 // One sample; `model_ref` is what the sample records as its model ("default" or a path).
 Sample synthesize(const FaceModel& model, const std::string& model_ref, const SynthConfig& config,

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,6 +15,7 @@
 #include "shr/ui/layers.h"
 #include "shr/ui/review.h"
 #include "shr/ui/session.h"
+#include "shr/ui/view_request.h"
 #include "shr/ui/window.h"
 
 namespace {
@@ -73,18 +73,20 @@ int main(int argc, char** argv) {
   shr::app::add_model_options(cli, model);
   cli.add_option("--seed", seed, "Seed of the synthetic world (without DATASET)")
       ->capture_default_str();
-  cli.add_option("--sample", sample, "Index of the sample to show first")
-      ->check(CLI::NonNegativeNumber)
+  cli.add_option("--sample", sample,
+                 "Index of the sample to show first (0 to the count less 1; out of range: an "
+                 "error, exit code 2 with --render-to)")
       ->capture_default_str();
   cli.add_option("--map", layer,
                  "Map layer: none, fp, nfp (one map, --map-index), fp-all, nfp-all, nfp-sum")
       ->check(CLI::IsMember({"none", "fp", "nfp", "fp-all", "nfp-all", "nfp-sum"}))
       ->capture_default_str();
-  cli.add_option("--map-index", map_index, "Which FP or NFP map --map fp|nfp shows")
-      ->check(CLI::Range(0, 20));
+  cli.add_option("--map-index", map_index,
+                 "Which FP or NFP map --map fp|nfp shows (0 to the sample's map count less 1: "
+                 "H_a 0-18, H_b 0-20)");
   cli.add_option("--move", move,
                  "The hypothesis to show: initial, best, fp-all or fp-vis (the baselines), or a "
-                 "move number of the registration (1 to N*T1*T2)")
+                 "move number of the registration (1 to N*T1*T2; out of range: an error)")
       ->capture_default_str();
   cli.add_option("--policy", policy,
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
     if (given("--map-index")) view.layers.map_index = map_index;
     if (given("--policy")) view.nav.policy = *shr::policy_kind_from_name(policy);
     if (move == "best") {
-      view.nav.move = std::numeric_limits<int>::max();
+      view.nav.move = shr::ui::kMoveBest;
     } else if (move == "fp-all" || move == "fp-vis") {
       view.nav.move = move == "fp-all" ? shr::ui::kMoveFpAll : shr::ui::kMoveFpVis;
     } else if (given("--move") && move != "initial") {
@@ -168,7 +170,7 @@ int main(int argc, char** argv) {
     if (session.dataset.empty()) {
       source = std::make_unique<shr::ui::GeneratorSource>(
           shr::load_face_model(session.model, session.landmarks), session.model,
-          shr::ui::default_generator_config(), session.seed);
+          session.generator, session.seed);
     } else {
       auto detectors = std::make_shared<shr::app::DetectorContext>(detector_options);
       source = std::make_unique<shr::ui::DatasetSource>(
@@ -189,6 +191,11 @@ int main(int argc, char** argv) {
     if (!render_to.empty()) {
       const shr::ui::HeadlessFrame frame =
           shr::ui::render_headless(*source, view, width, height, timed_frames);
+      // Not the view asked for: no picture of another one.
+      if (!frame.request_error.empty()) {
+        std::fprintf(stderr, "shr-studio: %s\n", frame.request_error.c_str());
+        return 2;
+      }
       write_png(render_to, frame.image);
       std::printf("wrote %s (%dx%d)\n", render_to.c_str(), width, height);
       if (timed_frames > 0) {
@@ -202,6 +209,7 @@ int main(int argc, char** argv) {
     shr::ui::run_window(*source, view, width, height, [&](const shr::ui::ViewState& now) {
       shr::ui::Session saved = session;
       saved.view = now;
+      if (const shr::SynthConfig* generator = source->generator_config()) saved.generator = *generator;
       shr::ui::save_session(save_to, saved);
       return "saved session to " + save_to;
     });

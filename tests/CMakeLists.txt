@@ -42,6 +42,7 @@ add_executable(shr_core_tests
   visibility_test.cpp
   weak_perspective_fit_test.cpp
   weak_perspective_test.cpp
+  yaw_limit_test.cpp
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
 target_include_directories(shr_core_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -67,7 +68,8 @@ gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
-                            layers_test.cpp review_test.cpp session_test.cpp wireframe_test.cpp)
+                            layers_test.cpp review_test.cpp session_test.cpp view_request_test.cpp
+                            wireframe_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)
@@ -98,7 +100,10 @@ add_test(NAME cli.synth.writes
          COMMAND $<TARGET_FILE:shr> synth --count 6 --occlusion 0.25
                  --seed 4 --out ${cli_dataset} --overwrite)
 set_tests_properties(cli.synth.writes PROPERTIES FIXTURES_SETUP cli_dataset
-                     PASS_REGULAR_EXPRESSION "wrote 6 samples")
+                     PASS_REGULAR_EXPRESSION "yaw drawn in \\+-[0-9]+ degrees\nwrote 6 samples")
+add_test(NAME cli.synth.help_states_the_yaw_default COMMAND $<TARGET_FILE:shr> synth --help)
+set_tests_properties(cli.synth.help_states_the_yaw_default PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Default: the model's yaw limit.*The paper: 90")
 add_test(NAME cli.synth.validates COMMAND $<TARGET_FILE:shr> dataset validate ${cli_dataset})
 set_tests_properties(cli.synth.validates PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "6 samples, 0 bad")
@@ -249,6 +254,18 @@ set_tests_properties(cli.studio.shows_a_baseline PROPERTIES
 add_test(NAME cli.studio.rejects_a_bad_move COMMAND $<TARGET_FILE:shr-studio> --move twelve --render-to x.png)
 set_tests_properties(cli.studio.rejects_a_bad_move PROPERTIES
                      PASS_REGULAR_EXPRESSION "--move takes initial, best, fp-all, fp-vis or a move number, not 'twelve'")
+# Out of range is an error (exit code 2, with the flag, the value and the range), not clamped.
+foreach(request "move;999;--move 999 is out of range: this registration has moves 1 to 360"
+                "sample;1000000;--sample 1000000 is out of range: there are 1000000 samples, 0 to 999999"
+                "map-index;19;--map-index 19 is out of range: H_a has 19 maps, 0 to 18")
+  list(GET request 0 flag)
+  list(GET request 1 value)
+  list(GET request 2 message)
+  add_test(NAME cli.studio.refuses_a_${flag}_out_of_range
+           COMMAND sh -c "env -u DISPLAY $<TARGET_FILE:shr-studio> --map fp --${flag} ${value} --render-to ${SHR_TEST_OUTPUT_DIR}/out_of_range.png; echo exit=$?")
+  set_tests_properties(cli.studio.refuses_a_${flag}_out_of_range PROPERTIES
+                       PASS_REGULAR_EXPRESSION "shr-studio: ${message}.*exit=2")
+endforeach()
 add_test(NAME cli.studio.times_frames
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> --map nfp-sum
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_timed.png --time-frames 3)

@@ -115,6 +115,51 @@ TEST(Session, AnOldSessionFileLoadsItsLayers) {
   EXPECT_EQ(v.camera.pan, Eigen::Vector2f(20, -10));
 }
 
+TEST(Session, KeepsTheGeneratorSettingsThePanelEdits) {
+  ui::Session s;
+  s.generator.pose.fixed = Eigen::Vector3f(-60, 12, -4);
+  s.generator.occlusion_levels = {0.09f};
+  const ui::Session back = ui::parse_session(ui::session_json(s), "test");
+  ASSERT_TRUE(back.generator.pose.fixed);
+  EXPECT_EQ(*back.generator.pose.fixed, Eigen::Vector3f(-60, 12, -4));
+  EXPECT_EQ(back.generator.occlusion_levels, std::vector<float>{0.09f});
+  s.generator.pose.fixed.reset();  // "fixed pose" unticked: drawn at random
+  EXPECT_FALSE(ui::parse_session(ui::session_json(s), "test").generator.pose.fixed);
+}
+
+TEST(Session, AnOldSessionWithoutGeneratorSettingsHasTheDefaultOnes) {
+  const std::string dir = std::string(SHR_TEST_GOLDEN_DIR) + "/../data";
+  const SynthConfig g = ui::load_session(dir + "/best_fp_maps.session.json").generator;
+  ASSERT_TRUE(g.pose.fixed);
+  EXPECT_EQ(*g.pose.fixed, Eigen::Vector3f(35, -8, 6));  // the viewer's default sample
+  EXPECT_EQ(g.occlusion_levels, std::vector<float>{0.16f});
+}
+
+TEST(Session, BadGeneratorSettingsNameTheField) {
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(
+                  R"({"format":"shr-session","version":1,"generator":{"pose":[10,0]}})", "s.json");
+            }),
+            "s.json: field 'generator.pose' has 2 elements, not 3");
+  EXPECT_NE(test::error_message([] {
+              ui::parse_session(
+                  R"({"format":"shr-session","version":1,"generator":{"occlusion_levels":[1.5]}})",
+                  "s.json");
+            }).find("s.json: field 'generator' holds a setting out of range"),
+            std::string::npos);
+}
+
+TEST(Session, ARestoredGeneratorMakesTheSavedSample) {
+  auto model = test::default_model();
+  if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
+  ui::Session s;
+  s.generator.pose.fixed = Eigen::Vector3f(-60, 0, 0);
+  const std::string path = (test::scratch_dir() / "generator.session.json").string();
+  ui::save_session(path, s);
+  ui::GeneratorSource source(std::move(*model), "default", ui::load_session(path).generator, s.seed);
+  EXPECT_FLOAT_EQ(source.load(0).sample.truth->pose->yaw, -60.0f);
+}
+
 TEST(Session, ARestoredSessionRendersWhatWasShown) {
   const auto source = test::default_sample_source();
   if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";

@@ -1,6 +1,8 @@
 // Helpers of the viewer's tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <memory>
 
 #include "shr/ui/sample_source.h"
@@ -17,5 +19,18 @@ inline std::unique_ptr<ui::GeneratorSource> default_sample_source() {
                                                ui::default_generator_config(),
                                                ui::kDefaultSampleSeed);
 }
+
+// Tests of the viewer's default sample, loaded and registered (skipped without the default model).
+class DefaultSceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    source_ = default_sample_source();
+    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
+    scene_ = source_->load(0);
+    ASSERT_TRUE(scene_.registration) << scene_.note;
+  }
+  std::unique_ptr<ui::GeneratorSource> source_;
+  ui::Scene scene_;
+};
 
 }  // namespace shr::test

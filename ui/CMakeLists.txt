@@ -18,6 +18,7 @@ add_library(shr_ui
   src/scene.cpp
   src/session.cpp
   src/studio.cpp
+  src/view_request.cpp
   src/view_state.cpp
   src/window.cpp
   src/wireframe.cpp

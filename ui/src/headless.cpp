@@ -88,7 +88,7 @@ HeadlessFrame render_headless(SampleSource& source, const ViewState& view, int w
   cv::Mat rgb;
   cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   cv::flip(rgb, rgb, 0);  // GL's first row is the bottom one
-  return {rgb, studio.view().messages.error, frame_ms};
+  return {rgb, studio.view().messages.error, frame_ms, studio.request_error()};
 }
 
 }  // namespace shr::ui

@@ -28,6 +28,12 @@ void section(const char* title) {
   ImGui::Separator();
 }
 
+// The item width that leaves room for `label` after the widget: both end at the panel's edge,
+// with or without its scroll bar (a fixed width cuts the label off there).
+float width_leaving(const char* label) {
+  return -(ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().ItemInnerSpacing.x);
+}
+
 // A legend entry: the marker as the renderer draws it, then its label.
 void legend_marker(const std::array<float, 3>& rgb, MarkerShape shape, const char* label) {
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -281,7 +287,7 @@ void registration_section(const PanelInput& in, ViewState& view) {
   ImGui::SameLine();
   if (ImGui::Button("FP(Vis)")) apply(Command::FpVisHypothesis, view, scene);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(120);
+  ImGui::SetNextItemWidth(width_leaving("moves / s"));
   ImGui::SliderFloat("moves / s", &view.playback.speed, 1.0f, 240.0f, "%.0f",
                      ImGuiSliderFlags_Logarithmic);
   // s (and NRME, with ground truth) over the moves, the current one marked; a click jumps.
@@ -441,6 +447,8 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   ImGui::Begin("SHR Studio", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
+  // Every line of text wraps at the panel's edge rather than being cut there.
+  ImGui::PushTextWrapPos(0.0f);
   if (!view.messages.status.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("%s", view.messages.status.c_str());
@@ -462,6 +470,7 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
   legend_section();
   section("Keys");
   ImGui::TextWrapped("F1 or ? lists every key.");
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 
@@ -484,8 +493,15 @@ void build_inspector(const HypothesisOverlay* hypothesis, ViewState& view) {
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
+  // Wide enough for its title beside the close button: an auto-sized window cuts it otherwise.
+  const char* title = "Landmark (tau of the shown hypothesis)";
+  const ImGuiStyle& style = ImGui::GetStyle();
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(ImGui::CalcTextSize(title).x + 2 * style.WindowPadding.x + ImGui::GetFrameHeight() +
+                 style.ItemInnerSpacing.x, 0),
+      ImVec2(FLT_MAX, FLT_MAX));
   bool open = true;
-  if (ImGui::Begin("Landmark (tau of the shown hypothesis)", &open,
+  if (ImGui::Begin(title, &open,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                        ImGuiWindowFlags_NoSavedSettings)) {
     landmark_details(*hypothesis, *view.nav.inspect);

@@ -59,6 +59,8 @@ GeneratorSource::GeneratorSource(FaceModel model, std::string model_ref, SynthCo
       seed_(seed) {}
 
 Scene GeneratorSource::load(int index) {
+  // Poses drawn at random ("fixed pose" unticked) stay within the model's yaw limit, measured once.
+  if (!config_.pose.fixed && !config_.pose.yaw_max) config_ = for_model(config_, model_);
   Scene scene = make_scene(synthesize(model_, model_ref_, config_, seed_, index), &model_, engine_);
   scene.source = title();
   return scene;

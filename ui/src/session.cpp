@@ -25,6 +25,35 @@ uint64_t seed_of(const JsonValue& v) {
   return v.raw().get<uint64_t>();
 }
 
+// The generator settings the panel edits: the fixed pose (null: drawn at random) and the
+// occlusion levels.
+json generator_json(const SynthConfig& c) {
+  const json pose = c.pose.fixed ? json{(*c.pose.fixed)[0], (*c.pose.fixed)[1], (*c.pose.fixed)[2]}
+                                 : json(nullptr);
+  return {{"pose", pose}, {"occlusion_levels", c.occlusion_levels}};
+}
+
+void read_generator(const JsonValue& g, SynthConfig& c) {
+  if (const auto pose = g.find("pose")) {
+    if (pose->raw().is_null()) {
+      c.pose.fixed.reset();
+    } else {
+      const std::vector<float> ypr = pose->reals(3);
+      c.pose.fixed = Eigen::Vector3f(ypr[0], ypr[1], ypr[2]);
+    }
+  }
+  if (const auto levels = g.find("occlusion_levels")) {
+    const std::vector<float> l = levels->reals();
+    if (l.empty()) levels->fail("is empty");
+    c.occlusion_levels = l;
+  }
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    g.fail(std::string("holds a setting out of range (") + e.what() + ")");
+  }
+}
+
 }  // namespace
 
 std::string session_json(const Session& s) {
@@ -37,6 +66,7 @@ std::string session_json(const Session& s) {
       {"version", kVersion},
       {"source", {{"dataset", s.dataset}, {"model", s.model}, {"landmarks", s.landmarks},
                   {"seed", s.seed}, {"references", s.references}}},
+      {"generator", generator_json(s.generator)},
       {"sample", v.nav.sample_index},
       {"move", v.nav.move},
       {"policy", policy_kind_name(v.nav.policy)},
@@ -74,6 +104,7 @@ Session parse_session(const std::string& text, const std::string& what) {
     if (const auto seed = source->find("seed")) s.seed = seed_of(*seed);
     s.references = source->text_or("references", s.references);
   }
+  if (const auto generator = root.find("generator")) read_generator(*generator, s.generator);
   Navigation& nav = s.view.nav;
   nav.sample_index = root.integer_or("sample", nav.sample_index);
   nav.move = root.integer_or("move", nav.move);

@@ -7,6 +7,7 @@
 
 #include "shr/ui/commands.h"
 #include "shr/ui/review.h"
+#include "shr/ui/view_request.h"
 
 namespace shr::ui {
 
@@ -22,7 +23,10 @@ bool same(const std::optional<WhatIf>& a, const std::optional<WhatIf>& b) {
 }  // namespace
 
 Studio::Studio(SampleSource& source, ViewState view) : source_(source), view_(std::move(view)) {
-  serve_requests();
+  const ViewState asked = view_;
+  serve_requests();  // loads the sample (the nearest one in range) and clamps what was asked
+  request_error_ = out_of_range_request(asked, source_.size(), scene_);
+  if (!request_error_.empty()) view_.messages.error = request_error_;
 }
 
 void Studio::serve_review_request() {

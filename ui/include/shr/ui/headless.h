@@ -15,6 +15,7 @@ struct HeadlessFrame {
   cv::Mat image;        // CV_8UC3 RGB, top row first
   std::string error;    // what the viewer reported (a sample that did not load), if anything
   double frame_ms = 0;  // the mean time of the timed frames (finished with glFinish), if any
+  std::string request_error;  // a --sample, --move or --map-index out of range (view_request.h)
 };
 
 // Renders the view (two frames: ImGui settles its layout in the first), then `timed_frames`

@@ -1,6 +1,7 @@
-// A saved viewer session: where the samples come from and everything the view shows (sample,
-// move, policy, layers, the inspected landmark, opacities, camera, panels; not a what-if), as
-// JSON, format "shr-session" version 1.
+// A saved viewer session: where the samples come from (for the synthetic world, the generator
+// settings its panel edits) and everything the view shows (sample, move, policy, layers, the
+// inspected landmark, opacities, camera, panels; not a what-if), as JSON, format
+// "shr-session" version 1 (a file without generator settings has the viewer's default ones).
 // The window saves one with Ctrl+S; `shr-studio --session FILE` restores it, in the window or
 // headlessly with --render-to, and renders exactly what was on screen.
 #pragma once
@@ -18,6 +19,8 @@ struct Session {
   std::string model = "default";  // the synthetic world's face model
   std::string landmarks;          // its sidecar, when not the default one
   uint64_t seed = kDefaultSampleSeed;  // the synthetic world's seed
+  // Its settings; saved are those the generator panel edits (fixed pose, occlusion level).
+  SynthConfig generator = default_generator_config();
   std::string references;         // a reference database for SP retrieval; empty: none
   ViewState view;                 // its messages, requests and playback are not saved
 };

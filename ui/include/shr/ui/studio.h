@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/panels.h"
@@ -26,6 +27,9 @@ class Studio {
 
   ViewState& view() { return view_; }
   const Scene& scene() const { return scene_; }
+  // What the first view asked for out of range (view_request.h; shown as the panel's error,
+  // and the nearest view in range is shown); empty when all was in range.
+  const std::string& request_error() const { return request_error_; }
   // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
   const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
 
@@ -47,6 +51,7 @@ class Studio {
   std::optional<WhatIf> loaded_what_if_;
   std::optional<HypothesisOverlay> hypothesis_;
   bool shaded_uploaded_ = false;  // of the hypothesis shown
+  std::string request_error_;
 };
 
 }  // namespace shr::ui

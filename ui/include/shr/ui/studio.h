@@ -27,6 +27,9 @@ class Studio {
 
   ViewState& view() { return view_; }
   const Scene& scene() const { return scene_; }
+  // What the first view asked for out of range (view_request.h; shown as the panel's error,
+  // and the nearest view in range is shown); empty when all was in range.
+  const std::string& request_error() const { return request_error_; }
   // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
   const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
   // The hypothesis it is compared with (view.compare), and what it is; none when not comparing.
@@ -66,6 +69,7 @@ class Studio {
   std::optional<ComparedKey> other_for_;  // its sample and policy
   std::optional<HypothesisOverlay> compared_;
   std::string compared_label_;
+  std::string request_error_;
 };
 
 }  // namespace shr::ui

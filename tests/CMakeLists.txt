@@ -26,6 +26,7 @@ add_executable(shr_core_tests
   mediapipe_face_test.cpp
   mesh_loader_test.cpp
   metrics_test.cpp
+  move_alternatives_test.cpp
   npy_test.cpp
   occluders_test.cpp
   policy_network_test.cpp
@@ -67,7 +68,8 @@ gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
 add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
-                            layers_test.cpp review_test.cpp session_test.cpp wireframe_test.cpp)
+                            layers_test.cpp move_explanation_test.cpp review_test.cpp session_test.cpp
+                            wireframe_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)
 gtest_discover_tests(shr_ui_tests DISCOVERY_TIMEOUT 60)

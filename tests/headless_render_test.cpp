@@ -99,6 +99,18 @@ TEST_F(HeadlessRender, MidProtocolMoveMatchesGolden) {
   expect_matches_golden(render(view, 1280, 720).image, "mid_protocol_move");
 }
 
+// A move explained: the moved SP with its arrow, FP-net's detections by their visibility
+// decisions, the panel's Δs and alternatives, the plots with axes and reference lines.
+TEST_F(HeadlessRender, MoveExplanationMatchesGolden) {
+  ui::ViewState view;
+  view.nav.move = 100;  // move 101: iteration 2, SP 1, step 11
+  view.layers.detections = true;
+  view.layers.mesh = false;
+  view.camera.zoom = 1.5f;
+  view.camera.pan = {40, 20};
+  expect_matches_golden(render(view, 1280, 860).image, "move_explanation");
+}
+
 TEST_F(HeadlessRender, HelpOverlayMatchesGolden) {
   ui::ViewState view;
   view.layers.panels = false;

@@ -11,17 +11,9 @@
 namespace shr {
 namespace {
 
-class Inspection : public ::testing::Test {
+class Inspection : public test::DefaultScene {
  protected:
-  void SetUp() override {
-    source_ = test::default_sample_source();
-    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
-    scene_ = source_->load(0);
-    ASSERT_TRUE(scene_.registration) << scene_.note;
-  }
   const ui::Registration& r() const { return *scene_.registration; }
-  std::unique_ptr<ui::GeneratorSource> source_;
-  ui::Scene scene_;
 };
 
 // The τ the viewer shows for move m is the τ the policy was given before move m + 1.

@@ -18,4 +18,17 @@ inline std::unique_ptr<ui::GeneratorSource> default_sample_source() {
                                                ui::kDefaultSampleSeed);
 }
 
+// A fixture: the default source's first sample, loaded and registered.
+class DefaultScene : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    source_ = default_sample_source();
+    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
+    scene_ = source_->load(0);
+    ASSERT_TRUE(scene_.registration) << scene_.note;
+  }
+  std::unique_ptr<ui::GeneratorSource> source_;
+  ui::Scene scene_;
+};
+
 }  // namespace shr::test

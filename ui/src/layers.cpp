@@ -38,6 +38,10 @@ const std::vector<LayerRow>& layer_table() {
        0, nullptr, 3, "retrieved shapes", "--retrieval",
        "Show the retrieved reference shapes and their median, when the SPs were initialised by "
        "retrieval (G; needs --references)"},
+      {"detections", &L::detections, C::ToggleDetections, GLFW_KEY_X, false, "FP-net x_a (X)",
+       170, nullptr, 3, "FP-net's detections", "--detections",
+       "Show FP-net's detected FPs x_a by their visibility decisions: + judged visible, x judged "
+       "occluded; green where the truth agrees, red where it does not (X)"},
       // The panel shows its checkbox with the map layer, the help beside the map layer's key.
       {"map_blurred", &L::map_blurred, C::ToggleBlurredMaps, GLFW_KEY_K, false, nullptr, 0,
        nullptr, 0, nullptr, "--blurred",

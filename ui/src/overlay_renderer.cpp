@@ -1,5 +1,6 @@
 #include "shr/ui/overlay_renderer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,32 @@ void add_descriptor_samples(std::vector<Marker>& out, const DescriptorSamples& d
     out.push_back(sample_marker(d.points.col(i), d.values[i], max, d.bits[i] > 0.5f, d.used, 0.7f));
 }
 
+// FP-net's detections x_a with the visibility decisions: a plus where judged visible, a cross
+// where judged occluded; coloured by whether the truth agrees (evaluation.h), where known.
+std::vector<Marker> detection_markers(const Registration& r) {
+  const Trace& t = r.trace;
+  const bool known = r.figures.visibility_decisions.has_value();
+  std::vector<Marker> out;
+  for (int k = 0; k < t.detected_fps.cols(); ++k) {
+    const bool occluded = !t.visible[k];
+    const auto& rgb = !known ? kDetectionColor
+                      : occluded == r.figures.occluded[k] ? kDecisionRightColor
+                                                           : kDecisionWrongColor;
+    out.push_back({t.detected_fps(0, k), t.detected_fps(1, k), rgb[0], rgb[1], rgb[2], 1.0f, 1.5f,
+                   static_cast<float>(occluded ? MarkerShape::Cross : MarkerShape::Plus)});
+  }
+  return out;
+}
+
+// An arrow from `tail` to `tip` (framebuffer pixels) as GL_TRIANGLES: a shaft `width` wide
+// and a head `head` long and wide.
+std::vector<Eigen::Vector2f> arrow_triangles(const Eigen::Vector2f& tail, const Eigen::Vector2f& tip,
+                                             float width, float head) {
+  const Eigen::Vector2f d = (tip - tail).normalized(), n(-d.y(), d.x());
+  const Eigen::Vector2f neck = tip - head * d, w = 0.5f * width * n, h = 0.5f * head * n;
+  return {tail - w, tail + w, neck + w, tail - w, neck + w, neck - w, neck - h, neck + h, tip};
+}
+
 // The four edges of each occluder as GL_LINES vertices.
 std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
   std::vector<float> v;
@@ -197,12 +224,16 @@ OverlayRenderer::OverlayRenderer() {
   glGenBuffers(1, &sample_vbo_);
   glGenBuffers(1, &sample_line_vbo_);
   glGenBuffers(1, &retrieval_vbo_);
+  glGenBuffers(1, &detection_vbo_);
+  glGenBuffers(1, &arrow_vbo_);
   marker_vao_ = make_marker_vao(marker_vbo_);
   hypothesis_vao_ = make_marker_vao(hypothesis_vbo_);
   path_vao_ = make_2d_vao(path_vbo_);
   sample_vao_ = make_marker_vao(sample_vbo_);
   sample_line_vao_ = make_2d_vao(sample_line_vbo_);
   retrieval_vao_ = make_marker_vao(retrieval_vbo_);
+  detection_vao_ = make_marker_vao(detection_vbo_);
+  arrow_vao_ = make_2d_vao(arrow_vbo_);
   glBindVertexArray(0);
 }
 
@@ -212,11 +243,11 @@ OverlayRenderer::~OverlayRenderer() {
   glDeleteProgram(marker_program_);
   const GLuint buffers[] = {mesh_vbo_,       mesh_ibo_,   occluder_vbo_,    marker_vbo_,
                             hypothesis_vbo_, path_vbo_,   sample_vbo_,      sample_line_vbo_,
-                            retrieval_vbo_};
+                            retrieval_vbo_,  detection_vbo_, arrow_vbo_};
   glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
   const GLuint arrays[] = {empty_vao_,      mesh_vao_,  occluder_vao_, marker_vao_,
                            hypothesis_vao_, path_vao_,  sample_vao_,   sample_line_vao_,
-                           retrieval_vao_};
+                           retrieval_vao_,  detection_vao_, arrow_vao_};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
   const GLuint textures[] = {image_texture_, map_texture_, mesh_cache_texture_, shaded_texture_};
   glDeleteTextures(4, textures);
@@ -262,6 +293,9 @@ void OverlayRenderer::upload(const Scene& scene) {
   }
   retrieval_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(retrieval_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  markers = scene.registration ? detection_markers(*scene.registration) : std::vector<Marker>{};
+  detections_ = {0, static_cast<GLsizei>(markers.size())};
+  upload_buffer(detection_vbo_, markers.data(), markers.size() * sizeof(Marker));
   glBindVertexArray(0);
 }
 
@@ -279,6 +313,7 @@ void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {
 void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   hypothesis_markers_ = path_ = descriptor_samples_ = line_samples_ = patterns_ =
       sampling_lines_ = {};
+  move_.reset();
   if (!h) {
     if (true_mesh_.cols() > 0) set_mesh_positions(true_mesh_);
     return;
@@ -287,9 +322,22 @@ void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {
   std::vector<Marker> markers;
   add_markers<kNumFPs>(markers, h->initial_sps, std::nullopt, kSpColor, 1.1f);
   for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Ring);
-  add_markers<kNumNFPs>(markers, h->projected.nfps, std::nullopt, kHypothesisNfpColor, 0.45f);
-  add_markers<kNumFPs>(markers, h->projected.fps, std::nullopt, kHypothesisFpColor, 0.6f);
+  add_markers<kNumNFPs>(markers, h->projected.nfps, std::nullopt, kHypothesisNfpColor, 0.7f);
+  add_markers<kNumFPs>(markers, h->projected.fps, std::nullopt, kHypothesisFpColor, 0.9f);
+  if (h->move) {  // where the moved SP was, under the SPs
+    const Eigen::Vector2f& from = h->move->from;
+    const auto& c = kMovingSpColor;
+    markers.push_back({from.x(), from.y(), c[0], c[1], c[2], 0.9f, 1.0f,
+                       static_cast<float>(MarkerShape::Ring)});
+  }
+  const size_t first_sp = markers.size();
   add_markers<kNumFPs>(markers, h->sps, std::nullopt, kSpColor, 1.4f);
+  if (h->move && h->move->sp < h->sps.cols()) {
+    Marker& moved = markers[first_sp + static_cast<size_t>(h->move->sp)];
+    moved.r = kMovingSpColor[0], moved.g = kMovingSpColor[1], moved.b = kMovingSpColor[2];
+    moved.size = 1.8f;
+    move_.emplace(h->move->from, h->sps.col(h->move->sp));
+  }
   hypothesis_markers_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(hypothesis_vbo_, markers.data(), markers.size() * sizeof(Marker));
   // The SP's path as GL_LINES segments.
@@ -377,6 +425,39 @@ void OverlayRenderer::draw_markers(GLuint vao, Range range, const Layers& layers
   glDrawArrays(GL_POINTS, range.first, range.count);
 }
 
+void OverlayRenderer::draw_move_arrow(const Layers& layers, const Eigen::Matrix3f& to_fb,
+                                      const Eigen::Matrix3f& to_ndc) {
+  if (!move_) return;
+  const Eigen::Vector2f from = (to_fb * move_->first.homogeneous()).hnormalized();
+  const Eigen::Vector2f to = (to_fb * move_->second.homogeneous()).hnormalized();
+  if ((to - from).norm() < 1e-3f) return;
+  const float size = layers.marker_size;
+  const Eigen::Vector2f d = (to - from).normalized();
+  const Eigen::Vector2f tip = to - 0.5f * 1.8f * size * d;  // at the moved SP's edge
+  const Eigen::Vector2f tail = tip - std::max((to - from).norm(), 3.0f * size) * d;
+  const Eigen::Matrix3f to_image = to_fb.inverse();
+  // A dark arrow under a lighter one: its outline.
+  std::vector<float> v;
+  for (const auto& [extra, push] : {std::pair{3.0f, 1.5f}, std::pair{0.0f, 0.0f}}) {
+    for (const Eigen::Vector2f& p : arrow_triangles(tail - push * d, tip + push * d,
+                                                    0.25f * size + extra, size + extra)) {
+      const Eigen::Vector2f q = (to_image * p.homogeneous()).hnormalized();
+      v.insert(v.end(), {q.x(), q.y()});
+    }
+  }
+  upload_buffer(arrow_vbo_, v.data(), v.size() * sizeof(float));
+  glUseProgram(line_program_);
+  set_matrix(line_program_, "u_image_to_ndc", to_ndc);
+  glBindVertexArray(arrow_vao_);
+  const GLsizei half = static_cast<GLsizei>(v.size() / 4);
+  const auto& c = kMovingSpColor;
+  glUniform4f(glGetUniformLocation(line_program_, "u_color"), 0.12f * c[0], 0.12f * c[1],
+              0.12f * c[2], 1.0f);
+  glDrawArrays(GL_TRIANGLES, 0, half);
+  glUniform4f(glGetUniformLocation(line_program_, "u_color"), c[0], c[1], c[2], 1.0f);
+  glDrawArrays(GL_TRIANGLES, half, half);
+}
+
 void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& m) {
   const bool shaded = layers.shaded && has_shaded_, wireframe = layers.mesh && edges_.count > 0;
   if (!shaded && !wireframe) return;
@@ -429,6 +510,7 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
   if (layers.occluders) draw_lines(occluder_vao_, occluder_lines_, false, kOccluderColor, 1.0f, m);
   if (layers.landmarks) draw_markers(marker_vao_, landmarks_, layers, m);
   if (layers.retrieval) draw_markers(retrieval_vao_, retrieval_, layers, m);
+  if (layers.detections) draw_markers(detection_vao_, detections_, layers, m);
   if (layers.sampling_lines) {
     draw_lines(sample_line_vao_, sampling_lines_, false, kSamplingLineColor, 0.8f, m);
     draw_markers(sample_vao_, line_samples_, layers, m);
@@ -439,6 +521,7 @@ void OverlayRenderer::draw(const ViewState& view, int w, int h) {
   }
   if (layers.sps) {
     draw_lines(path_vao_, path_, false, kSpColor, 1.0f, m);
+    draw_move_arrow(layers, image_to_framebuffer(image_size_, view, w, h), m);
     draw_markers(hypothesis_vao_, hypothesis_markers_, layers, m);
   }
   glBindVertexArray(0);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cfloat>
 #include <cstdio>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "shr/ui/colormap.h"
@@ -44,6 +46,14 @@ void legend_marker(const std::array<float, 3>& rgb, MarkerShape shape, const cha
       break;
     case MarkerShape::Square:
       draw->AddRect({c.x - r, c.y - r}, {c.x + r, c.y + r}, col, 0, 0, 2.0f);
+      break;
+    case MarkerShape::Plus:
+      draw->AddLine({c.x - r, c.y}, {c.x + r, c.y}, col, 2.0f);
+      draw->AddLine({c.x, c.y - r}, {c.x, c.y + r}, col, 2.0f);
+      break;
+    case MarkerShape::Cross:
+      draw->AddLine({c.x - r, c.y - r}, {c.x + r, c.y + r}, col, 2.0f);
+      draw->AddLine({c.x - r, c.y + r}, {c.x + r, c.y - r}, col, 2.0f);
       break;
   }
   ImGui::Dummy(ImVec2(2 * r + 6, ImGui::GetTextLineHeight()));
@@ -148,29 +158,82 @@ void map_legend(const MapView& map) {
   ImGui::Text("%.3f", hi);
 }
 
-// A plot of one value per move with the shown move marked; clicking it shows that move.
-// The timeline is grouped as the protocol runs: a faint line where each SP's run starts, a
-// brighter one where each iteration does.
-void move_plot(const char* id, const char* label, const std::vector<float>& values, float height,
-               int run_length, int iteration_length, ViewState& view) {
+// A value a plot marks across all moves (a baseline's, the best hypothesis's).
+struct PlotReference {
+  std::optional<float> value;
+  ImU32 color;
+  const char* name;
+};
+constexpr ImU32 kFpVisLine = IM_COL32(255, 170, 60, 255), kBestLine = IM_COL32(90, 230, 110, 255);
+
+// A plot of one value per move: its range as value ticks on the left, the iterations' first
+// moves numbered below, the reference values as lines (named top right), the shown move
+// marked; clicking or dragging shows that move. The timeline is grouped as the protocol
+// runs: a faint line where each SP's run starts, a brighter one where each iteration does.
+void move_plot(const char* id, const char* label, const std::vector<float>& values,
+               const std::vector<PlotReference>& references, float height, int run_length,
+               int iteration_length, ViewState& view) {
   const int n = static_cast<int>(values.size());
+  if (n < 2) return;
+  const float line = ImGui::GetTextLineHeight();
   const ImVec2 at = ImGui::GetCursorScreenPos();
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, height);
-  ImGui::PlotLines(id, values.data(), n, 0, label, FLT_MAX, FLT_MAX, size);
+  const float width = ImGui::GetContentRegionAvail().x, left = ImGui::CalcTextSize("0.000").x + 4;
+  const ImVec2 p0(at.x + left, at.y), p1(at.x + width, at.y + height);
+  ImGui::InvisibleButton(id, ImVec2(width, height + line));
+  float lo = FLT_MAX, hi = -FLT_MAX;  // over the finite values (an unfitted move is -inf)
+  for (const float v : values)
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  for (const PlotReference& r : references)
+    if (r.value) lo = std::min(lo, *r.value), hi = std::max(hi, *r.value);
+  if (lo > hi) lo = hi = 0;
+  const float pad = std::max(0.05f * (hi - lo), 1e-4f);
+  lo -= pad, hi += pad;
+  const auto x_of = [&](float m) { return p0.x + (p1.x - p0.x) * m / static_cast<float>(n - 1); };
+  const auto y_of = [&](float v) {
+    return std::clamp(p1.y - (p1.y - p0.y) * (v - lo) / (hi - lo), p0.y, p1.y);
+  };
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(p0, p1, ImGui::GetColorU32(ImGuiCol_FrameBg));
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  for (const float v : {lo + pad, 0.5f * (lo + hi), hi - pad}) {  // the range and its middle
+    char tick[16];
+    std::snprintf(tick, sizeof tick, "%.3f", v);
+    draw->AddText({at.x, y_of(v) - 0.5f * line}, text, tick);
+    draw->AddLine({p0.x - 3, y_of(v)}, {p0.x, y_of(v)}, text);
+  }
   for (int m = run_length; m < n && run_length > 0; m += run_length) {
-    const float x = at.x + size.x * static_cast<float>(m) / static_cast<float>(std::max(1, n - 1));
     const bool iteration = iteration_length > 0 && m % iteration_length == 0;
-    draw->AddLine({x, at.y}, {x, at.y + size.y},
+    draw->AddLine({x_of(m), p0.y}, {x_of(m), p1.y},
                   iteration ? IM_COL32(255, 255, 255, 110) : IM_COL32(255, 255, 255, 40));
   }
-  if (ImGui::IsItemClicked() && n > 1) {
-    const float f = (ImGui::GetIO().MousePos.x - at.x) / size.x;
-    view.nav.move = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
+  // Move numbers as --move counts them (1..n): the first, each iteration's first, the last.
+  std::vector<int> numbered{0, n - 1};
+  for (int m = iteration_length; m < n - 1 && iteration_length > 0; m += iteration_length)
+    numbered.push_back(m);
+  for (const int m : numbered) {
+    const std::string number = std::to_string(m + 1);
+    const float w = ImGui::CalcTextSize(number.c_str()).x;
+    draw->AddText({std::clamp(x_of(m) - 0.5f * w, p0.x, p1.x - w), p1.y}, text, number.c_str());
   }
-  if (view.nav.move >= 0 && n > 1) {
-    const float x = at.x + size.x * static_cast<float>(view.nav.move) / static_cast<float>(n - 1);
-    ImGui::GetWindowDrawList()->AddLine({x, at.y}, {x, at.y + size.y}, IM_COL32(80, 160, 255, 255));
+  std::vector<ImVec2> points(static_cast<size_t>(n));
+  for (int m = 0; m < n; ++m) points[static_cast<size_t>(m)] = {x_of(m), y_of(values[m])};
+  draw->AddPolyline(points.data(), n, ImGui::GetColorU32(ImGuiCol_PlotLines), 0, 1.0f);
+  float name_x = p1.x - 2;
+  for (auto r = references.rbegin(); r != references.rend(); ++r) {
+    if (!r->value) continue;
+    draw->AddLine({p0.x, y_of(*r->value)}, {p1.x, y_of(*r->value)}, r->color);
+    name_x -= ImGui::CalcTextSize(r->name).x + 6;
+    draw->AddText({name_x, p0.y}, r->color, r->name);
+  }
+  draw->AddText({p0.x + 3, p0.y}, ImGui::GetColorU32(ImGuiCol_Text), label);
+  const float f = (ImGui::GetIO().MousePos.x - p0.x) / (p1.x - p0.x);
+  const int under = std::clamp(static_cast<int>(std::lround(f * (n - 1))), 0, n - 1);
+  if (ImGui::IsItemActive()) view.nav.move = under;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("move %d: %s %.4f", under + 1, label, values[under]);
+  if (view.nav.move >= 0 && view.nav.move < n) {
+    const float x = x_of(view.nav.move), y = y_of(values[static_cast<size_t>(view.nav.move)]);
+    draw->AddLine({x, p0.y}, {x, p1.y}, IM_COL32(80, 160, 255, 255));
+    draw->AddCircleFilled({x, y}, 3.5f, IM_COL32(255, 77, 191, 255));
   }
 }
 
@@ -248,6 +311,44 @@ void what_if_lines(const PanelInput& in, ViewState& view) {
   if (ImGui::SmallButton("drop the what-if (Backspace)")) apply(Command::ClearWhatIf, view, in.scene);
 }
 
+// A move against the hypothesis before it (Δs of each term), and the policy's probabilities
+// beside the score each of the four moves would have given: the chosen one and the best
+// (what greedy would take) marked.
+void move_explanation(const HypothesisOverlay& h, const Move& m) {
+  const MoveAlternatives& a = h.move->alternatives;
+  const AlignmentScore& b = a.before.score;
+  ImGui::Text("ds %+.4f (ds1 %+.3f ds2 %+.3f ds3 %+.3f)", h.score.s - b.s, h.score.s1 - b.s1,
+              h.score.s2 - b.s2, h.score.s3 - b.s3);
+  const int best = static_cast<int>(a.best()), chosen = static_cast<int>(m.action);
+  if (!ImGui::BeginTable("alternatives", 5, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg))
+    return;
+  for (const char* c : {"move", "p", "s after", "ds", ""}) ImGui::TableSetupColumn(c);
+  ImGui::TableHeadersRow();
+  for (int i = 0; i < kNumActions; ++i) {
+    const ScoredPose& after = a.after[static_cast<size_t>(i)];
+    ImGui::TableNextRow();
+    if (i == chosen) ImGui::PushStyleColor(ImGuiCol_Text, color(kMovingSpColor));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(action_name(static_cast<Action>(i)));
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f", m.probabilities[static_cast<size_t>(i)]);
+    ImGui::TableNextColumn();
+    if (after.valid) {
+      ImGui::Text("%.4f", after.score.s);
+      ImGui::TableNextColumn();
+      ImGui::Text("%+.4f", after.score.s - b.s);
+    } else {
+      ImGui::TextDisabled("no pose");
+      ImGui::TableNextColumn();
+    }
+    ImGui::TableNextColumn();
+    if (i == chosen) ImGui::TextUnformatted(i == best ? "chosen, best" : "chosen");
+    if (i == chosen) ImGui::PopStyleColor();
+    if (i == best && i != chosen) ImGui::TextColored(ImVec4(0.35f, 0.9f, 0.43f, 1), "best");
+  }
+  ImGui::EndTable();
+}
+
 void registration_section(const PanelInput& in, ViewState& view) {
   const Scene& scene = in.scene;
   const Registration& r = *scene.registration;
@@ -289,9 +390,15 @@ void registration_section(const PanelInput& in, ViewState& view) {
   for (int i = 0; i < n; ++i) s[static_cast<size_t>(i)] = t.moves[static_cast<size_t>(i)].score.s;
   const int run = n > 0 ? t.moves.back().step : 0;
   const int iteration = run * static_cast<int>(t.sp_fps.size());
-  move_plot("##s", "s", s, 50, run, iteration, view);
+  move_plot("##s", "s", s,
+            {{t.fp_vis.score.s, kFpVisLine, "FP(Vis)"}, {t.best.score.s, kBestLine, "best"}}, 56,
+            run, iteration, view);
   const std::vector<float>& nrme = r.figures.move_nrme;
-  if (!nrme.empty()) move_plot("##nrme", "NRME", nrme, 36, run, iteration, view);
+  if (!nrme.empty()) {
+    move_plot("##nrme", "NRME", nrme,
+              {{r.figures.fp_vis.nrme, kFpVisLine, "FP(Vis)"}, {r.figures.best.nrme, kBestLine, "best"}},
+              44, run, iteration, view);
+  }
   if (view.nav.what_if && in.hypothesis) what_if_lines(in, view);
   if (view.nav.move < 0) {
     const ScoredPose& ref = reference_hypothesis(t, view.nav.move);
@@ -310,10 +417,9 @@ void registration_section(const PanelInput& in, ViewState& view) {
   const Move& m = t.moves[static_cast<size_t>(view.nav.move)];
   ImGui::Text("iteration %d, SP %d (FP %d), step %d: %s", m.iteration + 1, m.sp + 1,
               t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
-  ImGui::Text("p(up down left right) %.2f %.2f %.2f %.2f", m.probabilities[0], m.probabilities[1],
-              m.probabilities[2], m.probabilities[3]);
   ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
               m.reward);
+  if (in.hypothesis && in.hypothesis->move && !view.nav.what_if) move_explanation(*in.hypothesis, m);
   if (!nrme.empty()) ImGui::Text("NRME %.4f", nrme[static_cast<size_t>(view.nav.move)]);
   state_grid(m.state);
 }
@@ -424,6 +530,9 @@ void legend_section() {
   legend_marker(kHypothesisNfpColor, MarkerShape::Disc, "NFP of the hypothesis");
   legend_marker(kSpColor, MarkerShape::Disc, "SensiblePoint (and its path)");
   legend_marker(kSpColor, MarkerShape::Ring, "SensiblePoint's start");
+  legend_marker(kMovingSpColor, MarkerShape::Disc, "the SP that moved (arrow: from where)");
+  legend_marker(kDecisionRightColor, MarkerShape::Plus, "FP-net: judged visible, right (X)");
+  legend_marker(kDecisionWrongColor, MarkerShape::Cross, "FP-net: judged occluded, wrong");
   ImGui::TextColored(color(kOccluderColor), "[ ]");
   ImGui::SameLine();
   ImGui::TextUnformatted("occluder");

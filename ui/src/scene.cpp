@@ -38,7 +38,9 @@ Scene make_scene(Sample sample, const FaceModel* model, const Engine& engine) {
     try {
       const RegistrationSetup& setup = *engine.setup;
       const RegistrationModel& registered = r.registered.emplace(setup.model_for(sample, *model));
-      r.maps = ScoreMaps::from(sample);
+      r.params = setup.settings().params;
+      r.step = r.params.step_fraction * sample.omega();
+      r.maps = ScoreMaps::from(sample, r.params.blur);
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
       const RegistrationInput input = setup.input_for(sample, registered);
@@ -136,6 +138,11 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   for (int i = first; i <= move; ++i)
     h.sp_path.col(i - first) = t.moves[static_cast<size_t>(i)].sp_positions.col(m.sp);
   add_samples(h, r, m.pose, t.visible);
+  const Eigen::Matrix2Xf before = positions_before(m, r.step);
+  const HypothesisQuery query{t.sp_fps, before, t.detected_fps, t.visible, t.visible};
+  h.move.emplace(HypothesisOverlay::MoveExplanation{
+      m.sp, before.col(m.sp), m.action,
+      move_alternatives(*r.registered, r.maps, {query, m.sp, r.step}, r.params.weights)});
   return h;
 }
 
@@ -165,7 +172,8 @@ WhatIf what_if_from(const Registration& r, int move) {
 HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const WhatIf& w) {
   const Trace& t = r.trace;
   const ScoredPose p = score_hypothesis(*r.registered, r.maps,
-                                       {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible});
+                                       {t.sp_fps, w.sps, t.detected_fps, w.visible, w.visible},
+                                       r.params.weights);
   HypothesisOverlay h;
   h.sps = w.sps;
   h.initial_sps = t.init.positions;

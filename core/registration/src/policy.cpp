@@ -1,5 +1,7 @@
 #include "shr/registration/policy.h"
 
+#include "shr/registration/move_alternatives.h"
+
 namespace shr {
 
 const char* policy_kind_name(PolicyKind kind) {
@@ -46,13 +48,18 @@ Eigen::Vector2f action_offset(Action a, float step) {
   return {0, 0};
 }
 
+Action best_action(const std::array<float, kNumActions>& scores) {
+  Action best = Action::Up;
+  for (int a = 1; a < kNumActions; ++a)
+    if (scores[a] > scores[static_cast<int>(best)]) best = static_cast<Action>(a);
+  return best;
+}
+
 PolicyDecision GreedyPolicy::decide(const PolicyInput& input, std::mt19937_64&) {
+  std::array<float, kNumActions> scores{};
+  for (int a = 0; a < kNumActions; ++a) scores[a] = input.score_after(static_cast<Action>(a));
   PolicyDecision d;
-  float best = -std::numeric_limits<float>::infinity();
-  for (int a = 0; a < kNumActions; ++a) {
-    const float s = input.score_after(static_cast<Action>(a));
-    if (s > best) best = s, d.action = static_cast<Action>(a);
-  }
+  d.action = best_action(scores);
   d.probabilities[static_cast<int>(d.action)] = 1.0f;
   return d;
 }

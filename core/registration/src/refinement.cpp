@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "shr/registration/move_alternatives.h"
 #include "shr/registration/registered_shape.h"
 #include "shr/registration/state_descriptor.h"
 
@@ -19,9 +20,12 @@ class Scorer {
       : in_(in), maps_(maps), trace_(trace), params_(p) {}
 
   ScoredPose score(const Eigen::Matrix2Xf& sps) const {
-    return score_hypothesis(in_.model, maps_,
-                            {params_.sp_fps, sps, trace_.detected_fps, trace_.visible, trace_.visible},
-                            params_.weights);
+    return score_hypothesis(in_.model, maps_, query(sps), params_.weights);
+  }
+
+  // The hypothesis after SP `j` of `sps` takes action `a` (move_alternatives.h).
+  ScoredPose score_move(const Eigen::Matrix2Xf& sps, int j, float step, Action a) const {
+    return shr::score_move(in_.model, maps_, {query(sps), j, step}, a, params_.weights);
   }
 
   ScoredPose baseline(const std::array<bool, kNumFPs>& use) const {
@@ -37,6 +41,10 @@ class Scorer {
   }
 
  private:
+  HypothesisQuery query(const Eigen::Matrix2Xf& sps) const {
+    return {params_.sp_fps, sps, trace_.detected_fps, trace_.visible, trace_.visible};
+  }
+
   const RegistrationInput& in_;
   const ScoreMaps& maps_;
   const Trace& trace_;
@@ -82,9 +90,7 @@ void run_moves(const RegistrationInput& in, Policy& policy, const RefinementPara
         // What the policy looked ahead at is kept: the move it picks is not scored twice.
         std::array<std::optional<ScoredPose>, kNumActions> looked_at;
         const std::function<float(Action)> score_after = [&](Action a) {
-          Eigen::Matrix2Xf moved = sps;
-          moved.col(j) += action_offset(a, step);
-          looked_at[static_cast<int>(a)] = scorer.score(moved);
+          looked_at[static_cast<int>(a)] = scorer.score_move(sps, j, step, a);
           return looked_at[static_cast<int>(a)]->score.s;
         };
         const PolicyDecision d = policy.decide({m.state, score_after}, rng);

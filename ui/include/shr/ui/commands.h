@@ -35,6 +35,7 @@ enum class Command {
   ToggleDescriptors,    // τ's samples
   ToggleSamplingLines,  // Θ1, Θ2 and s3's samples
   ToggleRetrieval,      // the retrieved reference shapes and their median
+  ToggleDetections,     // FP-net's detected FPs, by their visibility decisions
   ClearWhatIf,          // back to the trace's hypothesis (any move or sample change does too)
   ToggleReview,         // the dataset table
   NextFailure,          // the next / previous sample failing by the review's metric and

@@ -2,10 +2,13 @@
 // wireframe, the occluders' outlines, the ground-truth landmarks (discs when visible, rings
 // when self-occluded, squares when externally occluded), the hypothesis with its SPs, τ's
 // samples (coloured by value; a disc where the bit is 1, a ring where it is 0), the sampling
-// lines with s3's samples, and the retrieved reference shapes. It computes nothing of SHR.
+// lines with s3's samples, the retrieved reference shapes, and FP-net's detections with the
+// visibility decisions; the SP that moved is marked with an arrow. It computes nothing of SHR.
 #pragma once
 
 #include <array>
+#include <optional>
+#include <utility>
 
 #include "shr/ui/gl.h"
 #include "shr/ui/scene.h"
@@ -27,9 +30,17 @@ inline constexpr std::array<float, 3> kPatternColor{0.8f, 0.8f, 0.85f};
 inline constexpr std::array<float, 3> kRetrievedColor{0.75f, 0.75f, 0.75f};
 inline constexpr std::array<float, 3> kMedianColor{1.0f, 0.55f, 0.1f};
 inline constexpr std::array<float, 3> kUnusedSampleColor{0.45f, 0.45f, 0.45f};
+// The SP that moved (larger, with an arrow from where it was, a ring there).
+inline constexpr std::array<float, 3> kMovingSpColor{1.0f, 0.3f, 0.75f};
+// FP-net's detections by their visibility decision: right or wrong against the truth, or
+// unknown (no truth).
+inline constexpr std::array<float, 3> kDecisionRightColor{0.3f, 0.95f, 0.4f};
+inline constexpr std::array<float, 3> kDecisionWrongColor{1.0f, 0.15f, 0.15f};
+inline constexpr std::array<float, 3> kDetectionColor{0.75f, 0.55f, 1.0f};
 
-// Marker shapes, as markers.vert reads them.
-enum class MarkerShape { Disc = 0, Ring = 1, Square = 2 };
+// Marker shapes, as markers.vert reads them: a detection is a plus where judged visible, a
+// diagonal cross where judged occluded.
+enum class MarkerShape { Disc = 0, Ring = 1, Square = 2, Plus = 3, Cross = 4 };
 
 class OverlayRenderer {
  public:
@@ -69,6 +80,10 @@ class OverlayRenderer {
                   float opacity, const Eigen::Matrix3f& to_ndc) const;
   void draw_markers(GLuint vao, Range range, const Layers& layers,
                     const Eigen::Matrix3f& to_ndc) const;
+  // The moved SP's arrow (a few image pixels long: drawn at least 3 markers long, in
+  // framebuffer pixels, ending at the SP's edge; the ring marks where the SP truly was).
+  void draw_move_arrow(const Layers& layers, const Eigen::Matrix3f& to_framebuffer,
+                       const Eigen::Matrix3f& to_ndc);
   void set_mesh_positions(const Eigen::Matrix2Xf& vertices);
   void draw_mesh(const Layers& layers, int w, int h, const Eigen::Matrix3f& to_ndc);
 
@@ -81,6 +96,9 @@ class OverlayRenderer {
   GLuint hypothesis_vao_ = 0, hypothesis_vbo_ = 0, path_vao_ = 0, path_vbo_ = 0;
   GLuint sample_vao_ = 0, sample_vbo_ = 0, sample_line_vao_ = 0, sample_line_vbo_ = 0;
   GLuint retrieval_vao_ = 0, retrieval_vbo_ = 0;
+  GLuint detection_vao_ = 0, detection_vbo_ = 0, arrow_vao_ = 0, arrow_vbo_ = 0;
+  Range detections_;
+  std::optional<std::pair<Eigen::Vector2f, Eigen::Vector2f>> move_;  // the moved SP: from, to
   Range hypothesis_markers_, path_;
   Range descriptor_samples_, line_samples_;  // in the sample markers
   Range patterns_, sampling_lines_;          // in the sample lines

@@ -14,6 +14,7 @@
 #include "shr/model/projected_model.h"
 #include "shr/registration/alignment_score.h"
 #include "shr/registration/hypothesis.h"
+#include "shr/registration/move_alternatives.h"
 #include "shr/registration/registration_setup.h"
 #include "shr/registration/sensible_points.h"
 #include "shr/registration/state_descriptor.h"
@@ -36,6 +37,8 @@ struct Registration {
   Trace trace;
   // The model (owned by the sample source) and the registered shape.
   std::optional<RegistrationModel> registered;
+  RefinementParams params;           // what it was registered with
+  float step = 0;                    // ε2 · ω: a move's length, image pixels
   ScoreMaps maps;                    // what the score and τ sample (blurred H_a, H_b^Σ)
   float fp_max = 1, nfp_max = 1;     // their largest values: the samples' colour scales
   const VisibilityModel* visibility = nullptr;  // the one it used (kept by the set-up)
@@ -92,6 +95,15 @@ struct HypothesisOverlay {
   Eigen::Matrix2Xf patterns;         // each FP's 14x14 map-pixel neighbourhood, 4 corners each
   std::array<bool, kNumFPs> visible{};
   float fp_max = 1, nfp_max = 1;     // the samples' colour scales (Registration's)
+  // A move's explanation (moves only): which SP moved and from where, and the hypothesis
+  // before it with the four moves that SP could have made from it (core's, as greedy sees it).
+  struct MoveExplanation {
+    int sp = 0;
+    Eigen::Vector2f from = Eigen::Vector2f::Zero();
+    Action chosen = Action::Up;
+    MoveAlternatives alternatives;
+  };
+  std::optional<MoveExplanation> move;
 };
 HypothesisOverlay hypothesis_at(const Registration& r, int move);
 

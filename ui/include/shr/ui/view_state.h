@@ -28,6 +28,7 @@ struct Layers {
   bool descriptors = false;     // τ's samples: FP patterns, NFP normal samples
   bool sampling_lines = false;  // Θ1, Θ2 and s3's samples along them
   bool retrieval = false;       // the retrieved reference shapes and their median
+  bool detections = false;      // FP-net's detected FPs with the visibility decisions
   MapLayer map = MapLayer::None;
   int map_index = 0;
   bool map_blurred = false;  // the blurred maps the score samples, where there are such

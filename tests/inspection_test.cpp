@@ -11,7 +11,7 @@
 namespace shr {
 namespace {
 
-class Inspection : public test::DefaultSceneTest {
+class Inspection : public test::DefaultScene {
  protected:
   const ui::Registration& r() const { return *scene_.registration; }
 };

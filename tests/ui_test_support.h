@@ -20,8 +20,8 @@ inline std::unique_ptr<ui::GeneratorSource> default_sample_source() {
                                                ui::kDefaultSampleSeed);
 }
 
-// Tests of the viewer's default sample, loaded and registered (skipped without the default model).
-class DefaultSceneTest : public ::testing::Test {
+// A fixture: the default source's first sample, loaded and registered.
+class DefaultScene : public ::testing::Test {
  protected:
   void SetUp() override {
     source_ = default_sample_source();

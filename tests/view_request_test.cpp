@@ -8,7 +8,7 @@
 namespace shr {
 namespace {
 
-class ViewRequest : public test::DefaultSceneTest {
+class ViewRequest : public test::DefaultScene {
  protected:
   std::string asking(const ui::ViewState& v, int samples = 20) const {
     return ui::out_of_range_request(v, samples, scene_);

@@ -24,9 +24,9 @@ const std::vector<LayerRow>& layer_table() {
       {"true_mesh", &L::true_mesh, C::ToggleTrueMesh, GLFW_KEY_W, false, "true mesh (W)", 0,
        nullptr, 4, "the true mesh", "--true-mesh",
        "Show the true mesh: the sample's own model at its true pose, where it has one (W)"},
-      {"face_box", &L::face_box, C::ToggleFaceBox, GLFW_KEY_X, false, "face box (X)", 170,
+      {"face_box", &L::face_box, C::ToggleFaceBox, GLFW_KEY_C, false, "face box (C)", 170,
        nullptr, 4, "the face box", "--face-box",
-       "Show the face's landmark box: the face detector's, or the one given (X)"},
+       "Show the face's landmark box: the face detector's, or the one given (C)"},
       {"landmarks", &L::landmarks, C::ToggleLandmarks, GLFW_KEY_L, false, "landmarks", 0,
        nullptr, 1, "landmarks", nullptr, nullptr},
       {"sps", &L::sps, C::ToggleSensiblePoints, GLFW_KEY_S, false, "SPs", 230, nullptr, 1, "SPs",
@@ -47,6 +47,10 @@ const std::vector<LayerRow>& layer_table() {
       {"residuals", &L::residuals, C::ToggleResiduals, GLFW_KEY_E, false, "residuals (E)", 0,
        nullptr, 4, "residuals to the truth", "--residuals",
        "Show arrows from the hypothesis's FPs (and the compared hypothesis's) to the true FPs (E)"},
+      {"detections", &L::detections, C::ToggleDetections, GLFW_KEY_X, false, "FP-net x_a (X)",
+       170, nullptr, 3, "FP-net's detections", "--detections",
+       "Show FP-net's detected FPs x_a by their visibility decisions: + judged visible, x judged "
+       "occluded; green where the truth agrees, red where it does not (X)"},
       // The panel shows its checkbox with the map layer, the help beside the map layer's key.
       {"map_blurred", &L::map_blurred, C::ToggleBlurredMaps, GLFW_KEY_K, false, nullptr, 0,
        nullptr, 0, nullptr, "--blurred",

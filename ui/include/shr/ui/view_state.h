@@ -32,6 +32,7 @@ struct Layers {
   bool sampling_lines = false;  // Θ1, Θ2 and s3's samples along them
   bool retrieval = false;       // the retrieved reference shapes and their median
   bool residuals = false;       // arrows from the hypothesis's FPs (and the compared one's) to the truth
+  bool detections = false;      // FP-net's detected FPs with the visibility decisions
   MapLayer map = MapLayer::None;
   int map_index = 0;
   bool map_blurred = false;  // the blurred maps the score samples, where there are such

@@ -19,6 +19,7 @@ add_executable(shr_core_tests
   face_detection_test.cpp
   face_model_test.cpp
   face_view_test.cpp
+  failure_causes_test.cpp
   ibug_pts_test.cpp
   json_formats_test.cpp
   lambda_selection_test.cpp

@@ -78,18 +78,20 @@ TEST_F(Evaluate, LandmarkErrorsAreFpNetsAndFpNetPlusShrs) {
   EXPECT_EQ(e.shr_errors[4], e.fp_net_errors[4]);
 }
 
-TEST_F(Evaluate, WithoutATruePoseThereAreScoresAndNoErrors) {
+TEST_F(Evaluate, WithoutATruePoseThereAreScoresAndLandmarkErrorsOnly) {
   Sample photo = sample_;
   photo.truth->pose.reset();
   const Evaluation e = evaluate(photo, *model_, trace_);
   EXPECT_FALSE(e.best.nrme);
-  EXPECT_FALSE(e.fp_all.nme);
+  ASSERT_TRUE(e.fp_all.nme) << "the projected FPs need true FPs only";
+  EXPECT_FLOAT_EQ(*e.fp_all.nme, evaluate(sample_, *model_, trace_).fp_all.nme.value());
   EXPECT_TRUE(e.move_nrme.empty());
   EXPECT_EQ(e.best.s, trace_.best.score.s);
   EXPECT_EQ(e.fp_net_errors.size(), kNumFPs) << "the landmarks are still known";
   photo.truth.reset();
   const Evaluation none = evaluate(photo, *model_, trace_);
   EXPECT_FALSE(none.visibility_errors);
+  EXPECT_FALSE(none.best.nme);
   EXPECT_EQ(none.fp_net_errors.size(), 0);
   EXPECT_EQ(none.occlusion, 0.0f);
 }

@@ -11,6 +11,11 @@ std::string maps_provenance(const Sample& sample, const std::string& key) {
   return v != p["maps"].end() && v->is_string() ? v->get<std::string>() : std::string();
 }
 
+std::string box_from(const Sample& sample) {
+  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
+  return p.is_object() ? p.value("box_from", "") : "";
+}
+
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points) {
   if (points.cols() == 0) return {};
   const Eigen::Vector2f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();

@@ -14,10 +14,9 @@ HypothesisFigures figures(const Sample& s, const RegistrationModel& model, const
   f.valid = p.valid;
   f.fallback = p.fallback;
   f.s = p.score.s;
-  if (p.valid && s.truth && s.truth->pose) {
-    f.nrme = nrme(model, p.pose, *s.truth, s.omega());
-    f.nme = nme(p.pose.project(model.fps), s.truth->fps, s.omega());
-  }
+  if (!p.valid || !s.truth) return f;
+  f.nme = nme(p.pose.project(model.fps), s.truth->fps, s.omega());
+  if (s.truth->pose) f.nrme = nrme(model, p.pose, *s.truth, s.omega());
   return f;
 }
 

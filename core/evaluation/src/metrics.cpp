@@ -42,7 +42,7 @@ Eigen::Matrix2Xf shr_landmarks(const Eigen::Matrix2Xf& detected,
 float failure_rate(const std::vector<float>& errors, float threshold) {
   if (errors.empty()) return 0.0f;
   const auto failed =
-      std::count_if(errors.begin(), errors.end(), [&](float e) { return e > threshold; });
+      std::count_if(errors.begin(), errors.end(), [&](float e) { return landmark_failure(e, threshold); });
   return static_cast<float>(failed) / static_cast<float>(errors.size());
 }
 

@@ -19,8 +19,7 @@ std::optional<RegisteredShape> fit_registered_shape(const RegistrationModel& mod
   targets.nfps = Eigen::Matrix2Xf(2, 0);
   targets.fp_weights = Eigen::VectorXf::Zero(kNumFPs);
   for (int k = 0; k < kNumFPs; ++k) targets.fp_weights[k] = trace.visible[k] ? 1.0f : 0.0f;
-  const Eigen::Matrix2Xf& sps =
-      trace.best_move >= 0 ? trace.moves[trace.best_move].sp_positions : trace.init.positions;
+  const Eigen::Matrix2Xf& sps = best_sp_positions(trace);
   if (!trace.best.fallback) {
     for (size_t j = 0; j < trace.sp_fps.size(); ++j) {
       targets.fps.col(trace.sp_fps[j]) = sps.col(static_cast<Eigen::Index>(j));

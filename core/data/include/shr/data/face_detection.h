@@ -4,12 +4,19 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "shr/data/face_view.h"
 
 namespace shr {
+
+// A photo whose face the detector did not find (the message names the photo), told apart
+// from other failures to load so that the dataset table can tag it.
+struct NoFaceFound : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // OpenCV's frontal-face cascade (haarcascade_frontalface_alt2.xml) in opencv-data's folder;
 // SHR_FACE_CASCADE overrides it.

@@ -65,6 +65,12 @@ struct Sample {
 // records the files its maps go with there); empty when it says nothing.
 std::string maps_provenance(const Sample& sample, const std::string& key);
 
+// Where a sample's landmark box came from (its provenance's box_from: "detected", "truth
+// (no detection)", "truth", "given"), or "" for a sample that came with its maps.
+std::string box_from(const Sample& sample);
+// The detector found no face that matches the annotation: the true landmark box stood in.
+inline constexpr const char* kNoDetection = "truth (no detection)";
+
 // The bounding box of a set of 2D points (2 x N).
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points);
 

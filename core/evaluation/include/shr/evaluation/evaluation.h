@@ -20,7 +20,7 @@ struct HypothesisFigures {
   bool fallback = false;       // too few visible points: FP(All)'s figures stand in
   float s = 0;                 // the trace's score
   std::optional<float> nrme;   // the 38 landmarks (metrics.h), valid and with a true pose
-  std::optional<float> nme;    // the 19 projected FPs, likewise
+  std::optional<float> nme;    // the 19 projected FPs, valid and with true FPs (a photo's too)
 };
 
 struct Evaluation {

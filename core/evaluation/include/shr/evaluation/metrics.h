@@ -28,8 +28,9 @@ Eigen::Matrix2Xf shr_landmarks(const Eigen::Matrix2Xf& detected,
                                const std::array<bool, kNumFPs>& visible,
                                const Eigen::Matrix2Xf& projected);
 
-// The paper's Table 2 failure threshold on a face's NME.
+// The paper's Table 2 failure threshold on a face's NME, and the rule: a face fails above it.
 inline constexpr float kFailureNme = 0.04f;
+inline bool landmark_failure(float nme, float threshold = kFailureNme) { return nme > threshold; }
 
 // The fraction of errors above a threshold (a failure rate).
 float failure_rate(const std::vector<float>& errors, float threshold);

@@ -66,4 +66,9 @@ struct Trace {
   std::optional<RegisteredShape> shape;  // with RefinementParams::fit_shape
 };
 
+// The SPs of the best hypothesis: after its move, or where they started.
+inline const Eigen::Matrix2Xf& best_sp_positions(const Trace& t) {
+  return t.best_move >= 0 ? t.moves[static_cast<size_t>(t.best_move)].sp_positions : t.init.positions;
+}
+
 }  // namespace shr

@@ -1,0 +1,24 @@
+#include "shr/baselines/dlib_baseline.h"
+
+#include <stdexcept>
+
+#include "shr/baselines/dlib_face_detector.h"
+#include "shr/model/landmark_layout.h"
+
+namespace shr {
+
+DlibBaseline dlib_baseline(const Sample& s, const DlibShapePredictor& dlib, bool oracle) {
+  if (!s.truth) throw std::invalid_argument(s.id + ": dlib's baseline needs the true landmarks for its box");
+  const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
+  DlibBaseline b;
+  cv::Rect2f box = truth;
+  b.box_from_truth = true;
+  if (!oracle) {
+    const DlibFace face = dlib_face_of_annotation(s.image, truth);
+    box = face.box, b.box_from_truth = !face.detected;
+  }
+  b.fps = fps_from_ibug68(dlib.predict(s.image, box));
+  return b;
+}
+
+}  // namespace shr

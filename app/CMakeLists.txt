@@ -5,7 +5,7 @@ target_link_libraries(shr_app PUBLIC shr_learn shr_core CLI11::CLI11 PRIVATE nlo
 target_compile_options(shr_app PRIVATE -Wall -Wextra)
 
 add_executable(shr-studio shr_studio_main.cpp)
-target_link_libraries(shr-studio PRIVATE shr_app shr_ui shr_learn shr_core CLI11::CLI11)
+target_link_libraries(shr-studio PRIVATE shr_app shr_ui shr_learn shr_dlib shr_core CLI11::CLI11)
 target_compile_options(shr-studio PRIVATE -Wall -Wextra)
 
 add_executable(shr

@@ -47,11 +47,6 @@ std::string crop_rule(const std::string& crop) {
   return rule;
 }
 
-std::string box_from(const Sample& s) {
-  const nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
-  return p.is_object() ? p.value("box_from", "") : "";
-}
-
 void add_split_options(CLI::App& c, SplitOptions& o) {
   c.add_option("--split", o.split,
                "Of dataset folders: all entries, or the train or validation split of "
@@ -127,7 +122,7 @@ Sample DetectorContext::read(const std::string& path) {
   } else if (const auto face = detect_face(rgb, options_.cascade)) {
     box = landmark_box_of_face(*face), from = "detected";
   } else {
-    throw std::runtime_error(path + ": no face found (give its landmark box with --box X Y W H)");
+    throw NoFaceFound(path + ": no face found (give its landmark box with --box X Y W H)");
   }
   const cv::Rect crop = network_crop(box, options_.context);
   Sample s = photo_sample(rgb, fs::path(path).stem().string(), box, crop, fp(), nfp());

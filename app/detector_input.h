@@ -30,10 +30,6 @@ struct DetectorOptions {
 // How the crops of entries with ground truth are chosen (DetectorOptions::crop's rule), for
 // provenance and table labels.
 std::string crop_rule(const std::string& crop);
-// Where a sample's landmark box came from (its provenance's box_from: "detected", "truth
-// (no detection)", "truth", "given"), or "" for a sample that came with its maps.
-std::string box_from(const Sample& s);
-inline constexpr const char* kNoDetection = "truth (no detection)";
 
 void add_detector_options(CLI::App& c, DetectorOptions& o);
 
@@ -54,7 +50,7 @@ class DetectorContext {
   explicit DetectorContext(DetectorOptions options) : options_(std::move(options)) {}
   // A dataset entry (.json, .pts) or a photo, with its maps: the entry's own, or the
   // networks' (loaded on first use). Thread-safe. Throws naming the path when the image does
-  // not load or no face is found.
+  // not load, or NoFaceFound when no face is found.
   Sample read(const std::string& path);
   // The networks, loaded on first use.
   const TorchScriptDetector& fp();

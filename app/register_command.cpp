@@ -13,8 +13,8 @@
 #include "percent.h"
 #include "progress.h"
 #include "registration_options.h"
+#include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
-#include "shr/baselines/dlib_landmarks.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/evaluation.h"
@@ -45,18 +45,11 @@ LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth" || from == kNoDetection, false};
 }
 
-// dlib's box for a face, what its predictor was trained from: its own detector's face that
-// matches the annotation (the same rule as the networks' crops), else the true landmark box
-// in that detector's convention; with --crop truth, the true landmark box itself.
+// dlib's errors (dlib_baseline.h); with --crop truth, on the true landmark box.
 void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle, LandmarkErrors& e) {
-  const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
-  cv::Rect2f box = truth;
-  e.dlib_from_truth = true;
-  if (!oracle) {
-    const DlibFace face = dlib_face_of_annotation(s.image, truth);
-    box = face.box, e.dlib_from_truth = !face.detected;
-  }
-  e.dlib = point_errors(fps_from_ibug68(dlib.predict(s.image, box)), s.truth->fps, s.omega());
+  const DlibBaseline b = dlib_baseline(s, dlib, oracle);
+  e.dlib_from_truth = b.box_from_truth;
+  e.dlib = point_errors(b.fps, s.truth->fps, s.omega());
 }
 
 void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {

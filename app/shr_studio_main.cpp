@@ -11,6 +11,7 @@
 
 #include "detector_input.h"
 #include "model_options.h"
+#include "shr/baselines/dlib_baseline.h"
 #include "shr/model/face_model_io.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/layers.h"
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
   uint64_t seed = shr::ui::kDefaultSampleSeed;
   bool no_panels = false;
   std::string inspect, references, review_csv;
-  bool table = false, play = false;
+  bool table = false, play = false, dlib = false;
   int timed_frames = 0;
   cli.add_option("INPUT", dataset,
                  "A dataset folder (the sample format, or 300-W .pts files), a sample, or a photo");
@@ -101,6 +102,9 @@ int main(int argc, char** argv) {
   cli.add_flag("--table", table,
                "Show the dataset table (F2): every sample of DATASET registered in the background, "
                "with its scores and errors, failures, flags and notes");
+  cli.add_flag("--dlib", dlib,
+               "Give the table dlib's NME too: its 68-point predictor (libdlib-data) on its own "
+               "detector's box, as `shr register --dlib` measures it (slower rows)");
   cli.add_option("--review", review_csv,
                  "The CSV that keeps the table's flags and notes (written as they change, read "
                  "back on opening; default: DATASET/shr-review.csv)");
@@ -173,6 +177,12 @@ int main(int argc, char** argv) {
       auto detectors = std::make_shared<shr::app::DetectorContext>(detector_options);
       source = std::make_unique<shr::ui::DatasetSource>(
           session.dataset, [detectors](const std::string& path) { return detectors->read(path); });
+      if (dlib) {
+        auto predictor = std::make_shared<const shr::DlibShapePredictor>();
+        const bool oracle = detector_options.crop == "truth";
+        source->set_landmark_baseline(
+            [predictor, oracle](const shr::Sample& s) { return shr::dlib_baseline(s, *predictor, oracle).fps; });
+      }
     }
     if (!session.references.empty()) {
       shr::RegistrationSettings settings;

@@ -42,7 +42,7 @@ TEST(DetectorInput, CropTruthIsTheOldOracleCrop) {
   o.crop = "truth";
   app::DetectorContext context(o);
   const Sample s = context.read(entry);
-  EXPECT_EQ(app::box_from(s), "truth");
+  EXPECT_EQ(box_from(s), "truth");
   EXPECT_EQ(provenance(s)["crop_rule"], "TRUE LANDMARKS (oracle)");
   Sample old = read_dataset_entry(entry);  // what `read` did before: the true landmarks' crop
   detect_maps(old, truth_crop(old), context.fp(), context.nfp());
@@ -55,7 +55,7 @@ TEST(DetectorInput, NoFaceFoundFallsBackToTheTrueBoxAndSaysSo) {
   const std::string entry = faceless_entry();
   app::DetectorContext context{app::DetectorOptions{}};
   const Sample s = context.read(entry);
-  EXPECT_EQ(app::box_from(s), app::kNoDetection);
+  EXPECT_EQ(box_from(s), kNoDetection);
   const cv::Rect crop = truth_crop(s);
   EXPECT_EQ(provenance(s)["maps"]["crop"], nlohmann::json({crop.x, crop.y, crop.width, crop.height}));
   EXPECT_NE(provenance(s)["crop_rule"].get<std::string>().find("face detector"), std::string::npos);
@@ -68,7 +68,7 @@ TEST(DetectorInput, ARealPhotoIsCroppedAroundTheDetectedFace) {
   if (!fs::exists(default_face_cascade())) GTEST_SKIP() << default_face_cascade() << " is not here";
   app::DetectorContext context{app::DetectorOptions{}};
   const Sample s = context.read(pts.string());
-  ASSERT_EQ(app::box_from(s), "detected");
+  ASSERT_EQ(box_from(s), "detected");
   const auto b = provenance(s)["landmark_box"].get<std::vector<float>>();
   const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
   EXPECT_GE(box_iou(cv::Rect2f(b[0], b[1], b[2], b[3]), truth), kMatchingIou);

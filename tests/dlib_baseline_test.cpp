@@ -7,9 +7,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
 #include "shr/baselines/dlib_landmarks.h"
 #include "shr/data/ibug_pts.h"
+#include "shr/data/sample_io.h"
 
 namespace shr {
 namespace {
@@ -52,6 +54,23 @@ TEST(DlibFaceDetector, FindsTheAnnotatedFaceOfARealPhoto) {
   const Eigen::Matrix2Xf points = DlibShapePredictor().predict(rgb, face.box);
   const float nme = (points - truth).colwise().norm().mean() / std::sqrt(truth_box.area());
   EXPECT_LT(nme, 0.05f) << "its training data: dlib should be close";
+}
+
+// The comparison's run of it on a 300-W entry: dlib's own box, or the oracle's true box; its 19
+// FPs near the truth either way. A sample without landmarks has no box to give.
+TEST(DlibBaseline, GivesNineteenFpsOfAnAnnotatedSample) {
+  const fs::path pts = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw/1051618982_1.pts";
+  if (!fs::exists(pts) || !fs::exists(default_dlib_predictor())) GTEST_SKIP() << "no 300-W data or predictor";
+  Sample s = read_dataset_entry(pts.string());
+  const DlibShapePredictor dlib;
+  for (const bool oracle : {false, true}) {
+    const DlibBaseline b = dlib_baseline(s, dlib, oracle);
+    ASSERT_EQ(b.fps.cols(), 19);
+    EXPECT_EQ(b.box_from_truth, oracle) << "dlib finds this face";
+    EXPECT_LT((b.fps - s.truth->fps).colwise().norm().mean() / s.omega(), 0.05f);
+  }
+  s.truth.reset();
+  EXPECT_THROW(dlib_baseline(s, dlib), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,32 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "shr/evaluation/metrics.h"
-#include "shr/registration/registration_setup.h"
-#include "shr/synthetic/synthetic_world.h"
-#include "test_support.h"
+#include "short_registration.h"
 
 namespace shr {
 namespace {
 
-class Evaluate : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!test::default_model()) GTEST_SKIP() << "the default model (npm package) is not available here";
-    SynthConfig c;
-    c.occlusion_levels = {0.16f};
-    sample_ = synthesize(*test::default_model(), "default", c, 41, 0);
-    model_.emplace(setup_.model_for(sample_));
-    RefinementParams p;
-    p.iterations = 1;
-    p.steps = 5;
-    GreedyPolicy greedy;
-    trace_ = refine(setup_.input_for(sample_, *model_), greedy, p);
-  }
-  RegistrationSetup setup_{{}, {PolicyKind::Greedy}};
-  Sample sample_;
-  std::optional<RegistrationModel> model_;
-  Trace trace_;
-};
+class Evaluate : public test::ShortRegistration {};
 
 // A trace built by hand: every hypothesis at the true pose but FP(All), moved by 0.05 ω.
 TEST_F(Evaluate, ErrorsAreOfEachHypothesisAgainstTheTruth) {

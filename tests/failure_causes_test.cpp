@@ -3,28 +3,18 @@
 
 #include <gtest/gtest.h>
 
-#include "shr/registration/registration_setup.h"
-#include "shr/synthetic/synthetic_world.h"
-#include "test_support.h"
+#include "short_registration.h"
 
 namespace shr {
 namespace {
 
 // A synthetic face (16 % occluded) and a trace made right by hand: every hypothesis at the
 // true pose, the visibility decisions the truth's, the SPs on their true FPs.
-class FailureCauseTags : public ::testing::Test {
+class FailureCauseTags : public test::ShortRegistration {
  protected:
   void SetUp() override {
-    if (!test::default_model()) GTEST_SKIP() << "the default model (npm package) is not available here";
-    SynthConfig c;
-    c.occlusion_levels = {0.16f};
-    sample_ = synthesize(*test::default_model(), "default", c, 41, 0);
-    model_.emplace(setup_.model_for(sample_));
-    RefinementParams p;
-    p.iterations = 1;
-    p.steps = 5;
-    GreedyPolicy greedy;
-    trace_ = refine(setup_.input_for(sample_, *model_), greedy, p);
+    test::ShortRegistration::SetUp();
+    if (IsSkipped()) return;
     trace_.fp_vis.pose = trace_.best.pose = sample_.truth->pose->camera;
     trace_.fp_vis.valid = trace_.best.valid = true;
     trace_.fp_vis.fallback = trace_.best.fallback = false;
@@ -38,11 +28,6 @@ class FailureCauseTags : public ::testing::Test {
     return failure_causes(sample_, *model_, trace_, evaluate(sample_, *model_, trace_), settings);
   }
   static FailureCauses only(FailureCause c) { return FailureCauses().set(static_cast<size_t>(c)); }
-
-  RegistrationSetup setup_{{}, {PolicyKind::Greedy}};
-  Sample sample_;
-  std::optional<RegistrationModel> model_;
-  Trace trace_;
 };
 
 TEST_F(FailureCauseTags, ARightRegistrationHasNone) {

@@ -5,7 +5,9 @@
 
 #include <filesystem>
 
+#include "shr/data/face_detection.h"
 #include "shr/data/sample_io.h"
+#include "shr/evaluation/metrics.h"
 #include "shr/synthetic/synthetic_world.h"
 #include "shr/ui/commands.h"
 #include "shr/ui/headless.h"
@@ -57,11 +59,29 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
   std::vector<ui::ReviewRow> rows = {row(0, 0.0123f), row(1, std::nullopt)};
   rows[0].flagged = true;
   rows[0].note = "chin off, \"see\" the beard";
+  rows[0].nme_fp_net = 0.05f, rows[0].nme_shr = 0.03f, rows[0].nme_dlib = 0.045f;
+  rows[0].occluded = 0.25f;
+  rows[0].pose = Eigen::Vector3f(-40, 5, 2);
+  rows[0].delta_nme = -0.01f, rows[0].delta_s = 0.125f;
+  rows[0].causes.set(static_cast<size_t>(FailureCause::VisibilityError));
+  rows[0].causes.set(static_cast<size_t>(FailureCause::NoPoseFitted));
   const std::string csv = ui::review_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors");
-  EXPECT_NE(csv.find("s0,1,\"chin off, \"\"see\"\" the beard\",0.3,,0.0123,,,\n"), std::string::npos)
+            "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
+            "nme_fp_net,nme_shr,nme_dlib,landmark_failures,occluded,yaw,pitch,roll,pose_from,"
+            "delta_nme,delta_nrme,delta_s,causes");
+  EXPECT_NE(csv.find("s0,1,\"chin off, \"\"see\"\" the beard\",0.3,,0.0123,,,,"
+                     "0.05,0.03,0.045,FP-net;dlib,0.25,-40,5,2,fit,-0.01,,0.125,visibility;no_pose\n"),
+            std::string::npos)
       << csv;
+  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,\n"), std::string::npos) << "unknown: empty";
+  // A file of the version before these columns still gives its flags.
+  const auto old = ui::parse_review_flags(
+      "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors\n"
+      "a,1,look,0.5,0.4,0.01,0.02,0.03,1\n", "old.csv");
+  ASSERT_EQ(old.count("a"), 1u);
+  EXPECT_TRUE(old.at("a").flagged);
+  EXPECT_EQ(old.at("a").note, "look");
   const auto flags = ui::parse_review_flags(csv, "r.csv");
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_TRUE(flags.at("s0").flagged);
@@ -128,6 +148,31 @@ TEST(Review, RegistersADatasetInTheBackgroundAndKeepsFlags) {
                std::runtime_error);
 }
 
+// The app's landmark baseline reaches the worker; a photo with no face found is tagged so.
+TEST(Review, TheTableHasTheAppsBaselineAndTagsFacesNotFound) {
+  const auto model = test::default_model();
+  if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";
+  const auto dir = test::scratch_dir();
+  SynthConfig c;
+  c.occlusion_levels = {0.09f};
+  for (int i = 0; i < 2; ++i) write_sample(dir.string(), synthesize(*model, "default", c, 8, i));
+  const std::string unfound = (dir / "000001.json").string();
+  ui::DatasetSource source(dir.string(), [unfound](const std::string& path) {
+    if (path == unfound) throw NoFaceFound(path + ": no face found");
+    return read_dataset_entry(path);
+  });
+  source.set_landmark_baseline([](const Sample& s) { return Eigen::Matrix2Xf(s.truth->fps); });
+  ui::DatasetReview review(source.worker_copy(), (dir / "shr-review.csv").string());
+  review.wait();
+  const auto rows = review.rows();
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].nme_dlib, 0.0f) << "the baseline's FPs are the truth's";
+  EXPECT_FALSE(rows[0].causes[static_cast<size_t>(FailureCause::NoFaceFound)]);
+  EXPECT_EQ(rows[1].causes, FailureCauses().set(static_cast<size_t>(FailureCause::NoFaceFound)));
+  EXPECT_EQ(rows[1].problem, unfound + ": no face found");
+  EXPECT_FALSE(rows[1].nme_shr);
+}
+
 // Choosing another policy in the viewer registers the table again with it; flags stay.
 TEST(Review, AnotherPolicyRegistersTheTableAgain) {
   const auto model = test::default_model();
@@ -154,6 +199,103 @@ TEST(Review, AnotherPolicyRegistersTheTableAgain) {
   source.engine().policy = PolicyKind::Greedy;
   const ui::ReviewRow greedy = ui::review_row(0, source.load(0));
   EXPECT_FLOAT_EQ(*rows[0].s_best, *greedy.s_best) << "the rows are greedy's";
+}
+
+// Rows with the new metrics: ΔNME (above 0: SHR made it worse), Δs (below 0), causes.
+TEST(Review, AnyMetricAndACauseTagChooseTheFailures) {
+  std::vector<ui::ReviewRow> rows = {row(0, 0.01f), row(1, 0.01f), row(2, 0.01f), row(3, 0.01f)};
+  rows[0].delta_nme = 0.02f, rows[1].delta_nme = -0.03f, rows[3].delta_nme = 0.005f;
+  rows[0].delta_s = 0.1f, rows[1].delta_s = -0.05f;
+  rows[2].causes.set(static_cast<size_t>(FailureCause::SpLeftFace));
+  rows[3].causes.set(static_cast<size_t>(FailureCause::SpLeftFace));
+  rows[3].causes.set(static_cast<size_t>(FailureCause::ContourMisaligned));
+  using ui::ReviewMetric;
+  const float worse = ui::default_threshold(ReviewMetric::DeltaNme);
+  EXPECT_EQ(worse, 0.0f);
+  EXPECT_EQ(ui::next_failure(rows, -1, true, ReviewMetric::DeltaNme, worse), 0);
+  EXPECT_EQ(ui::next_failure(rows, 0, true, ReviewMetric::DeltaNme, worse), 3) << "row 2 has no ΔNME";
+  EXPECT_EQ(ui::next_failure(rows, -1, true, ReviewMetric::DeltaNme, worse, FailureCause::SpLeftFace), 3);
+  EXPECT_EQ(ui::next_failure(rows, 3, false, ReviewMetric::DeltaNme, worse, FailureCause::SpLeftFace),
+            std::nullopt);
+  EXPECT_EQ(ui::next_failure(rows, -1, true, ReviewMetric::DeltaS, 0.0f), 1) << "Δs fails below";
+  EXPECT_EQ(ui::default_threshold(ReviewMetric::NmeShr), kFailureNme);
+  using ui::ReviewColumn;
+  EXPECT_EQ(ui::sorted_rows(rows, ReviewColumn::DeltaNme, true), (std::vector<int>{1, 3, 0, 2}));
+  EXPECT_EQ(ui::sorted_rows(rows, ReviewColumn::Causes, false), (std::vector<int>{3, 2, 0, 1}));
+  EXPECT_EQ(ui::sorted_rows(rows, ReviewColumn::DeltaNme, false, FailureCause::SpLeftFace),
+            (std::vector<int>{3, 2})) << "only the tagged rows, missing values last";
+  EXPECT_TRUE(ui::sorted_rows(rows, ReviewColumn::Index, true, FailureCause::NoFaceFound).empty());
+}
+
+TEST(Review, LandmarkFailuresAreTheMethodsAboveThePapersThreshold) {
+  ui::ReviewRow r = row(0, std::nullopt);
+  EXPECT_TRUE(ui::landmark_failures(r).empty());
+  EXPECT_EQ(ui::column_value(r, ui::ReviewColumn::Failures), std::nullopt) << "no landmarks";
+  r.nme_fp_net = 0.041f, r.nme_shr = 0.04f, r.nme_dlib = 0.1f;
+  EXPECT_EQ(ui::landmark_failures(r), (std::vector<std::string>{"FP-net", "dlib"})) << "0.04 itself passes";
+  EXPECT_EQ(ui::column_value(r, ui::ReviewColumn::Failures), 2.0f);
+  r.pose = Eigen::Vector3f(30, -10, 4);
+  EXPECT_EQ(ui::column_value(r, ui::ReviewColumn::Pitch), -10.0f);
+}
+
+// A registered synthetic face whose hypotheses are set by hand, so that every figure of its
+// row is known: FP(Vis) 0.05 ω to the right of the true pose, the best hypothesis at it;
+// FP-net's detections all 0.03 ω below the truth; dlib's 0.02 ω left of it.
+TEST(Review, ARowOfAKnownRegistrationHasKnownFigures) {
+  const auto source = test::default_sample_source();
+  if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";
+  ui::Scene scene = source->load(0);
+  ASSERT_TRUE(scene.registration && scene.registration->registered);
+  ui::Registration& r = *scene.registration;
+  Sample& s = scene.sample;
+  Trace& t = r.trace;
+  const float omega = s.omega();
+  t.best.pose = t.fp_vis.pose = s.truth->pose->camera;
+  t.fp_vis.pose.translation.x() += 0.05f * omega;
+  t.best.valid = t.fp_vis.valid = true;
+  t.best.fallback = t.fp_vis.fallback = false;
+  t.best.score.s = 0.75f, t.fp_vis.score.s = 0.5f;
+  t.shape.reset();  // FP-net+SHR's hidden FPs: the best hypothesis's projection
+  t.detected_fps = s.truth->fps;
+  t.detected_fps.row(1).array() += 0.03f * omega;
+  int hidden = 0;
+  for (int k = 0; k < kNumFPs; ++k) {
+    t.visible[k] = s.truth->fp_visibility->visible(k);
+    hidden += !t.visible[k];
+  }
+  ASSERT_GT(hidden, 0) << "the default sample hides some FPs";
+  t.best_move = -1;
+  for (size_t j = 0; j < t.sp_fps.size(); ++j)
+    t.init.positions.col(static_cast<Eigen::Index>(j)) = s.truth->fps.col(t.sp_fps[j]);
+  r.figures = evaluate(s, *r.registered, t);
+  Eigen::Matrix2Xf dlib = s.truth->fps;
+  dlib.row(0).array() -= 0.02f * omega;
+
+  const ui::ReviewRow row = ui::review_row(3, scene, dlib);
+  EXPECT_NEAR(*row.nme_fp_net, 0.03f, 1e-5f);
+  EXPECT_NEAR(*row.nme_shr, 0.03f * (kNumFPs - hidden) / kNumFPs, 1e-4f) << "hidden FPs projected right";
+  EXPECT_NEAR(*row.nme_dlib, 0.02f, 1e-5f);
+  EXPECT_FLOAT_EQ(*row.occluded, static_cast<float>(hidden) / kNumFPs);
+  EXPECT_TRUE(row.pose_from_truth);
+  EXPECT_TRUE(row.pose->isApprox(Eigen::Vector3f(35, -8, 6), 1e-4f)) << "the default sample's true pose";
+  EXPECT_NEAR(*row.delta_nme, -0.05f, 1e-4f);
+  EXPECT_NEAR(*row.delta_nrme, -0.05f, 1e-4f);
+  EXPECT_FLOAT_EQ(*row.delta_s, 0.25f);
+  EXPECT_TRUE(row.causes.none()) << row.causes;
+  EXPECT_TRUE(ui::landmark_failures(row).empty());
+
+  // A photo: no true pose, so the pose is the best hypothesis's fit and there is no ΔNRME;
+  // one wrong visibility decision is tagged.
+  s.truth->pose.reset();
+  t.visible[0] = !t.visible[0];
+  r.figures = evaluate(s, *r.registered, t);
+  const ui::ReviewRow photo = ui::review_row(3, scene);
+  EXPECT_FALSE(photo.pose_from_truth);
+  EXPECT_TRUE(photo.pose->isApprox(t.best.pose.angles(), 1e-5f));
+  EXPECT_FALSE(photo.delta_nrme);
+  EXPECT_NEAR(*photo.delta_nme, -0.05f, 1e-4f);
+  EXPECT_FALSE(photo.nme_dlib) << "no baseline given";
+  EXPECT_EQ(photo.causes, FailureCauses().set(static_cast<size_t>(FailureCause::VisibilityError)));
 }
 
 TEST(Commands, ReviewCommandsAreLeftForTheReviewsOwner) {

@@ -147,7 +147,7 @@ const std::vector<KeyHelp>& key_help() {
                  {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
                  {"Backspace", "drop the what-if (any step does too)"},
                  {"F2", "the dataset table (a dataset folder only)"},
-                 {"N / Shift+N", "next / previous failure (the table's metric and threshold)"},
+                 {"N / Shift+N", "next / previous failure (the table's metric, threshold and cause)"},
                  {"F", "flag the sample, or unflag it (the note is in the table)"},
                  {"Tab", "panels on / off"},
                  {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},

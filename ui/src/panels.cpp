@@ -512,6 +512,31 @@ void optional_cell(const std::optional<float>& v, const char* format) {
   }
 }
 
+// Which rows the table lists and N / Shift+N visit: all, or those with one cause tag.
+void cause_filter(const std::vector<ReviewRow>& rows, std::optional<FailureCause>& cause) {
+  const auto label = [&](std::optional<FailureCause> c) {
+    int n = 0;
+    for (const ReviewRow& r : rows) n += !c || r.causes[static_cast<size_t>(*c)];
+    return std::string(c ? failure_cause_name(*c) : "every row") + " (" + std::to_string(n) + ")";
+  };
+  ImGui::SetNextItemWidth(190);
+  if (!ImGui::BeginCombo("##cause", label(cause).c_str())) return;
+  if (ImGui::Selectable(label(std::nullopt).c_str(), !cause)) cause.reset();
+  for (int c = 0; c < kFailureCauses; ++c) {
+    const auto tag = static_cast<FailureCause>(c);
+    if (ImGui::Selectable(label(tag).c_str(), cause == tag)) cause = tag;
+  }
+  ImGui::EndCombo();
+}
+
+// The cause tags' names, joined.
+std::string cause_names(const FailureCauses& causes) {
+  std::string names;
+  for (int c = 0; c < kFailureCauses; ++c)
+    if (causes[static_cast<size_t>(c)]) names += (names.empty() ? "" : ", ") + std::string(failure_cause_name(static_cast<FailureCause>(c)));
+  return names;
+}
+
 // Failure navigation and the shown sample's flag and note.
 void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, ViewState& view,
                      PanelState& state) {
@@ -522,20 +547,23 @@ void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, 
     ImGui::ProgressBar(done, ImVec2(-1, 0), label.c_str());
   }
   int metric = static_cast<int>(view.review.metric);
-  ImGui::SetNextItemWidth(190);
+  ImGui::SetNextItemWidth(200);
   if (ImGui::BeginCombo("##metric", review_metric_name(view.review.metric))) {
     for (int m = 0; m < kReviewMetrics; ++m) {
-      if (ImGui::Selectable(review_metric_name(static_cast<ReviewMetric>(m)), m == metric))
-        view.review.metric = static_cast<ReviewMetric>(m);
+      const auto chosen = static_cast<ReviewMetric>(m);
+      if (ImGui::Selectable(review_metric_name(chosen), m == metric) && m != metric)
+        view.review.metric = chosen, view.review.threshold = default_threshold(chosen);
     }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90);
+  ImGui::SetNextItemWidth(70);
   ImGui::InputFloat("##threshold", &view.review.threshold, 0, 0, "%.4g");
+  ImGui::SameLine();
+  cause_filter(rows, view.review.cause);
   int failures = 0;
   for (const ReviewRow& r : rows)
-    failures += is_failure(r, view.review.metric, view.review.threshold);
+    failures += is_failure(r, view.review.metric, view.review.threshold, view.review.cause);
   ImGui::SameLine();
   ImGui::Text("%d failing", failures);
   ImGui::SameLine();
@@ -563,29 +591,62 @@ void review_controls(DatasetReview& review, const std::vector<ReviewRow>& rows, 
 
 void review_table(const std::vector<ReviewRow>& rows, ViewState& view, PanelState& state) {
   constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
-                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
+                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
+                                     ImGuiTableFlags_BordersInnerV |
                                      ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
-  if (!ImGui::BeginTable("review", 8, kFlags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  const auto column = [](const char* name, ReviewColumn c, ImGuiTableColumnFlags flags = 0) {
-    ImGui::TableSetupColumn(name, flags, 0, static_cast<ImGuiID>(c));
+  struct Column {
+    const char* name;
+    ReviewColumn column;
+    const char* format;  // of column_value; null: drawn apart
+    const char* tooltip;
+    float width = 0;  // 0: fitted to the header (the rows fill in later)
   };
-  column("#", ReviewColumn::Index, ImGuiTableColumnFlags_DefaultSort);
-  column("id", ReviewColumn::Id);
-  column("s SHR", ReviewColumn::ScoreBest);
-  column("NRME SHR", ReviewColumn::NrmeBest);
-  column("NRME FP(Vis)", ReviewColumn::NrmeFpVis);
-  column("vis err", ReviewColumn::VisibilityErrors);
-  column("flag", ReviewColumn::Flag);
-  column("note / problem", ReviewColumn::Id, ImGuiTableColumnFlags_NoSort | ImGuiTableColumnFlags_WidthStretch);
-  ImGui::TableHeadersRow();
+  static const Column kColumns[] = {
+      {"#", ReviewColumn::Index, nullptr, "the sample's number"},
+      {"id", ReviewColumn::Id, nullptr, "the entry's name"},
+      {"s SHR", ReviewColumn::ScoreBest, "%.4f", "the best hypothesis's alignment score"},
+      {"NRME SHR", ReviewColumn::NrmeBest, "%.4f", "the best hypothesis's NRME (a true pose)"},
+      {"NRME FP(Vis)", ReviewColumn::NrmeFpVis, "%.4f", "FP(Vis)'s NRME (a true pose)"},
+      {"vis err", ReviewColumn::VisibilityErrors, "%.0f", "FP visibility decisions the truth disagrees with"},
+      {"NME FP", ReviewColumn::NmeFpNet, "%.4f", "FP-net's detections: mean FP error over omega (Table 2)"},
+      {"NME SHR", ReviewColumn::NmeShr, "%.4f", "FP-net+SHR's landmarks: mean FP error over omega (Table 2)"},
+      {"NME dlib", ReviewColumn::NmeDlib, "%.4f", "dlib's 68-point predictor (shr-studio --dlib)"},
+      {"fails", ReviewColumn::Failures, nullptr, "the methods whose NME is above 0.04 (Table 2's failure)", 110},
+      {"occl", ReviewColumn::Occluded, "%.2f", "the share of the 19 FPs the truth says are hidden"},
+      {"yaw", ReviewColumn::Yaw, "%.0f", "degrees; the true pose's (T) or the best hypothesis's"},
+      {"pitch", ReviewColumn::Pitch, "%.0f", "degrees"},
+      {"roll", ReviewColumn::Roll, "%.0f", "degrees"},
+      {"dNME", ReviewColumn::DeltaNme, "%+.4f", "SHR minus FP(Vis): projected FPs' NME (> 0: SHR made it worse)"},
+      {"dNRME", ReviewColumn::DeltaNrme, "%+.4f", "SHR minus FP(Vis): NRME (a true pose)"},
+      {"ds", ReviewColumn::DeltaS, "%+.4f", "SHR minus FP(Vis): alignment score"},
+      {"causes", ReviewColumn::Causes, nullptr, "core's cause tags (failure_causes.h)", 300},
+      {"flag", ReviewColumn::Flag, nullptr, "flagged by an annotator (F)"},
+  };
+  constexpr int kCount = static_cast<int>(sizeof kColumns / sizeof kColumns[0]);
+  if (!ImGui::BeginTable("review", kCount + 1, kFlags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
+  ImGui::TableSetupScrollFreeze(2, 1);
+  for (const Column& c : kColumns) {
+    ImGui::TableSetupColumn(c.name, c.column == ReviewColumn::Index ? ImGuiTableColumnFlags_DefaultSort : 0,
+                            c.width, static_cast<ImGuiID>(c.column));
+  }
+  // Fixed, not stretched: the table scrolls sideways.
+  ImGui::TableSetupColumn("note / problem", ImGuiTableColumnFlags_NoSort | ImGuiTableColumnFlags_WidthFixed,
+                          360, static_cast<ImGuiID>(ReviewColumn::Id));
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  for (int c = 0; c <= kCount; ++c) {  // TableHeadersRow's, with each column's tooltip
+    if (!ImGui::TableSetColumnIndex(c)) continue;
+    ImGui::PushID(c);
+    ImGui::TableHeader(ImGui::TableGetColumnName(c));
+    ImGui::PopID();
+    if (c < kCount && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kColumns[c].tooltip);
+  }
   ReviewColumn by = ReviewColumn::Index;
   bool ascending = true;
   if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount > 0) {
     by = static_cast<ReviewColumn>(specs->Specs[0].ColumnUserID);
     ascending = specs->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
   }
-  const std::vector<int> order = sorted_rows(rows, by, ascending);
+  const std::vector<int> order = sorted_rows(rows, by, ascending, view.review.cause);
   // Bring the shown sample's row into view when the sample changes (N, Shift+N, the panel).
   if (state.scrolled_to != view.nav.sample_index) {
     state.scrolled_to = view.nav.sample_index;
@@ -600,7 +661,7 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view, PanelStat
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
       const ReviewRow& r = rows[static_cast<size_t>(order[static_cast<size_t>(i)])];
-      const bool failing = is_failure(r, view.review.metric, view.review.threshold);
+      const bool failing = is_failure(r, view.review.metric, view.review.threshold, view.review.cause);
       ImGui::TableNextRow();
       if (failing) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.5f, 0.45f, 1.0f));
       ImGui::TableNextColumn();
@@ -610,12 +671,27 @@ void review_table(const std::vector<ReviewRow>& rows, ViewState& view, PanelStat
       }
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(r.id.c_str());
-      optional_cell(r.s_best, "%.4f");
-      optional_cell(r.nrme_best, "%.4f");
-      optional_cell(r.nrme_fp_vis, "%.4f");
-      optional_cell(metric_value(r, ReviewMetric::VisibilityErrors), "%.0f");
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(r.flagged ? "F" : "");
+      for (int c = 2; c < kCount; ++c) {
+        const Column& column = kColumns[c];
+        if (column.format) {
+          optional_cell(column_value(r, column.column), column.format);
+          if (column.column == ReviewColumn::Yaw && r.pose_from_truth) {
+            ImGui::SameLine(0, 2);
+            ImGui::TextDisabled("T");
+          }
+          continue;
+        }
+        ImGui::TableNextColumn();
+        std::string text;
+        if (column.column == ReviewColumn::Failures) {
+          for (const std::string& m : landmark_failures(r)) text += (text.empty() ? "" : " ") + m;
+        } else if (column.column == ReviewColumn::Causes) {
+          text = cause_names(r.causes);
+        } else {
+          text = r.flagged ? "F" : "";
+        }
+        ImGui::TextUnformatted(text.c_str());
+      }
       ImGui::TableNextColumn();
       if (!r.done) {
         ImGui::TextDisabled("registering...");

@@ -6,76 +6,116 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/data/face_detection.h"
+#include "shr/evaluation/metrics.h"
+
 namespace shr::ui {
 
-ReviewRow review_row(int index, const Scene& scene) {
+namespace {
+
+// The best hypothesis's figure minus FP(Vis)'s, where both are known.
+std::optional<float> change(const std::optional<float>& best, const std::optional<float>& fp_vis) {
+  if (!best || !fp_vis) return std::nullopt;
+  return *best - *fp_vis;
+}
+
+// The metrics that need the truth's landmarks (the paper's Table 2) and its visibility.
+void add_landmark_figures(const Sample& s, const Evaluation& e,
+                          const std::optional<Eigen::Matrix2Xf>& baseline_fps, ReviewRow& row) {
+  if (!s.truth || !e.fp_net_errors.size()) return;
+  row.nme_fp_net = e.fp_net_errors.mean();
+  row.nme_shr = e.shr_errors.mean();
+  if (baseline_fps) row.nme_dlib = point_errors(*baseline_fps, s.truth->fps, s.omega()).mean();
+  if (s.truth->fp_visibility)
+    row.occluded = static_cast<float>(std::count(e.occluded.begin(), e.occluded.end(), true)) / kNumFPs;
+}
+
+}  // namespace
+
+ReviewRow review_row(int index, const Scene& scene, const std::optional<Eigen::Matrix2Xf>& baseline_fps,
+                     const FailureCauseSettings& cause_settings) {
   ReviewRow row;
   row.index = index;
   row.id = scene.sample.id;
   row.done = true;
-  if (!scene.registration) {
+  if (!scene.registration || !scene.registration->registered) {
     const bool maps = scene.sample.fp_maps && scene.sample.nfp_maps;
     row.problem = !maps ? "no maps: nothing to register" : scene.note.empty() ? "not registered" : scene.note;
     return row;
   }
   const Registration& r = *scene.registration;
   const Evaluation& e = r.figures;
+  const Sample& s = scene.sample;
   row.s_best = e.best.s;
   if (e.fp_vis.valid) row.s_fp_vis = e.fp_vis.s;
   row.nrme_best = e.best.nrme;
   row.nrme_fp_all = e.fp_all.nrme;
   row.nrme_fp_vis = e.fp_vis.nrme;
   row.visibility_errors = e.visibility_errors;
+  add_landmark_figures(s, e, baseline_fps, row);
+  row.pose_from_truth = s.truth && s.truth->pose;
+  if (row.pose_from_truth) {
+    row.pose = Eigen::Vector3f(s.truth->pose->yaw, s.truth->pose->pitch, s.truth->pose->roll);
+  } else if (r.trace.best.valid) {
+    row.pose = r.trace.best.pose.angles();
+  }
+  row.delta_nme = change(e.best.nme, e.fp_vis.nme);
+  row.delta_nrme = change(e.best.nrme, e.fp_vis.nrme);
+  row.delta_s = change(row.s_best, row.s_fp_vis);
+  row.causes = failure_causes(s, *r.registered, r.trace, e, cause_settings);
   return row;
 }
 
-const char* review_metric_name(ReviewMetric m) {
-  switch (m) {
-    case ReviewMetric::NrmeBest:
-      return "NRME (SHR) above";
-    case ReviewMetric::NrmeFpVis:
-      return "NRME FP(Vis) above";
-    case ReviewMetric::ScoreBest:
-      return "s (SHR) below";
-    case ReviewMetric::VisibilityErrors:
-      return "visibility errors above";
-  }
-  return "?";
-}
-
-std::optional<float> metric_value(const ReviewRow& row, ReviewMetric m) {
-  switch (m) {
-    case ReviewMetric::NrmeBest:
-      return row.nrme_best;
-    case ReviewMetric::NrmeFpVis:
-      return row.nrme_fp_vis;
-    case ReviewMetric::ScoreBest:
-      return row.s_best;
-    case ReviewMetric::VisibilityErrors:
-      if (row.visibility_errors) return static_cast<float>(*row.visibility_errors);
-      return std::nullopt;
-  }
-  return std::nullopt;
-}
-
-bool is_failure(const ReviewRow& row, ReviewMetric m, float threshold) {
-  const std::optional<float> v = metric_value(row, m);
-  if (!v) return false;
-  return m == ReviewMetric::ScoreBest ? *v < threshold : *v > threshold;
-}
-
-std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bool forward,
-                                ReviewMetric m, float threshold) {
-  const int n = static_cast<int>(rows.size());
-  for (int i = forward ? from + 1 : from - 1; i >= 0 && i < n; i += forward ? 1 : -1) {
-    if (is_failure(rows[static_cast<size_t>(i)], m, threshold)) return i;
-  }
-  return std::nullopt;
+std::vector<std::string> landmark_failures(const ReviewRow& row) {
+  std::vector<std::string> names;
+  const auto add = [&](const std::optional<float>& nme, const char* name) {
+    if (nme && landmark_failure(*nme)) names.emplace_back(name);
+  };
+  add(row.nme_fp_net, "FP-net");
+  add(row.nme_shr, "SHR");
+  add(row.nme_dlib, "dlib");
+  return names;
 }
 
 namespace {
 
-// A column's sort key; nullopt for a row without it (sorted last).
+struct MetricInfo {
+  const char* name;
+  ReviewColumn column;
+  bool below;
+  float threshold;
+};
+
+// The metrics in ReviewMetric's order.
+constexpr MetricInfo kMetrics[kReviewMetrics] = {
+    {"NRME (SHR) above", ReviewColumn::NrmeBest, false, 0.02f},
+    {"NRME FP(Vis) above", ReviewColumn::NrmeFpVis, false, 0.02f},
+    {"s (SHR) below", ReviewColumn::ScoreBest, true, 0.3f},
+    {"visibility errors above", ReviewColumn::VisibilityErrors, false, 0.0f},
+    {"NME (FP-net+SHR) above", ReviewColumn::NmeShr, false, kFailureNme},
+    {"NME (FP-net) above", ReviewColumn::NmeFpNet, false, kFailureNme},
+    {"NME (dlib) above", ReviewColumn::NmeDlib, false, kFailureNme},
+    {"dNME (SHR - FP(Vis)) above", ReviewColumn::DeltaNme, false, 0.0f},
+    {"dNRME (SHR - FP(Vis)) above", ReviewColumn::DeltaNrme, false, 0.0f},
+    {"ds (SHR - FP(Vis)) below", ReviewColumn::DeltaS, true, 0.0f},
+};
+
+const MetricInfo& info(ReviewMetric m) { return kMetrics[static_cast<int>(m)]; }
+
+std::optional<float> count(int n) { return static_cast<float>(n); }
+
+std::optional<float> angle(const ReviewRow& row, int axis) {
+  if (!row.pose) return std::nullopt;
+  return (*row.pose)[axis];
+}
+
+}  // namespace
+
+const char* review_metric_name(ReviewMetric m) { return info(m).name; }
+bool fails_below(ReviewMetric m) { return info(m).below; }
+float default_threshold(ReviewMetric m) { return info(m).threshold; }
+ReviewColumn metric_column(ReviewMetric m) { return info(m).column; }
+
 std::optional<float> column_value(const ReviewRow& row, ReviewColumn c) {
   switch (c) {
     case ReviewColumn::Index:
@@ -88,12 +128,68 @@ std::optional<float> column_value(const ReviewRow& row, ReviewColumn c) {
     case ReviewColumn::NrmeFpVis:
       return row.nrme_fp_vis;
     case ReviewColumn::VisibilityErrors:
-      return metric_value(row, ReviewMetric::VisibilityErrors);
+      if (row.visibility_errors) return count(*row.visibility_errors);
+      return std::nullopt;
     case ReviewColumn::Flag:
       return row.flagged ? 1.0f : 0.0f;
+    case ReviewColumn::NmeFpNet:
+      return row.nme_fp_net;
+    case ReviewColumn::NmeShr:
+      return row.nme_shr;
+    case ReviewColumn::NmeDlib:
+      return row.nme_dlib;
+    case ReviewColumn::Failures:
+      if (!row.nme_fp_net) return std::nullopt;
+      return count(static_cast<int>(landmark_failures(row).size()));
+    case ReviewColumn::Occluded:
+      return row.occluded;
+    case ReviewColumn::Yaw:
+      return angle(row, 0);
+    case ReviewColumn::Pitch:
+      return angle(row, 1);
+    case ReviewColumn::Roll:
+      return angle(row, 2);
+    case ReviewColumn::DeltaNme:
+      return row.delta_nme;
+    case ReviewColumn::DeltaNrme:
+      return row.delta_nrme;
+    case ReviewColumn::DeltaS:
+      return row.delta_s;
+    case ReviewColumn::Causes:
+      if (!row.done) return std::nullopt;
+      return count(static_cast<int>(row.causes.count()));
   }
   return std::nullopt;
 }
+
+std::optional<float> metric_value(const ReviewRow& row, ReviewMetric m) {
+  return column_value(row, metric_column(m));
+}
+
+namespace {
+
+bool has_cause(const ReviewRow& row, std::optional<FailureCause> cause) {
+  return !cause || row.causes[static_cast<size_t>(*cause)];
+}
+
+}  // namespace
+
+bool is_failure(const ReviewRow& row, ReviewMetric m, float threshold, std::optional<FailureCause> cause) {
+  const std::optional<float> v = metric_value(row, m);
+  if (!v || !has_cause(row, cause)) return false;
+  return fails_below(m) ? *v < threshold : *v > threshold;
+}
+
+std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bool forward,
+                                ReviewMetric m, float threshold, std::optional<FailureCause> cause) {
+  const int n = static_cast<int>(rows.size());
+  for (int i = forward ? from + 1 : from - 1; i >= 0 && i < n; i += forward ? 1 : -1) {
+    if (is_failure(rows[static_cast<size_t>(i)], m, threshold, cause)) return i;
+  }
+  return std::nullopt;
+}
+
+namespace {
 
 std::string quoted(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -136,15 +232,32 @@ std::optional<std::vector<std::string>> csv_fields(const std::string& line) {
   return fields;
 }
 
+// The columns of earlier versions first: their files still read (parse_review_flags).
 constexpr const char* kCsvHeader =
-    "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors";
+    "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
+    "nme_fp_net,nme_shr,nme_dlib,landmark_failures,occluded,yaw,pitch,roll,pose_from,"
+    "delta_nme,delta_nrme,delta_s,causes";
+
+std::string joined(const std::vector<std::string>& words, char separator) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : std::string(1, separator)) + w;
+  return text;
+}
+
+std::vector<std::string> cause_keys(const FailureCauses& causes) {
+  std::vector<std::string> keys;
+  for (int c = 0; c < kFailureCauses; ++c)
+    if (causes[static_cast<size_t>(c)]) keys.emplace_back(failure_cause_key(static_cast<FailureCause>(c)));
+  return keys;
+}
 
 }  // namespace
 
 std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn column,
-                             bool ascending) {
-  std::vector<int> order(rows.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+                             bool ascending, std::optional<FailureCause> cause) {
+  std::vector<int> order;
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (has_cause(rows[i], cause)) order.push_back(static_cast<int>(i));
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     const ReviewRow &ra = rows[static_cast<size_t>(a)], &rb = rows[static_cast<size_t>(b)];
     if (column == ReviewColumn::Id && ra.id != rb.id) return ascending ? ra.id < rb.id : ra.id > rb.id;
@@ -159,10 +272,17 @@ std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn co
 std::string review_csv(const std::vector<ReviewRow>& rows) {
   std::string csv = std::string(kCsvHeader) + "\n";
   for (const ReviewRow& r : rows) {
-    const std::optional<float> errors = metric_value(r, ReviewMetric::VisibilityErrors);
+    const auto value = [&](ReviewColumn c) { return number(column_value(r, c)) + ","; };
     csv += quoted(r.id) + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "," +
-           number(r.s_best) + "," + number(r.s_fp_vis) + "," + number(r.nrme_best) + "," +
-           number(r.nrme_fp_all) + "," + number(r.nrme_fp_vis) + "," + number(errors) + "\n";
+           value(ReviewColumn::ScoreBest) + number(r.s_fp_vis) + "," + value(ReviewColumn::NrmeBest) +
+           number(r.nrme_fp_all) + "," + value(ReviewColumn::NrmeFpVis) +
+           value(ReviewColumn::VisibilityErrors) + value(ReviewColumn::NmeFpNet) +
+           value(ReviewColumn::NmeShr) + value(ReviewColumn::NmeDlib) +
+           joined(landmark_failures(r), ';') + "," + value(ReviewColumn::Occluded) +
+           value(ReviewColumn::Yaw) + value(ReviewColumn::Pitch) + value(ReviewColumn::Roll) +
+           (r.pose ? (r.pose_from_truth ? "truth" : "fit") : "") + "," +
+           value(ReviewColumn::DeltaNme) + value(ReviewColumn::DeltaNrme) +
+           value(ReviewColumn::DeltaS) + joined(cause_keys(r.causes), ';') + "\n";
   }
   return csv;
 }
@@ -185,9 +305,24 @@ std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std
   return flags;
 }
 
-DatasetReview::DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path)
+namespace {
+
+// The row of a sample that did not load.
+ReviewRow failed_row(int index, const std::string& problem) {
+  ReviewRow row;
+  row.index = index;
+  row.done = true;
+  row.problem = problem;
+  return row;
+}
+
+}  // namespace
+
+DatasetReview::DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path,
+                             FailureCauseSettings cause_settings)
     : source_(std::move(source)),
       csv_path_(std::move(csv_path)),
+      cause_settings_(cause_settings),
       policy_(source_->engine().policy),
       size_(source_->size()) {
   std::map<std::string, Flag> flags;
@@ -215,11 +350,13 @@ void DatasetReview::run() {
   for (int i = 0; i < size_ && !stop_; ++i) {
     ReviewRow row;
     try {
-      row = review_row(i, source_->load(i));
+      const Scene scene = source_->load(i);
+      row = review_row(i, scene, baseline_fps(scene.sample), cause_settings_);
+    } catch (const NoFaceFound& e) {
+      row = failed_row(i, e.what());
+      row.causes.set(static_cast<size_t>(FailureCause::NoFaceFound));
     } catch (const std::exception& e) {
-      row.index = i;
-      row.done = true;
-      row.problem = e.what();
+      row = failed_row(i, e.what());
     }
     {
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -231,6 +368,12 @@ void DatasetReview::run() {
     }
     ++registered_;
   }
+}
+
+std::optional<Eigen::Matrix2Xf> DatasetReview::baseline_fps(const Sample& s) const {
+  const LandmarkBaseline& baseline = source_->landmark_baseline();
+  if (!baseline || !s.truth) return std::nullopt;
+  return baseline(s);
 }
 
 void DatasetReview::wait() const {

@@ -17,6 +17,7 @@ void SampleSource::attach_review(std::unique_ptr<DatasetReview> review) {
 std::unique_ptr<SampleSource> DatasetSource::worker_copy() const {
   auto copy = std::make_unique<DatasetSource>(dir_, reader_);
   copy->engine() = engine_;
+  copy->set_landmark_baseline(baseline_);
   return copy;
 }
 

@@ -49,7 +49,7 @@ void Studio::serve_review_request() {
   }
   const bool forward = command == Command::NextFailure;
   const ReviewSettings& settings = view_.review;
-  if (const auto next = next_failure(rows, at, forward, settings.metric, settings.threshold)) {
+  if (const auto next = next_failure(rows, at, forward, settings.metric, settings.threshold, settings.cause)) {
     view_.nav.sample_index = *next;
     messages.status.clear();
   } else {

@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "shr/evaluation/failure_causes.h"
+#include "shr/ui/review_metric.h"
 #include "shr/ui/sample_source.h"
 
 namespace shr::ui {
@@ -25,37 +27,62 @@ struct ReviewRow {
   std::optional<float> s_best, s_fp_vis;
   std::optional<float> nrme_best, nrme_fp_all, nrme_fp_vis;  // with a true pose
   std::optional<int> visibility_errors;  // FPs whose decision disagrees with the truth
+  // With true FPs, the paper's Table 2 as `shr register` gives it (evaluation.h, summary.h):
+  // the mean FP error over ω of FP-net's detections, of FP-net+SHR's landmarks, of dlib's
+  // (where the source has that baseline).
+  std::optional<float> nme_fp_net, nme_shr, nme_dlib;
+  std::optional<float> occluded;  // the share of the 19 FPs the truth says are hidden
+  std::optional<Eigen::Vector3f> pose;  // yaw, pitch, roll in degrees
+  bool pose_from_truth = false;         // the true pose's, else the best hypothesis's
+  // What SHR changed against FP(Vis): the best hypothesis's projected-FP NME, NRME (with a
+  // true pose) and s minus FP(Vis)'s.
+  std::optional<float> delta_nme, delta_nrme, delta_s;
+  FailureCauses causes;  // failure_causes.h
   bool flagged = false;
   std::string note;
 };
 
-// A row from the scene the viewer would show for it.
-ReviewRow review_row(int index, const Scene& scene);
+// A row from the scene the viewer would show for it; `baseline_fps` are dlib's (2 x 19) when
+// the source has them.
+ReviewRow review_row(int index, const Scene& scene,
+                     const std::optional<Eigen::Matrix2Xf>& baseline_fps = std::nullopt,
+                     const FailureCauseSettings& cause_settings = {});
 
-// The metrics a failure is judged by: NRME above the threshold, s below it, more visibility
-// errors than it.
-enum class ReviewMetric : int { NrmeBest, NrmeFpVis, ScoreBest, VisibilityErrors };
-inline constexpr int kReviewMetrics = 4;
-const char* review_metric_name(ReviewMetric m);
+// The methods whose landmarks failed (NME above the paper's kFailureNme), of "FP-net", "SHR"
+// and "dlib".
+std::vector<std::string> landmark_failures(const ReviewRow& row);
+
+// The table's columns, for sorting; each metric is one of them.
+enum class ReviewColumn {
+  Index, Id, ScoreBest, NrmeBest, NrmeFpVis, VisibilityErrors, Flag,
+  NmeFpNet, NmeShr, NmeDlib, Failures, Occluded, Yaw, Pitch, Roll,
+  DeltaNme, DeltaNrme, DeltaS, Causes,
+};
+ReviewColumn metric_column(ReviewMetric m);
+// A column's value (the sort key: a count for Failures and Causes); nullopt when unknown.
+std::optional<float> column_value(const ReviewRow& row, ReviewColumn c);
 std::optional<float> metric_value(const ReviewRow& row, ReviewMetric m);
-// Rows without the metric are never failures.
-bool is_failure(const ReviewRow& row, ReviewMetric m, float threshold);
+
+// Rows without the metric are never failures; with `cause`, rows without that tag neither.
+bool is_failure(const ReviewRow& row, ReviewMetric m, float threshold,
+                std::optional<FailureCause> cause = std::nullopt);
 // The next failing row after `from` (forward) or before it, by index, not wrapping; nullopt
 // when there is none that way.
 std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bool forward,
-                                ReviewMetric m, float threshold);
+                                ReviewMetric m, float threshold,
+                                std::optional<FailureCause> cause = std::nullopt);
 
-// The table's columns, for sorting.
-enum class ReviewColumn { Index, Id, ScoreBest, NrmeBest, NrmeFpVis, VisibilityErrors, Flag };
 // Row indices ordered by a column; rows without a value go last either way; ties by index.
+// With `cause`, only the rows with that tag.
 std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn column,
-                             bool ascending);
+                             bool ascending, std::optional<FailureCause> cause = std::nullopt);
 
 // The CSV file: a header, then one row per sample (id, flag, note, metrics; empty when
-// unknown). Notes are quoted as RFC 4180 says.
+// unknown; the cause tags' keys joined by ';'). Notes are quoted as RFC 4180 says.
 std::string review_csv(const std::vector<ReviewRow>& rows);
 // The flags and notes of a review CSV, by sample id. Throws std::runtime_error naming `what`
-// and the line when the file is not such a CSV.
+// and the line when the file is not such a CSV; the CSVs of earlier versions, with fewer
+// metric columns, read as well.
 struct Flag {
   bool flagged = false;
   std::string note;
@@ -68,7 +95,8 @@ class DatasetReview {
  public:
   // `source` is the worker's own (sources are not shared across threads). The flags of an
   // existing `csv_path` are read first; a file that does not parse throws.
-  DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path);
+  DatasetReview(std::unique_ptr<SampleSource> source, std::string csv_path,
+                FailureCauseSettings cause_settings = {});
   ~DatasetReview();
   DatasetReview(const DatasetReview&) = delete;
   DatasetReview& operator=(const DatasetReview&) = delete;
@@ -88,8 +116,10 @@ class DatasetReview {
 
  private:
   void run();
+  std::optional<Eigen::Matrix2Xf> baseline_fps(const Sample& sample) const;
   std::unique_ptr<SampleSource> source_;
   std::string csv_path_;
+  FailureCauseSettings cause_settings_;
   PolicyKind policy_;
   int size_ = 0;
   mutable std::mutex mutex_;

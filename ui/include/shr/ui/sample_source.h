@@ -15,6 +15,10 @@ namespace shr::ui {
 
 class DatasetReview;
 
+// A landmark baseline the app supplies (ui links none; the app's is dlib): its 19 FPs (2 x 19)
+// of a sample with true landmarks. Called from the table's worker only.
+using LandmarkBaseline = std::function<Eigen::Matrix2Xf(const Sample&)>;
+
 class SampleSource {
  public:
   SampleSource();
@@ -34,9 +38,13 @@ class SampleSource {
   // The review of all the samples, when one was attached (review.h).
   DatasetReview* review() const { return review_.get(); }
   void attach_review(std::unique_ptr<DatasetReview> review);
+  // The table's landmark baseline (none: its column stays empty); worker copies keep it.
+  const LandmarkBaseline& landmark_baseline() const { return baseline_; }
+  void set_landmark_baseline(LandmarkBaseline baseline) { baseline_ = std::move(baseline); }
 
  protected:
   Engine engine_;
+  LandmarkBaseline baseline_;
 
  private:
   std::unique_ptr<DatasetReview> review_;

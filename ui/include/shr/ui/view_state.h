@@ -8,12 +8,13 @@
 #include <optional>
 #include <string>
 
+#include "shr/evaluation/failure_causes.h"
+#include "shr/ui/review_metric.h"
 #include "shr/ui/scene.h"
 
 namespace shr::ui {
 
 enum class Command;       // commands.h
-enum class ReviewMetric;  // review.h
 
 // What is drawn and how. Each boolean is a row of the layer table (layers.h).
 struct Layers {
@@ -64,8 +65,9 @@ struct Playback {
 // The dataset table.
 struct ReviewSettings {
   bool table = false;
-  ReviewMetric metric{};  // what a failure is judged by (review.h; NRME of SHR)
-  float threshold = 0.02f;
+  ReviewMetric metric = ReviewMetric::NmeShr;  // what a failure is judged by (review_metric.h)
+  float threshold = kFailureNme;
+  std::optional<FailureCause> cause;  // only the rows with this cause tag (not saved)
 };
 
 // One-frame requests from the panels and keys, served (and cleared) by the view's owner.

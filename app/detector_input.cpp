@@ -47,11 +47,6 @@ std::string crop_rule(const std::string& crop) {
   return rule;
 }
 
-std::string box_from(const Sample& s) {
-  const nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
-  return p.is_object() ? p.value("box_from", "") : "";
-}
-
 void add_split_options(CLI::App& c, SplitOptions& o) {
   c.add_option("--split", o.split,
                "Of dataset folders: all entries, or the train or validation split of "

@@ -31,10 +31,6 @@ struct DetectorOptions {
 // How the crops of entries with ground truth are chosen (DetectorOptions::crop's rule), for
 // provenance and table labels.
 std::string crop_rule(const std::string& crop);
-// Where a sample's landmark box came from (its provenance's box_from: "detected", "truth
-// (no detection)", "truth", "given"), or "" for a sample that came with its maps.
-std::string box_from(const Sample& s);
-inline constexpr const char* kNoDetection = "truth (no detection)";
 
 void add_detector_options(CLI::App& c, DetectorOptions& o);
 

@@ -3,32 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "shr/evaluation/metrics.h"
-#include "shr/registration/registration_setup.h"
-#include "shr/synthetic/synthetic_world.h"
-#include "test_support.h"
+#include "short_registration.h"
 
 namespace shr {
 namespace {
 
-class Evaluate : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!test::default_model()) GTEST_SKIP() << "the default model (npm package) is not available here";
-    SynthConfig c;
-    c.occlusion_levels = {0.16f};
-    sample_ = synthesize(*test::default_model(), "default", c, 41, 0);
-    model_.emplace(setup_.model_for(sample_));
-    RefinementParams p;
-    p.iterations = 1;
-    p.steps = 5;
-    GreedyPolicy greedy;
-    trace_ = refine(setup_.input_for(sample_, *model_), greedy, p);
-  }
-  RegistrationSetup setup_{{}, {PolicyKind::Greedy}};
-  Sample sample_;
-  std::optional<RegistrationModel> model_;
-  Trace trace_;
-};
+class Evaluate : public test::ShortRegistration {};
 
 // A trace built by hand: every hypothesis at the true pose but FP(All), moved by 0.05 ω.
 TEST_F(Evaluate, ErrorsAreOfEachHypothesisAgainstTheTruth) {
@@ -78,18 +58,20 @@ TEST_F(Evaluate, LandmarkErrorsAreFpNetsAndFpNetPlusShrs) {
   EXPECT_EQ(e.shr_errors[4], e.fp_net_errors[4]);
 }
 
-TEST_F(Evaluate, WithoutATruePoseThereAreScoresAndNoErrors) {
+TEST_F(Evaluate, WithoutATruePoseThereAreScoresAndLandmarkErrorsOnly) {
   Sample photo = sample_;
   photo.truth->pose.reset();
   const Evaluation e = evaluate(photo, *model_, trace_);
   EXPECT_FALSE(e.best.nrme);
-  EXPECT_FALSE(e.fp_all.nme);
+  ASSERT_TRUE(e.fp_all.nme) << "the projected FPs need true FPs only";
+  EXPECT_FLOAT_EQ(*e.fp_all.nme, evaluate(sample_, *model_, trace_).fp_all.nme.value());
   EXPECT_TRUE(e.move_nrme.empty());
   EXPECT_EQ(e.best.s, trace_.best.score.s);
   EXPECT_EQ(e.fp_net_errors.size(), kNumFPs) << "the landmarks are still known";
   photo.truth.reset();
   const Evaluation none = evaluate(photo, *model_, trace_);
   EXPECT_FALSE(none.visibility_errors);
+  EXPECT_FALSE(none.best.nme);
   EXPECT_EQ(none.fp_net_errors.size(), 0);
   EXPECT_EQ(none.occlusion, 0.0f);
 }

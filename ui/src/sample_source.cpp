@@ -40,6 +40,7 @@ std::unique_ptr<SampleSource> DatasetSource::worker_copy() const {
   auto copy = std::make_unique<DatasetSource>(dir_, reader_);
   copy->engine() = engine_;
   copy->boxes_ = boxes_;
+  copy->set_landmark_baseline(baseline_);
   return copy;
 }
 
@@ -71,6 +72,7 @@ Scene DatasetSource::load(int index) {
     scene.sample.image = e.image;
     scene.source = dir_;
     scene.note = std::string(e.what()) + "; or draw it: Shift+drag over the face";
+    scene.no_face_found = true;
     return scene;
   }
   // A sample with maps is registered, with the model the user named or the one it names (the

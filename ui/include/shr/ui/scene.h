@@ -55,6 +55,7 @@ struct Scene {
   std::optional<Registration> registration;
   std::string source;  // where the sample came from, for the panel
   std::string note;    // why there is no mesh or registration, when there is none
+  bool no_face_found = false;  // a photo the face detector found no face in (NoFaceFound)
 };
 
 // The set-up of the shipped models (default settings, every policy), loaded once for the

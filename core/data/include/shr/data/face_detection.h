@@ -13,6 +13,7 @@
 
 namespace shr {
 
+
 // OpenCV's frontal-face cascade (haarcascade_frontalface_alt2.xml) in opencv-data's folder;
 // SHR_FACE_CASCADE overrides it.
 std::string default_face_cascade();

@@ -22,7 +22,7 @@ target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SO
 add_library(shr_json STATIC common/json/json_file.cpp)
 target_include_directories(shr_json PUBLIC common/json)
 target_compile_options(shr_json PRIVATE -Wall -Wextra)
-target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE shr_common)
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
           PRIVATE assimp::assimp shr_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
 target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})

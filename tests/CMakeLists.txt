@@ -11,9 +11,11 @@ set(shr_test_definitions
 # Core: no GL, no ImGui.
 add_executable(shr_core_tests
   alignment_score_test.cpp
+  atomic_file_test.cpp
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
   contour_test.cpp
+  corrections_test.cpp
   detector_model_test.cpp
   evaluation_test.cpp
   face_detection_test.cpp
@@ -66,7 +68,7 @@ target_link_libraries(shr_baselines_tests PRIVATE shr_dlib GTest::gtest_main)
 gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
-add_executable(shr_ui_tests commands_test.cpp headless_render_test.cpp inspection_test.cpp
+add_executable(shr_ui_tests commands_test.cpp correction_editor_test.cpp headless_render_test.cpp inspection_test.cpp
                             layers_test.cpp review_test.cpp session_test.cpp wireframe_test.cpp)
 target_compile_definitions(shr_ui_tests PRIVATE ${shr_test_definitions})
 target_link_libraries(shr_ui_tests PRIVATE shr_ui shr_core GTest::gtest_main)

@@ -124,8 +124,8 @@ TEST(JsonFile, WritesWhatItReadsAndSaysWhenItCannotWrite) {
   std::getline(in, first);
   EXPECT_EQ(first, "{") << "indented: one member a line";
   const std::string nowhere = (dir / "missing" / "doc.json").string();
-  EXPECT_EQ(test::error_message([&] { write_json_file(nowhere, {{"a", 1}}); }),
-            nowhere + ": cannot write");
+  EXPECT_EQ(test::error_message([&] { write_json_file(nowhere, {{"a", 1}}); }).rfind(nowhere + ": cannot write", 0),
+            0u);
 }
 
 TEST(JsonFormats, Sample) {

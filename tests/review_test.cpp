@@ -57,11 +57,14 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
   std::vector<ui::ReviewRow> rows = {row(0, 0.0123f), row(1, std::nullopt)};
   rows[0].flagged = true;
   rows[0].note = "chin off, \"see\" the beard";
+  rows[1].corrected = true;
   const std::string csv = ui::review_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors");
-  EXPECT_NE(csv.find("s0,1,\"chin off, \"\"see\"\" the beard\",0.3,,0.0123,,,\n"), std::string::npos)
+            "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
+            "corrected");
+  EXPECT_NE(csv.find("s0,1,\"chin off, \"\"see\"\" the beard\",0.3,,0.0123,,,,0\n"), std::string::npos)
       << csv;
+  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,1\n"), std::string::npos) << "corrected by hand" << csv;
   const auto flags = ui::parse_review_flags(csv, "r.csv");
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_TRUE(flags.at("s0").flagged);

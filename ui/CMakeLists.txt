@@ -7,6 +7,7 @@ shr_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp
 add_library(shr_ui
   src/colormap.cpp
   src/commands.cpp
+  src/correction_editor.cpp
   src/egl_context.cpp
   src/headless.cpp
   src/imgui_setup.cpp

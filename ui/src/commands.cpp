@@ -81,6 +81,11 @@ void apply(Command command, ViewState& view, const Scene& scene) {
     case Command::ToggleFlag:
       view.requests.review = command;
       break;
+    case Command::ToggleOccluded:
+    case Command::UndoCorrection:
+    case Command::RedoCorrection:
+      view.requests.correction = command;
+      break;
     case Command::NextMapLayer:
       view.layers.map = static_cast<MapLayer>((static_cast<int>(view.layers.map) + 1) % 6);
       break;
@@ -149,6 +154,9 @@ const std::vector<KeyHelp>& key_help() {
                  {"F2", "the dataset table (a dataset folder only)"},
                  {"N / Shift+N", "next / previous failure (the table's metric and threshold)"},
                  {"F", "flag the sample, or unflag it (the note is in the table)"},
+                 {"drag a true landmark", "correct it: saved to the sample's file, registered again"},
+                 {"X", "the picked true landmark occluded, or visible"},
+                 {"Ctrl+Z / Ctrl+Y", "undo / redo a correction (Ctrl+Shift+Z redoes too)"},
                  {"Tab", "panels on / off"},
                  {"wheel, left drag, R", "zoom about the cursor, pan, reset the view"},
                  {"Ctrl+S", "save the session"},

@@ -239,6 +239,23 @@ void OverlayRenderer::upload(const Scene& scene) {
   upload_hypothesis(nullptr);
   upload_shaded(cv::Mat());
 
+  upload_truth(s);
+
+  // The SP initialisation's retrieved shapes and their median, when it retrieved.
+  std::vector<Marker> markers;
+  if (scene.registration && !scene.registration->trace.init.retrieved.empty()) {
+    const SpInitialisation& init = scene.registration->trace.init;
+    for (const Eigen::Matrix2Xf& shape : init.retrieved)
+      add_markers<kNumFPs>(markers, shape, std::nullopt, kRetrievedColor, 0.5f);
+    for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Square);
+    add_markers<kNumFPs>(markers, init.median, std::nullopt, kMedianColor, 0.75f);
+  }
+  retrieval_ = {0, static_cast<GLsizei>(markers.size())};
+  upload_buffer(retrieval_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  glBindVertexArray(0);
+}
+
+void OverlayRenderer::upload_truth(const Sample& s) {
   std::vector<Marker> markers;
   std::vector<float> lines;
   if (s.truth) {
@@ -250,19 +267,6 @@ void OverlayRenderer::upload(const Scene& scene) {
   upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
   occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
   upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
-
-  // The SP initialisation's retrieved shapes and their median, when it retrieved.
-  markers.clear();
-  if (scene.registration && !scene.registration->trace.init.retrieved.empty()) {
-    const SpInitialisation& init = scene.registration->trace.init;
-    for (const Eigen::Matrix2Xf& shape : init.retrieved)
-      add_markers<kNumFPs>(markers, shape, std::nullopt, kRetrievedColor, 0.5f);
-    for (Marker& m : markers) m.shape = static_cast<float>(MarkerShape::Square);
-    add_markers<kNumFPs>(markers, init.median, std::nullopt, kMedianColor, 0.75f);
-  }
-  retrieval_ = {0, static_cast<GLsizei>(markers.size())};
-  upload_buffer(retrieval_vbo_, markers.data(), markers.size() * sizeof(Marker));
-  glBindVertexArray(0);
 }
 
 void OverlayRenderer::set_mesh_positions(const Eigen::Matrix2Xf& v) {

@@ -458,6 +458,8 @@ void build_panels(const PanelInput& in, ViewState& view, int framebuffer_height)
     registration_section(in, view);
     visibility_section(in, view);
   }
+  if (in.corrections && why_not_correctable(in.scene).empty())
+    build_corrections_section(*in.corrections, in.scene, view);
   layers_section(in, view.layers);
   legend_section();
   section("Keys");

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/data/corrections.h"
+
 namespace shr::ui {
 
 ReviewRow review_row(int index, const Scene& scene) {
@@ -13,6 +15,7 @@ ReviewRow review_row(int index, const Scene& scene) {
   row.index = index;
   row.id = scene.sample.id;
   row.done = true;
+  row.corrected = !scene.entry.empty() && is_corrected(scene.entry);
   if (!scene.registration) {
     const bool maps = scene.sample.fp_maps && scene.sample.nfp_maps;
     row.problem = !maps ? "no maps: nothing to register" : scene.note.empty() ? "not registered" : scene.note;
@@ -137,7 +140,7 @@ std::optional<std::vector<std::string>> csv_fields(const std::string& line) {
 }
 
 constexpr const char* kCsvHeader =
-    "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors";
+    "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,corrected";
 
 }  // namespace
 
@@ -162,7 +165,8 @@ std::string review_csv(const std::vector<ReviewRow>& rows) {
     const std::optional<float> errors = metric_value(r, ReviewMetric::VisibilityErrors);
     csv += quoted(r.id) + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "," +
            number(r.s_best) + "," + number(r.s_fp_vis) + "," + number(r.nrme_best) + "," +
-           number(r.nrme_fp_all) + "," + number(r.nrme_fp_vis) + "," + number(errors) + "\n";
+           number(r.nrme_fp_all) + "," + number(r.nrme_fp_vis) + "," + number(errors) + "," +
+           (r.corrected ? "1" : "0") + "\n";
   }
   return csv;
 }
@@ -221,16 +225,23 @@ void DatasetReview::run() {
       row.done = true;
       row.problem = e.what();
     }
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      ReviewRow& r = rows_[static_cast<size_t>(i)];
-      row.id = r.id;  // the label flags are kept by
-      row.flagged = r.flagged;
-      row.note = r.note;
-      r = std::move(row);
-    }
+    store(i, std::move(row));
     ++registered_;
   }
+}
+
+void DatasetReview::store(int index, ReviewRow row) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ReviewRow& r = rows_.at(static_cast<size_t>(index));
+  row.id = r.id;  // the label flags are kept by
+  row.flagged = r.flagged;
+  row.note = r.note;
+  r = std::move(row);
+}
+
+void DatasetReview::update(int index, const Scene& scene) {
+  store(index, review_row(index, scene));
+  save();  // the CSV says at once that the sample was corrected
 }
 
 void DatasetReview::wait() const {

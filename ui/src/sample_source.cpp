@@ -47,6 +47,7 @@ Scene DatasetSource::load(int index) {
   const FaceModel* m = model.get();
   Scene scene = make_scene(std::move(sample), m, engine_);
   scene.source = dir_;
+  scene.entry = entries_.at(index);
   if (!note.empty()) scene.note = note;
   return scene;
 }

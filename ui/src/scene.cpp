@@ -219,11 +219,15 @@ int nearest_column(const Eigen::Matrix2Xf& points, const Eigen::Vector2f& p, flo
 
 std::optional<LandmarkRef> nearest_landmark(const HypothesisOverlay& h, const Eigen::Vector2f& p,
                                             float radius) {
-  const int fp = nearest_column(h.projected.fps, p, radius);
-  const int nfp = nearest_column(h.projected.nfps, p, radius);
+  return nearest_landmark(h.projected.fps, h.projected.nfps, p, radius);
+}
+
+std::optional<LandmarkRef> nearest_landmark(const Eigen::Matrix2Xf& fps, const Eigen::Matrix2Xf& nfps,
+                                            const Eigen::Vector2f& p, float radius) {
+  const int fp = nearest_column(fps, p, radius);
+  const int nfp = nearest_column(nfps, p, radius);
   if (fp < 0 && nfp < 0) return std::nullopt;
-  if (nfp < 0 || (fp >= 0 && (h.projected.fps.col(fp) - p).norm() <=
-                                 (h.projected.nfps.col(nfp) - p).norm())) {
+  if (nfp < 0 || (fp >= 0 && (fps.col(fp) - p).norm() <= (nfps.col(nfp) - p).norm())) {
     return LandmarkRef{true, fp};
   }
   return LandmarkRef{false, nfp};

@@ -60,6 +60,8 @@ void Studio::serve_review_request() {
 
 void Studio::serve_requests() {
   serve_review_request();
+  const Corrected corrected = corrections_.serve(scene_, view_);
+  if (corrected == Corrected::Previewed) renderer_.upload_truth(scene_.sample);
   Navigation& nav = view_.nav;
   Layers& layers = view_.layers;
   nav.sample_index = std::clamp(nav.sample_index, 0, std::max(0, source_.size() - 1));
@@ -85,6 +87,14 @@ void Studio::serve_requests() {
       view_.messages.error = e.what();
     }
     renderer_.upload(scene_);
+    // The table's row of a corrected sample from the scene just registered again.
+    if (corrected == Corrected::Saved && source_.review()) {
+      try {
+        source_.review()->update(loaded_index_, scene_);
+      } catch (const std::exception& e) {
+        view_.messages.error = e.what();
+      }
+    }
   }
   if (scene_.registration) {
     // Below 0 the reference hypotheses; past the last move means the best one.
@@ -124,7 +134,7 @@ void Studio::frame(int w, int h) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
-  if (view_.layers.panels) build_panels({scene_, map_, source_, shown}, view_, h);
+  if (view_.layers.panels) build_panels({scene_, map_, source_, shown, &corrections_}, view_, h);
   build_map_legend(map_, view_, h);
   build_inspector(shown, view_);
   build_review(source_.review(), view_, panels_, w, h);

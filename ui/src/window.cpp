@@ -83,21 +83,26 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     }
     return;
   }
-  if (const auto command = command_for_key(key, (mods & GLFW_MOD_SHIFT) != 0))
-    apply(*command, studio.view(), studio.scene());
+  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+  const auto command =
+      mods & GLFW_MOD_CONTROL ? command_for_ctrl_key(key, shift) : command_for_key(key, shift);
+  if (command) apply(*command, studio.view(), studio.scene());
 }
 
 // The mouse over the image: the wheel zooms about the cursor; a left drag that starts on an
-// SP moves it (a what-if, refitted by core each frame), any other left drag pans; hovering a
-// landmark of the hypothesis shows its samples, and a click on it pins them in the panel.
+// SP moves it (a what-if, refitted by core each frame), one that starts on a shown true
+// landmark corrects it (correction_editor.h), any other left drag pans; hovering a landmark
+// of the hypothesis shows its samples, and a click on it pins them in the panel.
 class MouseHandler {
  public:
   void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
     ViewState& view = studio.view();
     const ImGuiIO& io = ImGui::GetIO();
     view.nav.hover.reset();
+    CorrectionEditor& corrections = studio.corrections();
     if (io.WantCaptureMouse) {
       dragged_sp_ = -1;
+      corrections.release();  // a drag that left the image ends where it was
       return;
     }
     const Eigen::Vector2f cursor(io.MousePos.x * fb_scale, io.MousePos.y * fb_scale);
@@ -117,11 +122,14 @@ class MouseHandler {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       dragged_sp_ = h && r && view.nav.move >= kMoveInitial ? nearest_sp(*h, under, radius) : -1;
       if (h) pressed_on_ = nearest_landmark(*h, under, radius);
+      if (dragged_sp_ < 0) press_on_truth(studio, under, radius);
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
       if (dragged_sp_ >= 0) {
         if (!view.nav.what_if) view.nav.what_if = what_if_from(*r, view.nav.move);
         view.nav.what_if->sps.col(dragged_sp_) = under;
+      } else if (corrections.dragging()) {
+        corrections.drag_to(under);
       } else {
         view.camera.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
       }
@@ -131,11 +139,19 @@ class MouseHandler {
       if (pressed_on_) view.nav.inspect = pressed_on_;
       dragged_sp_ = -1;
       pressed_on_.reset();
+      corrections.release();
     }
     if (h && h->valid && dragged_sp_ < 0) view.nav.hover = nearest_landmark(*h, under, radius);
   }
 
  private:
+  static void press_on_truth(Studio& studio, const Eigen::Vector2f& under, float radius) {
+    const Scene& scene = studio.scene();
+    if (!studio.view().layers.landmarks || !why_not_correctable(scene).empty()) return;
+    const GroundTruth& truth = *scene.sample.truth;
+    if (const auto l = nearest_landmark(truth.fps, truth.nfps, under, radius))
+      studio.corrections().press(*l);
+  }
   int dragged_sp_ = -1;
   std::optional<LandmarkRef> pressed_on_;
 };
@@ -183,6 +199,8 @@ std::optional<Command> command_for_key(int key, bool shift) {
       return shift ? Command::PreviousFailure : Command::NextFailure;
     case GLFW_KEY_F:
       return Command::ToggleFlag;
+    case GLFW_KEY_X:
+      return Command::ToggleOccluded;
     case GLFW_KEY_H:
       return Command::NextMapLayer;
     case GLFW_KEY_P:
@@ -196,6 +214,12 @@ std::optional<Command> command_for_key(int key, bool shift) {
     default:
       return std::nullopt;
   }
+}
+
+std::optional<Command> command_for_ctrl_key(int key, bool shift) {
+  if (key == GLFW_KEY_Z) return shift ? Command::RedoCorrection : Command::UndoCorrection;
+  if (key == GLFW_KEY_Y) return Command::RedoCorrection;
+  return std::nullopt;
 }
 
 void run_window(SampleSource& source, const ViewState& initial, int width, int height,

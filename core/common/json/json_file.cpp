@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/common/atomic_file.h"
+
 namespace shr {
 
 using nlohmann::json;
@@ -230,9 +232,7 @@ JsonDocument read_json_file(const std::string& file, const std::string& what) {
 }
 
 void write_json_file(const std::string& file, const json& doc, int indent) {
-  std::ofstream out(file, std::ios::binary);
-  out << doc.dump(indent) << '\n';
-  if (!out) throw std::runtime_error(file + ": cannot write");
+  write_file_atomically(file, [&](std::ostream& out) { out << doc.dump(indent) << '\n'; });
 }
 
 int check_format(const JsonValue& root, std::string_view format, int newest) {

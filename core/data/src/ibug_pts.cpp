@@ -1,5 +1,6 @@
 #include "shr/data/ibug_pts.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -7,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "shr/common/atomic_file.h"
 
 namespace shr {
 
@@ -57,6 +60,20 @@ Eigen::Matrix2Xf read_pts(const std::string& path) {
   Eigen::Matrix2Xf out(2, kNumIbug);
   for (int i = 0; i < kNumIbug; ++i) out.col(i) = points[i];
   return out;
+}
+
+void write_pts(const std::string& path, const Eigen::Matrix2Xf& ibug) {
+  if (ibug.cols() != kNumIbug || !ibug.allFinite())
+    throw std::invalid_argument(path + ": a .pts file takes 68 finite points");
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "version: 1\nn_points:  68\n{\n";
+    char line[64];
+    for (int i = 0; i < kNumIbug; ++i) {
+      std::snprintf(line, sizeof line, "%.3f %.3f\n", ibug(0, i) + 1.0f, ibug(1, i) + 1.0f);
+      out << line;
+    }
+    out << "}\n";
+  });
 }
 
 Sample read_pts_sample(const std::string& pts_path) {

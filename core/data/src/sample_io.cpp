@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/data/corrections.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/npy.h"
 
@@ -217,6 +218,14 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   return json_path;
 }
 
+void write_sample_truth(const std::string& json_path, const GroundTruth& truth) {
+  const JsonDocument doc = read_json_file(json_path, "the sample");
+  check_format(doc.root(), kFormat, kSampleFormatVersion);
+  json edited = doc.root().raw();
+  edited["truth"] = truth_json(truth);
+  write_json_file(json_path, edited, 1);
+}
+
 Sample read_sample(const std::string& json_path) {
   const JsonDocument doc = read_json_file(json_path, "the sample");
   const JsonValue r = doc.root();
@@ -253,7 +262,7 @@ std::vector<std::string> list_dataset(const std::string& dir) {
   if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": not a folder");
   std::vector<std::string> samples, pts;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!entry.is_regular_file()) continue;
+    if (!entry.is_regular_file() || is_kept_original(entry.path().string())) continue;
     const fs::path& p = entry.path();
     if (p.extension() == ".pts") pts.push_back(p.string());
     if (p.extension() != ".json") continue;

@@ -40,6 +40,9 @@ enum class Command {
   NextFailure,          // the next / previous sample failing by the review's metric and
   PreviousFailure,      // threshold (by index)
   ToggleFlag,           // flag the sample, or unflag it
+  ToggleOccluded,       // the picked true landmark's occluded flag (correction_editor.h);
+  UndoCorrection,       // the corrections' commands are left in view.requests.correction
+  RedoCorrection,
   NextMapLayer,
   ToggleBlurredMaps,  // the maps as detected, or as the score samples them (blurred)
   NextPolicy,  // network → greedy → random → network: the sample is registered again

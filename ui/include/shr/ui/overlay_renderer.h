@@ -42,6 +42,8 @@ class OverlayRenderer {
 
   // Uploads what `scene` shows; call again whenever the scene changes.
   void upload(const Scene& scene);
+  // Uploads the ground truth's landmarks and occluders alone (a correction being dragged).
+  void upload_truth(const Sample& sample);
   // Uploads the shaded mesh (RGBA of the image's size; empty: none).
   void upload_shaded(const cv::Mat& rgba);
   // Uploads the map layer (empty values: none); the range is the map's own.

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "shr/ui/correction_editor.h"
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
 #include "shr/ui/view_state.h"
@@ -14,6 +15,7 @@ struct PanelInput {
   const MapView& map;
   SampleSource& source;
   const HypothesisOverlay* hypothesis;  // the one shown; null without a registration
+  CorrectionEditor* corrections = nullptr;  // the truth's (the Corrections section)
 };
 
 // What the panels keep from one frame to the next; their owner (Studio) keeps it.

@@ -27,6 +27,7 @@ struct ReviewRow {
   std::optional<int> visibility_errors;  // FPs whose decision disagrees with the truth
   bool flagged = false;
   std::string note;
+  bool corrected = false;  // its truth was corrected by hand (corrections.h)
 };
 
 // A row from the scene the viewer would show for it.
@@ -51,8 +52,8 @@ enum class ReviewColumn { Index, Id, ScoreBest, NrmeBest, NrmeFpVis, VisibilityE
 std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn column,
                              bool ascending);
 
-// The CSV file: a header, then one row per sample (id, flag, note, metrics; empty when
-// unknown). Notes are quoted as RFC 4180 says.
+// The CSV file: a header, then one row per sample (id, flag, note, metrics, empty when
+// unknown; corrected, 0 or 1). Notes are quoted as RFC 4180 says.
 std::string review_csv(const std::vector<ReviewRow>& rows);
 // The flags and notes of a review CSV, by sample id. Throws std::runtime_error naming `what`
 // and the line when the file is not such a CSV.
@@ -84,10 +85,14 @@ class DatasetReview {
   // Throw std::runtime_error when the CSV cannot be written (the change is kept).
   void set_flag(int index, bool flagged);
   void set_note(int index, const std::string& note);
+  // The row of sample `index` from a scene registered elsewhere (the viewer's, after a
+  // correction), the flag and note kept; saved as set_flag saves.
+  void update(int index, const Scene& scene);
   void save() const;
 
  private:
   void run();
+  void store(int index, ReviewRow row);
   std::unique_ptr<SampleSource> source_;
   std::string csv_path_;
   PolicyKind policy_;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "shr/data/corrections.h"
 #include "shr/data/sample.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/model/face_model.h"
@@ -49,6 +50,7 @@ struct Scene {
   std::optional<MeshOverlay> mesh;  // the model at the true pose
   std::optional<Registration> registration;
   std::string source;  // where the sample came from, for the panel
+  std::string entry;   // the file it was read from (a correction writes it); empty: generated
   std::string note;    // why there is no mesh or registration, when there is none
 };
 
@@ -111,16 +113,15 @@ WhatIf what_if_from(const Registration& r, int move);
 HypothesisOverlay what_if_at(const Registration& r, const Sample& sample, const WhatIf& w);
 
 // A landmark of the shown hypothesis, for inspection (its samples and bits).
-struct LandmarkRef {
-  bool fp = true;  // else an NFP
-  int index = 0;
-  bool operator==(const LandmarkRef& o) const { return fp == o.fp && index == o.index; }
-};
+using LandmarkRef = LandmarkId;  // corrections.h
 std::string landmark_label(const LandmarkRef& l);  // "FP 13 nose_tip"
 std::string landmark_name(const LandmarkRef& l);   // "fp:13", as the command line takes it
 std::optional<LandmarkRef> landmark_from_name(const std::string& name);
 // The landmark of `h` nearest `image_point`, when one is within `radius` image pixels.
 std::optional<LandmarkRef> nearest_landmark(const HypothesisOverlay& h,
+                                            const Eigen::Vector2f& image_point, float radius);
+// Likewise among any FPs (2 x 19) and NFPs (2 x 21): the ground truth's, for corrections.
+std::optional<LandmarkRef> nearest_landmark(const Eigen::Matrix2Xf& fps, const Eigen::Matrix2Xf& nfps,
                                             const Eigen::Vector2f& image_point, float radius);
 // The SP of `h` nearest `image_point` within `radius`, or -1.
 int nearest_sp(const HypothesisOverlay& h, const Eigen::Vector2f& image_point, float radius);

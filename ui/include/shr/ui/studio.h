@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "shr/ui/correction_editor.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/panels.h"
 #include "shr/ui/sample_source.h"
@@ -26,6 +27,7 @@ class Studio {
 
   ViewState& view() { return view_; }
   const Scene& scene() const { return scene_; }
+  CorrectionEditor& corrections() { return corrections_; }
   // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
   const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
 
@@ -35,6 +37,7 @@ class Studio {
   SampleSource& source_;
   ViewState view_;
   PanelState panels_;
+  CorrectionEditor corrections_;
   Scene scene_;
   MapView map_;
   OverlayRenderer renderer_;

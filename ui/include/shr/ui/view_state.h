@@ -72,6 +72,7 @@ struct ReviewSettings {
 struct Requests {
   bool reload = false;
   std::optional<Command> review;  // a review command for the review's owner
+  std::optional<Command> correction;  // a correction command for the corrections' owner
 };
 
 // Shown in the panel; the viewer goes on.

@@ -99,8 +99,8 @@ JsonDocument parse_json(const std::string& text, const std::string& file);
 // opened ("FILE: cannot open WHAT").
 JsonDocument read_json_file(const std::string& file, const std::string& what);
 
-// Writes `doc` and a newline to `file`, indented by `indent` spaces (-1: on one line); throws
-// std::runtime_error "FILE: cannot write" when that fails.
+// Writes `doc` and a newline to `file` atomically (atomic_file.h), indented by `indent` spaces
+// (-1: on one line); throws std::runtime_error "FILE: cannot write ..." when that fails.
 void write_json_file(const std::string& file, const nlohmann::json& doc, int indent = -1);
 
 // Checks the document's "format" is `format` and its integer "version" lies in

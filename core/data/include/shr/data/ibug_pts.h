@@ -14,6 +14,10 @@ namespace shr {
 // naming the file and the line on anything malformed.
 Eigen::Matrix2Xf read_pts(const std::string& path);
 
+// Writes 68 points (ours, 0-based) as a 300-W .pts file (the header, 1-based coordinates),
+// atomically; throws std::runtime_error naming the file when it cannot be written.
+void write_pts(const std::string& path, const Eigen::Matrix2Xf& ibug);
+
 // A Sample from NAME.pts and the image beside it (NAME.jpg, .jpeg or .png): ground-truth FPs
 // and NFPs, the ROI from them, no maps, pose or visibility.
 Sample read_pts_sample(const std::string& pts_path);

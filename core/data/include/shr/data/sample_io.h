@@ -22,12 +22,17 @@ inline constexpr int kSampleFormatVersion = 1;
 // Writes the sample's entry into `dir` (which must exist); returns the JSON's path.
 std::string write_sample(const std::string& dir, const Sample& sample);
 
+// Replaces the ground truth in an entry's JSON document (atomically), leaving the rest of it
+// and the files it names as they are; throws naming the file when it is no sample.
+void write_sample_truth(const std::string& json_path, const GroundTruth& truth);
+
 // Reads one entry from its JSON document (and the files it names).
 Sample read_sample(const std::string& json_path);
 
 // The entries of a dataset folder, sorted: the JSON documents whose "format" is "shr-sample"
 // (and any .json that is not valid JSON, so that reading it reports why), else the .pts
-// files. Throws when the folder does not exist or holds neither.
+// files; never the originals that corrections keep (corrections.h). Throws when the folder
+// does not exist or holds neither.
 std::vector<std::string> list_dataset(const std::string& dir);
 
 // Reads an entry listed by list_dataset (a .json or a .pts path).

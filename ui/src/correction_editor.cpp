@@ -119,7 +119,7 @@ bool CorrectionEditor::save(const std::string& done, ViewState& view) {
 }
 
 void build_corrections_section(CorrectionEditor& editor, const Scene& scene, ViewState& view) {
-  if (!ImGui::CollapsingHeader("Corrections")) return;
+  if (!ImGui::CollapsingHeader("Corrections", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped("Drag a true landmark to move it; each edit is saved to %s at once and "
                      "the sample registered again.",
                      fs::path(scene.entry).filename().c_str());

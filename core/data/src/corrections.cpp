@@ -32,7 +32,8 @@ void toggle(std::optional<Visibility<N>>& flags, int i, bool occluded) {
 
 std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the entry");
+  // A folder opens as a stream on Linux, and reading it throws a message naming no file.
+  if (!fs::is_regular_file(path) || !in) throw std::runtime_error(path + ": cannot read the entry");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 

@@ -65,16 +65,18 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
   rows[0].delta_nme = -0.01f, rows[0].delta_s = 0.125f;
   rows[0].causes.set(static_cast<size_t>(FailureCause::VisibilityError));
   rows[0].causes.set(static_cast<size_t>(FailureCause::NoPoseFitted));
+  rows[1].corrected = true;
   const std::string csv = ui::review_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
             "nme_fp_net,nme_shr,nme_dlib,landmark_failures,occluded,yaw,pitch,roll,pose_from,"
-            "delta_nme,delta_nrme,delta_s,causes");
+            "delta_nme,delta_nrme,delta_s,causes,corrected");
   EXPECT_NE(csv.find("s0,1,\"chin off, \"\"see\"\" the beard\",0.3,,0.0123,,,,"
-                     "0.05,0.03,0.045,FP-net;dlib,0.25,-40,5,2,fit,-0.01,,0.125,visibility;no_pose\n"),
+                     "0.05,0.03,0.045,FP-net;dlib,0.25,-40,5,2,fit,-0.01,,0.125,visibility;no_pose,0\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,\n"), std::string::npos) << "unknown: empty";
+  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,1\n"), std::string::npos)
+      << "unknown: empty; corrected by hand";
   // A file of the version before these columns still gives its flags.
   const auto old = ui::parse_review_flags(
       "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors\n"

@@ -8,6 +8,7 @@ add_library(shr_ui
   src/colormap.cpp
   src/commands.cpp
   src/compare.cpp
+  src/correction_editor.cpp
   src/egl_context.cpp
   src/gl_helpers.cpp
   src/headless.cpp

@@ -224,28 +224,13 @@ void OverlayRenderer::upload(const Scene& scene) {
     hypothesis_mesh_.set_shape(m.vertices, m.model->triangles);
     compared_mesh_.set_shape(m.vertices, m.model->triangles);  // another policy: the same shape
   }
-  true_fps_ = s.truth ? s.truth->fps : Eigen::Matrix2Xf(2, 0);
   residual_lines_.clear();
+  upload_truth(s);
   upload_hypothesis(nullptr);
   upload_compared(nullptr);
 
-  std::vector<Marker> markers;
-  std::vector<float> lines;
-  if (s.truth) {
-    add_markers(markers, s.truth->nfps, s.truth->nfp_visibility, kNfpColor, 0.85f);
-    add_markers(markers, s.truth->fps, s.truth->fp_visibility, kFpColor, 1.0f);
-    lines = occluder_lines(s.truth->occluders);
-  }
-  occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
-  const std::vector<float> box = rectangle_lines(face_box(s));
-  lines.insert(lines.end(), box.begin(), box.end());
-  face_box_ = {occluder_lines_.count, static_cast<GLsizei>(box.size() / 2)};
-  landmarks_ = {0, static_cast<GLsizei>(markers.size())};
-  upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
-  upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
-
   // The SP initialisation's retrieved shapes and their median, when it retrieved.
-  markers.clear();
+  std::vector<Marker> markers;
   if (scene.registration && !scene.registration->trace.init.retrieved.empty()) {
     const SpInitialisation& init = scene.registration->trace.init;
     for (const Eigen::Matrix2Xf& shape : init.retrieved)
@@ -259,6 +244,24 @@ void OverlayRenderer::upload(const Scene& scene) {
   detections_ = {0, static_cast<GLsizei>(markers.size())};
   upload_buffer(detection_vbo_, markers.data(), markers.size() * sizeof(Marker));
   glBindVertexArray(0);
+}
+
+void OverlayRenderer::upload_truth(const Sample& s) {
+  std::vector<Marker> markers;
+  std::vector<float> lines;
+  if (s.truth) {
+    add_markers(markers, s.truth->nfps, s.truth->nfp_visibility, kNfpColor, 0.85f);
+    add_markers(markers, s.truth->fps, s.truth->fp_visibility, kFpColor, 1.0f);
+    lines = occluder_lines(s.truth->occluders);
+  }
+  true_fps_ = s.truth ? s.truth->fps : Eigen::Matrix2Xf(2, 0);  // where the residuals point
+  occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
+  const std::vector<float> box = rectangle_lines(face_box(s));
+  lines.insert(lines.end(), box.begin(), box.end());
+  face_box_ = {occluder_lines_.count, static_cast<GLsizei>(box.size() / 2)};
+  landmarks_ = {0, static_cast<GLsizei>(markers.size())};
+  upload_buffer(marker_vbo_, markers.data(), markers.size() * sizeof(Marker));
+  upload_buffer(occluder_vbo_, lines.data(), lines.size() * sizeof(float));
 }
 
 void OverlayRenderer::upload_hypothesis(const HypothesisOverlay* h) {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/data/corrections.h"
 #include "shr/evaluation/metrics.h"
 
 namespace shr::ui {
@@ -37,6 +38,7 @@ ReviewRow review_row(int index, const Scene& scene, const std::optional<Eigen::M
   row.index = index;
   row.id = scene.sample.id;
   row.done = true;
+  row.corrected = !scene.entry.empty() && is_corrected(scene.entry);
   if (!scene.registration || !scene.registration->registered) {
     const bool maps = scene.sample.fp_maps && scene.sample.nfp_maps;
     row.problem = !maps && !scene.no_face_found ? "no maps: nothing to register"
@@ -238,7 +240,7 @@ std::optional<std::vector<std::string>> csv_fields(const std::string& line) {
 constexpr const char* kCsvHeader =
     "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
     "nme_fp_net,nme_shr,nme_dlib,landmark_failures,occluded,yaw,pitch,roll,pose_from,"
-    "delta_nme,delta_nrme,delta_s,causes";
+    "delta_nme,delta_nrme,delta_s,causes,corrected";
 
 std::string joined(const std::vector<std::string>& words, char separator) {
   std::string text;
@@ -284,7 +286,8 @@ std::string review_csv(const std::vector<ReviewRow>& rows) {
            value(ReviewColumn::Yaw) + value(ReviewColumn::Pitch) + value(ReviewColumn::Roll) +
            (r.pose ? (r.pose_from_truth ? "truth" : "fit") : "") + "," +
            value(ReviewColumn::DeltaNme) + value(ReviewColumn::DeltaNrme) +
-           value(ReviewColumn::DeltaS) + joined(cause_keys(r.causes), ';') + "\n";
+           value(ReviewColumn::DeltaS) + joined(cause_keys(r.causes), ';') + "," +
+           (r.corrected ? "1" : "0") + "\n";
   }
   return csv;
 }
@@ -357,14 +360,7 @@ void DatasetReview::run() {
     } catch (const std::exception& e) {
       row = failed_row(i, e.what());
     }
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      ReviewRow& r = rows_[static_cast<size_t>(i)];
-      row.id = r.id;  // the label flags are kept by
-      row.flagged = r.flagged;
-      row.note = r.note;
-      r = std::move(row);
-    }
+    store(i, std::move(row));
     ++registered_;
   }
 }
@@ -373,6 +369,20 @@ std::optional<Eigen::Matrix2Xf> DatasetReview::baseline_fps(const Sample& s) con
   const LandmarkBaseline& baseline = source_->landmark_baseline();
   if (!baseline || !s.truth) return std::nullopt;
   return baseline(s);
+}
+
+void DatasetReview::store(int index, ReviewRow row) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ReviewRow& r = rows_.at(static_cast<size_t>(index));
+  row.id = r.id;  // the label flags are kept by
+  row.flagged = r.flagged;
+  row.note = r.note;
+  r = std::move(row);
+}
+
+void DatasetReview::update(int index, const Scene& scene) {
+  store(index, review_row(index, scene, baseline_fps(scene.sample), cause_settings_));
+  save();  // the CSV says at once that the sample was corrected
 }
 
 void DatasetReview::wait() const {

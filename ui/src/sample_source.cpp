@@ -92,6 +92,7 @@ Scene DatasetSource::load(int index) {
   const auto truth = pose ? load(&RegistrationSetup::truth_model) : nullptr;
   Scene scene = make_scene(std::move(sample), model.get(), truth.get(), engine_);
   scene.source = dir_;
+  scene.entry = entries_.at(index);
   if (!note.empty()) scene.note = note;
   return scene;
 }

@@ -64,6 +64,8 @@ void Studio::serve_review_request() {
 
 void Studio::serve_requests() {
   serve_review_request();
+  const Corrected corrected = corrections_.serve(scene_, view_);
+  if (corrected == Corrected::Previewed) renderer_.upload_truth(scene_.sample);
   Navigation& nav = view_.nav;
   Layers& layers = view_.layers;
   nav.sample_index = std::clamp(nav.sample_index, 0, std::max(0, source_.size() - 1));
@@ -91,6 +93,14 @@ void Studio::serve_requests() {
     renderer_.upload(scene_);
     compared_for_.reset();
     other_for_.reset();
+    // The table's row of a corrected sample from the scene just registered again.
+    if (corrected == Corrected::Saved && source_.review()) {
+      try {
+        source_.review()->update(loaded_index_, scene_);
+      } catch (const std::exception& e) {
+        view_.messages.error = e.what();
+      }
+    }
   }
   // After loading, so that its message outlives the load; the reload is the next frame's.
   if (const auto box = view_.requests.face_box) {
@@ -170,7 +180,7 @@ void Studio::frame(int w, int h) {
   ImGui::NewFrame();
   const HypothesisOverlay* shown = hypothesis_ ? &*hypothesis_ : nullptr;
   if (view_.layers.panels)
-    build_panels({scene_, map_, source_, shown, compared(), compared_label_}, view_, h);
+    build_panels({scene_, map_, source_, shown, compared(), compared_label_, &corrections_}, view_, h);
   build_map_legend(map_, view_, h);
   build_inspector(shown, view_);
   build_review(source_.review(), view_, panels_, w, h);

@@ -57,6 +57,8 @@ class OverlayRenderer {
 
   // Uploads what `scene` shows; call again whenever the scene changes.
   void upload(const Scene& scene);
+  // Uploads the ground truth's landmarks and occluders alone (a correction being dragged).
+  void upload_truth(const Sample& sample);
   // Uploads the map layer (empty values: none); the range is the map's own.
   void upload_map(const MapView& map);
   // Uploads a hypothesis: its mesh (the registered shape at its pose), its FPs, SPs and the

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "shr/ui/correction_editor.h"
 #include "shr/ui/sample_source.h"
 #include "shr/ui/scene.h"
 #include "shr/ui/view_state.h"
@@ -16,6 +17,7 @@ struct PanelInput {
   const HypothesisOverlay* hypothesis;  // the one shown; null without a registration
   const HypothesisOverlay* compared = nullptr;  // the one it is compared with (compare.h)
   std::string compared_label;
+  CorrectionEditor* corrections = nullptr;  // the truth's (the Corrections section)
 };
 
 // What the panels keep from one frame to the next; their owner (Studio) keeps it.

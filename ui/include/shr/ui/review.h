@@ -40,6 +40,7 @@ struct ReviewRow {
   FailureCauses causes;  // failure_causes.h
   bool flagged = false;
   std::string note;
+  bool corrected = false;  // its truth was corrected by hand (corrections.h)
 };
 
 // A row from the scene the viewer would show for it; `baseline_fps` are dlib's (2 x 19) when
@@ -77,8 +78,9 @@ std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bo
 std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn column,
                              bool ascending, std::optional<FailureCause> cause = std::nullopt);
 
-// The CSV file: a header, then one row per sample (id, flag, note, metrics; empty when
-// unknown; the cause tags' keys joined by ';'). Notes are quoted as RFC 4180 says.
+// The CSV file: a header, then one row per sample (id, flag, note, metrics, empty when
+// unknown; the cause tags' keys joined by ';'; corrected, 0 or 1). Notes are quoted as RFC
+// 4180 says.
 std::string review_csv(const std::vector<ReviewRow>& rows);
 // The flags and notes of a review CSV, by sample id. Throws std::runtime_error naming `what`
 // and the line when the file is not such a CSV; the CSVs of earlier versions, with fewer
@@ -112,11 +114,15 @@ class DatasetReview {
   // Throw std::runtime_error when the CSV cannot be written (the change is kept).
   void set_flag(int index, bool flagged);
   void set_note(int index, const std::string& note);
+  // The row of sample `index` from a scene registered elsewhere (the viewer's, after a
+  // correction), the flag and note kept; saved as set_flag saves.
+  void update(int index, const Scene& scene);
   void save() const;
 
  private:
   void run();
   std::optional<Eigen::Matrix2Xf> baseline_fps(const Sample& sample) const;
+  void store(int index, ReviewRow row);
   std::unique_ptr<SampleSource> source_;
   std::string csv_path_;
   FailureCauseSettings cause_settings_;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "shr/ui/correction_editor.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/panels.h"
 #include "shr/ui/sample_source.h"
@@ -30,6 +31,7 @@ class Studio {
   // What the first view asked for out of range (view_request.h; shown as the panel's error,
   // and the nearest view in range is shown); empty when all was in range.
   const std::string& request_error() const { return request_error_; }
+  CorrectionEditor& corrections() { return corrections_; }
   // The hypothesis shown (a move, a reference one or a what-if); none without a registration.
   const HypothesisOverlay* hypothesis() const { return hypothesis_ ? &*hypothesis_ : nullptr; }
   // The hypothesis it is compared with (view.compare), and what it is; none when not comparing.
@@ -43,6 +45,7 @@ class Studio {
   SampleSource& source_;
   ViewState view_;
   PanelState panels_;
+  CorrectionEditor corrections_;
   Scene scene_;
   MapView map_;
   OverlayRenderer renderer_;

@@ -80,6 +80,7 @@ struct Requests {
   bool reload = false;
   std::optional<cv::Rect2f> face_box;  // a landmark box drawn by hand for the sample shown
   std::optional<Command> review;  // a review command for the review's owner
+  std::optional<Command> correction;  // a correction command for the corrections' owner
 };
 
 // Shown in the panel; the viewer goes on.

@@ -25,22 +25,14 @@ TEST(CompareNames, RoundTrip) {
   EXPECT_FALSE(ui::compare_from_name("sideways"));
 }
 
-class Compare : public ::testing::Test {
+class Compare : public test::DefaultScene {
  protected:
-  void SetUp() override {
-    source_ = test::default_sample_source();
-    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
-    scene_ = source_->load(0);
-    ASSERT_TRUE(scene_.registration);
-  }
   const ui::Registration& r() const { return *scene_.registration; }
   cv::Mat render(const ui::ViewState& v, int w = 640, int h = 480) {
     const ui::HeadlessFrame f = ui::render_headless(*source_, v, w, h);
     EXPECT_EQ(f.error, "");
     return f.image;
   }
-  std::unique_ptr<ui::GeneratorSource> source_;
-  ui::Scene scene_;
 };
 
 TEST_F(Compare, ComparedMovesAreThePreviousMoveOrAReferenceHypothesis) {
@@ -77,36 +69,21 @@ TEST_F(Compare, ErrorsAreAgainstTheTruth) {
   EXPECT_FALSE(ui::hypothesis_errors(h, scene_.sample, r()).nme) << "no pose, no errors";
 }
 
-cv::Mat pixels_of(const cv::Mat& rgb, const std::array<float, 3>& color) {
-  const cv::Scalar c(255 * color[0], 255 * color[1], 255 * color[2]);
-  cv::Mat in;
-  cv::inRange(rgb, c - cv::Scalar::all(6), c + cv::Scalar::all(6), in);
-  return in;
-}
-
-ui::ViewState bare_view() {
-  ui::ViewState v;
-  ui::Layers& l = v.layers;
-  l.panels = l.image = l.mesh = l.landmarks = l.sps = l.occluders = false;
-  l.mesh_opacity = 1.0f;
-  return v;
-}
-
 TEST_F(Compare, TheComparedHypothesisIsDrawnInItsColourOnlyWhenAskedFor) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.nav.move = 0;
   v.compare.with = CompareWith::FpAll;
-  EXPECT_GT(cv::countNonZero(pixels_of(render(v), ui::kCompareColor)), 500);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(render(v), ui::kCompareColor)), 500);
   v.compare.with = CompareWith::None;
-  EXPECT_EQ(cv::countNonZero(pixels_of(render(v), ui::kCompareColor)), 0);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(render(v), ui::kCompareColor)), 0);
   v.compare.with = CompareWith::PreviousMove;
   v.nav.move = ui::kMoveInitial;  // nothing comes before it
-  EXPECT_EQ(cv::countNonZero(pixels_of(render(v), ui::kCompareColor)), 0);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(render(v), ui::kCompareColor)), 0);
 }
 
 // The residual of the FP farthest from the truth: an arrow whose middle is drawn.
 TEST_F(Compare, ResidualsAreArrowsFromTheHypothesisToTheTruth) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.nav.move = ui::kMoveFpAll;  // FP(All) is off on the occluded FPs
   const ui::HypothesisOverlay h = ui::hypothesis_at(r(), ui::kMoveFpAll);
   const Eigen::Matrix2Xf& truth = scene_.sample.truth->fps;
@@ -117,17 +94,17 @@ TEST_F(Compare, ResidualsAreArrowsFromTheHypothesisToTheTruth) {
                             middle.homogeneous();
   const cv::Rect around(static_cast<int>(p.x()) - 2, static_cast<int>(p.y()) - 2, 5, 5);
   v.layers.residuals = true;
-  EXPECT_GT(cv::countNonZero(pixels_of(render(v), ui::kHypothesisFpColor)(around)), 0);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(render(v), ui::kHypothesisFpColor)(around)), 0);
   v.layers.residuals = false;
-  EXPECT_EQ(cv::countNonZero(pixels_of(render(v), ui::kHypothesisFpColor)(around)), 0);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(render(v), ui::kHypothesisFpColor)(around)), 0);
 }
 
 TEST_F(Compare, AnotherPolicysRegistrationIsComparedAtTheSameMove) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.nav.move = 100;
   v.compare = {CompareWith::OtherPolicy, PolicyKind::Greedy};
   const cv::Mat greedy = render(v);
-  EXPECT_GT(cv::countNonZero(pixels_of(greedy, ui::kCompareColor)), 500);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(greedy, ui::kCompareColor)), 500);
   v.compare.policy = PolicyKind::Random;
   EXPECT_GT(cv::norm(render(v), greedy, cv::NORM_L1), 0.0) << "another registration";
 }

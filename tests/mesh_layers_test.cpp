@@ -21,35 +21,16 @@ namespace fs = std::filesystem;
 
 constexpr int kWidth = 640, kHeight = 480;
 
-// Pixels of `rgb` within 6 levels of `color` in every channel.
-cv::Mat pixels_of(const cv::Mat& rgb, const std::array<float, 3>& color) {
-  const cv::Scalar c(255 * color[0], 255 * color[1], 255 * color[2]);
-  cv::Mat in;
-  cv::inRange(rgb, c - cv::Scalar::all(6), c + cv::Scalar::all(6), in);
-  return in;
-}
-
-// Nothing drawn but what a test turns on; lines at full opacity, so they keep their colour.
-ui::ViewState bare_view() {
-  ui::ViewState v;
-  ui::Layers& l = v.layers;
-  l.panels = l.image = l.mesh = l.landmarks = l.sps = l.occluders = false;
-  l.mesh_opacity = l.shaded_opacity = 1.0f;
-  return v;
-}
-
 Eigen::Vector2i to_framebuffer(const Eigen::Vector2f& p, const cv::Size& image, const ui::ViewState& v) {
   const Eigen::Vector3f q = ui::image_to_framebuffer(image, v, kWidth, kHeight) * p.homogeneous();
   return {static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))};
 }
 
-class MeshLayers : public ::testing::Test {
+class MeshLayers : public test::DefaultScene {
  protected:
   void SetUp() override {
-    source_ = test::default_sample_source();
-    if (!source_) GTEST_SKIP() << "the default model (npm package) is not available here";
-    scene_ = source_->load(0);
-    ASSERT_TRUE(scene_.registration && scene_.mesh);
+    DefaultScene::SetUp();
+    if (!IsSkipped()) ASSERT_TRUE(scene_.mesh);
   }
   cv::Mat render(ui::SampleSource& source, const ui::ViewState& v) {
     const ui::HeadlessFrame f = ui::render_headless(source, v, kWidth, kHeight);
@@ -67,15 +48,13 @@ class MeshLayers : public ::testing::Test {
     write_sample(dir.string(), s);
     return dir;
   }
-  std::unique_ptr<ui::GeneratorSource> source_;
-  ui::Scene scene_;
 };
 
 TEST_F(MeshLayers, TheRegisteredMeshIsDrawnWhereTheHypothesisPoseProjectsIt) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.nav.move = 100;
   v.layers.mesh = true;
-  const cv::Mat drawn = pixels_of(render(v), ui::kMeshColor);
+  const cv::Mat drawn = test::pixels_of(render(v), ui::kMeshColor);
   ASSERT_GT(cv::countNonZero(drawn), 500);
   const ui::HypothesisOverlay h = ui::hypothesis_at(*scene_.registration, 100);
   const cv::Rect2f box = bounding_box(h.projected.vertices);
@@ -89,13 +68,13 @@ TEST_F(MeshLayers, TheRegisteredMeshIsDrawnWhereTheHypothesisPoseProjectsIt) {
   EXPECT_LE(drawn_box.br().y, hi.y() + 3);
   EXPECT_GT(drawn_box.area(), 0.5 * (hi - lo).prod()) << "the wireframe spans the face";
   v.layers.mesh = false;
-  EXPECT_EQ(cv::countNonZero(pixels_of(render(v), ui::kMeshColor)), 0);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(render(v), ui::kMeshColor)), 0);
 }
 
 // Shaded by OpenGL with a depth test: only the nearest surface shows, so at half opacity a
 // pixel where the nose hides the far cheek (yaw 35) is the surface blended once.
 TEST_F(MeshLayers, TheShadedSurfaceCoversTheFaceOnceAndNotTheBackground) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.layers.shaded = true;
   const cv::Mat opaque = render(v);
   v.layers.shaded_opacity = 0.5f;
@@ -114,15 +93,15 @@ TEST_F(MeshLayers, TheShadedSurfaceCoversTheFaceOnceAndNotTheBackground) {
 }
 
 TEST_F(MeshLayers, TheTrueMeshIsALayerApartFromTheHypothesis) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.layers.true_mesh = true;
   const cv::Mat truth_only = render(v);
-  EXPECT_GT(cv::countNonZero(pixels_of(truth_only, ui::kTrueMeshColor)), 500);
-  EXPECT_EQ(cv::countNonZero(pixels_of(truth_only, ui::kMeshColor)), 0);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(truth_only, ui::kTrueMeshColor)), 500);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(truth_only, ui::kMeshColor)), 0);
   v.layers.mesh = true;
   const cv::Mat both = render(v);
-  EXPECT_GT(cv::countNonZero(pixels_of(both, ui::kTrueMeshColor)), 100);
-  EXPECT_GT(cv::countNonZero(pixels_of(both, ui::kMeshColor)), 500);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(both, ui::kTrueMeshColor)), 100);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(both, ui::kMeshColor)), 500);
 }
 
 // A photo has no true pose: the registered mesh is drawn all the same, the true one is not.
@@ -131,11 +110,11 @@ TEST_F(MeshLayers, ASampleWithoutATruePoseShowsItsRegisteredMesh) {
   const ui::Scene scene = photos.load(0);
   ASSERT_TRUE(scene.registration) << scene.note;
   EXPECT_FALSE(scene.mesh);
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.layers.mesh = v.layers.true_mesh = true;
   const cv::Mat frame = render(photos, v);
-  EXPECT_GT(cv::countNonZero(pixels_of(frame, ui::kMeshColor)), 500);
-  EXPECT_EQ(cv::countNonZero(pixels_of(frame, ui::kTrueMeshColor)), 0);
+  EXPECT_GT(cv::countNonZero(test::pixels_of(frame, ui::kMeshColor)), 500);
+  EXPECT_EQ(cv::countNonZero(test::pixels_of(frame, ui::kTrueMeshColor)), 0);
 }
 
 // --model registers a dataset with that model; the true mesh stays the sample's own model.
@@ -155,15 +134,15 @@ TEST_F(MeshLayers, TheNamedModelIsRegisteredAndTheTrueMeshKeepsTheSamplesModel) 
   const FaceModel& registered = *scene.registration->registered->model;
   EXPECT_EQ(registered.vertex_count(), load_face_model(ict->string()).vertex_count());
   EXPECT_EQ(scene.mesh->vertex_count, scene_.mesh->vertex_count) << "the truth's own model";
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.layers.mesh = true;
   EXPECT_GT(cv::norm(render(named, v), render(v), cv::NORM_L1), 0.0) << "another mesh is drawn";
 }
 
 TEST_F(MeshLayers, TheFaceBoxIsDrawnOnTheLandmarkBox) {
-  ui::ViewState v = bare_view();
+  ui::ViewState v = test::bare_view();
   v.layers.face_box = true;
-  const cv::Mat box = pixels_of(render(v), ui::kFaceBoxColor);
+  const cv::Mat box = test::pixels_of(render(v), ui::kFaceBoxColor);
   ASSERT_GT(cv::countNonZero(box), 100);
   const cv::Rect2f roi = scene_.sample.roi;
   const cv::Size size = scene_.sample.image.size();

@@ -75,7 +75,7 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
                      "0.05,0.03,0.045,FP-net;dlib,0.25,-40,5,2,fit,-0.01,,0.125,visibility;no_pose,0\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,1\n"), std::string::npos)
+  EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,,1\n"), std::string::npos)
       << "unknown: empty; corrected by hand";
   // A file of the version before these columns still gives its flags.
   const auto old = ui::parse_review_flags(

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <memory>
+#include <opencv2/core.hpp>
 
 #include "shr/ui/sample_source.h"
+#include "shr/ui/view_state.h"
 #include "test_support.h"
 
 namespace shr::test {
@@ -32,5 +35,23 @@ class DefaultScene : public ::testing::Test {
   std::unique_ptr<ui::GeneratorSource> source_;
   ui::Scene scene_;
 };
+
+// The pixels of an RGB frame within 6 levels of `color` in every channel (a layer drawn at
+// full opacity keeps its colour).
+inline cv::Mat pixels_of(const cv::Mat& rgb, const std::array<float, 3>& color) {
+  const cv::Scalar c(255 * color[0], 255 * color[1], 255 * color[2]);
+  cv::Mat in;
+  cv::inRange(rgb, c - cv::Scalar::all(6), c + cv::Scalar::all(6), in);
+  return in;
+}
+
+// A view that draws nothing but what a test turns on, its lines at full opacity.
+inline ui::ViewState bare_view() {
+  ui::ViewState v;
+  ui::Layers& l = v.layers;
+  l.panels = l.image = l.mesh = l.landmarks = l.sps = l.occluders = false;
+  l.mesh_opacity = l.shaded_opacity = 1.0f;
+  return v;
+}
 
 }  // namespace shr::test

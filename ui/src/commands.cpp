@@ -150,6 +150,7 @@ const std::vector<KeyHelp>& key_help() {
              {
                  {"hover a landmark", "its samples and bits (a click pins them, top right)"},
                  {"drag an SP", "what-if: core refits and scores the moved hypothesis"},
+                 {"Shift+drag", "draw the face box by hand: detected and registered again around it"},
                  {"Backspace", "drop the what-if (any step does too)"},
                  {"F2", "the dataset table (a dataset folder only)"},
                  {"N / Shift+N", "next / previous failure (the table's metric, threshold and cause)"},

@@ -23,6 +23,19 @@ namespace {
 
 ImVec4 color(const std::array<float, 3>& rgb) { return {rgb[0], rgb[1], rgb[2], 1.0f}; }
 
+// A table whose fixed-fit columns take their texts' widths: the panel wraps text at its edge,
+// and wrapping inside a cell would shrink the column to nothing frame by frame.
+bool begin_fitted_table(const char* id, int columns, ImGuiTableFlags flags) {
+  if (!ImGui::BeginTable(id, columns, flags)) return false;
+  ImGui::PushTextWrapPos(-1.0f);
+  return true;
+}
+
+void end_fitted_table() {
+  ImGui::PopTextWrapPos();
+  ImGui::EndTable();
+}
+
 std::string format_float(const char* format, float v) {
   char text[32];
   std::snprintf(text, sizeof text, format, v);
@@ -329,10 +342,10 @@ void what_if_lines(const PanelInput& in, ViewState& view) {
 void move_explanation(const HypothesisOverlay& h, const Move& m) {
   const MoveAlternatives& a = h.move->alternatives;
   const AlignmentScore& b = a.before.score;
-  ImGui::Text("ds %+.4f (ds1 %+.3f ds2 %+.3f ds3 %+.3f)", h.score.s - b.s, h.score.s1 - b.s1,
+  ImGui::Text("ds %+.4f (s1 %+.3f s2 %+.3f s3 %+.3f)", h.score.s - b.s, h.score.s1 - b.s1,
               h.score.s2 - b.s2, h.score.s3 - b.s3);
   const int best = static_cast<int>(a.best()), chosen = static_cast<int>(m.action);
-  if (!ImGui::BeginTable("alternatives", 5, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg))
+  if (!begin_fitted_table("alternatives", 5, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg))
     return;
   for (const char* c : {"move", "p", "s after", "ds", ""}) ImGui::TableSetupColumn(c);
   ImGui::TableHeadersRow();
@@ -358,7 +371,7 @@ void move_explanation(const HypothesisOverlay& h, const Move& m) {
     if (i == chosen) ImGui::PopStyleColor();
     if (i == best && i != chosen) ImGui::TextColored(ImVec4(0.35f, 0.9f, 0.43f, 1), "best");
   }
-  ImGui::EndTable();
+  end_fitted_table();
 }
 
 void registration_section(const PanelInput& in, ViewState& view) {
@@ -452,9 +465,9 @@ void visibility_section(const PanelInput& in, ViewState& view) {
                      "where it disagrees.");
   ImGui::TextWrapped(can_flip ? "Ticking flips a decision: a what-if (amber) that core refits."
                               : "Flipping decisions starts from the initial hypothesis or a move.");
-  if (!ImGui::BeginTable("visibility", known ? 7 : 6,
-                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
-                             ImGuiTableFlags_NoPadOuterX)) {
+  if (!begin_fitted_table("visibility", known ? 7 : 6,
+                          ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
+                              ImGuiTableFlags_NoPadOuterX)) {
     return;
   }
   for (const char* h : {"FP", "f1", "f2", "po/pv", "zeta", "vis"}) ImGui::TableSetupColumn(h);
@@ -496,7 +509,7 @@ void visibility_section(const PanelInput& in, ViewState& view) {
     }
     if (wrong) ImGui::PopStyleColor();
   }
-  ImGui::EndTable();
+  end_fitted_table();
 }
 
 // What the shown hypothesis is compared with, and both one's figures (compare.h).

@@ -41,8 +41,9 @@ class MeshLayer {
   bool shown() const { return posed_ && vertices_.cols() > 0; }
   int visible_edge_count() const { return edge_count_; }
 
-  // Into the current framebuffer (the surface needs a depth buffer); apart, so that another
-  // mesh's wireframe can lie between this one's surface and its wireframe.
+  // Into the current framebuffer (the surface needs a depth buffer, and replaces what is
+  // under it: draw it first); apart, so that another mesh's wireframe can lie between this
+  // one's surface and its wireframe.
   void draw_surface(const MeshPrograms& programs, const MeshLook& look,
                     const Eigen::Matrix3f& to_ndc) const;
   void draw_wireframe(const MeshPrograms& programs, const MeshLook& look,

@@ -7,18 +7,25 @@ namespace shr::ui::gl {
 
 namespace {
 
+// Throws with the driver's log when `object`'s `status` (compile or link) failed.
+template <typename GetStatus, typename GetLog, typename Delete>
+void check(GLuint object, GLenum status, GetStatus get_status, GetLog get_log, Delete remove,
+           const std::string& what) {
+  GLint ok = 0;
+  get_status(object, status, &ok);
+  if (ok) return;
+  char log[2048];
+  get_log(object, sizeof log, nullptr, log);
+  remove(object);
+  throw std::runtime_error(what + log);
+}
+
 GLuint compile(GLenum type, const char* source, const char* name) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::runtime_error(std::string("shader ") + name + " does not compile: " + log);
-  }
+  check(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+        std::string("shader ") + name + " does not compile: ");
   return shader;
 }
 
@@ -33,14 +40,8 @@ GLuint link_program(const char* vertex, const char* fragment, const char* name) 
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw std::runtime_error(std::string("shader program ") + name + " does not link: " + log);
-  }
+  check(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+        std::string("shader program ") + name + " does not link: ");
   return program;
 }
 

@@ -172,14 +172,14 @@ OverlayRenderer::OverlayRenderer() {
   glGenBuffers(1, &retrieval_vbo_);
   glGenBuffers(1, &detection_vbo_);
   glGenBuffers(1, &arrow_vbo_);
+  glGenBuffers(1, &compared_vbo_);
+  glGenBuffers(1, &residual_vbo_);
   marker_vao_ = make_marker_vao(marker_vbo_);
   hypothesis_vao_ = make_marker_vao(hypothesis_vbo_);
   path_vao_ = make_2d_vao(path_vbo_);
   sample_vao_ = make_marker_vao(sample_vbo_);
   sample_line_vao_ = make_2d_vao(sample_line_vbo_);
   retrieval_vao_ = make_marker_vao(retrieval_vbo_);
-  glGenBuffers(1, &compared_vbo_);
-  glGenBuffers(1, &residual_vbo_);
   compared_vao_ = make_marker_vao(compared_vbo_);
   residual_vao_ = make_2d_vao(residual_vbo_);
   detection_vao_ = make_marker_vao(detection_vbo_);

@@ -104,23 +104,24 @@ void sample_section(const PanelInput& in, const ViewState& view) {
   ImGui::Text("%d / %d  %s", view.nav.sample_index + 1, in.source.size(), s.id.c_str());
   if (s.image.empty()) return;
   ImGui::Text("image %dx%d, face ROI omega %.1f px", s.image.cols, s.image.rows, s.omega());
-  if (!s.truth) return;
-  if (s.truth->pose) {
-    ImGui::Text("pose yaw %.1f  pitch %.1f  roll %.1f", s.truth->pose->yaw, s.truth->pose->pitch,
-                s.truth->pose->roll);
+  if (s.truth) {
+    if (s.truth->pose) {
+      ImGui::Text("pose yaw %.1f  pitch %.1f  roll %.1f", s.truth->pose->yaw, s.truth->pose->pitch,
+                  s.truth->pose->roll);
+    }
+    float covered = 0;
+    for (const Occluder& o : s.truth->occluders) covered += o.rect.area();
+    ImGui::Text("occluders: %zu covering %.1f%% of the ROI", s.truth->occluders.size(),
+                100.0f * covered / std::max(1.0f, s.roi.area()));
+    visibility_line("FPs", s.truth->fp_visibility);
+    visibility_line("NFPs", s.truth->nfp_visibility);
   }
-  float covered = 0;
-  for (const Occluder& o : s.truth->occluders) covered += o.rect.area();
-  ImGui::Text("occluders: %zu covering %.1f%% of the ROI", s.truth->occluders.size(),
-              100.0f * covered / std::max(1.0f, s.roi.area()));
-  visibility_line("FPs", s.truth->fp_visibility);
-  visibility_line("NFPs", s.truth->nfp_visibility);
   if (in.scene.mesh) {
     ImGui::TextWrapped("mesh: %s, %d vertices", in.scene.mesh->model_name.c_str(),
                        in.scene.mesh->vertex_count);
-  } else if (!in.scene.note.empty()) {
-    ImGui::TextWrapped("%s", in.scene.note.c_str());
   }
+  // Why there is no registration or true mesh: a photo with no face found says what to do.
+  if (!in.scene.note.empty()) ImGui::TextWrapped("%s", in.scene.note.c_str());
 }
 
 void browse_section(const PanelInput& in, ViewState& view) {
@@ -601,7 +602,7 @@ void legend_section() {
   ImGui::TextUnformatted("occluder");
   ImGui::TextColored(color(kMeshColor), "---");
   ImGui::SameLine();
-  ImGui::TextUnformatted("mesh at the hypothesis (else true) pose");
+  ImGui::TextUnformatted("the hypothesis's mesh (W: the true one)");
 }
 
 }  // namespace
@@ -917,6 +918,20 @@ void build_review(DatasetReview* review, ViewState& view, PanelState& state, int
     }
   }
   ImGui::End();
+}
+
+void build_drawing_box(const ViewState& view, const cv::Size& image, int fb_w, int fb_h) {
+  if (!view.nav.drawing_box || image.empty()) return;
+  const cv::Rect2f& b = *view.nav.drawing_box;
+  const Eigen::Matrix3f to_fb = image_to_framebuffer(image, view, fb_w, fb_h);
+  // Framebuffer pixels to ImGui's (they differ on high-DPI displays).
+  const float scale = std::max(ImGui::GetIO().DisplayFramebufferScale.x, 1e-3f);
+  const auto screen = [&](float x, float y) {
+    const Eigen::Vector3f p = to_fb * Eigen::Vector3f(x, y, 1.0f);
+    return ImVec2(p.x() / scale, p.y() / scale);
+  };
+  ImGui::GetForegroundDrawList()->AddRect(screen(b.x, b.y), screen(b.br().x, b.br().y),
+                                          ImGui::GetColorU32(color(kFaceBoxColor)), 0.0f, 0, 2.0f);
 }
 
 void build_help(ViewState& view) {

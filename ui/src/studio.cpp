@@ -185,6 +185,7 @@ void Studio::frame(int w, int h) {
   build_inspector(shown, view_);
   build_review(source_.review(), view_, panels_, w, h);
   build_hover(shown, view_);
+  build_drawing_box(view_, scene_.sample.image.size(), w, h);
   build_help(view_);
   ImGui::Render();
 

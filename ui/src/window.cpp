@@ -128,11 +128,12 @@ class MouseHandler {
       if (dragged_sp_ < 0 && !box_from_) press_on_truth(studio, under, radius);
     }
     if (box_from_) {
-      draw_face_box(*box_from_, under, to_fb, fb_scale);
+      const cv::Rect2f box(cv::Point2f(box_from_->x(), box_from_->y()), cv::Point2f(under.x(), under.y()));
+      view.nav.drawing_box = box;
       if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-        const cv::Rect2f box(cv::Point2f(box_from_->x(), box_from_->y()), cv::Point2f(under.x(), under.y()));
         if (box.width >= 4 && box.height >= 4) view.requests.face_box = box;
         box_from_.reset();
+        view.nav.drawing_box.reset();
       }
       return;
     }
@@ -157,16 +158,6 @@ class MouseHandler {
   }
 
  private:
-  // The box being drawn, from where the drag started to the cursor (image pixels).
-  static void draw_face_box(const Eigen::Vector2f& from, const Eigen::Vector2f& to,
-                            const Eigen::Matrix3f& to_fb, float fb_scale) {
-    const auto screen = [&](const Eigen::Vector2f& p) {
-      const Eigen::Vector2f q = (to_fb.topLeftCorner<2, 2>() * p + to_fb.topRightCorner<2, 1>()) / fb_scale;
-      return ImVec2(q.x(), q.y());
-    };
-    ImGui::GetForegroundDrawList()->AddRect(screen(from), screen(to),
-                                            IM_COL32(90, 255, 90, 255), 0.0f, 0, 2.0f);
-  }
   static void press_on_truth(Studio& studio, const Eigen::Vector2f& under, float radius) {
     const Scene& scene = studio.scene();
     if (!studio.view().layers.landmarks || !why_not_correctable(scene).empty()) return;

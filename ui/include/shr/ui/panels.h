@@ -41,6 +41,9 @@ void build_hover(const HypothesisOverlay* hypothesis, const ViewState& view);
 // failure navigation, the sample's flag and note, the sortable table.
 void build_review(DatasetReview* review, ViewState& view, PanelState& state,
                   int framebuffer_width, int framebuffer_height);
+// The face box being drawn by hand (view.nav.drawing_box), over the image of `image` size.
+void build_drawing_box(const ViewState& view, const cv::Size& image, int framebuffer_width,
+                       int framebuffer_height);
 // The key overlay, centred over everything, when view.layers.help (with or without panels).
 void build_help(ViewState& view);
 

@@ -58,6 +58,7 @@ struct Navigation {
   PolicyKind policy = PolicyKind::Network;  // a change re-registers the sample
   std::optional<LandmarkRef> inspect;  // the landmark whose samples the panel lists
   std::optional<LandmarkRef> hover;    // the landmark under the cursor (the window only)
+  std::optional<cv::Rect2f> drawing_box;  // the face box being drawn (Shift+drag; the window only)
 };
 
 // Stepping through the moves by itself (the window only).

@@ -11,19 +11,6 @@ namespace shr::ui {
 SampleSource::SampleSource() = default;
 SampleSource::~SampleSource() = default;  // here, where DatasetReview is complete
 
-Scene SampleSource::load_with(int index, const Engine& engine) {
-  const Engine own = engine_;
-  engine_ = engine;
-  try {
-    Scene scene = load(index);
-    engine_ = own;
-    return scene;
-  } catch (...) {
-    engine_ = own;
-    throw;
-  }
-}
-
 void SampleSource::attach_review(std::unique_ptr<DatasetReview> review) {
   review_ = std::move(review);
 }

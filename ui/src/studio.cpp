@@ -149,14 +149,13 @@ void Studio::serve_comparison() {
     const ComparedKey registered{{c.with, c.policy}, loaded_index_, 0};
     if (!other_for_ || !(*other_for_ == registered)) {
       other_for_ = registered;
+      // The sample shown, registered again with the other policy: its model and maps are
+      // at hand, so nothing is read or detected again.
       Engine engine = source_.engine();
       engine.policy = c.policy;
-      try {
-        other_ = source_.load_with(loaded_index_, engine).registration;
-      } catch (const std::exception& e) {
-        other_.reset();
-        view_.messages.error = std::string("cannot compare: ") + e.what();
-      }
+      Scene other = make_scene(scene_.sample, scene_.registration->registered->model, nullptr, engine);
+      other_ = std::move(other.registration);
+      if (!other_) view_.messages.error = "cannot compare: " + other.note;
     }
     if (other_) {
       // The same move of the other registration (its last when it made fewer).

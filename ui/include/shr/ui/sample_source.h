@@ -34,8 +34,6 @@ class SampleSource {
   virtual SynthConfig* generator_config() { return nullptr; }
   // What load() registers with (the shipped models; the policy is the viewer's choice).
   Engine& engine() { return engine_; }
-  // load() with another engine (another policy, to compare registrations); this one's stays.
-  Scene load_with(int index, const Engine& engine);
   // Detects sample `index`'s maps around `box` (a landmark box in image pixels, drawn by the
   // user) from now on; false for sources whose samples take no box (the synthetic world).
   virtual bool set_face_box(int /*index*/, const cv::Rect2f& /*box*/) { return false; }

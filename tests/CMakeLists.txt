@@ -41,6 +41,7 @@ add_executable(shr_core_tests
   sensible_points_test.cpp
   shape_fitting_test.cpp
   software_renderer_test.cpp
+  statistics_test.cpp
   summary_test.cpp
   synthetic_world_test.cpp
   visibility_test.cpp

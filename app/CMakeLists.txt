@@ -21,6 +21,8 @@ add_executable(shr
   model_info_command.cpp
   progress.cpp
   register_command.cpp
+  result_files.cpp
+  run_metadata.cpp
   synth_command.cpp
   train_detector_command.cpp
   train_policy_command.cpp

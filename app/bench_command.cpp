@@ -5,6 +5,9 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "registration_options.h"
+#include "result_files.h"
+#include "run_metadata.h"
+#include "shr/evaluation/evaluation.h"
 #include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
 
@@ -42,7 +45,7 @@ void bench_detectors(const DetectorOptions& o, const cv::Mat& crop, int count, i
 }
 
 void bench(RegistrationOptions options, const std::string& model_ref, int count,
-           const DetectorOptions* detectors, int detector_threads) {
+           const DetectorOptions* detectors, int detector_threads, const ResultFiles& files) {
   options.settings.model = model_ref;
   const RegistrationSetup setup = options.setup();
   const FaceModel model = load_face_model(model_ref);
@@ -57,6 +60,7 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
   const std::vector<PolicyKind> kinds = options.policy_kinds();
   std::vector<double> register_ms(policies.size());
   double score_ms = 0;
+  std::vector<ResultRow> rows;
   for (const Sample& s : samples) {
     const RegistrationModel m = setup.model_for(s);
     const RegistrationInput in = setup.input_for(s, m);
@@ -66,7 +70,10 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
       const auto policy = setup.make_policy(kinds[k], &s);
       const auto t0 = Clock::now();
       t = refine(in, *policy, p);
-      register_ms[k] += ms_since(t0);
+      const double ms = ms_since(t0);
+      register_ms[k] += ms;
+      for (ResultRow& r : result_rows(s, t, evaluate(s, m, t), policies[k], k == 0, static_cast<float>(ms)))
+        rows.push_back(std::move(r));
     }
     // The same number of bare evaluations: fit x_h, project the landmarks, score.
     const ScoreMaps maps = ScoreMaps::from(s, p.blur);
@@ -80,6 +87,10 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
     score_ms += ms_since(t0);
     if (sink == 12345.0f) std::printf(" ");  // keep the loop
   }
+  Metadata metadata = run_metadata(options, {"synthetic: " + std::to_string(count) + " samples at 16 % occlusion, seed 1"});
+  metadata.emplace_back("baseline_ms_per_image", std::to_string(score_ms / count));
+  write_result_files(files, rows, metadata);
+  if (files.quiet) return;  // --detectors excludes --quiet
   std::printf("model %s, %d samples, %d hypotheses each, one thread\n", model.name.c_str(), count,
               hypotheses);
   std::printf("%d bare score evaluations: %8.2f ms per image (the baseline)\n", hypotheses,
@@ -125,8 +136,11 @@ void add_bench_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--fp-net", detectors->fp_net, "FP-net for --detectors")->capture_default_str();
   c->add_option("--nfp-net", detectors->nfp_net, "NFP-net for --detectors")->capture_default_str();
-  c->callback([options, model, count, detectors, with_detectors, detector_threads] {
-    bench(*options, *model, *count, *with_detectors ? detectors.get() : nullptr, *detector_threads);
+  auto files = std::make_shared<ResultFiles>();
+  add_result_file_options(*c, *files);
+  c->get_option("--quiet")->excludes("--detectors");
+  c->callback([options, model, count, detectors, with_detectors, detector_threads, files] {
+    bench(*options, *model, *count, *with_detectors ? detectors.get() : nullptr, *detector_threads, *files);
   });
 }
 

@@ -6,6 +6,15 @@
 
 namespace shr::app {
 
+namespace {
+bool& progress_quiet() {
+  static bool quiet = false;
+  return quiet;
+}
+}  // namespace
+
+void set_progress_quiet(bool quiet) { progress_quiet() = quiet; }
+
 Progress::Progress(std::string what, int total)
     : what_(std::move(what)),
       total_(total),
@@ -33,6 +42,7 @@ void Progress::finish() {
 }
 
 void Progress::draw(int done, bool final) {
+  if (progress_quiet()) return;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = seconds > 0 ? done / seconds : 0.0;

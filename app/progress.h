@@ -8,6 +8,9 @@
 
 namespace shr::app {
 
+// --quiet: no progress bars from here on (errors still reach stderr).
+void set_progress_quiet(bool quiet);
+
 class Progress {
  public:
   Progress(std::string what, int total);

@@ -1,5 +1,6 @@
 // shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <filesystem>
@@ -13,12 +14,15 @@
 #include "percent.h"
 #include "progress.h"
 #include "registration_options.h"
+#include "result_files.h"
+#include "run_metadata.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
 #include "shr/common/parallel.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/evaluation/metrics.h"
+#include "shr/evaluation/results.h"
 #include "shr/evaluation/summary.h"
 #include "shr/registration/trace_io.h"
 
@@ -52,6 +56,22 @@ void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracl
   e.dlib = point_errors(b.fps, s.truth->fps, s.omega());
 }
 
+// A registration and its time in milliseconds.
+std::pair<Trace, float> timed_registration(const RegistrationSetup& setup, const Sample& s,
+                                           const RegistrationModel& model, PolicyKind kind) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Trace t = setup.register_sample(s, model, kind);
+  return {std::move(t), std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count()};
+}
+
+// The rows of one sample and policy (results.h), with dlib's after the baselines.
+void add_result_rows(const Sample& s, const Trace& t, const Evaluation& r, const std::string& policy,
+                     bool first, float ms, const LandmarkErrors* dlib, std::vector<ResultRow>& rows) {
+  for (ResultRow& row : result_rows(s, t, r, policy, first, ms)) rows.push_back(std::move(row));
+  if (first && dlib && dlib->dlib.size())
+    rows.push_back(landmark_row(s.id, r.occlusion, kDlibMethod, dlib->dlib, r.occluded));
+}
+
 void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {
   const Eigen::Vector3f a = p.pose.angles();
   std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
@@ -71,15 +91,29 @@ void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
   std::printf("%-14s NME(19 FPs) %.4f\n", what, errors.mean());
 }
 
-void register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
-                  DetectorContext& detectors, const DlibShapePredictor* dlib,
-                  const std::string& path, const std::string& trace_dir) {
+// Prints what a registration of one sample found (unless quiet) and returns its rows.
+std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
+                                    DetectorContext& detectors, const DlibShapePredictor* dlib,
+                                    const std::string& path, const std::string& trace_dir, bool quiet) {
   const Sample s = detectors.read(path);
   const RegistrationModel model = setup.model_for(s);
   const std::vector<std::string>& policies = options.policies;
+  std::vector<ResultRow> rows;
+  std::optional<LandmarkErrors> dlib_errors;
   for (size_t k = 0; k < policies.size(); ++k) {
-    const Trace t = setup.register_sample(s, model, options.policy_kinds()[k]);
+    const auto [t, ms] = timed_registration(setup, s, model, options.policy_kinds()[k]);
     const Evaluation r = evaluate(s, model, t);
+    if (k == 0 && s.truth && dlib) {
+      add_dlib_errors(s, *dlib, detectors.options().crop == "truth", dlib_errors.emplace());
+    }
+    add_result_rows(s, t, r, policies[k], k == 0, ms, dlib_errors ? &*dlib_errors : nullptr, rows);
+    if (!trace_dir.empty()) {
+      fs::create_directories(trace_dir);
+      const std::string out = trace_path(trace_dir, s.id, policies, policies[k]);
+      write_trace(out, t);
+      if (!quiet) std::printf("wrote %s\n", out.c_str());
+    }
+    if (quiet) continue;
     if (k == 0) {
       const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
       std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n",
@@ -91,28 +125,19 @@ void register_one(const RegistrationOptions& options, const RegistrationSetup& s
       print_pose("FP(All)", t.fp_all, r.fp_all);
       print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
       if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
-      if (s.truth && dlib) {
-        LandmarkErrors e;
-        add_dlib_errors(s, *dlib, detectors.options().crop == "truth", e);
-        print_landmarks(e.dlib_from_truth ? "dlib (true box)" : "dlib", e.dlib);
-      }
+      if (dlib_errors) print_landmarks(dlib_errors->dlib_from_truth ? "dlib (true box)" : "dlib", dlib_errors->dlib);
     }
     print_pose(("+SHR " + policies[k]).c_str(), t.best, r.best);
     if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), r.shr_errors);
     std::printf(
-        "%-14s %zu hypotheses; the best is %s\n", "", t.moves.size(),
-        t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str());
-    if (!trace_dir.empty()) {
-      fs::create_directories(trace_dir);
-      const std::string out = trace_path(trace_dir, s.id, policies, policies[k]);
-      write_trace(out, t);
-      std::printf("wrote %s\n", out.c_str());
-    }
+        "%-14s %zu hypotheses; the best is %s (%.1f ms)\n", "", t.moves.size(),
+        t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str(), ms);
   }
-  if (s.truth && s.truth->pose) {
+  if (!quiet && s.truth && s.truth->pose) {
     std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw,
                 s.truth->pose->pitch, s.truth->pose->roll);
   }
+  return rows;
 }
 
 // Column c of a table row: FP(All), FP(Vis), then +SHR with each policy.
@@ -124,6 +149,7 @@ struct Row {
   // Each FP's decision against the truth's, where it has visibility.
   std::optional<std::array<OcclusionDecisions, kNumFPs>> visibility;
   std::optional<LandmarkErrors> landmarks;
+  std::vector<ResultRow> results;  // results.h's rows of every method
 };
 
 // One line of the landmark table: a method's faces at one occlusion level, and how many of
@@ -266,10 +292,17 @@ void print_fp_visibility(const std::map<int, std::vector<Row>>& by_level) {
   }
 }
 
-void register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
-                      DetectorContext& detectors, const DlibShapePredictor* dlib,
-                      const std::string& dir, const std::string& trace_dir, int threads,
-                      bool per_fp) {
+// A dataset's rows in its order, and how many samples could not be registered.
+struct Registered {
+  std::vector<ResultRow> rows;
+  int failed = 0;
+};
+
+// Prints the tables of a dataset's registrations (unless quiet).
+Registered register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
+                                        DetectorContext& detectors, const DlibShapePredictor* dlib,
+                                        const std::string& dir, const std::string& trace_dir,
+                                        int threads, bool per_fp, bool quiet) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
@@ -284,7 +317,7 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
       const RegistrationModel model = setup.model_for(s);
       Row row;
       for (size_t k = 0; k < kinds.size(); ++k) {
-        const Trace t = setup.register_sample(s, model, kinds[k]);
+        const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
         const Evaluation r = evaluate(s, model, t);
         if (row.score.empty()) {
           row.occlusion = r.occlusion;
@@ -297,6 +330,7 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
           if (s.truth) row.landmarks = landmark_errors(s, r);
           if (s.truth && dlib) add_dlib_errors(s, *dlib, detectors.options().crop == "truth", *row.landmarks);
         }
+        add_result_rows(s, t, r, policies[k], k == 0, ms, row.landmarks ? &*row.landmarks : nullptr, row.results);
         row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
         if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
         if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
@@ -310,14 +344,19 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
     progress.advance();
   });
   progress.finish();
-  std::map<int, std::vector<Row>> by_level;  // occlusion in whole percent
+  std::vector<ResultRow> results;
+  std::map<int, std::vector<Row>> by_level;
   for (auto& r : rows) {
-    if (r) by_level[static_cast<int>(std::lround(100 * r->occlusion))].push_back(std::move(*r));
+    if (!r) continue;
+    results.insert(results.end(), r->results.begin(), r->results.end());
+    by_level[occlusion_percent(r->occlusion)].push_back(std::move(*r));
   }
-  print_table(by_level, policies);
-  print_landmark_table(by_level, policies, detectors.options());
-  if (per_fp) print_fp_visibility(by_level);
-  if (failed) throw std::runtime_error(std::to_string(failed) + " samples could not be registered");
+  if (!quiet) {
+    print_table(by_level, policies);
+    print_landmark_table(by_level, policies, detectors.options());
+    if (per_fp) print_fp_visibility(by_level);
+  }
+  return {results, failed};
 }
 
 }  // namespace
@@ -352,16 +391,20 @@ void add_register_command(CLI::App& cli) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   add_registration_options(*c, *options);
-  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp] {
+  auto files = std::make_shared<ResultFiles>();
+  add_result_file_options(*c, *files);
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files] {
     const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
-    if (fs::is_directory(*target)) {
-      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp);
-    } else {
-      register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir);
-    }
+    const Registered r =
+        fs::is_directory(*target)
+            ? register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads,
+                               *per_fp, files->quiet)
+            : Registered{register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet)};
+    write_result_files(*files, r.rows, run_metadata(*options, {*target}));
+    if (r.failed) throw std::runtime_error(std::to_string(r.failed) + " samples could not be registered");
   });
 }
 

@@ -29,7 +29,7 @@ target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})
 shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json)
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
-shr_stage(evaluation USES registration)
+shr_stage(evaluation USES registration PRIVATE shr_json)
 add_library(shr_core INTERFACE)
 target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
 

@@ -15,6 +15,7 @@ add_executable(shr_core_tests
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
   contour_test.cpp
+  csv_test.cpp
   corrections_test.cpp
   detector_model_test.cpp
   evaluation_test.cpp
@@ -37,10 +38,12 @@ add_executable(shr_core_tests
   refinement_test.cpp
   registered_shape_test.cpp
   registration_setup_test.cpp
+  results_test.cpp
   sample_io_test.cpp
   sensible_points_test.cpp
   shape_fitting_test.cpp
   software_renderer_test.cpp
+  sp_initialisation_error_test.cpp
   statistics_test.cpp
   summary_test.cpp
   synthetic_world_test.cpp

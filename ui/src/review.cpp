@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/common/csv.h"
 #include "shr/data/corrections.h"
 #include "shr/evaluation/metrics.h"
 
@@ -195,45 +196,11 @@ std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bo
 
 namespace {
 
-std::string quoted(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string q = "\"";
-  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 std::string number(const std::optional<float>& v) {
   if (!v) return "";
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", *v);
   return text;
-}
-
-// The fields of one CSV line (RFC 4180 quoting); nullopt when a quote is left open.
-std::optional<std::vector<std::string>> csv_fields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool in_quotes = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (in_quotes) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        in_quotes = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      in_quotes = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  if (in_quotes) return std::nullopt;
-  return fields;
 }
 
 // The columns of earlier versions first: their files still read (parse_review_flags).
@@ -277,7 +244,7 @@ std::string review_csv(const std::vector<ReviewRow>& rows) {
   std::string csv = std::string(kCsvHeader) + "\n";
   for (const ReviewRow& r : rows) {
     const auto value = [&](ReviewColumn c) { return number(column_value(r, c)) + ","; };
-    csv += quoted(r.id) + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "," +
+    csv += csv_quoted(r.id) + "," + (r.flagged ? "1" : "0") + "," + csv_quoted(r.note) + "," +
            value(ReviewColumn::ScoreBest) + number(r.s_fp_vis) + "," + value(ReviewColumn::NrmeBest) +
            number(r.nrme_fp_all) + "," + value(ReviewColumn::NrmeFpVis) +
            value(ReviewColumn::VisibilityErrors) + value(ReviewColumn::NmeFpNet) +

@@ -1,0 +1,78 @@
+#include "shr/common/csv.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace shr {
+
+std::string csv_quoted(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::optional<std::vector<std::string>> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool in_quotes = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  if (in_quotes) return std::nullopt;
+  return fields;
+}
+
+int CsvTable::column(const std::string& name) const {
+  const auto at = std::find(header.begin(), header.end(), name);
+  return at == header.end() ? -1 : static_cast<int>(at - header.begin());
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  CsvTable table;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line == "\r") continue;
+    const auto fields = csv_fields(line);
+    const std::string where = what + ", line " + std::to_string(number);
+    if (!fields) throw std::runtime_error(where + ": a quote is left open");
+    if (table.header.empty()) {
+      table.header = *fields;
+    } else if (fields->size() != table.header.size()) {
+      throw std::runtime_error(where + ": " + std::to_string(fields->size()) + " fields, the header has " +
+                               std::to_string(table.header.size()));
+    } else {
+      table.rows.push_back(*fields);
+    }
+  }
+  if (table.header.empty()) throw std::runtime_error(what + ": no CSV header (the file is empty)");
+  return table;
+}
+
+CsvTable read_csv_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_csv(text.str(), path);
+}
+
+}  // namespace shr

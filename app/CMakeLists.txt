@@ -21,6 +21,7 @@ add_executable(shr
   model_info_command.cpp
   progress.cpp
   register_command.cpp
+  report_command.cpp
   result_files.cpp
   run_metadata.cpp
   synth_command.cpp
@@ -29,6 +30,6 @@ add_executable(shr
   train_visibility_command.cpp
   tune_lambda_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core shr_json CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core shr_report shr_json CLI11::CLI11 nlohmann_json::nlohmann_json
                           Threads::Threads)
 target_compile_options(shr PRIVATE -Wall -Wextra)

@@ -7,6 +7,7 @@ namespace shr::app {
 
 void add_model_info_command(CLI::App& cli);
 void add_ablation_command(CLI::App& cli);
+void add_report_command(CLI::App& cli);
 void add_synth_command(CLI::App& cli);
 void add_dataset_command(CLI::App& cli);
 void add_train_visibility_command(CLI::App& cli);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   shr::app::add_train_policy_command(cli);
   shr::app::add_tune_lambda_command(cli);
   shr::app::add_ablation_command(cli);
+  shr::app::add_report_command(cli);
   shr::app::add_maps_command(cli);
   shr::app::add_occlude_command(cli);
   shr::app::add_reconstruct_command(cli);

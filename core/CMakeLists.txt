@@ -30,6 +30,7 @@ shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_j
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration PRIVATE shr_json)
+shr_stage(report USES evaluation PRIVATE shr_json)
 add_library(shr_core INTERFACE)
 target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
 

@@ -1,0 +1,212 @@
+// shr report DATASET... --out DIR: the experiments of the paper's Section 5 on the given data
+// (Fig. 5, 6, 7, Table 2, learning curves; paper_figures.h), each written as a CSV of
+// per-sample values, a JSON summary, plots (PNG and SVG) and Markdown, with DIR/index.md
+// linking them and the registration's rows as results.csv and results.json.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "commands.h"
+#include "detector_input.h"
+#include "progress.h"
+#include "registration_options.h"
+#include "result_files.h"
+#include "run_metadata.h"
+#include "shr/baselines/dlib_baseline.h"
+#include "shr/common/atomic_file.h"
+#include "shr/common/parallel.h"
+#include "shr/evaluation/metrics.h"
+#include "shr/report/paper_figures.h"
+
+namespace shr::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  std::vector<std::string> inputs, training;
+  std::string out, title = "SHR report", readme, readme_section;
+  RegistrationOptions registration;
+  DetectorOptions detectors;
+  SplitOptions split;
+  bool dlib = false, quiet = false;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+};
+
+// What one sample gives the report.
+struct SampleResults {
+  std::vector<ResultRow> rows;
+  std::optional<SpInitialisationRow> sp;
+};
+
+SampleResults register_for_report(const ReportOptions& o, const RegistrationSetup& setup,
+                                  const Sample& s, const DlibShapePredictor* dlib) {
+  const RegistrationModel model = setup.model_for(s);
+  const std::vector<PolicyKind> kinds = o.registration.policy_kinds();
+  SampleResults out;
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Trace t = setup.register_sample(s, model, kinds[k]);
+    const float ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const Evaluation e = evaluate(s, model, t);
+    for (ResultRow& r : result_rows(s, t, e, o.registration.policies[k], k == 0, ms)) out.rows.push_back(std::move(r));
+    if (k > 0 || !s.truth) continue;
+    out.sp = {s.id, e.occlusion,
+              sp_initialisation_errors(setup.input_for(s, model), t, setup.settings().params)};
+    if (dlib) {
+      const DlibBaseline b = dlib_baseline(s, *dlib, o.detectors.crop == "truth");
+      out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod, point_errors(b.fps, s.truth->fps, s.omega()),
+                                      e.occluded));
+    }
+  }
+  return out;
+}
+
+// Every entry registered, in the entries' order; an entry that fails is named and skipped.
+std::vector<SampleResults> register_all(const ReportOptions& o, const std::vector<std::string>& entries) {
+  const RegistrationSetup setup = o.registration.setup();
+  DetectorContext detectors(o.detectors);
+  std::unique_ptr<DlibShapePredictor> dlib;
+  if (o.dlib) dlib = std::make_unique<DlibShapePredictor>();
+  std::vector<std::optional<SampleResults>> results(entries.size());
+  std::mutex mutex;
+  int failed = 0;
+  Progress progress("report", static_cast<int>(entries.size()));
+  parallel_for(static_cast<int>(entries.size()), o.threads, [&](int i) {
+    try {
+      results[static_cast<size_t>(i)] = register_for_report(o, setup, detectors.read(entries[i]), dlib.get());
+    } catch (const std::exception& e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      std::fprintf(stderr, "error: %s: %s\n", entries[i].c_str(), e.what());
+      ++failed;
+    }
+    progress.advance();
+  });
+  progress.finish();
+  std::vector<SampleResults> done;
+  for (auto& r : results)
+    if (r) done.push_back(std::move(*r));
+  if (done.empty()) throw std::runtime_error("no sample could be registered");
+  if (failed) std::fprintf(stderr, "%d of %zu samples could not be registered and are left out\n", failed, entries.size());
+  return done;
+}
+
+// "NAME=FILE", or FILE named by its folder ("policy" for policy/training.csv).
+std::pair<std::string, std::string> training_log(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq != std::string::npos && eq > 0) return {text.substr(0, eq), text.substr(eq + 1)};
+  const fs::path p(text);
+  const std::string folder = p.parent_path().filename().string();
+  return {folder.empty() ? p.stem().string() : folder, text};
+}
+
+std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<SampleResults>& results) {
+  std::vector<ResultRow> rows;
+  std::vector<SpInitialisationRow> sp;
+  for (const SampleResults& r : results) {
+    rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+    if (r.sp) sp.push_back(*r.sp);
+  }
+  const std::string& main_policy = o.registration.policies.front();
+  std::vector<ReportSection> all{fig5_section(sp), fig6_section(rows, o.registration.policies),
+                                 fig7_section(rows, main_policy), table2_section(rows, main_policy)};
+  for (const std::string& t : o.training) {
+    const auto [name, path] = training_log(t);
+    all.push_back(learning_curve_section(read_csv_file(path), name));
+  }
+  std::vector<ReportSection> kept;
+  for (ReportSection& s : all) {
+    if (has_content(s)) kept.push_back(std::move(s));
+    else if (!o.quiet) std::printf("%s: nothing to show in these results (left out)\n", s.title.c_str());
+  }
+  return kept;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The README's marked section rewritten with the report's sections, their plots linked from
+// the README's folder.
+void update_readme(const ReportOptions& o, const std::vector<ReportSection>& sections) {
+  const fs::path readme = fs::absolute(o.readme);
+  const std::string images = fs::relative(fs::absolute(o.out), readme.parent_path()).generic_string();
+  std::string content;
+  for (const ReportSection& s : sections) content += "\n" + section_markdown(s, images, "###");
+  const std::string updated = replace_marked_section(read_text(o.readme), o.readme_section, content);
+  try {
+    write_file_atomically(o.readme, [&](std::ostream& out) { out << updated; });
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(o.readme + ": " + e.what());
+  }
+  if (!o.quiet) std::printf("rewrote the section '%s' of %s\n", o.readme_section.c_str(), o.readme.c_str());
+}
+
+void report(const ReportOptions& o) {
+  const std::vector<std::string> entries = entries_in_split(o.inputs, o.split);
+  if (entries.empty()) throw std::runtime_error("no samples in the given data");
+  fs::create_directories(o.out);
+  const std::vector<SampleResults> results = register_all(o, entries);
+  const Metadata metadata = run_metadata(o.registration, o.inputs);
+  const std::vector<ReportSection> kept = sections(o, results);
+  for (const ReportSection& s : kept) write_section(s, metadata, o.out);
+  std::vector<ResultRow> rows;
+  for (const SampleResults& r : results) rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+  const fs::path out(o.out);
+  write_result_files({(out / "results.csv").string(), (out / "results.json").string(), true}, rows, metadata);
+  write_file_atomically((out / "index.md").string(),
+                        [&](std::ostream& f) { f << index_markdown(o.title, kept, metadata); });
+  if (!o.quiet) std::printf("wrote %s (%zu sections, %zu samples)\n", (out / "index.md").c_str(), kept.size(), results.size());
+  if (!o.readme.empty()) update_readme(o, kept);
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& cli) {
+  auto o = std::make_shared<ReportOptions>();
+  o->registration.policies = policy_kind_names();
+  CLI::App* c = cli.add_subcommand(
+      "report",
+      "Run the experiments of the paper's Section 5 on the given data and write, for each of "
+      "Fig. 5 (SP initialisation error), Fig. 6 (alignment score by policy), Fig. 7 (NRME of "
+      "FP(All), FP(Vis), FP(Vis)+SHR) and Table 2 (the 19 FPs' NME, occluded FPs, failures): a CSV "
+      "of per-sample values, a JSON summary, plots (PNG, SVG) and Markdown; OUT/index.md links them");
+  c->add_option("DATASET", o->inputs, "Dataset folders or samples (entries without maps get the networks')")
+      ->required();
+  c->add_option("--out", o->out, "Folder for the report")->required();
+  c->add_option("--title", o->title, "The report's title")->capture_default_str();
+  c->add_option("--training", o->training,
+                "Training logs to draw as learning curves (train-policy's or train-detector's "
+                "training.csv), as FILE (named by its folder) or NAME=FILE");
+  c->add_flag("--dlib", o->dlib,
+              "Also run dlib's 68-point predictor for Table 2, on its own HOG face detector's box "
+              "(as shr register --dlib)");
+  c->add_option("--readme", o->readme,
+                "Also rewrite a Markdown file's section between '<!-- report: NAME -->' and "
+                "'<!-- end of report: NAME -->' with the report's sections, linking its plots");
+  c->add_option("--readme-section", o->readme_section, "NAME of that section")->needs("--readme");
+  c->get_option("--readme")->needs("--readme-section");
+  c->add_flag("--quiet", o->quiet, "Print nothing but errors")->each([](const std::string&) { set_progress_quiet(true); });
+  add_detector_options(*c, o->detectors);
+  add_split_options(*c, o->split);
+  c->add_option("--threads", o->threads, "Samples registered at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  add_registration_options(*c, o->registration);
+  c->get_option("--policy")->description(
+      "The policies to register with (default: all three, which Fig. 6 compares); the first is "
+      "FP(Vis)+SHR's in Fig. 7 and Table 2");
+  c->callback([o] { report(*o); });
+}
+
+}  // namespace shr::app

@@ -12,5 +12,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+# The report's plots (libplplot-dev; its PNG device is in plplot-driver-cairo).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # libimgui-dev ships a static library with the GLFW and OpenGL3 backends, and no CMake config.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -30,8 +30,10 @@ shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_j
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration)
+# report: the figures drawn with PLplot (its global state stays behind plot.h).
+shr_stage(report USES evaluation PRIVATE PkgConfig::PLPLOT)
 add_library(shr_core INTERFACE)
-target_link_libraries(shr_core INTERFACE shr_evaluation shr_synthetic)
+target_link_libraries(shr_core INTERFACE shr_report shr_synthetic)
 
 # shr_learn: what trains in libtorch, and the TorchScript detectors. Apart from shr_core
 # because loading libtorch costs a process ~0.7 s at start: the viewer's synthetic samples

@@ -11,6 +11,7 @@ packages=(
   libhdf5-dev libmatio-dev nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libgl-dev libegl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0
+  libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev
 )
 mediapipe_package="@mediapipe/face_mesh"

@@ -32,6 +32,7 @@ add_executable(shr_core_tests
   move_alternatives_test.cpp
   npy_test.cpp
   occluders_test.cpp
+  plot_test.cpp
   policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp

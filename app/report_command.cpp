@@ -97,16 +97,26 @@ std::vector<SampleResults> register_all(const ReportOptions& o, const std::vecto
   return done;
 }
 
-// "NAME=FILE", or FILE named by its folder ("policy" for policy/training.csv).
+// "NAME=FILE"; FILE alone is named by its folder when it is a training.csv ("policy" for
+// policy/training.csv), else by its name less ".training.csv" ("fp_net" for fp_net.training.csv).
 std::pair<std::string, std::string> training_log(const std::string& text) {
   const size_t eq = text.find('=');
   if (eq != std::string::npos && eq > 0) return {text.substr(0, eq), text.substr(eq + 1)};
   const fs::path p(text);
-  const std::string folder = p.parent_path().filename().string();
-  return {folder.empty() ? p.stem().string() : folder, text};
+  const std::string folder = fs::absolute(p).parent_path().filename().string();
+  if (p.filename() == "training.csv" && !folder.empty()) return {folder, text};
+  std::string name = p.filename().string();
+  for (const std::string suffix : {".csv", ".training"}) {
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      name.resize(name.size() - suffix.size());
+  }
+  return {name, text};
 }
 
-std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<SampleResults>& results) {
+using TrainingLogs = std::vector<std::pair<std::string, CsvTable>>;
+
+std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<SampleResults>& results,
+                                    const TrainingLogs& training) {
   std::vector<ResultRow> rows;
   std::vector<SpInitialisationRow> sp;
   for (const SampleResults& r : results) {
@@ -116,10 +126,7 @@ std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<Sa
   const std::string& main_policy = o.registration.policies.front();
   std::vector<ReportSection> all{fig5_section(sp), fig6_section(rows, o.registration.policies),
                                  fig7_section(rows, main_policy), table2_section(rows, main_policy)};
-  for (const std::string& t : o.training) {
-    const auto [name, path] = training_log(t);
-    all.push_back(learning_curve_section(read_csv_file(path), name));
-  }
+  for (const auto& [name, log] : training) all.push_back(learning_curve_section(log, name));
   std::vector<ReportSection> kept;
   for (ReportSection& s : all) {
     if (has_content(s)) kept.push_back(std::move(s));
@@ -155,10 +162,15 @@ void update_readme(const ReportOptions& o, const std::vector<ReportSection>& sec
 void report(const ReportOptions& o) {
   const std::vector<std::string> entries = entries_in_split(o.inputs, o.split);
   if (entries.empty()) throw std::runtime_error("no samples in the given data");
+  TrainingLogs training;  // read first: a missing log is no reason to register everything
+  for (const std::string& t : o.training) {
+    const auto [name, path] = training_log(t);
+    training.emplace_back(name, read_csv_file(path));
+  }
   fs::create_directories(o.out);
   const std::vector<SampleResults> results = register_all(o, entries);
   const Metadata metadata = run_metadata(o.registration, o.inputs);
-  const std::vector<ReportSection> kept = sections(o, results);
+  const std::vector<ReportSection> kept = sections(o, results, training);
   for (const ReportSection& s : kept) write_section(s, metadata, o.out);
   std::vector<ResultRow> rows;
   for (const SampleResults& r : results) rows.insert(rows.end(), r.rows.begin(), r.rows.end());

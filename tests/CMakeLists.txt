@@ -32,6 +32,7 @@ add_executable(shr_core_tests
   metrics_test.cpp
   move_alternatives_test.cpp
   npy_test.cpp
+  paper_figures_test.cpp
   occluders_test.cpp
   plot_test.cpp
   policy_network_test.cpp
@@ -204,6 +205,41 @@ set_tests_properties(cli.build_reference PROPERTIES FIXTURES_REQUIRED cli_datase
 add_test(NAME cli.bench COMMAND $<TARGET_FILE:shr> bench --count 1 --policy greedy network)
 set_tests_properties(cli.bench PROPERTIES PASS_REGULAR_EXPRESSION
                      "baseline.*registration, greedy .* x the baseline.*registration, network .* x greedy")
+# shr register writes machine-readable results; shr report writes the paper's figures, the
+# same Markdown on every run of the same data and settings.
+set(cli_register_csv ${SHR_TEST_OUTPUT_DIR}/cli_register.csv)
+add_test(NAME cli.register.writes_csv_and_json
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy random --quiet
+                 --csv ${cli_register_csv} --json ${SHR_TEST_OUTPUT_DIR}/cli_register.json)
+set_tests_properties(cli.register.writes_csv_and_json PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     FIXTURES_SETUP cli_register_csv PASS_REGULAR_EXPRESSION "^$")
+add_test(NAME cli.register.csv_has_a_row_per_sample_and_method COMMAND ${CMAKE_COMMAND} -E cat ${cli_register_csv})
+set_tests_properties(cli.register.csv_has_a_row_per_sample_and_method PROPERTIES FIXTURES_REQUIRED cli_register_csv
+                     PASS_REGULAR_EXPRESSION "^id,occlusion,method,s,s1,s2,s3,nrme,nme,occluded_nme,occluded_fps,failure,yaw,pitch,roll,visibility_errors,time_ms,fallback\n000000,0\\.2[0-9]*,FP\\(All\\),0\\.[0-9]+.*\n000005,[0-9.]+,FP-net\\+SHR random,,,,,,0\\.[0-9]+,[0-9.]*,[0-9]+,[01],,,,,,0\n$")
+set(cli_report ${SHR_TEST_OUTPUT_DIR}/cli_report)
+set(cli_report_command $<TARGET_FILE:shr> report ${cli_dataset} --out ${cli_report} --quiet
+    --training ${PROJECT_SOURCE_DIR}/assets/detectors/fp_net.training.csv)
+add_test(NAME cli.report.writes COMMAND ${cli_report_command})
+set_tests_properties(cli.report.writes PROPERTIES FIXTURES_REQUIRED cli_dataset FIXTURES_SETUP cli_report
+                     PASS_REGULAR_EXPRESSION "^$")
+add_test(NAME cli.report.index_links_every_figure COMMAND ${CMAKE_COMMAND} -E cat ${cli_report}/index.md)
+set_tests_properties(cli.report.index_links_every_figure PROPERTIES FIXTURES_REQUIRED cli_report
+                     PASS_REGULAR_EXPRESSION "Fig\\. 5: SensiblePoints.*Fig\\. 6.*Fig\\. 7.*Table 2.*Learning curve: fp_net.*fig7-nrme\\.png.*\\| FP-net\\+SHR network \\|")
+add_test(NAME cli.report.keeps_the_first_index
+         COMMAND ${CMAKE_COMMAND} -E copy ${cli_report}/index.md ${cli_report}/index.first.md)
+set_tests_properties(cli.report.keeps_the_first_index PROPERTIES FIXTURES_REQUIRED cli_report
+                     FIXTURES_SETUP cli_report_first)
+add_test(NAME cli.report.runs_again COMMAND ${cli_report_command})
+set_tests_properties(cli.report.runs_again PROPERTIES FIXTURES_REQUIRED cli_report_first
+                     FIXTURES_SETUP cli_report_again)
+add_test(NAME cli.report.markdown_is_reproducible
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_report}/index.first.md ${cli_report}/index.md)
+set_tests_properties(cli.report.markdown_is_reproducible PROPERTIES FIXTURES_REQUIRED cli_report_again)
+add_test(NAME cli.report.missing_training_log_is_named
+         COMMAND $<TARGET_FILE:shr> report ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_report_bad
+                 --quiet --training /nonexistent/training.csv)
+set_tests_properties(cli.report.missing_training_log_is_named PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "shr: /nonexistent/training.csv: cannot read the file")
 add_test(NAME cli.register.policies_side_by_side
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy network random)
 set_tests_properties(cli.register.policies_side_by_side PROPERTIES FIXTURES_REQUIRED cli_dataset

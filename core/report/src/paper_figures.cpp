@@ -299,6 +299,13 @@ ReportSection learning_curve_section(const CsvTable& log, const std::string& nam
   s.description = "Each epoch's figures from the training log (training.csv), training and validation on one plot.";
   s.table.header = log.header;
   s.table.rows = log.rows;
+  const auto csv_line = [](const std::vector<std::string>& fields) {
+    std::string line;
+    for (size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + csv_quoted(fields[i]);
+    return line + "\n";
+  };
+  s.csv = csv_line(log.header);
+  for (const auto& row : log.rows) s.csv += csv_line(row);
   const auto number = [&](const std::string& text, size_t row, size_t column) {
     char* end = nullptr;
     const float v = std::strtof(text.c_str(), &end);

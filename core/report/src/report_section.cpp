@@ -126,7 +126,7 @@ std::string index_markdown(const std::string& title, const std::vector<ReportSec
       if (std::isalnum(static_cast<unsigned char>(c))) anchor += static_cast<char>(std::tolower(c));
       else if (c == ' ' || c == '-') anchor += '-';
     }
-    md += "- [" + s.title + "](#" + anchor + ") (" + s.key + ".csv, " + s.key + ".json)\n";
+    md += "- [" + s.title + "](#" + anchor + ") (" + (s.csv.empty() ? "" : s.key + ".csv, ") + s.key + ".json)\n";
   }
   md += "\nMade by:\n\n";
   for (const auto& [key, value] : metadata) md += "- " + key + ": `" + value + "`\n";

@@ -4,7 +4,9 @@
 # ICT model (shr reconstruct: the 3D truth NRME needs), occluded by shr occlude at the six
 # levels of the paper, FP-net's and NFP-net's maps from face-detector crops (shr maps), then
 # shr ablation (each lever's effect) and shr register --dlib (against dlib as its users run
-# it). About 5 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR]
+# it). About 5 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR] [--data-only]
+# (--data-only: the reconstructed, occluded maps alone, WORK_DIR/maps_LEVEL, which
+# scripts/figures.sh reports on).
 set -eu
 cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-real-faces}
@@ -20,6 +22,7 @@ for l in $LEVELS; do
   $B occlude "$W/recon" --level $l --seed $seed --out "$W/occ_$l"
   $B maps "$W/occ_$l" --out "$W/maps_$l"
 done
+[ "${2:-}" = "--data-only" ] && exit 0
 # The previous release's visibility classifier (ζ by the paper's error gap), for its arm.
 git show f225750:assets/detectors/visibility.json > "$W/visibility.gap.json"
 previous="--model default --visibility $W/visibility.gap.json --policy-file assets/policy/default.json"

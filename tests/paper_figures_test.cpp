@@ -133,6 +133,8 @@ TEST(PaperFigures, Fig5WithExactRetrievalHasAZeroBoxAndSaysWhenThereIsNone) {
 TEST(PaperFigures, LearningCurvesPairTrainingAndValidation) {
   const CsvTable log = parse_csv("epoch,seconds,train_loss,validation_loss,validation_nme\n1,9,3,4,0.1\n2,9,2,3,nan\n", "log");
   const ReportSection s = learning_curve_section(log, "fp_net");
+  EXPECT_EQ(s.key, "learning-curve-fp-net");
+  EXPECT_EQ(learning_curve_section(log, "policy (3 epochs)").key, "learning-curve-policy-3-epochs");
   ASSERT_EQ(s.plots.size(), 2u);  // loss, nme
   const json loss = section_json(s)[0];
   EXPECT_EQ(loss["series"].size(), 2u);

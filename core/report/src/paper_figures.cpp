@@ -1,6 +1,7 @@
 #include "shr/report/paper_figures.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -295,7 +296,13 @@ ReportSection table2_section(const std::vector<ResultRow>& rows, const std::stri
 ReportSection learning_curve_section(const CsvTable& log, const std::string& name) {
   const int epoch = log.column("epoch");
   if (epoch < 0) throw std::runtime_error(name + ": a training log needs an 'epoch' column");
-  ReportSection s{"learning-curve-" + name, "Learning curve: " + name, "", "", {}, {}};
+  std::string key = "learning-curve-";  // a file name: letters, digits and hyphens
+  for (char c : name) {
+    if (std::isalnum(static_cast<unsigned char>(c))) key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (key.back() != '-') key += '-';
+  }
+  while (key.back() == '-') key.pop_back();
+  ReportSection s{key, "Learning curve: " + name, "", "", {}, {}};
   s.description = "Each epoch's figures from the training log (training.csv), training and validation on one plot.";
   s.table.header = log.header;
   s.table.rows = log.rows;

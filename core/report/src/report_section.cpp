@@ -1,5 +1,6 @@
 #include "shr/report/report_section.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -20,6 +20,7 @@ add_executable(shr
   reconstruct_command.cpp
   model_info_command.cpp
   progress.cpp
+  readme_section.cpp
   register_command.cpp
   report_command.cpp
   result_files.cpp

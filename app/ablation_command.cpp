@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
+#include "readme_section.h"
 #include "registration_options.h"
 #include "shr/common/parallel.h"
 #include "shr/evaluation/summary.h"
@@ -57,30 +58,43 @@ std::string nrme_cell(const Summary& s) {
 using ByLevel = std::map<int, std::vector<Evaluation>>;  // occlusion in whole percent
 using Summaries = std::map<int, Summary>;                 // the same levels
 
-// Row 0 of the landmark table is FP-net's, the same in every arm: the first arm's.
-void print_tables(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
+// Appends printf-formatted text.
+template <class... Args>
+void append(std::string& text, const char* format, Args... args) {
+  char line[512];
+  std::snprintf(line, sizeof line, format, args...);
+  text += line;
+}
+
+// The Markdown tables. Row 0 of the landmark table is FP-net's, the same in every arm: the
+// first arm's.
+std::string tables(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
   const Summaries& first = results.front();
-  std::printf("\n| 19 FPs: NME / occluded FPs' NME / failures |");
-  for (const auto& [level, s] : first) std::printf(" %d %% (%d faces) |", level, s.faces);
-  std::printf("\n|---|");
-  for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
-  std::printf("\n| FP-net |");
-  for (const auto& [level, s] : first) std::printf(" %s |", cell(s.fp_net).c_str());
+  std::string md = "| 19 FPs: NME / occluded FPs' NME / failures |";
+  for (const auto& [level, s] : first) append(md, " %d %% (%d faces) |", level, s.faces);
+  md += "\n|---|";
+  for (size_t i = 0; i < first.size(); ++i) md += "---|";
+  md += "\n| FP-net |";
+  for (const auto& [level, s] : first) md += " " + cell(s.fp_net) + " |";
   for (size_t a = 0; a < arms.size(); ++a) {
-    std::printf("\n| FP-net+SHR, %s |", arms[a].name.c_str());
-    for (const auto& [level, s] : results[a]) std::printf(" %s |", cell(s.shr).c_str());
+    md += "\n| FP-net+SHR, " + arms[a].name + " |";
+    for (const auto& [level, s] : results[a]) md += " " + cell(s.shr) + " |";
   }
-  std::printf("\n");
-  if (!first.begin()->second.nrme_best) return;
-  std::printf("\n| NRME: FP(All) / FP(Vis) / +SHR |");
-  for (const auto& [level, s] : first) std::printf(" %d %% |", level);
-  std::printf("\n|---|");
-  for (size_t i = 0; i < first.size(); ++i) std::printf("---|");
+  md += "\n";
+  if (!first.begin()->second.nrme_best) return md;
+  md += "\n| NRME: FP(All) / FP(Vis) / +SHR |";
+  for (const auto& [level, s] : first) append(md, " %d %% |", level);
+  md += "\n|---|";
+  for (size_t i = 0; i < first.size(); ++i) md += "---|";
   for (size_t a = 0; a < arms.size(); ++a) {
-    std::printf("\n| %s |", arms[a].name.c_str());
-    for (const auto& [level, s] : results[a]) std::printf(" %s |", nrme_cell(s).c_str());
+    md += "\n| " + arms[a].name + " |";
+    for (const auto& [level, s] : results[a]) md += " " + nrme_cell(s) + " |";
   }
-  std::printf("\n\nfallbacks to FP(All) (fewer than 4 FPs judged visible), per arm:");
+  return md + "\n";
+}
+
+void print_fallbacks(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
+  std::printf("\nfallbacks to FP(All) (fewer than 4 FPs judged visible), per arm:");
   for (size_t a = 0; a < arms.size(); ++a) {
     int n = 0;
     for (const auto& [level, s] : results[a]) n += s.fallbacks;
@@ -97,6 +111,7 @@ void add_ablation_command(CLI::App& cli) {
     DetectorOptions detectors;
     SplitOptions split;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ReadmeSection readme;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = cli.add_subcommand(
@@ -112,6 +127,7 @@ void add_ablation_command(CLI::App& cli) {
       ->required();
   add_detector_options(*c, o->detectors);
   add_split_options(*c, o->split);
+  add_readme_section_options(*c, o->readme);
   c->add_option("--threads", o->threads, "Faces registered at once")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
@@ -149,7 +165,10 @@ void add_ablation_command(CLI::App& cli) {
     std::vector<Summaries> summaries(arms.size());
     for (size_t a = 0; a < arms.size(); ++a)
       for (const auto& [level, e] : results[a]) summaries[a][level] = summarise(e);
-    print_tables(arms, summaries);
+    const std::string md = tables(arms, summaries);
+    std::printf("\n%s", md.c_str());
+    print_fallbacks(arms, summaries);
+    if (o->readme.asked()) rewrite_readme_section(o->readme, md);
     if (failed) throw std::runtime_error(std::to_string(failed) + " faces could not be registered");
   });
 }

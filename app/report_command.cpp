@@ -6,14 +6,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
+#include "readme_section.h"
 #include "registration_options.h"
 #include "result_files.h"
 #include "run_metadata.h"
@@ -31,7 +30,8 @@ namespace fs = std::filesystem;
 
 struct ReportOptions {
   std::vector<std::string> inputs, training;
-  std::string out, title = "SHR report", readme, readme_section;
+  std::string out, title = "SHR report";
+  ReadmeSection readme;
   RegistrationOptions registration;
   DetectorOptions detectors;
   SplitOptions split;
@@ -135,28 +135,13 @@ std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<Sa
   return kept;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The README's marked section rewritten with the report's sections, their plots linked from
-// the README's folder.
+// The README's section: the report's sections, their plots linked from the README's folder.
 void update_readme(const ReportOptions& o, const std::vector<ReportSection>& sections) {
-  const fs::path readme = fs::absolute(o.readme);
+  const fs::path readme = fs::absolute(o.readme.path);
   const std::string images = fs::relative(fs::absolute(o.out), readme.parent_path()).generic_string();
   std::string content;
   for (const ReportSection& s : sections) content += "\n" + section_markdown(s, images, "###");
-  const std::string updated = replace_marked_section(read_text(o.readme), o.readme_section, content);
-  try {
-    write_file_atomically(o.readme, [&](std::ostream& out) { out << updated; });
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(o.readme + ": " + e.what());
-  }
-  if (!o.quiet) std::printf("rewrote the section '%s' of %s\n", o.readme_section.c_str(), o.readme.c_str());
+  rewrite_readme_section(o.readme, content, o.quiet);
 }
 
 void report(const ReportOptions& o) {
@@ -179,7 +164,7 @@ void report(const ReportOptions& o) {
   write_file_atomically((out / "index.md").string(),
                         [&](std::ostream& f) { f << index_markdown(o.title, kept, metadata); });
   if (!o.quiet) std::printf("wrote %s (%zu sections, %zu samples)\n", (out / "index.md").c_str(), kept.size(), results.size());
-  if (!o.readme.empty()) update_readme(o, kept);
+  if (o.readme.asked()) update_readme(o, kept);
 }
 
 }  // namespace
@@ -203,11 +188,7 @@ void add_report_command(CLI::App& cli) {
   c->add_flag("--dlib", o->dlib,
               "Also run dlib's 68-point predictor for Table 2, on its own HOG face detector's box "
               "(as shr register --dlib)");
-  c->add_option("--readme", o->readme,
-                "Also rewrite a Markdown file's section between '<!-- report: NAME -->' and "
-                "'<!-- end of report: NAME -->' with the report's sections, linking its plots");
-  c->add_option("--readme-section", o->readme_section, "NAME of that section")->needs("--readme");
-  c->get_option("--readme")->needs("--readme-section");
+  add_readme_section_options(*c, o->readme);
   c->add_flag("--quiet", o->quiet, "Print nothing but errors")->each([](const std::string&) { set_progress_quiet(true); });
   add_detector_options(*c, o->detectors);
   add_split_options(*c, o->split);

@@ -25,7 +25,7 @@ $B report "$W/synthetic" --references "$W/references.json" --out assets/figures/
   --training "train-policy (300 faces, 3 epochs)=$W/policy/training.csv" \
   --readme README.md --readme-section synthetic
 
-[ -d "$W/real/maps_0.25" ] || scripts/real_faces.sh "$W/real" --data-only
+scripts/real_faces.sh "$W/real" --data-only
 maps=""
 for l in 0 0.01 0.04 0.09 0.16 0.25; do maps="$maps $W/real/maps_$l"; done
 $B report $maps --model default --dlib --out assets/figures/real-faces \

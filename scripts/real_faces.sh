@@ -3,10 +3,11 @@
 # (189 faces no network, classifier, policy or reference trained on), reconstructed with the
 # ICT model (shr reconstruct: the 3D truth NRME needs), occluded by shr occlude at the six
 # levels of the paper, FP-net's and NFP-net's maps from face-detector crops (shr maps), then
-# shr ablation (each lever's effect) and shr register --dlib (against dlib as its users run
-# it). About 5 minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR] [--data-only]
+# shr ablation (each lever's effect), written into the README's section real-faces-ablation
+# (scripts/figures.sh reports the paper's figures, dlib beside, on the same maps). About 5
+# minutes on 2 cores. Usage: scripts/real_faces.sh [WORK_DIR] [--data-only]
 # (--data-only: the reconstructed, occluded maps alone, WORK_DIR/maps_LEVEL, which
-# scripts/figures.sh reports on).
+# scripts/figures.sh reports on; a WORK_DIR prepared whole before is reused).
 set -eu
 cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-real-faces}
@@ -15,13 +16,16 @@ B=build/app/shr
 ICT=../shared/models/ict-facekit/ict_face_bfm2017.h5
 LEVELS="0 0.01 0.04 0.09 0.16 0.25"
 mkdir -p "$W"
-$B reconstruct $S/helen-train $S/afw --split validation --model $ICT --out "$W/recon"
-seed=40
-for l in $LEVELS; do
-  seed=$((seed + 1))
-  $B occlude "$W/recon" --level $l --seed $seed --out "$W/occ_$l"
-  $B maps "$W/occ_$l" --out "$W/maps_$l"
-done
+if [ ! -f "$W/prepared" ]; then  # the data of an earlier whole run are reused
+  $B reconstruct $S/helen-train $S/afw --split validation --model $ICT --out "$W/recon"
+  seed=40
+  for l in $LEVELS; do
+    seed=$((seed + 1))
+    $B occlude "$W/recon" --level $l --seed $seed --out "$W/occ_$l"
+    $B maps "$W/occ_$l" --out "$W/maps_$l"
+  done
+  touch "$W/prepared"
+fi
 [ "${2:-}" = "--data-only" ] && exit 0
 # The previous release's visibility classifier (ζ by the paper's error gap), for its arm.
 git show f225750:assets/detectors/visibility.json > "$W/visibility.gap.json"
@@ -39,7 +43,5 @@ $B ablation $maps \
   --arm "shipped + λ tuned on real maps: --model default --lambda 0.34 0.49 0.17" \
   --arm "shipped + ICT model: --model $ICT" \
   --arm "shipped + ICT model + --fit-shape: --model $ICT --fit-shape" \
-  --arm "shipped, reconstructed model (oracle shape; Fig. 7 protocol): " | tee "$W/ablation.md"
-for l in $LEVELS; do
-  $B register "$W/maps_$l" --model default --policy network greedy --dlib | tee "$W/register_$l.txt"
-done
+  --arm "shipped, reconstructed model (oracle shape; Fig. 7 protocol): " \
+  --readme README.md --readme-section real-faces-ablation | tee "$W/ablation.md"

@@ -23,13 +23,14 @@ ResultRow pose_row(const std::string& id, float occlusion, const std::string& me
   return r;
 }
 
-// Ten faces at 0 % and ten at 25 %: with no occlusion every FP is visible, so FP(Vis) is
-// FP(All); SHR lowers the error by 0.005 everywhere, and at 25 % FP(All) is 0.02 worse.
+// Ten faces at 0 % and the same ten at 25 % (the same ids, as one photo occluded at several
+// levels): with no occlusion every FP is visible, so FP(Vis) is FP(All); SHR lowers the error
+// by 0.005 everywhere, and at 25 % FP(All) is 0.02 worse.
 std::vector<ResultRow> registrations() {
   std::vector<ResultRow> rows;
   for (int level : {0, 25}) {
     for (int i = 0; i < 10; ++i) {
-      const std::string id = std::to_string(level) + "-" + std::to_string(i);
+      const std::string id = std::to_string(i);
       const float base = 0.02f + 0.001f * i, occ = level / 100.0f;
       rows.push_back(pose_row(id, occ, kFpAllMethod, 0.25f, base + (level ? 0.02f : 0)));
       rows.push_back(pose_row(id, occ, kFpVisMethod, 0.25f, base));

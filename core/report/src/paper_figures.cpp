@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -78,18 +79,17 @@ std::pair<BoxPlotFigure, MarkdownTable> boxes(const std::vector<Row>& rows, cons
   return {f, t};
 }
 
-// The rows of one method, by sample id, in the results' order.
-std::vector<const ResultRow*> method_rows(const std::vector<ResultRow>& rows, const std::string& method) {
-  std::vector<const ResultRow*> out;
-  for (const ResultRow& r : rows)
-    if (r.method == method) out.push_back(&r);
-  return out;
-}
+// Each sample's rows by method. A sample's rows are consecutive and begin with FP(All)
+// (results.h), so the same photo at several occlusion levels stays several samples.
+using SampleRows = std::map<std::string, const ResultRow*>;
 
-std::map<std::string, const ResultRow*> by_id(const std::vector<ResultRow>& rows, const std::string& method) {
-  std::map<std::string, const ResultRow*> m;
-  for (const ResultRow* r : method_rows(rows, method)) m[r->id] = r;
-  return m;
+std::vector<SampleRows> samples_of(const std::vector<ResultRow>& rows) {
+  std::vector<SampleRows> samples;
+  for (const ResultRow& r : rows) {
+    if (r.method == kFpAllMethod || samples.empty()) samples.emplace_back();
+    samples.back()[r.method] = &r;
+  }
+  return samples;
 }
 
 std::vector<ResultRow> only(const std::vector<ResultRow>& rows, const std::vector<std::string>& methods) {
@@ -99,25 +99,30 @@ std::vector<ResultRow> only(const std::vector<ResultRow>& rows, const std::vecto
   return out;
 }
 
-// Per sample of `anchor` (the samples as the first method lists them), each method's value.
-BoxData per_sample(const std::vector<ResultRow>& rows, const std::vector<const ResultRow*>& anchor,
-                   const std::vector<std::string>& methods, std::optional<float> ResultRow::*field) {
-  BoxData d;
+// Each method's value of a field for the samples that have the `anchor` method's row.
+struct PerSample {
+  std::shared_ptr<std::vector<SampleRows>> samples = std::make_shared<std::vector<SampleRows>>();
+  std::vector<ResultRow> anchors;  // the anchor method's row of each (its id and occlusion)
+  BoxData data;
+};
+
+PerSample per_sample(const std::vector<ResultRow>& rows, const std::string& anchor,
+                     const std::vector<std::string>& methods, std::optional<float> ResultRow::*field) {
+  PerSample p;
+  for (SampleRows& s : samples_of(rows)) {
+    const auto at = s.find(anchor);
+    if (at == s.end() || !(at->second->*field)) continue;
+    p.anchors.push_back(*at->second);
+    p.samples->push_back(std::move(s));
+  }
   for (const std::string& m : methods) {
-    auto rows_of = std::make_shared<std::map<std::string, const ResultRow*>>(by_id(rows, m));
-    d.series.push_back(m);
-    d.value.push_back([rows_of, &anchor, field](size_t i) -> std::optional<float> {
-      const auto at = rows_of->find(anchor[i]->id);
-      return at == rows_of->end() ? std::nullopt : at->second->*field;
+    p.data.series.push_back(m);
+    p.data.value.push_back([samples = p.samples, m, field](size_t i) -> std::optional<float> {
+      const auto at = (*samples)[i].find(m);
+      return at == (*samples)[i].end() ? std::nullopt : at->second->*field;
     });
   }
-  return d;
-}
-
-std::vector<ResultRow> copies(const std::vector<const ResultRow*>& rows) {
-  std::vector<ResultRow> out;
-  for (const ResultRow* r : rows) out.push_back(*r);
-  return out;
+  return p;
 }
 
 }  // namespace
@@ -168,22 +173,21 @@ ReportSection fig6_section(const std::vector<ResultRow>& rows, const std::vector
       "moves; the networks act on the state alone; random picks uniformly.";
   std::vector<std::string> methods{kFpVisMethod};
   for (const std::string& p : policies) methods.push_back(shr_method(p));
-  const std::vector<ResultRow> used = only(rows, methods);
-  s.csv = results_csv(used);
-  std::vector<const ResultRow*> anchor = method_rows(used, kFpVisMethod);
-  if (anchor.empty()) return s;
-  const std::vector<ResultRow> samples = copies(anchor);
-  const BoxData d = per_sample(used, anchor, methods, &ResultRow::s);
-  auto [box, table] = boxes(samples, d, "Alignment score by occlusion", "alignment score s");
+  std::vector<std::string> written = methods;  // FP(All) begins each sample's rows
+  written.insert(written.begin(), kFpAllMethod);
+  s.csv = results_csv(only(rows, written));
+  const PerSample p = per_sample(rows, kFpVisMethod, methods, &ResultRow::s);
+  if (p.anchors.empty()) return s;
+  auto [box, table] = boxes(p.anchors, p.data, "Alignment score by occlusion", "alignment score s");
   // Per sample, in FP(Vis)'s order of score.
-  std::vector<size_t> order(anchor.size());
+  std::vector<size_t> order(p.anchors.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return anchor[a]->s < anchor[b]->s; });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return *p.anchors[a].s < *p.anchors[b].s; });
   LinePlotFigure lines{"Alignment score per sample", "sample (by FP(Vis)'s score)", "alignment score s", {}, {}, false};
   for (size_t k = 0; k < methods.size(); ++k) {
     LineSeries series{methods[k], {}, {}};
     for (size_t rank = 0; rank < order.size(); ++rank)
-      if (const auto v = d.value[k](order[rank])) series.x.push_back(static_cast<float>(rank + 1)), series.y.push_back(*v);
+      if (const auto v = p.data.value[k](order[rank])) series.x.push_back(static_cast<float>(rank + 1)), series.y.push_back(*v);
     if (!series.y.empty()) lines.series.push_back(series);
   }
   s.plots = {{"per-sample", lines}, {"distribution", box}};
@@ -203,10 +207,9 @@ ReportSection fig7_section(const std::vector<ResultRow>& rows, const std::string
   for (const ResultRow& r : only(rows, methods))
     if (r.nrme) used.push_back(r);
   s.csv = results_csv(used);
-  const std::vector<const ResultRow*> anchor = method_rows(used, kFpAllMethod);
-  if (anchor.empty()) return s;
-  auto [box, table] = boxes(copies(anchor), per_sample(used, anchor, methods, &ResultRow::nrme),
-                            "Model registration error", "NRME (over ω)");
+  const PerSample p = per_sample(rows, kFpAllMethod, methods, &ResultRow::nrme);
+  if (p.anchors.empty()) return s;
+  auto [box, table] = boxes(p.anchors, p.data, "Model registration error", "NRME (over ω)");
   s.plots.push_back({"", box});
   s.table = table;
   return s;

@@ -21,6 +21,7 @@ add_executable(shr
   model_info_command.cpp
   progress.cpp
   register_command.cpp
+  registration_export.cpp
   synth_command.cpp
   train_detector_command.cpp
   train_policy_command.cpp

@@ -18,6 +18,7 @@
 #include "progress.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/metrics.h"
 #include "shr/model/face_model_io.h"
@@ -165,6 +166,7 @@ void run(const Options& o) {
   const nlohmann::json doc = {{"format", "shr-dataset"},
                               {"version", kSampleFormatVersion},
                               {"generator", "shr reconstruct"},
+                              {"tool", tool_provenance()},
                               {"from", o.datasets},
                               {"count", done.size()},
                               {"skipped", skipped.load()},

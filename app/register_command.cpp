@@ -12,6 +12,7 @@
 #include "detector_input.h"
 #include "percent.h"
 #include "progress.h"
+#include "registration_export.h"
 #include "registration_options.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
@@ -63,8 +64,7 @@ void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& 
 
 std::string trace_path(const std::string& dir, const std::string& id,
                        const std::vector<std::string>& policies, const std::string& policy) {
-  const std::string suffix = policies.size() > 1 ? "." + policy : "";
-  return (fs::path(dir) / (id + suffix + ".trace.json")).string();
+  return result_path(dir, id, policies, policy, "trace.json");
 }
 
 void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
@@ -73,7 +73,7 @@ void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
 
 void register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
                   DetectorContext& detectors, const DlibShapePredictor* dlib,
-                  const std::string& path, const std::string& trace_dir) {
+                  const std::string& path, const std::string& trace_dir, const ExportOptions& exports) {
   const Sample s = detectors.read(path);
   const RegistrationModel model = setup.model_for(s);
   const std::vector<std::string>& policies = options.policies;
@@ -108,6 +108,8 @@ void register_one(const RegistrationOptions& options, const RegistrationSetup& s
       write_trace(out, t);
       std::printf("wrote %s\n", out.c_str());
     }
+    for (const std::string& out : export_registration(exports, s, model, t, policies, policies[k]))
+      std::printf("wrote %s\n", out.c_str());
   }
   if (s.truth && s.truth->pose) {
     std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw,
@@ -269,7 +271,7 @@ void print_fp_visibility(const std::map<int, std::vector<Row>>& by_level) {
 void register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
                       DetectorContext& detectors, const DlibShapePredictor* dlib,
                       const std::string& dir, const std::string& trace_dir, int threads,
-                      bool per_fp) {
+                      bool per_fp, const ExportOptions& exports) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
@@ -300,6 +302,7 @@ void register_dataset(const RegistrationOptions& options, const RegistrationSetu
         row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
         if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
         if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
+        export_registration(exports, s, model, t, policies, policies[k]);
       }
       rows[i] = std::move(row);
     } catch (const std::exception& e) {
@@ -329,6 +332,7 @@ void add_register_command(CLI::App& cli) {
   auto detector_options = std::make_shared<DetectorOptions>();
   auto with_dlib = std::make_shared<bool>(false);
   auto per_fp = std::make_shared<bool>(false);
+  auto exports = std::make_shared<ExportOptions>();
   auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CLI::App* c = cli.add_subcommand(
       "register",
@@ -352,15 +356,17 @@ void add_register_command(CLI::App& cli) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   add_registration_options(*c, *options);
-  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp] {
+  add_export_options(*c, *exports);
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, exports] {
+    prepare_exports(*exports);
     const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
     if (fs::is_directory(*target)) {
-      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp);
+      register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp, *exports);
     } else {
-      register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir);
+      register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, *exports);
     }
   });
 }

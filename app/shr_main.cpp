@@ -5,11 +5,13 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "shr/common/version.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{
       "SHR Studio command line: face models, synthetic datasets, visibility, policy networks, registration.", "shr"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", shr::shr_version_string(), "The version and the commit it was built from");
   shr::app::add_model_info_command(cli);
   shr::app::add_synth_command(cli);
   shr::app::add_dataset_command(cli);

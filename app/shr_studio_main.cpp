@@ -11,6 +11,7 @@
 #include "detector_input.h"
 #include "model_options.h"
 #include "shr/baselines/dlib_baseline.h"
+#include "shr/common/version.h"
 #include "shr/model/face_model_io.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/layers.h"
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
   cli.add_option("--time-frames", timed_frames,
                  "With --render-to: also draw this many more frames and print the mean frame time")
       ->check(CLI::Range(0, 10000));
+  cli.set_version_flag("--version", shr::shr_version_string(), "The version and the commit it was built from");
   CLI11_PARSE(cli, argc, argv);
 
   try {

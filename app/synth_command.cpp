@@ -10,6 +10,7 @@
 #include "progress.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/data/sample_io.h"
 #include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
@@ -39,6 +40,7 @@ void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
   const nlohmann::json doc = {{"format", "shr-dataset"},
                               {"version", kSampleFormatVersion},
                               {"generator", "shr synth"},
+                              {"tool", tool_provenance()},
                               {"count", o.count},
                               {"first_index", o.first},
                               {"seed", o.seed},

@@ -17,9 +17,11 @@ endfunction()
 # shr_core: the engine without libtorch or dlib.
 shr_stage(common PRIVATE Threads::Threads)
 target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+include(ShrVersion)
+shr_version_info(shr_common)
 # The JSON reader every file format's reader uses (common/json/): linked privately, so that
 # nlohmann::json stays out of the public headers.
-add_library(shr_json STATIC common/json/json_file.cpp)
+add_library(shr_json STATIC common/json/json_file.cpp common/json/tool_provenance.cpp)
 target_include_directories(shr_json PUBLIC common/json)
 target_compile_options(shr_json PRIVATE -Wall -Wextra)
 target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE shr_common)

@@ -27,6 +27,7 @@ add_executable(shr_core_tests
   lambda_selection_test.cpp
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
+  mesh_export_test.cpp
   mesh_loader_test.cpp
   metrics_test.cpp
   move_alternatives_test.cpp
@@ -36,6 +37,7 @@ add_executable(shr_core_tests
   projected_model_test.cpp
   refinement_test.cpp
   registered_shape_test.cpp
+  registration_result_test.cpp
   registration_setup_test.cpp
   sample_io_test.cpp
   sensible_points_test.cpp
@@ -47,6 +49,7 @@ add_executable(shr_core_tests
   visibility_test.cpp
   weak_perspective_fit_test.cpp
   weak_perspective_test.cpp
+  version_test.cpp
   yaw_limit_test.cpp
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
@@ -173,6 +176,44 @@ add_test(NAME cli.register.sample
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --trace ${SHR_TEST_OUTPUT_DIR}/cli_traces)
 set_tests_properties(cli.register.sample PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "\\+SHR network .*NRME.*360 hypotheses.*wrote .*000001.trace.json")
+# --version on both executables; every file with a provenance names the tool that wrote it.
+foreach(exe shr shr-studio)
+  add_test(NAME cli.version.${exe} COMMAND $<TARGET_FILE:${exe}> --version)
+  set_tests_properties(cli.version.${exe} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "^shr-studio ${PROJECT_VERSION}( \\(commit [^)]+\\))?\n$")
+endforeach()
+add_test(NAME cli.synth.records_the_tool COMMAND ${CMAKE_COMMAND} -E cat ${cli_dataset}/000001.json)
+set_tests_properties(cli.synth.records_the_tool PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "\"tool\": {[^}]*\"name\": \"shr-studio\"[^}]*\"version\": \"${PROJECT_VERSION}\"")
+# shr register's exports: the landmarks as .pts files and the mesh through assimp, per sample
+# (and per policy when several run); bad formats and folders are one clear line.
+set(cli_exports ${SHR_TEST_OUTPUT_DIR}/cli_exports)
+add_test(NAME cli.register.exports
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy
+                 --export-pts ${cli_exports}/pts --export-mesh ${cli_exports}/mesh --mesh-format ply)
+set_tests_properties(cli.register.exports PROPERTIES FIXTURES_REQUIRED cli_dataset FIXTURES_SETUP cli_exports)
+foreach(check "pts/000005.pts=n_points: +68\n{\n[0-9.]+ [0-9.]+\n"
+              "pts/000005.fps.pts=n_points: +19\n" "mesh/000005.ply=^ply\nformat ascii 1.0\n")
+  string(REGEX MATCH "^[^=]+" file "${check}")
+  string(REGEX REPLACE "^[^=]+=" "" expected "${check}")
+  string(REPLACE "/" "." name "${file}")
+  add_test(NAME cli.register.exports.${name} COMMAND ${CMAKE_COMMAND} -E cat ${cli_exports}/${file})
+  set_tests_properties(cli.register.exports.${name} PROPERTIES FIXTURES_REQUIRED cli_exports
+                       PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
+add_test(NAME cli.register.exports_per_policy
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --policy greedy random
+                 --export-pts ${cli_exports}/policies --export-mesh ${cli_exports}/policies)
+set_tests_properties(cli.register.exports_per_policy PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "wrote [^\n]*000001.greedy.fps.pts\nwrote [^\n]*000001.greedy.pts\nwrote [^\n]*000001.greedy.obj\n.*wrote [^\n]*000001.random.obj\n")
+add_test(NAME cli.register.unknown_mesh_format
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --export-mesh ${cli_exports}/x --mesh-format nope)
+set_tests_properties(cli.register.unknown_mesh_format PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "--mesh-format: nope not in")
+add_test(NAME cli.register.unwritable_export_folder
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --export-pts ${cli_dataset}/000001.json/pts)
+set_tests_properties(cli.register.unwritable_export_folder PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "^shr: --export-pts [^\n]*000001.json/pts: cannot make the folder \\([^\n]*\\)\n$")
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "25%        6")

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "shr/data/sample_io.h"
 #include "test_support.h"
 
@@ -53,6 +55,29 @@ TEST(IbugPts, MalformedFilesNameTheLine) {
       error("count.pts", "n_points: 67\n" + pts_body()).find("n_points says 67, the file has 68"),
       std::string::npos);
   EXPECT_NE(error("nan.pts", "nan 3\n" + pts_body()).find("expected two numbers"),
+            std::string::npos);
+}
+
+// FP-net+SHR's 19 FPs go out as .pts files too: n_points says 19, and the 68-point reader
+// refuses them by name.
+TEST(IbugPts, NineteenPointsRoundTrip) {
+  const auto dir = test::scratch_dir();
+  Eigen::Matrix2Xf fps(2, kNumFPs);
+  for (int k = 0; k < kNumFPs; ++k) fps.col(k) << 10.25f + 7 * k, 300.5f - 3.125f * k;
+  const std::string path = (dir / "a.fps.pts").string();
+  write_pts(path, fps);
+  std::ifstream in(path);
+  std::string version, points;
+  std::getline(in, version), std::getline(in, points);
+  EXPECT_EQ(version, "version: 1");
+  EXPECT_EQ(points, "n_points:  19");
+  std::string first;
+  std::getline(in, first), std::getline(in, first);
+  EXPECT_EQ(first, "11.250 301.500") << "1-based";
+  EXPECT_LT((read_pts(path, kNumFPs) - fps).cwiseAbs().maxCoeff(), 1e-3f);
+  EXPECT_NE(test::error_message([&] { read_pts(path); }).find("a.fps.pts: 19 points, expected the 68"),
+            std::string::npos);
+  EXPECT_NE(test::error_message([&] { write_pts(path, Eigen::Matrix2Xf(2, 0)); }).find("a.fps.pts"),
             std::string::npos);
 }
 

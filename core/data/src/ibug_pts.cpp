@@ -23,7 +23,7 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
-Eigen::Matrix2Xf read_pts(const std::string& path) {
+Eigen::Matrix2Xf read_pts(const std::string& path, int expected) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<Eigen::Vector2f> points;
@@ -53,23 +53,23 @@ Eigen::Matrix2Xf read_pts(const std::string& path) {
     throw std::runtime_error(path + ": n_points says " + std::to_string(declared) +
                              ", the file has " + std::to_string(points.size()));
   }
-  if (points.size() != kNumIbug) {
-    throw std::runtime_error(path + ": " + std::to_string(points.size()) +
-                             " points, expected the 68 of the iBUG markup");
+  if (static_cast<int>(points.size()) != expected) {
+    throw std::runtime_error(path + ": " + std::to_string(points.size()) + " points, expected " +
+                             (expected == kNumIbug ? "the 68 of the iBUG markup" : std::to_string(expected)));
   }
-  Eigen::Matrix2Xf out(2, kNumIbug);
-  for (int i = 0; i < kNumIbug; ++i) out.col(i) = points[i];
+  Eigen::Matrix2Xf out(2, expected);
+  for (int i = 0; i < expected; ++i) out.col(i) = points[i];
   return out;
 }
 
-void write_pts(const std::string& path, const Eigen::Matrix2Xf& ibug) {
-  if (ibug.cols() != kNumIbug || !ibug.allFinite())
-    throw std::invalid_argument(path + ": a .pts file takes 68 finite points");
+void write_pts(const std::string& path, const Eigen::Matrix2Xf& points) {
+  if (points.cols() == 0 || !points.allFinite())
+    throw std::invalid_argument(path + ": a .pts file takes one or more finite points");
   write_file_atomically(path, [&](std::ostream& out) {
-    out << "version: 1\nn_points:  68\n{\n";
+    out << "version: 1\nn_points:  " << points.cols() << "\n{\n";
     char line[64];
-    for (int i = 0; i < kNumIbug; ++i) {
-      std::snprintf(line, sizeof line, "%.3f %.3f\n", ibug(0, i) + 1.0f, ibug(1, i) + 1.0f);
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      std::snprintf(line, sizeof line, "%.3f %.3f\n", points(0, i) + 1.0f, points(1, i) + 1.0f);
       out << line;
     }
     out << "}\n";

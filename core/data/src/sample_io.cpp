@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/data/corrections.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/npy.h"
@@ -209,10 +210,9 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   add_maps(sample.nfp_maps, "nfp", ".nfp.npy");
   if (sample.fp_feature.size()) doc["maps"]["fp_feature"] = vector_json(sample.fp_feature);
   if (sample.truth) doc["truth"] = truth_json(*sample.truth);
-  if (!sample.provenance.empty()) {
-    const json provenance = json::parse(sample.provenance, nullptr, false);
-    doc["provenance"] = provenance.is_discarded() ? json(sample.provenance) : provenance;
-  }
+  json provenance = sample.provenance.empty() ? json::object() : json::parse(sample.provenance, nullptr, false);
+  if (provenance.is_discarded()) provenance = sample.provenance;
+  doc["provenance"] = with_tool_provenance(std::move(provenance));
   const std::string json_path = base.string() + ".json";
   write_json_file(json_path, doc, 1);
   return json_path;

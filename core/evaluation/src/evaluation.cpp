@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "shr/evaluation/metrics.h"
-#include "shr/registration/registered_shape.h"
+#include "shr/evaluation/registration_result.h"
 
 namespace shr {
 
@@ -51,8 +51,7 @@ Evaluation evaluate(const Sample& s, const RegistrationModel& model, const Trace
     e.visibility_errors = d.errors();
   }
   e.fp_net_errors = point_errors(t.detected_fps, truth.fps, s.omega());
-  e.shr_errors = point_errors(shr_landmarks(t.detected_fps, t.visible, registered_fps(model, t)),
-                              truth.fps, s.omega());
+  e.shr_errors = point_errors(fp_net_shr_landmarks(model, t), truth.fps, s.omega());
   return e;
 }
 

@@ -16,6 +16,7 @@
 #include "detector_network.h"
 #include "network_input.h"
 #include "shr/common/json_file.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/common/parallel.h"
 #include "shr/model/landmark_layout.h"
 #include "shr/registration/visibility.h"
@@ -147,7 +148,7 @@ json description(bool fp, const json& provenance) {
               {"mean", {kMean, kMean, kMean}},
               {"std", {kStd, kStd, kStd}}}},
             {"output", {{"width", kMapSize}, {"height", kMapSize}, {"order", order}}},
-            {"provenance", provenance}};
+            {"provenance", with_tool_provenance(provenance)}};
   if (fp) d["feature_output"] = 1;
   return d;
 }

@@ -9,6 +9,7 @@
 
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/common/load_once.h"
 #include "shr/data/npy.h"
 
@@ -247,7 +248,7 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
       {"sp_fps", set.sp_fps},
       {"weights", weights.filename().string()},
       {"tensors", tensors},
-      {"provenance", set.provenance.empty() ? json::object() : json::parse(set.provenance)}};
+      {"provenance", with_tool_provenance(set.provenance.empty() ? json::object() : json::parse(set.provenance))}};
   write_npy(weights.string(), array);
   write_json_file(json_path, doc, 1);
 }

@@ -8,15 +8,17 @@
 
 namespace shr {
 
-// The 68 points of a .pts file, with or without the standard header
-// ("version: 1", "n_points: 68", "{" ... "}"), converted from the file's 1-based pixel
-// coordinates to ours (origin at the top-left pixel's centre). Throws std::runtime_error
-// naming the file and the line on anything malformed.
-Eigen::Matrix2Xf read_pts(const std::string& path);
+// The points of a .pts file, with or without the standard header
+// ("version: 1", "n_points: N", "{" ... "}"), converted from the file's 1-based pixel
+// coordinates to ours (origin at the top-left pixel's centre); `expected` of them (the 68 of
+// the iBUG markup unless told: FP-net+SHR's 19 FPs are written as .pts files too). Throws
+// std::runtime_error naming the file and the line on anything malformed.
+Eigen::Matrix2Xf read_pts(const std::string& path, int expected = kNumIbug);
 
-// Writes 68 points (ours, 0-based) as a 300-W .pts file (the header, 1-based coordinates),
-// atomically; throws std::runtime_error naming the file when it cannot be written.
-void write_pts(const std::string& path, const Eigen::Matrix2Xf& ibug);
+// Writes points (ours, 0-based; any positive count, n_points says it) as a 300-W .pts file
+// (the header, 1-based coordinates), atomically; throws std::runtime_error naming the file
+// when it cannot be written, std::invalid_argument when a point is not finite.
+void write_pts(const std::string& path, const Eigen::Matrix2Xf& points);
 
 // A Sample from NAME.pts and the image beside it (NAME.jpg, .jpeg or .png): ground-truth FPs
 // and NFPs, the ROI from them, no maps, pose or visibility.

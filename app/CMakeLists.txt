@@ -22,6 +22,7 @@ add_executable(shr
   progress.cpp
   readme_section.cpp
   register_command.cpp
+  registration_export.cpp
   report_command.cpp
   result_files.cpp
   run_metadata.cpp

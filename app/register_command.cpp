@@ -13,6 +13,7 @@
 #include "detector_input.h"
 #include "percent.h"
 #include "progress.h"
+#include "registration_export.h"
 #include "registration_options.h"
 #include "result_files.h"
 #include "run_metadata.h"
@@ -83,8 +84,7 @@ void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& 
 
 std::string trace_path(const std::string& dir, const std::string& id,
                        const std::vector<std::string>& policies, const std::string& policy) {
-  const std::string suffix = policies.size() > 1 ? "." + policy : "";
-  return (fs::path(dir) / (id + suffix + ".trace.json")).string();
+  return result_path(dir, id, policies, policy, "trace.json");
 }
 
 void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
@@ -94,7 +94,8 @@ void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
 // Prints what a registration of one sample found (unless quiet) and returns its rows.
 std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
                                     DetectorContext& detectors, const DlibShapePredictor* dlib,
-                                    const std::string& path, const std::string& trace_dir, bool quiet) {
+                                    const std::string& path, const std::string& trace_dir, bool quiet,
+                                    const ExportOptions& exports) {
   const Sample s = detectors.read(path);
   const RegistrationModel model = setup.model_for(s);
   const std::vector<std::string>& policies = options.policies;
@@ -113,6 +114,8 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
       write_trace(out, t);
       if (!quiet) std::printf("wrote %s\n", out.c_str());
     }
+    for (const std::string& out : export_registration(exports, s, model, t, policies, policies[k]))
+      if (!quiet) std::printf("wrote %s\n", out.c_str());
     if (quiet) continue;
     if (k == 0) {
       const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
@@ -302,7 +305,8 @@ struct Registered {
 Registered register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
                                         DetectorContext& detectors, const DlibShapePredictor* dlib,
                                         const std::string& dir, const std::string& trace_dir,
-                                        int threads, bool per_fp, bool quiet) {
+                                        int threads, bool per_fp, bool quiet,
+                                        const ExportOptions& exports) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
@@ -334,6 +338,7 @@ Registered register_dataset(const RegistrationOptions& options, const Registrati
         row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
         if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
         if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
+        export_registration(exports, s, model, t, policies, policies[k]);
       }
       rows[i] = std::move(row);
     } catch (const std::exception& e) {
@@ -368,6 +373,7 @@ void add_register_command(CLI::App& cli) {
   auto detector_options = std::make_shared<DetectorOptions>();
   auto with_dlib = std::make_shared<bool>(false);
   auto per_fp = std::make_shared<bool>(false);
+  auto exports = std::make_shared<ExportOptions>();
   auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CLI::App* c = cli.add_subcommand(
       "register",
@@ -393,7 +399,9 @@ void add_register_command(CLI::App& cli) {
   add_registration_options(*c, *options);
   auto files = std::make_shared<ResultFiles>();
   add_result_file_options(*c, *files);
-  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files] {
+  add_export_options(*c, *exports);
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files, exports] {
+    prepare_exports(*exports);
     const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
@@ -401,8 +409,8 @@ void add_register_command(CLI::App& cli) {
     const Registered r =
         fs::is_directory(*target)
             ? register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads,
-                               *per_fp, files->quiet)
-            : Registered{register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet)};
+                               *per_fp, files->quiet, *exports)
+            : Registered{register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet, *exports)};
     write_result_files(*files, r.rows, run_metadata(*options, {*target}));
     if (r.failed) throw std::runtime_error(std::to_string(r.failed) + " samples could not be registered");
   });

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command_line.h"
+#include "shr/common/version.h"
 
 namespace shr::app {
 
@@ -30,7 +31,9 @@ Metadata run_metadata(const RegistrationOptions& o, const std::vector<std::strin
   const RegistrationSettings& s = o.settings;
   const RefinementParams& p = s.params;
   const ScoreWeights w = o.lambda.empty() ? p.weights : ScoreWeights{o.lambda[0], o.lambda[1], o.lambda[2]};
-  return {{"command", command_line()},
+  return {{"tool", std::string(kToolName) + " " + shr_version()},
+          {"commit", shr_commit()},
+          {"command", command_line()},
           {"data", joined(inputs)},
           {"model", or_default(s.model, "each sample's own")},
           {"shape", s.generic ? "the mean shape" : "each sample's own where it knows one"},

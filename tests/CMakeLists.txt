@@ -360,7 +360,8 @@ set_tests_properties(cli.maps.no_face PROPERTIES FIXTURES_REQUIRED cli_detectors
 # The stages stack (core/README.md): a header of a stage above, or of learn/ from shr_core,
 # is not on the include path. Each target is built by its test only.
 foreach(case learn_from_core:shr_core synthetic_from_registration:shr_registration
-             registration_from_registration:shr_registration)
+             registration_from_registration:shr_registration
+             report_from_evaluation:shr_evaluation)
   string(REPLACE ":" ";" case ${case})
   list(GET case 0 name)
   list(GET case 1 library)
@@ -374,3 +375,5 @@ set_tests_properties(layering.learn_from_core PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr/learn/policy_training.h: No such file")
 set_tests_properties(layering.synthetic_from_registration PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr/synthetic/detector_model.h: No such file")
+set_tests_properties(layering.report_from_evaluation PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr/report/plot.h: No such file")

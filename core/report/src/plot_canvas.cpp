@@ -55,7 +55,7 @@ PlotCanvas::PlotCanvas(const std::string& device, const std::string& path,
   // Without its driver PLplot would prompt on stdin for another device.
   if (!device_installed(device))
     throw std::runtime_error(path + ": PLplot's " + device +
-                             " device is missing (install plplot-driver-cairo)");
+                             " device is missing (scripts/setup.sh installs it)");
   const int palette = static_cast<int>(settings.palette.size());
   plsdev(device.c_str());
   plsfnam(path.c_str());

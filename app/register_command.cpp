@@ -91,6 +91,29 @@ void print_landmarks(const char* what, const Eigen::VectorXf& errors) {
   std::printf("%-14s NME(19 FPs) %.4f\n", what, errors.mean());
 }
 
+// What one policy's registration of a sample found, after the baselines for the first.
+void print_registration(const Sample& s, const Trace& t, const Evaluation& r, const std::string& policy,
+                        float ms, bool first, const LandmarkErrors* dlib) {
+  if (first) {
+    const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
+    std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n",
+                s.id.c_str(), visible, t.init.method.c_str(), t.init.yaw);
+    if (r.visibility_errors) {
+      std::printf("visibility: %d of 19 decisions agree with the ground truth\n",
+                  kNumFPs - *r.visibility_errors);
+    }
+    print_pose("FP(All)", t.fp_all, r.fp_all);
+    print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
+    if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
+    if (dlib) print_landmarks(dlib->dlib_from_truth ? "dlib (true box)" : "dlib", dlib->dlib);
+  }
+  print_pose(("+SHR " + policy).c_str(), t.best, r.best);
+  if (s.truth) print_landmarks(("FP-net+SHR " + policy).c_str(), r.shr_errors);
+  std::printf(
+      "%-14s %zu hypotheses; the best is %s (%.1f ms)\n", "", t.moves.size(),
+      t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str(), ms);
+}
+
 // Prints what a registration of one sample found (unless quiet) and returns its rows.
 std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
                                     DetectorContext& detectors, const DlibShapePredictor* dlib,
@@ -108,6 +131,7 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
       add_dlib_errors(s, *dlib, detectors.options().crop == "truth", dlib_errors.emplace());
     }
     add_result_rows(s, t, r, policies[k], k == 0, ms, dlib_errors ? &*dlib_errors : nullptr, rows);
+    if (!quiet) print_registration(s, t, r, policies[k], ms, k == 0, dlib_errors ? &*dlib_errors : nullptr);
     if (!trace_dir.empty()) {
       fs::create_directories(trace_dir);
       const std::string out = trace_path(trace_dir, s.id, policies, policies[k]);
@@ -116,25 +140,6 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
     }
     for (const std::string& out : export_registration(exports, s, model, t, policies, policies[k]))
       if (!quiet) std::printf("wrote %s\n", out.c_str());
-    if (quiet) continue;
-    if (k == 0) {
-      const int visible = static_cast<int>(std::count(t.visible.begin(), t.visible.end(), true));
-      std::printf("sample %s: %d of 19 FPs judged visible; SPs by %s (head yaw %.1f)\n",
-                  s.id.c_str(), visible, t.init.method.c_str(), t.init.yaw);
-      if (r.visibility_errors) {
-        std::printf("visibility: %d of 19 decisions agree with the ground truth\n",
-                    kNumFPs - *r.visibility_errors);
-      }
-      print_pose("FP(All)", t.fp_all, r.fp_all);
-      print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
-      if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
-      if (dlib_errors) print_landmarks(dlib_errors->dlib_from_truth ? "dlib (true box)" : "dlib", dlib_errors->dlib);
-    }
-    print_pose(("+SHR " + policies[k]).c_str(), t.best, r.best);
-    if (s.truth) print_landmarks(("FP-net+SHR " + policies[k]).c_str(), r.shr_errors);
-    std::printf(
-        "%-14s %zu hypotheses; the best is %s (%.1f ms)\n", "", t.moves.size(),
-        t.best_move < 0 ? "the initial one" : ("move " + std::to_string(t.best_move + 1)).c_str(), ms);
   }
   if (!quiet && s.truth && s.truth->pose) {
     std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f\n", "truth", s.truth->pose->yaw,

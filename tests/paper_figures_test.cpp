@@ -141,6 +141,9 @@ TEST(PaperFigures, LearningCurvesPairTrainingAndValidation) {
   EXPECT_EQ(loss["series"].size(), 2u);
   EXPECT_EQ(loss["series"][1]["y"][1], 3.0);
   EXPECT_EQ(section_json(s)[1]["series"][0]["x"].size(), 1u);  // the NaN is no point
+  EXPECT_EQ(s.table.header, (std::vector<std::string>{"epoch", "train_loss", "validation_loss", "validation_nme"}));
+  EXPECT_EQ(s.table.rows[1], (std::vector<std::string>{"2", "2", "3", "nan"}));
+  EXPECT_NE(s.csv.find("2,9,2,3,nan"), std::string::npos);
   EXPECT_THROW(learning_curve_section(parse_csv("step,loss\n1,2\n", "log"), "x"), std::runtime_error);
   EXPECT_NE(test::error_message([] { learning_curve_section(parse_csv("epoch,loss\n1,abc\n", "log"), "x"); })
                 .find("x, line 2: 'abc' in column 'loss'"),

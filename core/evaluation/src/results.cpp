@@ -151,12 +151,9 @@ json optional_json(const std::optional<float>& v) { return v ? real(*v) : json(n
 
 json box_json(const std::vector<float>& values) {
   if (values.empty()) return nullptr;
-  const BoxStatistics b = box_statistics(values);
-  return {{"count", b.count},           {"mean", real(b.mean)},
-          {"q1", real(b.q1)},           {"median", real(b.median)},
-          {"q3", real(b.q3)},           {"low_whisker", real(b.low_whisker)},
-          {"high_whisker", real(b.high_whisker)}, {"min", real(b.min)},
-          {"max", real(b.max)}};
+  json box = json::object();
+  for (const auto& [name, value] : box_fields(box_statistics(values))) box[name] = real(value);
+  return box;
 }
 
 // The summary of one method's rows at one level (or all).

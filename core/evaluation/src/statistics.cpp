@@ -51,4 +51,10 @@ BoxStatistics box_statistics(const std::vector<float>& values) {
   return b;
 }
 
+std::vector<std::pair<const char*, float>> box_fields(const BoxStatistics& b) {
+  return {{"count", static_cast<float>(b.count)}, {"mean", b.mean}, {"q1", b.q1}, {"median", b.median},
+          {"q3", b.q3}, {"low_whisker", b.low_whisker}, {"high_whisker", b.high_whisker}, {"min", b.min},
+          {"max", b.max}};
+}
+
 }  // namespace shr

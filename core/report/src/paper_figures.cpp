@@ -306,9 +306,16 @@ ReportSection learning_curve_section(const CsvTable& log, const std::string& nam
   }
   while (key.back() == '-') key.pop_back();
   ReportSection s{key, "Learning curve: " + name, "", "", {}, {}};
-  s.description = "Each epoch's figures from the training log (training.csv), training and validation on one plot.";
-  s.table.header = log.header;
-  s.table.rows = log.rows;
+  s.description =
+      "Each epoch's figures from the training log (training.csv), training and validation on one "
+      "plot; the time of each epoch is in the CSV, not in the table (it differs run to run).";
+  const int seconds = log.column("seconds");
+  const auto without_seconds = [seconds](std::vector<std::string> fields) {
+    if (seconds >= 0) fields.erase(fields.begin() + seconds);
+    return fields;
+  };
+  s.table.header = without_seconds(log.header);
+  for (const std::vector<std::string>& row : log.rows) s.table.rows.push_back(without_seconds(row));
   const auto csv_line = [](const std::vector<std::string>& fields) {
     std::string line;
     for (size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + csv_quoted(fields[i]);

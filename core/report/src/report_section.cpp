@@ -25,13 +25,12 @@ json real(float v) {
 json box_json(const std::vector<float>& values) {
   if (values.empty()) return nullptr;
   const BoxStatistics b = box_statistics(values);
+  json box = json::object();
+  for (const auto& [name, value] : box_fields(b)) box[name] = real(value);
   json outliers = json::array();
   for (float o : b.outliers) outliers.push_back(real(o));
-  return {{"count", b.count},   {"mean", real(b.mean)},
-          {"q1", real(b.q1)},   {"median", real(b.median)},
-          {"q3", real(b.q3)},   {"low_whisker", real(b.low_whisker)},
-          {"high_whisker", real(b.high_whisker)}, {"min", real(b.min)},
-          {"max", real(b.max)}, {"outliers", outliers}};
+  box["outliers"] = outliers;
+  return box;
 }
 
 json references_json(const std::vector<ReferenceLine>& references) {

@@ -7,6 +7,7 @@
 // (Tukey's), values beyond them are outliers.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 namespace shr {
@@ -26,5 +27,9 @@ float quantile(std::vector<float> values, float q);
 
 // Throws std::invalid_argument for an empty set or a NaN among the values.
 BoxStatistics box_statistics(const std::vector<float>& values);
+
+// The statistics by the names files record them under (count, mean, q1, median, q3,
+// low_whisker, high_whisker, min, max), in that order; the outliers are not among them.
+std::vector<std::pair<const char*, float>> box_fields(const BoxStatistics& box);
 
 }  // namespace shr

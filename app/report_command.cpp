@@ -184,7 +184,8 @@ void add_report_command(CLI::App& cli) {
   c->add_option("--title", o->title, "The report's title")->capture_default_str();
   c->add_option("--training", o->training,
                 "Training logs to draw as learning curves (train-policy's or train-detector's "
-                "training.csv), as FILE (named by its folder) or NAME=FILE");
+                "training.csv), as NAME=FILE, or FILE (named by its folder when it is a training.csv, else by "
+                "its file name)");
   c->add_flag("--dlib", o->dlib,
               "Also run dlib's 68-point predictor for Table 2, on its own HOG face detector's box "
               "(as shr register --dlib)");

@@ -30,6 +30,7 @@ namespace fs = std::filesystem;
 
 struct ReportOptions {
   std::vector<std::string> inputs, training;
+  std::vector<std::string> figures{"fig5", "fig6", "fig7", "table2"};
   std::string out, title = "SHR report";
   ReadmeSection readme;
   RegistrationOptions registration;
@@ -124,8 +125,14 @@ std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<Sa
     if (r.sp) sp.push_back(*r.sp);
   }
   const std::string& main_policy = o.registration.policies.front();
-  std::vector<ReportSection> all{fig5_section(sp), fig6_section(rows, o.registration.policies),
-                                 fig7_section(rows, main_policy), table2_section(rows, main_policy)};
+  const auto asked = [&](const char* figure) {
+    return std::find(o.figures.begin(), o.figures.end(), figure) != o.figures.end();
+  };
+  std::vector<ReportSection> all;
+  if (asked("fig5")) all.push_back(fig5_section(sp));
+  if (asked("fig6")) all.push_back(fig6_section(rows, o.registration.policies));
+  if (asked("fig7")) all.push_back(fig7_section(rows, main_policy));
+  if (asked("table2")) all.push_back(table2_section(rows, main_policy));
   for (const auto& [name, log] : training) all.push_back(learning_curve_section(log, name));
   std::vector<ReportSection> kept;
   for (ReportSection& s : all) {
@@ -163,7 +170,9 @@ void report(const ReportOptions& o) {
   write_result_files({(out / "results.csv").string(), (out / "results.json").string(), true}, rows, metadata);
   write_file_atomically((out / "index.md").string(),
                         [&](std::ostream& f) { f << index_markdown(o.title, kept, metadata); });
-  if (!o.quiet) std::printf("wrote %s (%zu sections, %zu samples)\n", (out / "index.md").c_str(), kept.size(), results.size());
+  if (!o.quiet)
+    std::printf("wrote %s (%zu section%s, %zu samples)\n", (out / "index.md").c_str(), kept.size(),
+                kept.size() == 1 ? "" : "s", results.size());
   if (o.readme.asked()) update_readme(o, kept);
 }
 
@@ -182,6 +191,11 @@ void add_report_command(CLI::App& cli) {
       ->required();
   c->add_option("--out", o->out, "Folder for the report")->required();
   c->add_option("--title", o->title, "The report's title")->capture_default_str();
+  c->add_option("--figures", o->figures,
+                "Which of the paper's figures to make (a protocol may differ by figure: the paper's "
+                "Fig. 6 and 7 register reconstructed models, its Table 2 a generic one)")
+      ->check(CLI::IsMember({"fig5", "fig6", "fig7", "table2"}))
+      ->capture_default_str();
   c->add_option("--training", o->training,
                 "Training logs to draw as learning curves (train-policy's or train-detector's "
                 "training.csv), as NAME=FILE, or FILE (named by its folder when it is a training.csv, else by "

@@ -7,17 +7,20 @@
 #               train-policy run (300 synthetic faces, 3 epochs);
 #   real-faces  the 300-W validation split as `scripts/real_faces.sh WORK/real --data-only`
 #               prepares it (reconstructed with ICT, occluded at six levels, FP-net's maps of
-#               the face detector's crops), the default face registered, dlib beside.
-# About 15 minutes on 2 cores. Usage: scripts/figures.sh [WORK_DIR] (an empty or new folder).
+#               the face detector's crops): Fig. 5 and Table 2 with the default face, dlib
+#               beside; (real-faces-reconstructed) Fig. 6 and 7 with each photo's own shape.
+# About 10 minutes on 2 cores (5 more the first time, for the real faces' data).
+# Usage: scripts/figures.sh [WORK_DIR]
 set -eu
 cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-figures}
 B=build/app/shr
 mkdir -p "$W"
 
-$B synth --count 500 --occlusion 0.01 0.04 0.09 0.16 0.25 --seed 77 --out "$W/synthetic"
-$B synth --count 500 --occlusion 0 0.04 0.09 0.16 0.25 --seed 78 --out "$W/synthetic-references"
+$B synth --count 500 --occlusion 0.01 0.04 0.09 0.16 0.25 --seed 77 --out "$W/synthetic" --overwrite
+$B synth --count 500 --occlusion 0 0.04 0.09 0.16 0.25 --seed 78 --out "$W/synthetic-references" --overwrite
 $B build-reference "$W/synthetic-references" --out "$W/references.json"
+rm -rf "$W/policy"  # a fresh run, not a resumed one
 $B train-policy --out "$W/policy" --synthetic 300 --epochs 3 --validation-count 100 --threads 1
 $B report "$W/synthetic" --references "$W/references.json" --out assets/figures/synthetic \
   --title "SHR on synthetic faces" \
@@ -28,6 +31,11 @@ $B report "$W/synthetic" --references "$W/references.json" --out assets/figures/
 scripts/real_faces.sh "$W/real" --data-only
 maps=""
 for l in 0 0.01 0.04 0.09 0.16 0.25; do maps="$maps $W/real/maps_$l"; done
-$B report $maps --model default --dlib --out assets/figures/real-faces \
-  --title "SHR on the 300-W validation split" \
+# The paper's protocols: Table 2 registers a generic model (the default face), dlib beside;
+# Fig. 6 and 7 the reconstructed one (each photo's own shape, the 3D truth of NRME).
+$B report $maps --model default --dlib --figures fig5 table2 --out assets/figures/real-faces \
+  --title "SHR on the 300-W validation split: a generic face" \
   --readme README.md --readme-section real-faces
+$B report $maps --figures fig6 fig7 --out assets/figures/real-faces-reconstructed \
+  --title "SHR on the 300-W validation split: the reconstructed faces" \
+  --readme README.md --readme-section real-faces-reconstructed

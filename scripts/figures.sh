@@ -16,6 +16,7 @@ cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-figures}
 B=build/app/shr
 mkdir -p "$W"
+rm -rf assets/figures/synthetic assets/figures/real-faces assets/figures/real-faces-reconstructed
 
 $B synth --count 500 --occlusion 0.01 0.04 0.09 0.16 0.25 --seed 77 --out "$W/synthetic" --overwrite
 $B synth --count 500 --occlusion 0 0.04 0.09 0.16 0.25 --seed 78 --out "$W/synthetic-references" --overwrite

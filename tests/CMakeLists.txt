@@ -280,7 +280,7 @@ add_test(NAME cli.report.makes_the_figures_asked
          COMMAND $<TARGET_FILE:shr> report ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_report_fig7
                  --figures fig7 --policy greedy)
 set_tests_properties(cli.report.makes_the_figures_asked PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "report \\[#+\\] 6/6.*wrote .*cli_report_fig7/index.md \\(1 sections, 6 samples\\)")
+                     PASS_REGULAR_EXPRESSION "report \\[#+\\] 6/6.*wrote .*cli_report_fig7/index.md \\(1 section, 6 samples\\)")
 add_test(NAME cli.report.missing_training_log_is_named
          COMMAND $<TARGET_FILE:shr> report ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_report_bad
                  --quiet --training /nonexistent/training.csv)

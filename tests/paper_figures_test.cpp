@@ -176,6 +176,10 @@ TEST(PaperFigures, ASectionIsWrittenAsCsvJsonPlotsAndTheSameMarkdownTwice) {
   write_section(s, meta, dir.string());
   EXPECT_EQ(read_text(dir / "fig7-nrme.md"), md);
   EXPECT_EQ(index_markdown("R", {s}, meta), index_markdown("R", {s}, meta));
+  const std::string readme = section_markdown(s, "assets/figures/x", "###", false);
+  EXPECT_EQ(readme.rfind("### Fig. 7", 0), 0u);
+  EXPECT_NE(readme.find("](assets/figures/x/fig7-nrme.png)"), std::string::npos);
+  EXPECT_EQ(readme.find("SVG"), std::string::npos);
 }
 
 TEST(Markdown, TablesAndMarkedSections) {

@@ -77,14 +77,15 @@ std::string figure_json(const Figure& figure) {
   return std::visit([](const auto& f) { return to_json(f).dump(1); }, figure);
 }
 
-std::string section_markdown(const ReportSection& s, const std::string& image_dir, const std::string& heading) {
+std::string section_markdown(const ReportSection& s, const std::string& image_dir, const std::string& heading,
+                             bool svg_links) {
   std::string md = heading + " " + s.title + "\n\n";
   if (!s.description.empty()) md += s.description + "\n\n";
   const std::string prefix = image_dir.empty() ? "" : image_dir + "/";
   for (const ReportPlot& p : s.plots) {
     const std::string base = prefix + plot_base(s, p);
     const std::string title = std::visit([](const auto& f) { return f.title; }, p.figure);
-    md += "![" + title + "](" + base + ".png) ([SVG](" + base + ".svg))\n\n";
+    md += "![" + title + "](" + base + ".png)" + (svg_links ? " ([SVG](" + base + ".svg))" : "") + "\n\n";
   }
   if (!s.table.header.empty()) md += markdown_table(s.table) + "\n";
   return md;

@@ -40,9 +40,10 @@ struct ReportSection {
 std::string figure_json(const Figure& figure);
 
 // The section's Markdown: "## TITLE" (`heading` hashes), the description, the plots (linked
-// as `image_dir`/FILE, "" for the same folder) and the table.
+// as `image_dir`/FILE, "" for the same folder; each PNG, and its SVG when `svg_links`) and
+// the table.
 std::string section_markdown(const ReportSection& section, const std::string& image_dir = "",
-                             const std::string& heading = "##");
+                             const std::string& heading = "##", bool svg_links = true);
 
 // Writes the section's files into `dir` (which must exist) and returns their names. Throws
 // std::runtime_error naming a file that cannot be written.

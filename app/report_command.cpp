@@ -147,8 +147,7 @@ void update_readme(const ReportOptions& o, const std::vector<ReportSection>& sec
   const fs::path readme = fs::absolute(o.readme.path);
   const std::string images = fs::relative(fs::absolute(o.out), readme.parent_path()).generic_string();
   std::string content;
-  // The README keeps the PNGs alone (assets/figures/.gitignore).
-  for (const ReportSection& s : sections) content += "\n" + section_markdown(s, images, "###", false);
+  for (const ReportSection& s : sections) content += "\n" + section_markdown(s, {images, "###", true});
   rewrite_readme_section(o.readme, content, o.quiet);
 }
 

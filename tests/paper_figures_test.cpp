@@ -143,6 +143,8 @@ TEST(PaperFigures, LearningCurvesPairTrainingAndValidation) {
   EXPECT_EQ(section_json(s)[1]["series"][0]["x"].size(), 1u);  // the NaN is no point
   EXPECT_EQ(s.table.header, (std::vector<std::string>{"epoch", "train_loss", "validation_loss", "validation_nme"}));
   EXPECT_EQ(s.table.rows[1], (std::vector<std::string>{"2", "2", "3", "nan"}));
+  EXPECT_NE(section_markdown(s).find("| epoch |"), std::string::npos);  // the report's index
+  EXPECT_EQ(section_markdown(s, {"", "###", true}).find("| epoch |"), std::string::npos);  // the README
   EXPECT_NE(s.csv.find("2,9,2,3,nan"), std::string::npos);
   EXPECT_THROW(learning_curve_section(parse_csv("step,loss\n1,2\n", "log"), "x"), std::runtime_error);
   EXPECT_NE(test::error_message([] { learning_curve_section(parse_csv("epoch,loss\n1,abc\n", "log"), "x"); })
@@ -176,7 +178,7 @@ TEST(PaperFigures, ASectionIsWrittenAsCsvJsonPlotsAndTheSameMarkdownTwice) {
   write_section(s, meta, dir.string());
   EXPECT_EQ(read_text(dir / "fig7-nrme.md"), md);
   EXPECT_EQ(index_markdown("R", {s}, meta), index_markdown("R", {s}, meta));
-  const std::string readme = section_markdown(s, "assets/figures/x", "###", false);
+  const std::string readme = section_markdown(s, {"assets/figures/x", "###", true});
   EXPECT_EQ(readme.rfind("### Fig. 7", 0), 0u);
   EXPECT_NE(readme.find("](assets/figures/x/fig7-nrme.png)"), std::string::npos);
   EXPECT_EQ(readme.find("SVG"), std::string::npos);

@@ -314,6 +314,7 @@ ReportSection learning_curve_section(const CsvTable& log, const std::string& nam
     if (seconds >= 0) fields.erase(fields.begin() + seconds);
     return fields;
   };
+  s.summary_table = false;
   s.table.header = without_seconds(log.header);
   for (const std::vector<std::string>& row : log.rows) s.table.rows.push_back(without_seconds(row));
   const auto csv_line = [](const std::vector<std::string>& fields) {

@@ -77,17 +77,16 @@ std::string figure_json(const Figure& figure) {
   return std::visit([](const auto& f) { return to_json(f).dump(1); }, figure);
 }
 
-std::string section_markdown(const ReportSection& s, const std::string& image_dir, const std::string& heading,
-                             bool svg_links) {
-  std::string md = heading + " " + s.title + "\n\n";
+std::string section_markdown(const ReportSection& s, const MarkdownStyle& style) {
+  std::string md = style.heading + " " + s.title + "\n\n";
   if (!s.description.empty()) md += s.description + "\n\n";
-  const std::string prefix = image_dir.empty() ? "" : image_dir + "/";
+  const std::string prefix = style.image_dir.empty() ? "" : style.image_dir + "/";
   for (const ReportPlot& p : s.plots) {
     const std::string base = prefix + plot_base(s, p);
     const std::string title = std::visit([](const auto& f) { return f.title; }, p.figure);
-    md += "![" + title + "](" + base + ".png)" + (svg_links ? " ([SVG](" + base + ".svg))" : "") + "\n\n";
+    md += "![" + title + "](" + base + ".png)" + (style.brief ? "" : " ([SVG](" + base + ".svg))") + "\n\n";
   }
-  if (!s.table.header.empty()) md += markdown_table(s.table) + "\n";
+  if (!s.table.header.empty() && (s.summary_table || !style.brief)) md += markdown_table(s.table) + "\n";
   return md;
 }
 
@@ -119,7 +118,7 @@ std::vector<std::string> write_section(const ReportSection& s, const Metadata& m
 }
 
 std::string index_markdown(const std::string& title, const std::vector<ReportSection>& sections,
-                           const Metadata& metadata, const std::string& image_dir) {
+                           const Metadata& metadata) {
   std::string md = "# " + title + "\n\n";
   for (const ReportSection& s : sections) {
     std::string anchor;  // GitHub's: lower case, spaces to hyphens, punctuation dropped
@@ -132,7 +131,7 @@ std::string index_markdown(const std::string& title, const std::vector<ReportSec
   md += "\nMade by:\n\n";
   for (const auto& [key, value] : metadata) md += "- " + key + ": `" + value + "`\n";
   md += "\n";
-  for (const ReportSection& s : sections) md += section_markdown(s, image_dir);
+  for (const ReportSection& s : sections) md += section_markdown(s);
   return md;
 }
 

@@ -33,17 +33,23 @@ struct ReportSection {
   std::string csv;          // the per-sample values
   std::vector<ReportPlot> plots;
   MarkdownTable table;
+  bool summary_table = true;  // false: the table is the data itself (a training log), long
 };
 
 // The figure's values as JSON: a boxplot's groups and series with each box's statistics
 // (statistics.h), a line plot's series; empty boxes are null.
 std::string figure_json(const Figure& figure);
 
-// The section's Markdown: "## TITLE" (`heading` hashes), the description, the plots (linked
-// as `image_dir`/FILE, "" for the same folder; each PNG, and its SVG when `svg_links`) and
-// the table.
-std::string section_markdown(const ReportSection& section, const std::string& image_dir = "",
-                             const std::string& heading = "##", bool svg_links = true);
+// How a section is shown: its plots linked as `image_dir`/FILE ("" for the same folder), "##"
+// headings or others; `brief` (another document's, the README's): no SVG links and only a
+// summary table.
+struct MarkdownStyle {
+  std::string image_dir, heading = "##";
+  bool brief = false;
+};
+
+// The section's Markdown: its heading and title, the description, the plots and the table.
+std::string section_markdown(const ReportSection& section, const MarkdownStyle& style = {});
 
 // Writes the section's files into `dir` (which must exist) and returns their names. Throws
 // std::runtime_error naming a file that cannot be written.
@@ -52,6 +58,6 @@ std::vector<std::string> write_section(const ReportSection& section, const Metad
 
 // index.md: the title, the metadata as a list, and each section's Markdown.
 std::string index_markdown(const std::string& title, const std::vector<ReportSection>& sections,
-                           const Metadata& metadata, const std::string& image_dir = "");
+                           const Metadata& metadata);
 
 }  // namespace shr

@@ -84,7 +84,7 @@ std::vector<SampleResults> register_all(const ReportOptions& o, const std::vecto
       results[static_cast<size_t>(i)] = register_for_report(o, setup, detectors.read(entries[i]), dlib.get());
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(mutex);
-      std::fprintf(stderr, "error: %s: %s\n", entries[i].c_str(), e.what());
+      std::fprintf(stderr, "error: %s\n", e.what());
       ++failed;
     }
     progress.advance();

@@ -276,6 +276,10 @@ set_tests_properties(cli.report.runs_again PROPERTIES FIXTURES_REQUIRED cli_repo
 add_test(NAME cli.report.markdown_is_reproducible
          COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_report}/index.first.md ${cli_report}/index.md)
 set_tests_properties(cli.report.markdown_is_reproducible PROPERTIES FIXTURES_REQUIRED cli_report_again)
+add_test(NAME cli.register.csv_in_a_missing_folder_is_refused_first
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --csv /nonexistent/folder/r.csv)
+set_tests_properties(cli.register.csv_in_a_missing_folder_is_refused_first PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "^--csv: /nonexistent/folder/r.csv: the folder /nonexistent/folder does not exist")
 add_test(NAME cli.report.makes_the_figures_asked
          COMMAND $<TARGET_FILE:shr> report ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_report_fig7
                  --figures fig7 --policy greedy)

@@ -95,7 +95,8 @@ TEST(PaperFigures, Fig6DrawsEachPolicysScorePerSampleAndByLevel) {
   const json lines = section_json(s)[0];
   ASSERT_EQ(lines["series"].size(), 3u);  // FP(Vis), network, greedy
   EXPECT_EQ(lines["series"][2]["name"], shr_method("greedy"));
-  EXPECT_EQ(lines["series"][2]["y"].size(), 20u);
+  EXPECT_EQ(lines["series"][2]["y"].size(), 10u);  // the 0 % faces
+  EXPECT_EQ(lines["title"], "Alignment score per sample, 0 % occluded");
   EXPECT_NEAR(lines["series"][2]["y"][0].get<double>(), 0.28, 1e-6);
   EXPECT_NEAR(box(section_json(s)[1], 1, 1)["median"].get<double>(), 0.26, 1e-6);
 }

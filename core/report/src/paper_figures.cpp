@@ -7,7 +7,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -167,8 +166,9 @@ ReportSection fig5_section(const std::vector<SpInitialisationRow>& rows) {
 ReportSection fig6_section(const std::vector<ResultRow>& rows, const std::vector<std::string>& policies) {
   ReportSection s{"fig6-alignment-score", "Fig. 6: alignment score under different policies", "", "", {}, {}};
   s.description =
-      "The alignment score s (Eq. 1) of FP(Vis) and of FP(Vis)+SHR with each policy: per sample, "
-      "sorted by FP(Vis)'s score (the paper's lines), and by occluded share (boxes: quartiles, "
+      "The alignment score s (Eq. 1) of FP(Vis) and of FP(Vis)+SHR with each policy: per sample "
+      "of the least occluded level, sorted by FP(Vis)'s score (the paper's lines, drawn without "
+      "synthetic occlusion), and by occluded share (boxes: quartiles, "
       "whiskers at 1.5 IQR; table: median (q1–q3)). Greedy takes the best-scoring of the four "
       "moves; the networks act on the state alone; random picks uniformly.";
   std::vector<std::string> methods{kFpVisMethod};
@@ -179,11 +179,16 @@ ReportSection fig6_section(const std::vector<ResultRow>& rows, const std::vector
   const PerSample p = per_sample(rows, kFpVisMethod, methods, &ResultRow::s);
   if (p.anchors.empty()) return s;
   auto [box, table] = boxes(p.anchors, p.data, "Alignment score by occlusion", "alignment score s");
-  // Per sample, in FP(Vis)'s order of score.
-  std::vector<size_t> order(p.anchors.size());
-  std::iota(order.begin(), order.end(), 0);
+  // Per sample of the least occluded level (the paper's Fig. 6: no synthetic occlusion), in
+  // FP(Vis)'s order of score.
+  int least = occlusion_percent(p.anchors.front().occlusion);
+  for (const ResultRow& a : p.anchors) least = std::min(least, occlusion_percent(a.occlusion));
+  std::vector<size_t> order;
+  for (size_t i = 0; i < p.anchors.size(); ++i)
+    if (occlusion_percent(p.anchors[i].occlusion) == least) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return *p.anchors[a].s < *p.anchors[b].s; });
-  LinePlotFigure lines{"Alignment score per sample", "sample (by FP(Vis)'s score)", "alignment score s", {}, {}, false};
+  LinePlotFigure lines{"Alignment score per sample, " + level_label(least) + " occluded",
+                       "sample (by FP(Vis)'s score)", "alignment score s", {}, {}, false};
   for (size_t k = 0; k < methods.size(); ++k) {
     LineSeries series{methods[k], {}, {}};
     for (size_t rank = 0; rank < order.size(); ++rank)

@@ -185,8 +185,10 @@ void add_report_command(CLI::App& cli) {
       "report",
       "Run the experiments of the paper's Section 5 on the given data and write, for each of "
       "Fig. 5 (SP initialisation error), Fig. 6 (alignment score by policy), Fig. 7 (NRME of "
-      "FP(All), FP(Vis), FP(Vis)+SHR) and Table 2 (the 19 FPs' NME, occluded FPs, failures): a CSV "
-      "of per-sample values, a JSON summary, plots (PNG, SVG) and Markdown; OUT/index.md links them");
+      "FP(All), FP(Vis), FP(Vis)+SHR), Table 2 (the 19 FPs' NME, occluded FPs, failures) and the "
+      "learning curves of --training logs: a CSV of per-sample values, a JSON of the plotted "
+      "values, plots (PNG, SVG) and Markdown; OUT/index.md links them and records the version, "
+      "data and settings");
   c->add_option("DATASET", o->inputs, "Dataset folders or samples (entries without maps get the networks')")
       ->required();
   c->add_option("--out", o->out, "Folder for the report")->required();

@@ -21,6 +21,7 @@ add_executable(shr
   model_info_command.cpp
   progress.cpp
   readme_section.cpp
+  registration_runs.cpp
   register_command.cpp
   registration_export.cpp
   report_command.cpp

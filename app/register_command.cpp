@@ -1,6 +1,5 @@
 // shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "percent.h"
 #include "progress.h"
 #include "registration_export.h"
+#include "registration_runs.h"
 #include "registration_options.h"
 #include "result_files.h"
 #include "run_metadata.h"
@@ -50,19 +50,10 @@ LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth" || from == kNoDetection, false};
 }
 
-// dlib's errors (dlib_baseline.h); with --crop truth, on the true landmark box.
+// dlib's errors; with --crop truth, on the true landmark box.
 void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle, LandmarkErrors& e) {
-  const DlibBaseline b = dlib_baseline(s, dlib, oracle);
-  e.dlib_from_truth = b.box_from_truth;
-  e.dlib = point_errors(b.fps, s.truth->fps, s.omega());
-}
-
-// A registration and its time in milliseconds.
-std::pair<Trace, float> timed_registration(const RegistrationSetup& setup, const Sample& s,
-                                           const RegistrationModel& model, PolicyKind kind) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Trace t = setup.register_sample(s, model, kind);
-  return {std::move(t), std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count()};
+  const DlibErrors d = dlib_errors(s, dlib, oracle);
+  e.dlib = d.errors, e.dlib_from_truth = d.box_from_truth;
 }
 
 // The rows of one sample and policy (results.h), with dlib's after the baselines.

@@ -3,7 +3,6 @@
 // per-sample values, a JSON summary, plots (PNG and SVG) and Markdown, with DIR/index.md
 // linking them and the registration's rows as results.csv and results.json.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -13,13 +12,13 @@
 #include "detector_input.h"
 #include "progress.h"
 #include "readme_section.h"
+#include "registration_runs.h"
 #include "registration_options.h"
 #include "result_files.h"
 #include "run_metadata.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/common/atomic_file.h"
 #include "shr/common/parallel.h"
-#include "shr/evaluation/metrics.h"
 #include "shr/report/paper_figures.h"
 
 namespace shr::app {
@@ -52,18 +51,15 @@ SampleResults register_for_report(const ReportOptions& o, const RegistrationSetu
   const std::vector<PolicyKind> kinds = o.registration.policy_kinds();
   SampleResults out;
   for (size_t k = 0; k < kinds.size(); ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const Trace t = setup.register_sample(s, model, kinds[k]);
-    const float ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
     const Evaluation e = evaluate(s, model, t);
     for (ResultRow& r : result_rows(s, t, e, o.registration.policies[k], k == 0, ms)) out.rows.push_back(std::move(r));
     if (k > 0 || !s.truth) continue;
     out.sp = {s.id, e.occlusion,
               sp_initialisation_errors(setup.input_for(s, model), t, setup.settings().params)};
     if (dlib) {
-      const DlibBaseline b = dlib_baseline(s, *dlib, o.detectors.crop == "truth");
-      out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod, point_errors(b.fps, s.truth->fps, s.omega()),
-                                      e.occluded));
+      out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod,
+                                      dlib_errors(s, *dlib, o.detectors.crop == "truth").errors, e.occluded));
     }
   }
   return out;

@@ -12,6 +12,8 @@ TEST(Csv, QuotedFieldsReadBack) {
   EXPECT_EQ(line, "plain,\"a, b\",\"say \"\"hi\"\"\"");
   EXPECT_EQ(*csv_fields(line), (std::vector<std::string>{"plain", "a, b", "say \"hi\""}));
   EXPECT_FALSE(csv_fields("\"open"));
+  EXPECT_EQ(csv_number(0.0123456789f), "0.0123457");
+  EXPECT_EQ(csv_number(std::nullopt), "");
 }
 
 TEST(Csv, TablesKnowTheirColumnsAndRefuseRaggedRows) {

@@ -196,13 +196,6 @@ std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bo
 
 namespace {
 
-std::string number(const std::optional<float>& v) {
-  if (!v) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", *v);
-  return text;
-}
-
 // The columns of earlier versions first: their files still read (parse_review_flags).
 constexpr const char* kCsvHeader =
     "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
@@ -243,10 +236,10 @@ std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn co
 std::string review_csv(const std::vector<ReviewRow>& rows) {
   std::string csv = std::string(kCsvHeader) + "\n";
   for (const ReviewRow& r : rows) {
-    const auto value = [&](ReviewColumn c) { return number(column_value(r, c)) + ","; };
+    const auto value = [&](ReviewColumn c) { return csv_number(column_value(r, c)) + ","; };
     csv += csv_quoted(r.id) + "," + (r.flagged ? "1" : "0") + "," + csv_quoted(r.note) + "," +
-           value(ReviewColumn::ScoreBest) + number(r.s_fp_vis) + "," + value(ReviewColumn::NrmeBest) +
-           number(r.nrme_fp_all) + "," + value(ReviewColumn::NrmeFpVis) +
+           value(ReviewColumn::ScoreBest) + csv_number(r.s_fp_vis) + "," + value(ReviewColumn::NrmeBest) +
+           csv_number(r.nrme_fp_all) + "," + value(ReviewColumn::NrmeFpVis) +
            value(ReviewColumn::VisibilityErrors) + value(ReviewColumn::NmeFpNet) +
            value(ReviewColumn::NmeShr) + value(ReviewColumn::NmeDlib) +
            joined(landmark_failures(r), ';') + "," + value(ReviewColumn::Occluded) +

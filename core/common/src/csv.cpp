@@ -1,6 +1,7 @@
 #include "shr/common/csv.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +13,13 @@ std::string csv_quoted(const std::string& text) {
   std::string q = "\"";
   for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
+}
+
+std::string csv_number(const std::optional<float>& value) {
+  if (!value) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", *value);
+  return text;
 }
 
 std::optional<std::vector<std::string>> csv_fields(const std::string& line) {

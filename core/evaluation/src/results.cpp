@@ -21,13 +21,6 @@ constexpr const char* kColumns[] = {"id", "occlusion", "method", "s", "s1", "s2"
                                     "occluded_nme", "occluded_fps", "failure", "yaw", "pitch", "roll",
                                     "visibility_errors", "time_ms", "fallback"};
 
-std::string number(const std::optional<float>& v) {
-  if (!v) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", *v);
-  return text;
-}
-
 template <class T>
 std::string integer(const std::optional<T>& v) {
   return v ? std::to_string(static_cast<int>(*v)) : "";
@@ -98,10 +91,10 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
   csv += "\n";
   for (const ResultRow& r : rows) {
     const std::vector<std::string> fields{
-        csv_quoted(r.id), number(r.occlusion), csv_quoted(r.method), number(r.s), number(r.s1),
-        number(r.s2), number(r.s3), number(r.nrme), number(r.nme), number(r.occluded_nme),
-        std::to_string(r.occluded_fps), integer(r.failure), number(r.yaw), number(r.pitch),
-        number(r.roll), integer(r.visibility_errors), number(r.time_ms), r.fallback ? "1" : "0"};
+        csv_quoted(r.id), csv_number(r.occlusion), csv_quoted(r.method), csv_number(r.s), csv_number(r.s1),
+        csv_number(r.s2), csv_number(r.s3), csv_number(r.nrme), csv_number(r.nme), csv_number(r.occluded_nme),
+        std::to_string(r.occluded_fps), integer(r.failure), csv_number(r.yaw), csv_number(r.pitch),
+        csv_number(r.roll), integer(r.visibility_errors), csv_number(r.time_ms), r.fallback ? "1" : "0"};
     for (size_t i = 0; i < fields.size(); ++i) csv += (i ? "," : "") + fields[i];
     csv += "\n";
   }
@@ -146,7 +139,7 @@ std::vector<ResultRow> parse_results_csv(const std::string& text, const std::str
 namespace {
 
 // Six significant digits, as the CSV writes them (a float's own digits would print as 17).
-json real(double v) { return std::stod(number(static_cast<float>(v))); }
+json real(double v) { return std::stod(csv_number(static_cast<float>(v))); }
 json optional_json(const std::optional<float>& v) { return v ? real(*v) : json(nullptr); }
 
 json box_json(const std::vector<float>& values) {

@@ -139,11 +139,9 @@ ReportSection fig5_section(const std::vector<SpInitialisationRow>& rows) {
       "(q1–q3), samples per level in brackets.";
   s.csv = "id,occlusion,retrieval,reprojection,rule,fp_net\n";
   for (const SpInitialisationRow& r : rows) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%s,%.6g,%s,%.6g,%.6g,%.6g\n", csv_quoted(r.id).c_str(), r.occlusion,
-                  r.errors.retrieval ? fixed(*r.errors.retrieval, 6).c_str() : "", r.errors.reprojection,
-                  r.errors.rule, r.errors.fp_net);
-    s.csv += line;
+    const SpInitialisationErrors& e = r.errors;
+    s.csv += csv_quoted(r.id) + "," + csv_number(r.occlusion) + "," + csv_number(e.retrieval) + "," +
+             csv_number(e.reprojection) + "," + csv_number(e.rule) + "," + csv_number(e.fp_net) + "\n";
   }
   if (rows.empty()) return s;
   BoxData d;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/csv.h"
 #include "shr/evaluation/statistics.h"
 
 namespace shr {
@@ -16,11 +17,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 // Six significant digits, as the CSV files write them.
-json real(float v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return std::stod(text);
-}
+json real(float v) { return std::stod(csv_number(v)); }
 
 json box_json(const std::vector<float>& values) {
   if (values.empty()) return nullptr;

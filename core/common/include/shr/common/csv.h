@@ -11,6 +11,9 @@ namespace shr {
 // The text as one CSV field: quoted when it holds a comma, a quote or a line break.
 std::string csv_quoted(const std::string& text);
 
+// A number as the tool's tables write it: six significant digits ("" for none).
+std::string csv_number(const std::optional<float>& value);
+
 // The fields of one CSV line; nullopt when a quote is left open.
 std::optional<std::vector<std::string>> csv_fields(const std::string& line);
 

@@ -1,0 +1,29 @@
+// What `shr register` and `shr report` run for each sample beyond the registration itself:
+// its time, and dlib's landmark errors as the comparisons run it.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "shr/baselines/dlib_baseline.h"
+#include "shr/registration/registration_setup.h"
+
+namespace shr::app {
+
+struct TimedTrace {
+  Trace trace;
+  float ms = 0;  // the registration's time
+};
+
+TimedTrace timed_registration(const RegistrationSetup& setup, const Sample& sample,
+                              const RegistrationModel& model, PolicyKind kind);
+
+// dlib's 19 FPs' errors over ω (dlib_baseline.h; with `oracle`, on the true landmark box),
+// and whether it was given the true box. The sample must have true landmarks.
+struct DlibErrors {
+  Eigen::VectorXf errors;
+  bool box_from_truth = false;
+};
+
+DlibErrors dlib_errors(const Sample& sample, const DlibShapePredictor& dlib, bool oracle);
+
+}  // namespace shr::app

@@ -10,6 +10,24 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHR_NATIVE "Compile for this machine's instruction set (-march=native): faster, but the
+       binaries may not run on another processor (scripts/build.sh turns it on)" OFF)
+
+# -O3 in the optimised builds (CMake's default for RelWithDebInfo is -O2): the registration's
+# inner loops vectorise.
+foreach(config RELWITHDEBINFO RELEASE)
+  string(REGEX REPLACE "-O[0-9s]" "-O3" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+if(SHR_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Every static library also goes into the torch plugin (a shared module): position-independent
+# code, without the interposition that would keep calls within a library from inlining.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+# Where the build puts the torch plugin: beside the executables.
+set(SHR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/app)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShrDependencies)

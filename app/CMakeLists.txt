@@ -1,12 +1,23 @@
 # The executables: shr-studio (viewer, or headless --render-to) and shr (command line).
-# What both executables share of the command line: its record and the detector input.
-add_library(shr_app STATIC command_line.cpp detector_input.cpp)
-target_link_libraries(shr_app PUBLIC shr_learn shr_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+# What the executables and the torch plugin share of the command line: its record, progress
+# bars and the detector input.
+add_library(shr_app STATIC command_line.cpp detector_input.cpp progress.cpp)
+target_link_libraries(shr_app PUBLIC shr_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(shr_app PRIVATE -Wall -Wextra)
 
+# The torch plugin, libshr_torch.so beside the executables: libtorch, the runtime the networks
+# run on, and the commands that train (learning.h). Only its entry points are exported.
+add_library(shr_torch MODULE torch_plugin.cpp train_detector_run.cpp train_policy_run.cpp
+                             choose_feature_layer_run.cpp)
+target_link_libraries(shr_torch PRIVATE shr_app shr_learn shr_core nlohmann_json::nlohmann_json)
+target_compile_options(shr_torch PRIVATE -Wall -Wextra)
+target_link_options(shr_torch PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+set_target_properties(shr_torch PROPERTIES CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${SHR_PLUGIN_DIR})
+
 add_executable(shr-studio shr_studio_main.cpp)
-target_link_libraries(shr-studio PRIVATE shr_app shr_ui shr_learn shr_dlib shr_core CLI11::CLI11)
+target_link_libraries(shr-studio PRIVATE shr_app shr_ui shr_dlib shr_core CLI11::CLI11)
 target_compile_options(shr-studio PRIVATE -Wall -Wextra)
+add_dependencies(shr-studio shr_torch)
 
 add_executable(shr
   shr_main.cpp
@@ -18,8 +29,8 @@ add_executable(shr
   measure_boxes_command.cpp
   occlude_command.cpp
   reconstruct_command.cpp
+  learning.cpp
   model_info_command.cpp
-  progress.cpp
   readme_section.cpp
   registration_runs.cpp
   register_command.cpp
@@ -33,6 +44,9 @@ add_executable(shr
   train_visibility_command.cpp
   tune_lambda_command.cpp
 )
-target_link_libraries(shr PRIVATE shr_app shr_learn shr_dlib shr_core shr_report shr_json CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(shr PRIVATE shr_app shr_dlib shr_core shr_report shr_json CLI11::CLI11 nlohmann_json::nlohmann_json
                           Threads::Threads)
+# learn's headers for the training commands' settings (learning.h); its code is in the plugin.
+target_include_directories(shr PRIVATE ${PROJECT_SOURCE_DIR}/core/learn/include)
 target_compile_options(shr PRIVATE -Wall -Wextra)
+add_dependencies(shr shr_torch)

@@ -37,8 +37,9 @@ void bench_detectors(const DetectorOptions& o, const cv::Mat& crop, int count, i
     if (i >= 0) fp_ms += f, nfp_ms += n;
   }
   fp_ms /= count, nfp_ms /= count;
-  std::printf("detectors on %d thread%s (a %dx%d crop, resized to the networks' input):\n", threads,
-              threads > 1 ? "s" : "", crop.cols, crop.rows);
+  std::printf("detectors on %d thread%s (a %dx%d crop, resized to the networks' input), libtorch %s on %s:\n",
+              threads, threads > 1 ? "s" : "", crop.cols, crop.rows, torch_runtime().version().c_str(),
+              torch_runtime().blas().c_str());
   std::printf("  FP-net  %8.2f ms per face, %5.2f x the baseline (%s)\n", fp_ms, fp_ms / baseline_ms, o.fp_net.c_str());
   std::printf("  NFP-net %8.2f ms per face, %5.2f x the baseline (%s)\n", nfp_ms, nfp_ms / baseline_ms, o.nfp_net.c_str());
   std::printf("  both    %8.2f ms per face, %5.2f x the baseline\n", fp_ms + nfp_ms, (fp_ms + nfp_ms) / baseline_ms);

@@ -3,10 +3,11 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "dataset_loading.h"
 #include "detector_input.h"
+#include "learning.h"
 #include "progress.h"
 #include "shr/data/sample_io.h"
-#include "shr/learn/feature_layer.h"
 #include "shr/model/face_model_io.h"
 #include "shr/registration/sensible_points.h"
 
@@ -22,33 +23,6 @@ struct BuildReferenceOptions {
   DetectorOptions detectors;
   SplitOptions split;
 };
-
-std::vector<Sample> read_all(const std::vector<std::string>& entries, const char* what,
-                             const std::function<Sample(const std::string&)>& read) {
-  Progress progress(what, static_cast<int>(entries.size()));
-  std::vector<Sample> out;
-  for (const std::string& e : entries) {
-    out.push_back(read(e));
-    progress.advance();
-  }
-  progress.finish();
-  return out;
-}
-
-void choose_layer(const std::vector<std::string>& entries, const std::string& fp_net) {
-  std::vector<Sample> faces;
-  for (Sample& s : read_all(entries, "read", read_dataset_entry))
-    if (s.truth) faces.push_back(std::move(s));
-  const FaceModel face = load_face_model("default");
-  const std::vector<int> classes = pose_classes(faces, RegistrationModel(face, face.mean));
-  const FeatureLayerChoice c = choose_feature_layer(fp_net, faces, classes);
-  static const char* const names[] = {"encoder 20x20", "bottleneck 10x10", "decoder 20x20", "decoder 40x40"};
-  std::printf("LDA over %d faces in %d of %d pose classes (J = tr S_b / tr S_w):\n", c.faces,
-              c.classes, kPoseClasses);
-  for (size_t l = 0; l < c.criterion.size(); ++l)
-    std::printf("  layer %zu (%s): J = %.4f%s\n", l, names[l], c.criterion[l], static_cast<int>(l) == c.chosen ? "  <- chosen" : "");
-  std::printf("set %s's feature layer to %d\n", fp_net.c_str(), c.chosen);
-}
 
 }  // namespace
 
@@ -76,7 +50,7 @@ void add_build_reference_command(CLI::App& cli) {
   add_split_options(*c, o->split);
   c->callback([o] {
     const std::vector<std::string> entries = entries_in_split(o->datasets, o->split);
-    if (o->choose_layer) choose_layer(entries, o->detectors.fp_net);
+    if (o->choose_layer) learning().choose_feature_layer(entries, o->detectors.fp_net);
     DetectorContext detectors(o->detectors);
     std::vector<std::string> kept = entries;
     if (o->max_references > 0 && static_cast<int>(entries.size()) > o->max_references) {

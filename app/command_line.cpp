@@ -15,6 +15,8 @@ void set_command_line(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
 }
 
+void set_command_line(const std::string& line) { stored() = line; }
+
 const std::string& command_line() { return stored(); }
 
 }  // namespace shr::app

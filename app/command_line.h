@@ -6,6 +6,7 @@
 namespace shr::app {
 
 void set_command_line(int argc, char** argv);
+void set_command_line(const std::string& line);
 const std::string& command_line();  // arguments joined by spaces
 
 }  // namespace shr::app

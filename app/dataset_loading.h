@@ -1,6 +1,7 @@
-// Reading a whole dataset with a progress bar, for the commands that learn from one.
+// Reading datasets with a progress bar, for the commands that learn from one.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,17 +10,21 @@
 
 namespace shr::app {
 
-inline std::vector<Sample> load_dataset(const std::string& dir) {
-  const std::vector<std::string> entries = list_dataset(dir);
-  Progress progress("read", static_cast<int>(entries.size()));
-  std::vector<Sample> samples;
-  samples.reserve(entries.size());
+// Each of `entries` read by `read`, with a progress bar named `what`.
+inline std::vector<Sample> read_all(const std::vector<std::string>& entries, const char* what,
+                                    const std::function<Sample(const std::string&)>& read) {
+  Progress progress(what, static_cast<int>(entries.size()));
+  std::vector<Sample> out;
   for (const std::string& e : entries) {
-    samples.push_back(read_dataset_entry(e));
+    out.push_back(read(e));
     progress.advance();
   }
   progress.finish();
-  return samples;
+  return out;
+}
+
+inline std::vector<Sample> load_dataset(const std::string& dir) {
+  return read_all(list_dataset(dir), "read", [](const std::string& e) { return read_dataset_entry(e); });
 }
 
 }  // namespace shr::app

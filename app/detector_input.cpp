@@ -9,8 +9,8 @@
 
 #include "command_line.h"
 #include "shr/data/sample_io.h"
-#include "shr/learn/detector_training.h"
-#include "shr/learn/photo_sample.h"
+#include "shr/data/validation_split.h"
+#include "shr/detection/photo_sample.h"
 
 namespace shr::app {
 
@@ -90,12 +90,16 @@ void DetectorContext::load() {
 const TorchScriptDetector& DetectorContext::fp() { return load(), *fp_; }
 const TorchScriptDetector& DetectorContext::nfp() { return load(), *nfp_; }
 
-Sample DetectorContext::read(const std::string& path, const std::optional<cv::Rect2f>& given) {
+Sample DetectorContext::read(const std::string& path, const std::optional<cv::Rect2f>& given,
+                             ImagePixels pixels) {
   const fs::path pts = fs::path(path).replace_extension(".pts");
   if (!is_photo(path) || fs::exists(pts)) {
-    Sample s = read_dataset_entry(is_photo(path) ? pts.string() : path);
+    const std::string entry = is_photo(path) ? pts.string() : path;
+    Sample s = read_dataset_entry(entry, pixels);
     const bool own_maps = s.fp_maps && s.nfp_maps && !options_.replace_maps && !given;
-    if (own_maps || !s.truth || s.image.empty()) return s;
+    if (own_maps || !s.truth) return s;
+    if (s.image.empty()) s = read_dataset_entry(entry);  // the networks need its pixels
+    if (s.image.empty()) return s;
     const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
     cv::Rect2f box = truth;
     std::string from = "truth";

@@ -15,7 +15,8 @@
 
 #include "shr/data/face_detection.h"
 #include "shr/data/sample.h"
-#include "shr/learn/torchscript_detector.h"
+#include "shr/data/sample_io.h"
+#include "shr/detection/torchscript_detector.h"
 
 namespace shr::app {
 
@@ -51,9 +52,11 @@ class DetectorContext {
   explicit DetectorContext(DetectorOptions options) : options_(std::move(options)) {}
   // A dataset entry (.json, .pts) or a photo, with its maps: the entry's own, or the
   // networks' (loaded on first use), detected around `box` when given (a landmark box in image
-  // pixels, as --box; the viewer's hand-drawn one). Thread-safe. Throws naming the path when
-  // the image does not load, NoFaceFound (face_detection.h) when no face is found.
-  Sample read(const std::string& path, const std::optional<cv::Rect2f>& box = std::nullopt);
+  // pixels, as --box; the viewer's hand-drawn one). With ImagePixels::Skipped, an entry that
+  // keeps its own maps comes without its image (sample_io.h). Thread-safe. Throws naming the
+  // path when the image does not load, NoFaceFound (face_detection.h) when no face is found.
+  Sample read(const std::string& path, const std::optional<cv::Rect2f>& box = std::nullopt,
+              ImagePixels pixels = ImagePixels::Decoded);
   // The networks, loaded on first use.
   const TorchScriptDetector& fp();
   const TorchScriptDetector& nfp();

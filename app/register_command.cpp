@@ -1,5 +1,6 @@
 // shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <filesystem>
@@ -307,13 +308,14 @@ Registered register_dataset(const RegistrationOptions& options, const Registrati
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
   Progress progress("register", static_cast<int>(entries.size()));
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::optional<Row>> rows(entries.size());
   std::mutex stderr_mutex;
   int failed = 0;
   if (!trace_dir.empty()) fs::create_directories(trace_dir);
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
     try {
-      const Sample s = detectors.read(entries[i]);
+      const Sample s = detectors.read(entries[i], std::nullopt, dlib ? ImagePixels::Decoded : ImagePixels::Skipped);
       const RegistrationModel model = setup.model_for(s);
       Row row;
       for (size_t k = 0; k < kinds.size(); ++k) {
@@ -345,6 +347,7 @@ Registered register_dataset(const RegistrationOptions& options, const Registrati
     progress.advance();
   });
   progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<ResultRow> results;
   std::map<int, std::vector<Row>> by_level;
   for (auto& r : rows) {
@@ -356,6 +359,8 @@ Registered register_dataset(const RegistrationOptions& options, const Registrati
     print_table(by_level, policies);
     print_landmark_table(by_level, policies, detectors.options());
     if (per_fp) print_fp_visibility(by_level);
+    std::printf("read and registered %zu samples in %.2f s: %.0f images/s on %d thread%s\n", entries.size(),
+                seconds, static_cast<double>(entries.size()) / seconds, threads, threads > 1 ? "s" : "");
   }
   return {results, failed};
 }

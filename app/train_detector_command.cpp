@@ -1,45 +1,9 @@
 // shr train-detector --net fp|nfp --data DIR... --out DIR: FP-net or NFP-net on photos with
 // ground-truth landmarks (300-W layout), with a validation split by photo.
-#include <cmath>
-#include <cstdio>
-
-#include "command_line.h"
 #include "commands.h"
-#include "dataset_loading.h"
-#include "progress.h"
-#include "shr/learn/detector_training.h"
+#include "learning.h"
 
 namespace shr::app {
-
-namespace {
-
-struct TrainDetectorOptions {
-  std::string net = "fp", out;
-  std::vector<std::string> data, validation;
-  float validation_fraction = 0.15f;
-  int limit = 0;
-  bool resume = false;
-  DetectorTrainingSettings settings;
-};
-
-// The faces of `dirs` with ground-truth landmarks, split by photo (or all of them as
-// training when `validation` names its own folders).
-void read_faces(const TrainDetectorOptions& o, std::vector<Sample>& train,
-                std::vector<Sample>& validation) {
-  for (const std::string& dir : o.data)
-    for (Sample& s : load_dataset(dir)) {
-      if (!s.truth) continue;
-      const bool held_out = o.validation.empty() && in_validation_split(s.id, o.validation_fraction);
-      (held_out ? validation : train).push_back(std::move(s));
-    }
-  for (const std::string& dir : o.validation)
-    for (Sample& s : load_dataset(dir))
-      if (s.truth) validation.push_back(std::move(s));
-  if (o.limit > 0 && static_cast<int>(train.size()) > o.limit) train.resize(o.limit);
-  if (o.limit > 0 && static_cast<int>(validation.size()) > o.limit) validation.resize(o.limit);
-}
-
-}  // namespace
 
 void add_train_detector_command(CLI::App& cli) {
   auto o = std::make_shared<TrainDetectorOptions>();
@@ -85,31 +49,7 @@ void add_train_detector_command(CLI::App& cli) {
   c->add_option("--seed", s.seed, "Seed of the weights, the order and the augmentation")->capture_default_str();
   c->add_option("--threads", s.threads, "Threads")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
-  c->callback([o] {
-    o->settings.fp = o->net == "fp";
-    std::vector<Sample> train, validation;
-    read_faces(*o, train, validation);
-    std::printf("%s-net: %zu training faces, %zu validation faces\n", o->net.c_str(), train.size(),
-                validation.size());
-    std::fflush(stdout);
-    std::unique_ptr<Progress> bar;
-    DetectorTrainingProgress progress;
-    int shown_epoch = 0;
-    progress.batch = [&](int done, int total, double loss) {
-      if (!bar) bar = std::make_unique<Progress>("epoch " + std::to_string(++shown_epoch), total);
-      bar->set_note("loss " + std::to_string(loss).substr(0, 6));
-      bar->advance_to(done);
-    };
-    progress.epoch = [&](const DetectorEpoch& e) {
-      if (bar) bar->finish(), bar.reset();
-      shown_epoch = e.epoch;
-      std::printf("epoch %d: train loss %.4f, validation loss %.4f, validation NME %.4f (%.0f s)\n",
-                  e.epoch, e.train_loss, e.validation_loss, e.validation_nme, e.seconds);
-      std::fflush(stdout);
-    };
-    train_detector(train, validation, o->settings, o->out, o->resume, progress);
-    std::printf("wrote %s/%s.json\n", o->out.c_str(), detector_stem(o->settings.fp).c_str());
-  });
+  c->callback([o] { learning().train_detector(*o); });
 }
 
 }  // namespace shr::app

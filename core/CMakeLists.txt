@@ -15,8 +15,9 @@ function(shr_stage name)
 endfunction()
 
 # shr_core: the engine without libtorch or dlib.
-shr_stage(common PRIVATE Threads::Threads)
-target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+shr_stage(common PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(shr_common PRIVATE SHR_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                              SHR_PLUGIN_BUILD_DIR="${SHR_PLUGIN_DIR}")
 include(ShrVersion)
 shr_version_info(shr_common)
 # The JSON reader every file format's reader uses (common/json/): linked privately, so that
@@ -32,14 +33,17 @@ shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_j
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration PRIVATE shr_json)
+# detection: the user's FP-net and NFP-net, run in libtorch through the torch plugin.
+shr_stage(detection USES data PRIVATE shr_json)
 # report: the figures drawn with PLplot (its global state stays behind plot.h).
 shr_stage(report USES evaluation PRIVATE shr_json PkgConfig::PLPLOT)
 add_library(shr_core INTERFACE)
-target_link_libraries(shr_core INTERFACE shr_report shr_synthetic)
+target_link_libraries(shr_core INTERFACE shr_report shr_synthetic shr_detection)
 
-# shr_learn: what trains in libtorch, and the TorchScript detectors. Apart from shr_core
-# because loading libtorch costs a process ~0.7 s at start: the viewer's synthetic samples
-# and the policy networks' inference (registration/policy_network.h, Eigen) do without it.
+# shr_learn: what needs libtorch (training, and the torch runtime the networks run on). Apart
+# from shr_core because loading libtorch costs a process ~0.6 s of CPU: only the torch plugin
+# (app/, libshr_torch.so) and the tests of training link it; the executables load the plugin
+# when a network runs or a training starts.
 shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json)
 
 # shr_dlib: dlib's face detector and 68-point shape predictor, the landmark baseline.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what SHR Studio needs and this machine lacks; does nothing when all is there.
-#   - Debian packages (through apt-get; as root, or with sudo),
+#   - Debian packages (through apt-get; as root, or with sudo); libopenblas0-pthread becomes
+#     libtorch's BLAS through Debian's alternatives (the reference BLAS ran the networks ~6x slower),
 #   - the built-in default face model: the npm package @mediapipe/face_mesh, pinned, into
 #     ${SHR_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/shr-studio}.
 set -euo pipefail
@@ -8,6 +9,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++
   libeigen3-dev libopencv-dev opencv-data libtorch-dev libassimp-dev libdlib-dev libdlib-data
+  libopenblas0-pthread
   libhdf5-dev libmatio-dev nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libgl-dev libegl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0

@@ -35,6 +35,7 @@ add_executable(shr_core_tests
   npy_test.cpp
   paper_figures_test.cpp
   occluders_test.cpp
+  plugin_test.cpp
   plot_test.cpp
   policy_network_test.cpp
   projected_model_test.cpp
@@ -62,6 +63,7 @@ target_include_directories(shr_core_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(shr_core_tests PRIVATE shr_core shr_json GTest::gtest_main
                       ${HDF5_C_LIBRARIES} PkgConfig::MATIO nlohmann_json::nlohmann_json)
 gtest_discover_tests(shr_core_tests DISCOVERY_TIMEOUT 60)
+add_dependencies(shr_core_tests shr_torch)
 
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
 add_executable(shr_learn_tests detector_input_test.cpp detector_training_test.cpp
@@ -95,6 +97,18 @@ add_test(NAME cli.studio_renders_without_display
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_render.png --width 320 --height 240)
 set_tests_properties(cli.studio_renders_without_display PROPERTIES
                      PASS_REGULAR_EXPRESSION "wrote .*cli_render.png \\(320x240\\)")
+# libtorch is loaded only when a network runs (torch_runtime.h): the dynamic loader's own
+# record of the files it maps says whether it was. The second test shows that the check sees
+# libtorch where it is loaded.
+add_test(NAME cli.studio_renders_without_libtorch
+         COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files --unset=DISPLAY $<TARGET_FILE:shr-studio>
+                 --render-to ${SHR_TEST_OUTPUT_DIR}/cli_no_torch.png --width 320 --height 240)
+set_tests_properties(cli.studio_renders_without_libtorch PROPERTIES
+                     PASS_REGULAR_EXPRESSION "wrote .*cli_no_torch.png" FAIL_REGULAR_EXPRESSION "file=libtorch")
+add_test(NAME cli.bench_detectors_loads_libtorch
+         COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files $<TARGET_FILE:shr> bench --count 1 --detectors)
+set_tests_properties(cli.bench_detectors_loads_libtorch PROPERTIES
+                     PASS_REGULAR_EXPRESSION "file=libtorch_cpu.*libtorch [0-9.]+ on /")
 add_test(NAME cli.studio_compares_and_draws_residuals
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
                  --compare greedy --residuals --true-mesh --face-box --move 40

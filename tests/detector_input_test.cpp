@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "shr/data/sample_io.h"
-#include "shr/learn/photo_sample.h"
+#include "shr/detection/photo_sample.h"
 #include "test_support.h"
 
 namespace shr {

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 #include "dot_faces.h"
 #include "test_support.h"
 

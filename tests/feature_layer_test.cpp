@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "shr/learn/detector_training.h"
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 #include "dot_faces.h"
 #include "test_support.h"
 

@@ -7,7 +7,7 @@
 #include "json_edit.h"
 #include "shr/learn/detector_training.h"
 #include "shr/learn/policy_training.h"
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 #include "test_support.h"
 
 namespace shr {

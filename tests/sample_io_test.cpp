@@ -64,6 +64,30 @@ TEST(SampleIo, RoundTripsASyntheticSample) {
   EXPECT_EQ(json::parse(r.provenance)["seed"], 5);
 }
 
+TEST(SampleIo, SkippingPixelsReadsAllButTheImage) {
+  const Sample s = small_sample();
+  if (s.image.empty()) GTEST_SKIP() << "the default model (npm package) is not available here";
+  const auto dir = test::scratch_dir();
+  const std::string path = write_sample(dir.string(), s);
+  const Sample r = read_sample(path, ImagePixels::Skipped);
+  EXPECT_TRUE(r.image.empty());
+  EXPECT_EQ(r.id, s.id);
+  EXPECT_EQ(r.roi, s.roi);
+  expect_same_maps(r.fp_maps, s.fp_maps);
+  expect_same_maps(r.nfp_maps, s.nfp_maps);
+  ASSERT_TRUE(r.truth.has_value());
+  EXPECT_TRUE(r.truth->fps.isApprox(s.truth->fps));
+  // The image must still be there: an entry that lost it is no sample.
+  std::filesystem::remove(dir / (s.id + ".png"));
+  try {
+    read_sample(path, ImagePixels::Skipped);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(s.id + ".png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SampleIo, MapsAreWhatNumpyLoadsAsKxHxW) {
   const Sample s = small_sample();
   if (s.image.empty()) GTEST_SKIP() << "the default model (npm package) is not available here";

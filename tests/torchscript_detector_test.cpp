@@ -1,6 +1,6 @@
 // Bringing one's own FP-net / NFP-net: TorchScript modules the test builds and saves itself,
 // loaded through their description files.
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 
 #include <gtest/gtest.h>
 #include <torch/script.h>
@@ -10,7 +10,7 @@
 
 #include "shr/data/face_detection.h"
 #include "shr/data/ibug_pts.h"
-#include "shr/learn/photo_sample.h"
+#include "shr/detection/photo_sample.h"
 #include "shr/model/landmark_layout.h"
 #include "test_support.h"
 

@@ -226,7 +226,7 @@ void write_sample_truth(const std::string& json_path, const GroundTruth& truth) 
   write_json_file(json_path, edited, 1);
 }
 
-Sample read_sample(const std::string& json_path) {
+Sample read_sample(const std::string& json_path, ImagePixels pixels) {
   const JsonDocument doc = read_json_file(json_path, "the sample");
   const JsonValue r = doc.root();
   check_format(r, kFormat, kSampleFormatVersion);
@@ -235,14 +235,18 @@ Sample read_sample(const std::string& json_path) {
   s.id = r.at("id").text();
   const JsonValue image = r.at("image");
   const fs::path image_path = dir / image.at("file").text();
-  const cv::Mat bgr = cv::imread(image_path.string(), cv::IMREAD_COLOR);
-  if (bgr.empty())
-    image.at("file").fail("names " + image_path.string() + ", which is not a readable image");
-  cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
   const int width = image.at("width").integer(), height = image.at("height").integer();
-  if (width != s.image.cols || height != s.image.rows) {
-    image.fail("says " + std::to_string(width) + "x" + std::to_string(height) + ", the file is " +
-               std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows));
+  if (pixels == ImagePixels::Skipped) {
+    if (!fs::is_regular_file(image_path)) image.at("file").fail("names " + image_path.string() + ", which does not exist");
+  } else {
+    const cv::Mat bgr = cv::imread(image_path.string(), cv::IMREAD_COLOR);
+    if (bgr.empty())
+      image.at("file").fail("names " + image_path.string() + ", which is not a readable image");
+    cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
+    if (width != s.image.cols || height != s.image.rows) {
+      image.fail("says " + std::to_string(width) + "x" + std::to_string(height) + ", the file is " +
+                 std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows));
+    }
   }
   const JsonValue roi = r.at("roi");
   s.roi = {roi.at("x").real(), roi.at("y").real(), roi.at("width").real(),
@@ -283,8 +287,8 @@ std::vector<std::string> list_dataset(const std::string& dir) {
   return found;
 }
 
-Sample read_dataset_entry(const std::string& path) {
-  return fs::path(path).extension() == ".pts" ? read_pts_sample(path) : read_sample(path);
+Sample read_dataset_entry(const std::string& path, ImagePixels pixels) {
+  return fs::path(path).extension() == ".pts" ? read_pts_sample(path) : read_sample(path, pixels);
 }
 
 }  // namespace shr

@@ -16,8 +16,9 @@
 #include "detector_network.h"
 #include "network_input.h"
 #include "shr/common/json_file.h"
-#include "shr/common/tool_provenance.h"
 #include "shr/common/parallel.h"
+#include "shr/common/seed_mix.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/model/landmark_layout.h"
 #include "shr/registration/visibility.h"
 
@@ -30,13 +31,6 @@ namespace {
 
 constexpr float kMean = 0.5f, kStd = 0.25f;  // input normalisation, every channel
 constexpr int kMapSize = kDefaultMapSize;
-
-uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combination
-  uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 const Eigen::Matrix2Xf& landmarks(const FaceView& v, bool fp) { return fp ? v.fps : v.nfps; }
 
@@ -260,7 +254,7 @@ class Trainer {
     const int n = static_cast<int>(train_.size());
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 rng(mix(s_.seed, epoch));
+    std::mt19937_64 rng(seed_mix(s_.seed, epoch));
     std::shuffle(order.begin(), order.end(), rng);
     double sum = 0;
     for (int start = 0; start < n; start += s_.batch) {
@@ -268,7 +262,7 @@ class Trainer {
       std::vector<FaceView> views(count);
       parallel_for(count, s_.threads, [&](int i) {
         const int k = order[start + i];
-        const uint64_t seed = mix(mix(s_.seed, epoch), k);
+        const uint64_t seed = seed_mix(seed_mix(s_.seed, epoch), k);
         const Sample& texture = train_[(k + 1 + seed % (n > 1 ? n - 1 : 1)) % n];
         views[i] = augmented_face_view(train_[k], detail::kNetworkInput, s_.context,
                                        s_.augmentation, seed, texture.image);
@@ -381,13 +375,6 @@ class Trainer {
 }  // namespace
 
 std::string detector_stem(bool fp) { return fp ? "fp_net" : "nfp_net"; }
-
-bool in_validation_split(const std::string& id, float fraction) {
-  const std::string photo = id.substr(0, id.rfind('_'));
-  uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : photo) h = (h ^ c) * 1099511628211ull;
-  return static_cast<double>(mix(h, 0) >> 11) / static_cast<double>(1ull << 53) < fraction;
-}
 
 std::vector<DetectorEpoch> train_detector(const std::vector<Sample>& train,
                                           const std::vector<Sample>& validation,

@@ -9,7 +9,7 @@
 #include "detector_network.h"
 #include "network_input.h"
 #include "shr/data/face_view.h"
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 #include "shr/model/weak_perspective.h"
 
 namespace shr {

@@ -20,6 +20,7 @@
 
 #include "shr/data/face_view.h"
 #include "shr/data/sample.h"
+#include "shr/data/validation_split.h"
 
 namespace shr {
 
@@ -68,9 +69,5 @@ std::vector<DetectorEpoch> train_detector(const std::vector<Sample>& train,
 
 // The file stem of a run's network ("fp_net" or "nfp_net").
 std::string detector_stem(bool fp);
-
-// Whether a sample belongs to the validation split: a stable hash of its photo (its id up to
-// the last '_', so the faces of one photo stay together) below `fraction`.
-bool in_validation_split(const std::string& sample_id, float fraction);
 
 }  // namespace shr

@@ -1,16 +1,15 @@
-#include "shr/learn/torchscript_detector.h"
-
-#include <ATen/Parallel.h>
-#include <torch/script.h>
+#include "shr/detection/torchscript_detector.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "network_input.h"
+#include "shr/detection/network_input.h"
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
+#include "shr/detection/torch_runtime.h"
 #include "shr/model/landmark_layout.h"
 
 namespace shr {
@@ -52,25 +51,7 @@ std::string beside(const JsonValue& file, const std::string& path) {
 
 int DetectorDescription::map_count() const { return fp ? kNumFPs : kNumNFPs; }
 
-void torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
-
-namespace detail {
-
-torch::Tensor network_input(const std::vector<cv::Mat>& rgb, const cv::Size& size,
-                            const std::array<float, 3>& mean, const std::array<float, 3>& stddev) {
-  torch::Tensor x = torch::empty({static_cast<int64_t>(rgb.size()), 3, size.height, size.width});
-  for (size_t i = 0; i < rgb.size(); ++i) {
-    cv::Mat resized = rgb[i], input;
-    if (rgb[i].size() != size) cv::resize(rgb[i], resized, size, 0, 0, cv::INTER_AREA);
-    resized.convertTo(input, CV_32FC3, 1.0 / 255.0);
-    x[static_cast<int64_t>(i)] =
-        torch::from_blob(input.data, {size.height, size.width, 3}, torch::kFloat32).permute({2, 0, 1});
-  }
-  for (int c = 0; c < 3; ++c) x.select(1, c).sub_(mean[c]).div_(stddev[c]);
-  return x;
-}
-
-}  // namespace detail
+void torch_threads(int threads) { torch_runtime().set_threads(std::max(1, threads)); }
 
 std::string default_detector_path(bool fp) {
   return (fs::path(asset_dir()) / "detectors" / (fp ? "fp_net.json" : "nfp_net.json")).string();
@@ -122,22 +103,15 @@ DetectorDescription load_detector_description(const std::string& path) {
   return d;
 }
 
-struct TorchScriptDetector::Module {
-  torch::jit::script::Module module;
-};
-
 TorchScriptDetector::TorchScriptDetector(const std::string& description_path)
     : path_(description_path), description_(load_detector_description(description_path)) {
   if (!fs::exists(description_.module_path))
     throw std::runtime_error(path_ + ": its module " + description_.module_path + " does not exist");
-  module_ = std::make_unique<Module>();
   try {
-    module_->module = torch::jit::load(description_.module_path);
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(description_.module_path + ": not a TorchScript module (" +
-                             e.what_without_backtrace() + ")");
+    module_ = torch_runtime().load(description_.module_path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(description_.module_path + ": not a TorchScript module (" + e.what() + ")");
   }
-  module_->module.eval();
 }
 
 TorchScriptDetector::~TorchScriptDetector() = default;
@@ -148,48 +122,41 @@ DetectorOutput TorchScriptDetector::run(const cv::Mat& crop_rgb) const {
   if (crop_rgb.empty() || crop_rgb.type() != CV_8UC3)
     throw std::invalid_argument(path_ + ": the detector takes an RGB image (8 bits, 3 channels)");
   const DetectorDescription& d = description_;
-  const torch::Tensor x = detail::network_input({crop_rgb}, d.input, d.mean, d.stddev);
-
-  torch::jit::IValue out;
+  std::vector<std::optional<FloatTensor>> out;
   try {
-    const torch::NoGradGuard no_grad;
-    out = module_->module.forward({x});
-  } catch (const c10::Error& e) {
+    out = module_->forward(network_input({crop_rgb}, d.input, d.mean, d.stddev));
+  } catch (const std::runtime_error& e) {
     throw std::runtime_error(path_ + ": the network failed on a " + std::to_string(d.input.width) +
-                             "x" + std::to_string(d.input.height) + " input (" +
-                             e.what_without_backtrace() + ")");
+                             "x" + std::to_string(d.input.height) + " input (" + e.what() + ")");
   }
-  const auto element = [&](int i) -> torch::Tensor {
-    if (out.isTensor() && i == 0) return out.toTensor();
-    if (out.isTuple() && i < static_cast<int>(out.toTuple()->elements().size()) &&
-        out.toTuple()->elements()[static_cast<size_t>(i)].isTensor()) {
-      return out.toTuple()->elements()[static_cast<size_t>(i)].toTensor();
-    }
+  const auto element = [&](int i) -> const FloatTensor& {
+    if (i < static_cast<int>(out.size()) && out[static_cast<size_t>(i)]) return *out[static_cast<size_t>(i)];
     throw std::runtime_error(path_ + ": the network's output " + std::to_string(i) +
                              " is not a tensor (its description expects one)");
   };
-  const torch::Tensor maps = element(0).to(torch::kFloat32).contiguous();
+  const FloatTensor& maps = element(0);
   const int k = d.map_count();
-  if (maps.dim() != 4 || maps.size(0) != 1 || maps.size(1) != k || maps.size(2) != d.output.height ||
-      maps.size(3) != d.output.width) {
+  if (maps.shape != std::vector<int64_t>{1, k, d.output.height, d.output.width}) {
     std::string shape;
-    for (int64_t s : maps.sizes()) shape += (shape.empty() ? "" : ", ") + std::to_string(s);
+    for (int64_t s : maps.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(s);
     throw std::runtime_error(path_ + ": the network gives maps of shape [" + shape +
                              "], its description says [1, " + std::to_string(k) + ", " +
                              std::to_string(d.output.height) + ", " + std::to_string(d.output.width) + "]");
   }
-  if (!torch::isfinite(maps).all().item<bool>())
-    throw std::runtime_error(path_ + ": the network's maps hold NaN or infinite values");
+  for (float v : maps.values)
+    if (!std::isfinite(v)) throw std::runtime_error(path_ + ": the network's maps hold NaN or infinite values");
   DetectorOutput result;
   result.maps.maps.resize(static_cast<size_t>(k));
+  const size_t plane = static_cast<size_t>(d.output.area());
   for (int i = 0; i < k; ++i) {
-    const cv::Mat view(d.output.height, d.output.width, CV_32F, maps[0][i].data_ptr<float>());
+    const cv::Mat view(d.output.height, d.output.width, CV_32F,
+                       const_cast<float*>(maps.values.data() + static_cast<size_t>(i) * plane));
     result.maps.maps[static_cast<size_t>(d.order[static_cast<size_t>(i)])] = view.clone();
   }
   result.maps.map_to_image = covering_transform(d.output, crop_rgb.size());
   if (d.feature_output) {
-    const torch::Tensor f = element(*d.feature_output).to(torch::kFloat32).flatten().contiguous();
-    result.feature = Eigen::Map<const Eigen::VectorXf>(f.data_ptr<float>(), f.numel());
+    const FloatTensor& f = element(*d.feature_output);
+    result.feature = Eigen::Map<const Eigen::VectorXf>(f.values.data(), static_cast<Eigen::Index>(f.values.size()));
   }
   return result;
 }

@@ -1,4 +1,4 @@
-#include "shr/learn/photo_sample.h"
+#include "shr/detection/photo_sample.h"
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>

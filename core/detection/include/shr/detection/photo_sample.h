@@ -1,13 +1,13 @@
 // A real photo made into a sample the engine registers: the face box (detected, or given),
 // the crop a heatmap network sees, and the user's FP-net and NFP-net maps of it
-// (torchscript_detector.h). In shr_learn: it needs libtorch.
+// (torchscript_detector.h).
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <string>
 
 #include "shr/data/sample.h"
-#include "shr/learn/torchscript_detector.h"
+#include "shr/detection/torchscript_detector.h"
 
 namespace shr {
 

@@ -20,8 +20,9 @@
 //
 // The network takes one RGB crop of the face as float32 [1, 3, H, W], values in [0, 1] then
 // (v - mean) / std per channel, and returns [1, K, h, w] (or a tuple whose element 0 is
-// that). Maps given in another order are put in the layout's (landmark_layout.h). Lives in
-// shr_learn: it needs libtorch.
+// that). Maps given in another order are put in the layout's (landmark_layout.h). The module
+// runs in libtorch through the torch runtime plugin (torch_runtime.h), loaded with the first
+// network.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "shr/data/confidence_maps.h"
+#include "shr/detection/torch_runtime.h"
 
 namespace shr {
 
@@ -52,7 +54,8 @@ struct DetectorDescription {
 // Throws std::runtime_error naming the file and the field that is wrong.
 DetectorDescription load_detector_description(const std::string& path);
 
-// Sets libtorch's intra-op threads (process wide; libtorch's default here is 1).
+// Sets libtorch's intra-op threads (process wide; libtorch's default here is 1); loads the
+// torch runtime.
 void torch_threads(int threads);
 
 // The shipped networks: assets/detectors/fp_net.json or nfp_net.json (assets/README.md).
@@ -79,10 +82,9 @@ class TorchScriptDetector {
   DetectorOutput run(const cv::Mat& crop_rgb) const;
 
  private:
-  struct Module;
   std::string path_;
   DetectorDescription description_;
-  std::unique_ptr<Module> module_;
+  std::unique_ptr<ScriptModule> module_;
 };
 
 }  // namespace shr

@@ -7,6 +7,17 @@
 
 namespace shr::ui {
 
+namespace {
+
+// Which winding in normalised device coordinates is a front face: `winding` is the model's
+// (wireframe.h), seen in the image with y down; `to_ndc` may flip it again.
+GLenum front_face(float winding, const Eigen::Matrix3f& to_ndc) {
+  const float flip = to_ndc.topLeftCorner<2, 2>().determinant() < 0 ? -1.0f : 1.0f;
+  return -winding * flip > 0 ? GL_CCW : GL_CW;
+}
+
+}  // namespace
+
 MeshLayer::MeshLayer() {
   glGenBuffers(1, &wire_vbo_);
   glGenBuffers(1, &wire_ibo_);
@@ -14,16 +25,15 @@ MeshLayer::MeshLayer() {
   glGenBuffers(1, &surface_ibo_);
   wire_vao_ = gl::make_2d_vao(wire_vbo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, wire_ibo_);
-  // x, y (image pixels), depth, normal: 6 floats a vertex.
+  // The model-space vertex and its normal: 6 floats a vertex.
   surface_vao_ = gl::new_vao(surface_vbo_);
   const auto attribute = [](GLuint index, GLint size, size_t offset) {
     glEnableVertexAttribArray(index);
     glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                           reinterpret_cast<const void*>(offset * sizeof(float)));
   };
-  attribute(0, 2, 0);
-  attribute(1, 1, 2);
-  attribute(2, 3, 3);
+  attribute(0, 3, 0);
+  attribute(1, 3, 3);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_ibo_);
   glBindVertexArray(0);
 }
@@ -40,15 +50,26 @@ void MeshLayer::clear() {
   triangles_.resize(3, 0);
   wireframe_ = Wireframe();
   posed_ = false;
+  bounds_.setEmpty();
   edge_count_ = 0;
 }
 
 void MeshLayer::set_shape(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xi& triangles) {
   vertices_ = vertices;
   triangles_ = triangles;
-  wireframe_ = Wireframe(triangles, front_winding(vertices, triangles));
+  winding_ = front_winding(vertices, triangles);
+  wireframe_ = Wireframe(triangles, winding_);
+  radius_ = vertices.cols() > 0 ? vertices.colwise().norm().maxCoeff() : 0.0f;
   posed_ = false;
+  bounds_.setEmpty();
   edge_count_ = 0;
+  pose_bytes_ = 0;
+  // A rotation turns area-weighted normals with the mesh, so the model's serve every pose.
+  Eigen::Matrix<float, 6, Eigen::Dynamic> surface(6, vertices.cols());
+  surface << vertices, camera_normals(vertices, triangles);
+  glBindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surface.size() * sizeof(float)),
+               surface.data(), GL_STATIC_DRAW);
   glBindVertexArray(surface_vao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(int)),
                triangles.data(), GL_STATIC_DRAW);
@@ -57,22 +78,33 @@ void MeshLayer::set_shape(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3
 
 void MeshLayer::set_pose(const WeakPerspective* pose) {
   posed_ = pose != nullptr && vertices_.cols() > 0;
+  bounds_.setEmpty();
   if (!posed_) return;
+  pose_ = *pose;
   const Eigen::Matrix2Xf image = pose->project(vertices_);
+  bounds_.extend(image.rowwise().minCoeff());
+  bounds_.extend(image.rowwise().maxCoeff());
   const std::vector<uint32_t> edges = wireframe_.visible_edges(image);
   edge_count_ = static_cast<int>(edges.size());
-  gl::upload_buffer(wire_vbo_, image.data(), static_cast<size_t>(image.size()) * sizeof(float));
+  const size_t point_bytes = static_cast<size_t>(image.size()) * sizeof(float);
+  const size_t edge_bytes = edges.size() * sizeof(uint32_t);
+  gl::upload_buffer(wire_vbo_, image.data(), point_bytes);
   glBindVertexArray(wire_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(uint32_t)),
-               edges.data(), GL_DYNAMIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edge_bytes), edges.data(),
+               GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
+  pose_bytes_ += point_bytes + edge_bytes;
+}
 
-  const Eigen::RowVectorXf depth = pose->depth(vertices_);
-  const Eigen::Matrix3Xf normals = camera_normals(pose->rotation * vertices_, triangles_);
-  Eigen::Matrix<float, 6, Eigen::Dynamic> surface(6, vertices_.cols());
-  surface << image, depth, normals;
-  depth_range_ = {depth.maxCoeff(), depth.minCoeff()};
-  gl::upload_buffer(surface_vbo_, surface.data(), static_cast<size_t>(surface.size()) * sizeof(float));
+void MeshLayer::set_pose_uniforms(GLuint program) const {
+  Eigen::Matrix4f to_image = Eigen::Matrix4f::Identity();
+  to_image.topRows<2>() = pose_.matrix();
+  to_image.block<1, 3>(2, 0) = pose_.scale * pose_.rotation.row(2);  // WeakPerspective::depth
+  glUniformMatrix4fv(glGetUniformLocation(program, "u_model_to_image"), 1, GL_FALSE, to_image.data());
+  gl::set_matrix(program, "u_rotation", pose_.rotation);
+  // Every depth lies within the shape's radius (scaled) of the origin's.
+  const float reach = pose_.scale * radius_;
+  glUniform2f(glGetUniformLocation(program, "u_depth_range"), reach, -reach);
 }
 
 void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
@@ -82,7 +114,7 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
     const Eigen::Vector3f light = lighting.light.normalized();
     glUseProgram(p.shaded);
     gl::set_matrix(p.shaded, "u_image_to_ndc", to_ndc);
-    glUniform2f(glGetUniformLocation(p.shaded, "u_depth_range"), depth_range_[0], depth_range_[1]);
+    set_pose_uniforms(p.shaded);
     glUniform3f(glGetUniformLocation(p.shaded, "u_albedo"), look.albedo[0], look.albedo[1], look.albedo[2]);
     glUniform3f(glGetUniformLocation(p.shaded, "u_light"), light.x(), light.y(), light.z());
     glUniform1f(glGetUniformLocation(p.shaded, "u_ambient"), lighting.ambient);
@@ -100,6 +132,11 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
     glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend[2]);
     glGetIntegerv(GL_BLEND_DST_ALPHA, &blend[3]);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ZERO, GL_ONE, GL_ZERO);
+    // Back faces culled as the wireframe culls them (a front face's projected winding):
+    // half the triangles never reach the rasteriser, and none was ever nearest on a closed face.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(front_face(winding_, to_ndc));
     glEnable(GL_DEPTH_TEST);
     glClear(GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);
@@ -107,6 +144,7 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
     glBlendFuncSeparate(static_cast<GLenum>(blend[0]), static_cast<GLenum>(blend[1]),
                         static_cast<GLenum>(blend[2]), static_cast<GLenum>(blend[3]));
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
     glBindVertexArray(0);
   }
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -133,6 +134,24 @@ std::vector<float> occluder_lines(const std::vector<Occluder>& occluders) {
     v.insert(v.end(), edges.begin(), edges.end());
   }
   return v;
+}
+
+// The framebuffer rectangle (GL's window coordinates: x, y from the bottom left, width,
+// height) that covers `image_box` through `to_ndc`, a pixel wider all round for the lines.
+std::array<GLint, 4> framebuffer_rect(const Eigen::AlignedBox2f& image_box,
+                                      const Eigen::Matrix3f& to_ndc, int w, int h) {
+  if (image_box.isEmpty()) return {0, 0, 0, 0};
+  Eigen::AlignedBox2f window;
+  for (const auto corner : {Eigen::AlignedBox2f::BottomLeft, Eigen::AlignedBox2f::BottomRight,
+                            Eigen::AlignedBox2f::TopLeft, Eigen::AlignedBox2f::TopRight}) {
+    const Eigen::Vector2f ndc = (to_ndc * image_box.corner(corner).homogeneous()).hnormalized();
+    window.extend(((ndc.array() + 1.0f) * 0.5f * Eigen::Array2f(w, h)).matrix());
+  }
+  const auto x0 = std::clamp(static_cast<int>(std::floor(window.min().x())) - 1, 0, w);
+  const auto y0 = std::clamp(static_cast<int>(std::floor(window.min().y())) - 1, 0, h);
+  const auto x1 = std::clamp(static_cast<int>(std::ceil(window.max().x())) + 1, 0, w);
+  const auto y1 = std::clamp(static_cast<int>(std::ceil(window.max().y())) + 1, 0, h);
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 GLuint make_marker_vao(GLuint vbo) {
@@ -446,6 +465,15 @@ void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen:
   if (!any) return;
   const MeshCacheKey key{{w, h}, m, layers.mesh, layers.shaded, layers.true_mesh,
                          compared_mesh_.shown(), layers.shaded_opacity, layers.mesh_opacity};
+  // The cache is cleared, drawn and composited only where the meshes lie: full-frame passes
+  // are what a software rasteriser pays for most (a 1280x800 composite cost ~5 ms).
+  Eigen::AlignedBox2f meshes;
+  for (const MeshLayer* mesh : {&hypothesis_mesh_, &true_mesh_, &compared_mesh_}) {
+    if (mesh->shown()) meshes.extend(mesh->image_bounds());
+  }
+  const std::array<GLint, 4> rect = framebuffer_rect(meshes, m, w, h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect[0], rect[1], rect[2], rect[3]);
   if (!mesh_cache_valid_ || !(key == cached_)) {
     GLint target = 0;  // the framebuffer being drawn, bound again after the cache
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -483,6 +511,7 @@ void OverlayRenderer::draw_mesh(const Layers& layers, int w, int h, const Eigen:
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   draw_quad(mesh_cache_texture_, unit_to_ndc, 1.0f, Eigen::Matrix3f::Identity());
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void OverlayRenderer::draw(const ViewState& view, int w, int h) {

@@ -1,10 +1,13 @@
 // A face mesh drawn over the image at a pose: its wireframe (the edges of the triangles that
-// face the camera, wireframe.h) and its surface shaded by OpenGL, depth-tested and lit as
-// core's software renderer lights a face. The viewer draws the hypothesis's registered mesh,
+// face the camera, wireframe.h) and its surface shaded by OpenGL, depth-tested, back faces
+// culled as the wireframe culls them, and lit as core's software renderer lights a face. The
+// surface's vertices and normals are uploaded once a shape and posed in the vertex shader, so
+// a move uploads only the wireframe's projected points and visible edges. The viewer draws the hypothesis's registered mesh,
 // the true mesh and a compared hypothesis's mesh each with one of these.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 
 #include "shr/model/weak_perspective.h"
@@ -40,6 +43,10 @@ class MeshLayer {
   void clear();
   bool shown() const { return posed_ && vertices_.cols() > 0; }
   int visible_edge_count() const { return edge_count_; }
+  // Where the posed mesh lies in the image (pixels); empty when it is not shown.
+  const Eigen::AlignedBox2f& image_bounds() const { return bounds_; }
+  // Bytes given to OpenGL's buffers since the shape was set: what the moves cost to upload.
+  size_t bytes_uploaded_by_poses() const { return pose_bytes_; }
 
   // Into the current framebuffer (the surface needs a depth buffer, and replaces what is
   // under it: draw it first); apart, so that another mesh's wireframe can lie between this
@@ -50,12 +57,17 @@ class MeshLayer {
                       const Eigen::Matrix3f& to_ndc) const;
 
  private:
+  void set_pose_uniforms(GLuint program) const;
   Eigen::Matrix3Xf vertices_;
   Eigen::Matrix3Xi triangles_;
   Wireframe wireframe_;
+  float winding_ = 1;  // front_winding of the shape
+  float radius_ = 0;   // the largest distance of a vertex from the origin: bounds the depths
   bool posed_ = false;
-  std::array<float, 2> depth_range_{1, 0};  // nearest, farthest
+  WeakPerspective pose_;
+  Eigen::AlignedBox2f bounds_;
   int edge_count_ = 0;
+  size_t pose_bytes_ = 0;
   GLuint wire_vbo_ = 0, wire_ibo_ = 0, wire_vao_ = 0;
   GLuint surface_vbo_ = 0, surface_ibo_ = 0, surface_vao_ = 0;
 };

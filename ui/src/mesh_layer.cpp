@@ -22,7 +22,6 @@ MeshLayer::MeshLayer() {
   glGenBuffers(1, &wire_vbo_);
   glGenBuffers(1, &wire_ibo_);
   glGenBuffers(1, &surface_vbo_);
-  glGenBuffers(1, &surface_ibo_);
   wire_vao_ = gl::make_2d_vao(wire_vbo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, wire_ibo_);
   // The model-space vertex and its normal: 6 floats a vertex.
@@ -34,13 +33,12 @@ MeshLayer::MeshLayer() {
   };
   attribute(0, 3, 0);
   attribute(1, 3, 3);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_ibo_);
   glBindVertexArray(0);
 }
 
 MeshLayer::~MeshLayer() {
-  const GLuint buffers[] = {wire_vbo_, wire_ibo_, surface_vbo_, surface_ibo_};
-  glDeleteBuffers(4, buffers);
+  const GLuint buffers[] = {wire_vbo_, wire_ibo_, surface_vbo_};
+  glDeleteBuffers(3, buffers);
   const GLuint arrays[] = {wire_vao_, surface_vao_};
   glDeleteVertexArrays(2, arrays);
 }
@@ -65,15 +63,14 @@ void MeshLayer::set_shape(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3
   edge_count_ = 0;
   pose_bytes_ = 0;
   // A rotation turns area-weighted normals with the mesh, so the model's serve every pose.
-  Eigen::Matrix<float, 6, Eigen::Dynamic> surface(6, vertices.cols());
-  surface << vertices, camera_normals(vertices, triangles);
-  glBindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surface.size() * sizeof(float)),
-               surface.data(), GL_STATIC_DRAW);
-  glBindVertexArray(surface_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(int)),
-               triangles.data(), GL_STATIC_DRAW);
-  glBindVertexArray(0);
+  // Each triangle's corners apart, in order (shaded.vert's barycentric coordinates).
+  const Eigen::Matrix3Xf normals = camera_normals(vertices, triangles);
+  Eigen::Matrix<float, 6, Eigen::Dynamic> corners(6, triangles.size());
+  for (Eigen::Index i = 0; i < triangles.size(); ++i) {
+    const int v = triangles.data()[i];
+    corners.col(i) << vertices.col(v), normals.col(v);
+  }
+  gl::upload_buffer(surface_vbo_, corners.data(), static_cast<size_t>(corners.size()) * sizeof(float));
 }
 
 void MeshLayer::set_pose(const WeakPerspective* pose) {
@@ -119,6 +116,9 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
     glUniform3f(glGetUniformLocation(p.shaded, "u_light"), light.x(), light.y(), light.z());
     glUniform1f(glGetUniformLocation(p.shaded, "u_ambient"), lighting.ambient);
     glUniform1f(glGetUniformLocation(p.shaded, "u_opacity"), look.shaded_opacity);
+    const auto& c = look.wire_color;
+    glUniform4f(glGetUniformLocation(p.shaded, "u_wire"), c[0], c[1], c[2],
+                look.wireframe ? look.wire_opacity : 0.0f);
     glBindVertexArray(surface_vao_);
     const auto count = static_cast<GLsizei>(triangles_.size());
     // One pass, depth-tested, each fragment replacing what is under it (premultiplied, with
@@ -140,7 +140,7 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
     glEnable(GL_DEPTH_TEST);
     glClear(GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);
-    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, count);
     glBlendFuncSeparate(static_cast<GLenum>(blend[0]), static_cast<GLenum>(blend[1]),
                         static_cast<GLenum>(blend[2]), static_cast<GLenum>(blend[3]));
     glDisable(GL_DEPTH_TEST);
@@ -151,7 +151,9 @@ void MeshLayer::draw_surface(const MeshPrograms& p, const MeshLook& look,
 
 void MeshLayer::draw_wireframe(const MeshPrograms& p, const MeshLook& look,
                                const Eigen::Matrix3f& to_ndc) const {
-  if (shown() && look.wireframe && edge_count_ > 0) {
+  // Over a shaded surface the surface drew the edges: 30k lines cost llvmpipe more than the
+  // surface does (ICT at 1280x800).
+  if (shown() && look.wireframe && !look.shaded && edge_count_ > 0) {
     glUseProgram(p.lines);
     gl::set_matrix(p.lines, "u_image_to_ndc", to_ndc);
     const auto& c = look.wire_color;

@@ -49,8 +49,8 @@ class MeshLayer {
   size_t bytes_uploaded_by_poses() const { return pose_bytes_; }
 
   // Into the current framebuffer (the surface needs a depth buffer, and replaces what is
-  // under it: draw it first); apart, so that another mesh's wireframe can lie between this
-  // one's surface and its wireframe.
+  // under it: draw it first). A shaded look's surface draws its own wireframe, where the
+  // surface shows (draw_wireframe then draws nothing); an unshaded look's is lines.
   void draw_surface(const MeshPrograms& programs, const MeshLook& look,
                     const Eigen::Matrix3f& to_ndc) const;
   void draw_wireframe(const MeshPrograms& programs, const MeshLook& look,
@@ -69,7 +69,7 @@ class MeshLayer {
   int edge_count_ = 0;
   size_t pose_bytes_ = 0;
   GLuint wire_vbo_ = 0, wire_ibo_ = 0, wire_vao_ = 0;
-  GLuint surface_vbo_ = 0, surface_ibo_ = 0, surface_vao_ = 0;
+  GLuint surface_vbo_ = 0, surface_vao_ = 0;
 };
 
 }  // namespace shr::ui

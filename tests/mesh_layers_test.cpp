@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "shr/data/sample_io.h"
+#include "shr/model/software_renderer.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/overlay_renderer.h"
 #include "shr/ui/sample_source.h"
@@ -90,6 +92,39 @@ TEST_F(MeshLayers, TheShadedSurfaceCoversTheFaceOnceAndNotTheBackground) {
   const cv::Vec3b blended = half.at<cv::Vec3b>(nose.y(), nose.x());
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(blended[c], 0.5 * surface[c] + 0.5 * background[c], 3.0);
   EXPECT_EQ(opaque.at<cv::Vec3b>(2, 2), none.at<cv::Vec3b>(2, 2)) << "the corner is off the face";
+}
+
+// The surface is posed in the vertex shader and its back faces culled: at a move (after the
+// initial hypothesis was drawn) it covers the pixels core's software renderer covers at that
+// move's pose. The default face is an open mask seen from the front, so culling the wrong
+// winding would leave it uncovered.
+TEST_F(MeshLayers, TheShadedSurfaceCoversWhatCoresRendererCoversAtTheMovesPose) {
+  ui::ViewState v = test::bare_view();
+  v.nav.move = 100;
+  v.layers.shaded = true;
+  v.layers.shaded_opacity = 1.0f;
+  const cv::Mat shaded = render(v);
+  v.layers.shaded = false;
+  const cv::Mat none = render(v);
+  const ui::Registration& r = *scene_.registration;
+  RenderOptions options;
+  options.size = scene_.sample.image.size();
+  const RenderedFace core = render_face(r.registered->vertices, r.registered->model->triangles,
+                                        std::nullopt, r.trace.moves[100].pose, options);
+  int both = 0, either = 0;
+  for (int y = 0; y < options.size.height; ++y) {
+    for (int x = 0; x < options.size.width; ++x) {
+      const Eigen::Vector2i p = to_framebuffer(Eigen::Vector2f(x, y), options.size, v);
+      if (p.x() < 0 || p.y() < 0 || p.x() >= kWidth || p.y() >= kHeight) continue;
+      const bool by_core = std::isfinite(core.depth.at<float>(y, x));
+      const bool by_gl = cv::norm(cv::Vec3d(shaded.at<cv::Vec3b>(p.y(), p.x())) -
+                                  cv::Vec3d(none.at<cv::Vec3b>(p.y(), p.x()))) > 12.0;
+      both += by_core && by_gl;
+      either += by_core || by_gl;
+    }
+  }
+  ASSERT_GT(either, 2000) << "the face covers a good part of the image";
+  EXPECT_GT(static_cast<double>(both) / either, 0.97) << both << " of " << either;
 }
 
 TEST_F(MeshLayers, TheTrueMeshIsALayerApartFromTheHypothesis) {

@@ -61,7 +61,6 @@ void MeshLayer::set_shape(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3
   posed_ = false;
   bounds_.setEmpty();
   edge_count_ = 0;
-  pose_bytes_ = 0;
   // A rotation turns area-weighted normals with the mesh, so the model's serve every pose.
   // Each triangle's corners apart, in order (shaded.vert's barycentric coordinates).
   const Eigen::Matrix3Xf normals = camera_normals(vertices, triangles);
@@ -83,14 +82,11 @@ void MeshLayer::set_pose(const WeakPerspective* pose) {
   bounds_.extend(image.rowwise().maxCoeff());
   const std::vector<uint32_t> edges = wireframe_.visible_edges(image);
   edge_count_ = static_cast<int>(edges.size());
-  const size_t point_bytes = static_cast<size_t>(image.size()) * sizeof(float);
-  const size_t edge_bytes = edges.size() * sizeof(uint32_t);
-  gl::upload_buffer(wire_vbo_, image.data(), point_bytes);
+  gl::upload_buffer(wire_vbo_, image.data(), static_cast<size_t>(image.size()) * sizeof(float));
   glBindVertexArray(wire_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edge_bytes), edges.data(),
-               GL_DYNAMIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(uint32_t)),
+               edges.data(), GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
-  pose_bytes_ += point_bytes + edge_bytes;
 }
 
 void MeshLayer::set_pose_uniforms(GLuint program) const {

@@ -45,8 +45,6 @@ class MeshLayer {
   int visible_edge_count() const { return edge_count_; }
   // Where the posed mesh lies in the image (pixels); empty when it is not shown.
   const Eigen::AlignedBox2f& image_bounds() const { return bounds_; }
-  // Bytes given to OpenGL's buffers since the shape was set: what the moves cost to upload.
-  size_t bytes_uploaded_by_poses() const { return pose_bytes_; }
 
   // Into the current framebuffer (the surface needs a depth buffer, and replaces what is
   // under it: draw it first). A shaded look's surface draws its own wireframe, where the
@@ -67,7 +65,6 @@ class MeshLayer {
   WeakPerspective pose_;
   Eigen::AlignedBox2f bounds_;
   int edge_count_ = 0;
-  size_t pose_bytes_ = 0;
   GLuint wire_vbo_ = 0, wire_ibo_ = 0, wire_vao_ = 0;
   GLuint surface_vbo_ = 0, surface_vao_ = 0;
 };

@@ -39,6 +39,7 @@ add_executable(shr_core_tests
   policy_network_test.cpp
   projected_model_test.cpp
   refinement_test.cpp
+  trace_equality_test.cpp
   registered_shape_test.cpp
   registration_result_test.cpp
   registration_setup_test.cpp

@@ -36,8 +36,6 @@ void fill_uniform(Eigen::VectorXf& v, int rows, float bound, std::mt19937_64& rn
   for (int r = 0; r < rows; ++r) v[r] = u(rng);
 }
 
-float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
-
 // The tensors of a network, in file order, as (name, matrix view) pairs.
 template <typename Weights, typename Visit>
 void for_each_tensor(Weights& w, Visit visit) {
@@ -167,6 +165,14 @@ size_t PolicyNetworkWeights::parameter_count() const {
 
 PolicyNetwork::PolicyNetwork(PolicyNetworkWeights weights) : w_(std::move(weights)) {
   w_.check();
+  // The LSTM's two products fused into one: [W_ih W_hh] [x; h] + (b_ih + b_hh).
+  const int n = w_.arch.hidden;
+  gate_weight_.resize(4 * n, 2 * n);
+  gate_weight_ << w_.lstm_weight_ih, w_.lstm_weight_hh;
+  gate_bias_ = w_.lstm_bias_ih + w_.lstm_bias_hh;
+  layer_.resize(n);
+  xh_.resize(2 * n);
+  gates_.resize(4 * n);
   reset();
 }
 
@@ -175,25 +181,43 @@ void PolicyNetwork::reset() {
   c_ = Eigen::VectorXf::Zero(w_.arch.hidden);
 }
 
+namespace {
+
+// Logistic sigmoid on a whole gate block (Eigen's vectorised exp).
+template <typename A>
+auto sigmoid(const A& x) {
+  return (1.0f + (-x).exp()).inverse();
+}
+
+}  // namespace
+
+// Runs at every move: no allocation (buffers sized once), array-wide activations.
 Eigen::Vector4f PolicyNetwork::step_logits(const Eigen::VectorXf& state) {
   if (state.size() != w_.arch.input)
     throw std::invalid_argument("policy network: state has " + std::to_string(state.size()) +
                                 " values, the network takes " + std::to_string(w_.arch.input));
   const float slope = w_.arch.leaky_slope;
-  x_ = state;
-  for (size_t l = 0; l < w_.fc_weight.size(); ++l) {
-    x_ = w_.fc_weight[l] * x_ + w_.fc_bias[l];
-    x_ = x_.unaryExpr([slope](float v) { return v > 0 ? v : slope * v; });
-  }
   const int n = w_.arch.hidden;
-  gates_ = w_.lstm_weight_ih * x_ + w_.lstm_bias_ih + w_.lstm_weight_hh * h_ + w_.lstm_bias_hh;
-  for (int k = 0; k < n; ++k) {
-    const float i = sigmoid(gates_[k]), f = sigmoid(gates_[n + k]);
-    const float g = std::tanh(gates_[2 * n + k]), o = sigmoid(gates_[3 * n + k]);
-    c_[k] = f * c_[k] + i * g;
-    h_[k] = o * std::tanh(c_[k]);
+  auto x = xh_.head(n);  // the last FC layer's output is the LSTM's input
+  const size_t layers = w_.fc_weight.size();
+  for (size_t l = 0; l < layers; ++l) {
+    if (l == 0) {
+      layer_.noalias() = w_.fc_weight[0] * state;
+    } else {
+      layer_.noalias() = w_.fc_weight[l] * x;
+    }
+    layer_ += w_.fc_bias[l];
+    x.array() = (layer_.array() > 0).select(layer_.array(), slope * layer_.array());
   }
-  return w_.out_weight * h_ + w_.out_bias;
+  xh_.tail(n) = h_;
+  gates_.noalias() = gate_weight_ * xh_;
+  gates_ += gate_bias_;
+  const auto g = gates_.array();
+  c_.array() = sigmoid(g.segment(n, n)) * c_.array() + sigmoid(g.segment(0, n)) * g.segment(2 * n, n).tanh();
+  h_.array() = sigmoid(g.segment(3 * n, n)) * c_.array().tanh();
+  Eigen::Vector4f logits;
+  logits.noalias() = w_.out_weight * h_;
+  return logits + w_.out_bias;
 }
 
 std::array<float, kNumActions> PolicyNetwork::step(const Eigen::VectorXf& state) {

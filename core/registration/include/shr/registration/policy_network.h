@@ -62,7 +62,10 @@ class PolicyNetwork {
 
  private:
   PolicyNetworkWeights w_;
-  Eigen::VectorXf h_, c_, gates_, x_;
+  Eigen::MatrixXf gate_weight_;  // [W_ih W_hh], 4H x 2H
+  Eigen::VectorXf gate_bias_;    // b_ih + b_hh
+  Eigen::VectorXf h_, c_;
+  Eigen::VectorXf layer_, xh_, gates_;  // buffers: an FC layer, [x; h], the gates
 };
 
 std::array<float, kNumActions> softmax(const Eigen::Vector4f& logits);

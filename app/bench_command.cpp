@@ -9,6 +9,7 @@
 #include "run_metadata.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/model/face_model_io.h"
+#include "shr/registration/inner_loop_floor.h"
 #include "shr/synthetic/synthetic_world.h"
 
 namespace shr::app {
@@ -59,26 +60,37 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
   std::vector<double> register_ms(policies.size());
-  double score_ms = 0;
+  double score_ms = 0, maps_ms = 0, floor_ms = 0;
+  const auto network = std::find(kinds.begin(), kinds.end(), PolicyKind::Network);
   std::vector<ResultRow> rows;
   for (const Sample& s : samples) {
     const RegistrationModel m = setup.model_for(s);
-    const RegistrationInput in = setup.input_for(s, m);
+    auto t0 = Clock::now();
+    const ScoreMaps maps = ScoreMaps::from(s, p.blur);  // once per image, for every policy
+    maps_ms += ms_since(t0);
+    RegistrationInput in = setup.input_for(s, m);
+    in.maps = &maps;
     Trace t;
     for (size_t k = 0; k < policies.size(); ++k) {
       refine(in, *setup.make_policy(kinds[k], &s), p);  // warm caches
       const auto policy = setup.make_policy(kinds[k], &s);
-      const auto t0 = Clock::now();
+      t0 = Clock::now();
       t = refine(in, *policy, p);
       const double ms = ms_since(t0);
       register_ms[k] += ms;
       for (ResultRow& r : result_rows(s, t, evaluate(s, m, t), policies[k], k == 0, static_cast<float>(ms)))
         rows.push_back(std::move(r));
     }
+    if (network != kinds.end() && !t.moves.empty()) {
+      const auto policy = setup.make_policy(PolicyKind::Network, &s);
+      run_inner_loop_floor(m, maps, t, *policy, p, p.step_fraction * s.omega());  // warm
+      t0 = Clock::now();
+      run_inner_loop_floor(m, maps, t, *policy, p, p.step_fraction * s.omega());
+      floor_ms += ms_since(t0);
+    }
     // The same number of bare evaluations: fit x_h, project the landmarks, score.
-    const ScoreMaps maps = ScoreMaps::from(s, p.blur);
     float sink = 0;
-    const auto t0 = Clock::now();
+    t0 = Clock::now();
     for (int h = 0; h < hypotheses; ++h) {
       const WeakPerspective pose =
           fit_hypothesis(m, p.sp_fps, t.init.positions, t.detected_fps, t.visible);
@@ -95,12 +107,18 @@ void bench(RegistrationOptions options, const std::string& model_ref, int count,
               hypotheses);
   std::printf("%d bare score evaluations: %8.2f ms per image (the baseline)\n", hypotheses,
               score_ms / count);
+  std::printf("maps blurred and validated:  %8.2f ms per image (once, shared by the policies)\n",
+              maps_ms / count);
+  if (floor_ms > 0)
+    std::printf("inner-loop floor:            %8.2f ms per image (a policy step, fit, projection, "
+                "score and state a move)\n", floor_ms / count);
   for (size_t k = 0; k < policies.size(); ++k) {
     std::printf("registration, %-8s %8.2f ms per image, %5.2f x the baseline", policies[k].c_str(),
                 register_ms[k] / count, register_ms[k] / std::max(1e-9, score_ms));
     if (k > 0)
       std::printf(", %5.2f x %s", register_ms[k] / std::max(1e-9, register_ms[0]),
                   policies[0].c_str());
+    if (floor_ms > 0) std::printf(", %5.2f x the floor", register_ms[k] / floor_ms);
     std::printf("\n");
   }
   std::printf(

@@ -40,6 +40,7 @@ add_executable(shr_core_tests
   projected_model_test.cpp
   refinement_test.cpp
   trace_equality_test.cpp
+  inner_loop_floor_test.cpp
   registered_shape_test.cpp
   registration_result_test.cpp
   registration_setup_test.cpp

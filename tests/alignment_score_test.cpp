@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "shr/registration/state_descriptor.h"
 #include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
@@ -30,6 +32,25 @@ TEST(ConfidenceMapSampling, BilinearAndPolylineKnownAnswers) {
   Eigen::Matrix<float, 2, 3> half;
   half << 2, 0, 0, 0, 2, 0;
   EXPECT_EQ(polyline_points(half, 2 * line).cols(), 1 + 4 + 7);
+}
+
+// The fast path (all four taps inside) and the edge path (taps past the edge read 0) on a
+// ramp, where bilinear interpolation is exact: v(x, y) = x + 10 y.
+TEST(ConfidenceMapSampling, InteriorAndEdgeTapsOnARamp) {
+  cv::Mat ramp(4, 5, CV_32F);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 5; ++x) ramp.at<float>(y, x) = static_cast<float>(x + 10 * y);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {1.25f, 2.5f}), 26.25f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {0, 0}), 0.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {3, 2}), 23.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {4, 3}), 34.0f);  // the last pixel: its taps beyond are 0
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {4.5f, 1}), 0.5f * 14.0f);   // half on the last column
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {2, -0.5f}), 0.5f * 2.0f);   // half above the first row
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {-0.25f, 1}), 0.75f * 10.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {-1, 1}), 0.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {5, 1}), 0.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {std::nanf(""), 1}), 0.0f);
+  EXPECT_FLOAT_EQ(sample_bilinear(ramp, {1e30f, 1}), 0.0f);
 }
 
 class OnGeneratedMaps : public ::testing::Test {

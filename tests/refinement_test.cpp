@@ -80,6 +80,32 @@ TEST_F(Refinement, IsDeterministicAndTheTraceRoundTrips) {
             (dir / "bad.json").string() + ": field 'sample' is a number, not a string");
 }
 
+// Maps blurred once for an image serve every registration of it: the same trace as when
+// refine blurs them itself; maps blurred otherwise than the parameters say are refused.
+TEST_F(Refinement, TakesTheImagesMapsBlurredOnce) {
+  const Sample s = sample(5, 2);
+  const RegistrationModel m = registration_model(s);
+  RefinementParams p;
+  p.iterations = 1;
+  p.steps = 6;
+  GreedyPolicy greedy;
+  const Trace own = refine({s, m, visibility_}, greedy, p);
+  const ScoreMaps maps = ScoreMaps::from(s, p.blur);
+  RegistrationInput in{s, m, visibility_};
+  in.maps = &maps;
+  const Trace shared = refine(in, greedy, p);
+  ASSERT_EQ(shared.moves.size(), own.moves.size());
+  for (size_t i = 0; i < own.moves.size(); ++i) {
+    EXPECT_EQ(shared.moves[i].action, own.moves[i].action);
+    EXPECT_EQ(shared.moves[i].score.s, own.moves[i].score.s);
+    EXPECT_EQ(shared.moves[i].state, own.moves[i].state);
+  }
+  const ScoreMaps sharper = ScoreMaps::from(s, 0.5f);
+  in.maps = &sharper;
+  EXPECT_EQ(test::error_message([&] { refine(in, greedy, p); }),
+            "refinement: the maps were blurred with sigma 0.500000, the parameters say 1.500000");
+}
+
 // What-if scoring: SPs and detections at the true FPs recover the true pose and its score;
 // a visibility decision flipped moves that FP between s1 and s2; too few points: invalid.
 TEST_F(Refinement, ScoresAHypothesisAsTheRefinementDoes) {

@@ -65,37 +65,25 @@ ConfidenceMaps ConfidenceMaps::blurred(float sigma) const {
   return out;
 }
 
-float sample_bilinear(const cv::Mat& map, const Eigen::Vector2f& p) {
-  if (!(p.x() > -1.0f && p.y() > -1.0f && p.x() < map.cols && p.y() < map.rows)) return 0.0f;
-  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-  const float ax = p.x() - x0, ay = p.y() - y0;
+namespace detail {
+
+// The taps past the map's edge read 0 (the maps' border is zero, as their blur's).
+float sample_bilinear_at_edge(const cv::Mat& map, int x0, int y0, float ax, float ay) {
   const auto at = [&](int x, int y) {
     return x < 0 || y < 0 || x >= map.cols || y >= map.rows ? 0.0f : map.at<float>(y, x);
   };
-  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
-         ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+  return bilinear(ax, ay, at(x0, y0), at(x0 + 1, y0), at(x0, y0 + 1), at(x0 + 1, y0 + 1));
 }
+
+}  // namespace detail
 
 Eigen::Matrix2Xf polyline_points(const Eigen::Matrix<float, 2, 3>& map_to_image,
                                  const Eigen::Matrix2Xf& image_polyline, float step) {
-  if (image_polyline.cols() == 0) return Eigen::Matrix2Xf(2, 0);
-  const Eigen::Matrix2f to_map = map_to_image.leftCols<2>().inverse();
-  const Eigen::Matrix2Xf pts = to_map * (image_polyline.colwise() - map_to_image.col(2));
-  std::vector<int> segments;
-  int count = 1;
-  for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
-    const float length = (pts.col(i + 1) - pts.col(i)).norm();
-    segments.push_back(std::max(1, static_cast<int>(std::ceil(length / std::max(step, 1e-3f)))));
-    count += segments.back();
-  }
-  Eigen::Matrix2Xf out(2, count);
-  out.col(0) = pts.col(0);
-  int at = 1;
-  for (Eigen::Index i = 0; i + 1 < pts.cols(); ++i) {
-    const Eigen::Vector2f a = pts.col(i), b = pts.col(i + 1);
-    const int n = segments[static_cast<size_t>(i)];
-    for (int k = 1; k <= n; ++k) out.col(at++) = a + (b - a) * (static_cast<float>(k) / n);
-  }
+  std::vector<Eigen::Vector2f> points;
+  for_each_polyline_point(map_to_image, image_polyline, step,
+                          [&](const Eigen::Vector2f& p) { points.push_back(p); });
+  Eigen::Matrix2Xf out(2, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points[i];
   return out;
 }
 

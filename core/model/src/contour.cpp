@@ -28,22 +28,31 @@ std::array<int, kNumNFPs> march_contour(const FaceModel& model, const Eigen::Mat
   return chosen;
 }
 
-Eigen::Matrix2Xf polyline_tangents(const Eigen::Matrix2Xf& points) {
+void polyline_tangents(const Eigen::Ref<const Eigen::Matrix2Xf>& points,
+                       Eigen::Ref<Eigen::Matrix2Xf> t) {
   const Eigen::Index n = points.cols();
-  Eigen::Matrix2Xf t(2, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2f d =
         points.col(std::min(i + 1, n - 1)) - points.col(std::max<Eigen::Index>(i - 1, 0));
     t.col(i) = d.norm() > 1e-6f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f::UnitX();
   }
+}
+
+Eigen::Matrix2Xf polyline_tangents(const Eigen::Matrix2Xf& points) {
+  Eigen::Matrix2Xf t(2, points.cols());
+  polyline_tangents(points, t);
   return t;
 }
 
-Eigen::Matrix2Xf nfp_tangents(const Eigen::Matrix2Xf& nfps) {
+void nfp_tangents(const Eigen::Ref<const Eigen::Matrix2Xf>& nfps, Eigen::Ref<Eigen::Matrix2Xf> t) {
   constexpr int kContour = 17, kRidge = kNumNFPs - kContour;
+  polyline_tangents(nfps.leftCols(kContour), t.leftCols(kContour));
+  polyline_tangents(nfps.rightCols(kRidge), t.rightCols(kRidge));
+}
+
+Eigen::Matrix2Xf nfp_tangents(const Eigen::Matrix2Xf& nfps) {
   Eigen::Matrix2Xf t(2, kNumNFPs);
-  t.leftCols(kContour) = polyline_tangents(nfps.leftCols(kContour));
-  t.rightCols(kRidge) = polyline_tangents(nfps.rightCols(kRidge));
+  nfp_tangents(nfps, t);
   return t;
 }
 

@@ -18,11 +18,12 @@ ScoreMaps ScoreMaps::from(const Sample& sample, float blur_sigma) {
   sum.map_to_image = sample.nfp_maps->map_to_image;
   m.nfp_sum = sum.blurred(blur_sigma).maps.front();
   m.nfp_to_image = sample.nfp_maps->map_to_image;
+  m.blur = blur_sigma;
   return m;
 }
 
-Eigen::Matrix2Xf contour_line(const Eigen::Matrix2Xf& nfps) { return nfps.leftCols(17); }
-Eigen::Matrix2Xf nose_ridge_line(const Eigen::Matrix2Xf& nfps) { return nfps.rightCols(4); }
+LineView contour_line(const Eigen::Matrix2Xf& nfps) { return nfps.leftCols(17); }
+LineView nose_ridge_line(const Eigen::Matrix2Xf& nfps) { return nfps.rightCols(4); }
 
 LineSamples sample_line(const ScoreMaps& maps, const Eigen::Matrix2Xf& image_polyline) {
   const Eigen::Matrix2Xf at = polyline_points(maps.nfp_to_image, image_polyline);
@@ -33,22 +34,30 @@ LineSamples sample_line(const ScoreMaps& maps, const Eigen::Matrix2Xf& image_pol
   return l;
 }
 
+// Computed for every hypothesis: nothing is allocated, and the map transforms' inverses are
+// taken once a call.
 AlignmentScore alignment_score(const ScoreMaps& maps, const Hypothesis& h,
                                const std::array<bool, kNumFPs>& visible, const ScoreWeights& w) {
   double visible_sum = 0, occluded_sum = 0;
   int visible_count = 0, occluded_count = 0;
+  const Eigen::Matrix2f to_map = maps.fp.map_to_image.leftCols<2>().inverse();
   for (int k = 0; k < kNumFPs; ++k) {
-    const float v = sample_bilinear(maps.fp.maps[k], maps.fp.to_map(h.fps.col(k)));
+    const Eigen::Vector2f at = to_map * (h.fps.col(k) - maps.fp.map_to_image.col(2));
+    const float v = sample_bilinear(maps.fp.maps[k], at);
     (visible[k] ? visible_sum : occluded_sum) += v;
     ++(visible[k] ? visible_count : occluded_count);
   }
-  const LineSamples a = sample_line(maps, contour_line(h.nfps));
-  const LineSamples b = sample_line(maps, nose_ridge_line(h.nfps));
-  const Eigen::Index lines = a.values.size() + b.values.size();
+  double line_sum = 0;
+  int lines = 0;
+  const auto add = [&](const Eigen::Vector2f& at) {
+    line_sum += sample_bilinear(maps.nfp_sum, at);
+    ++lines;
+  };
+  for_each_polyline_point(maps.nfp_to_image, contour_line(h.nfps), 1.0f, add);
+  for_each_polyline_point(maps.nfp_to_image, nose_ridge_line(h.nfps), 1.0f, add);
   AlignmentScore s;
   s.s1 = visible_count ? static_cast<float>(visible_sum / visible_count) : 0.0f;
   s.s2 = occluded_count ? static_cast<float>(occluded_sum / occluded_count) : 0.0f;
-  const double line_sum = a.values.cast<double>().sum() + b.values.cast<double>().sum();
   s.s3 = lines ? static_cast<float>(line_sum / static_cast<double>(lines)) : 0.0f;
   s.s = w.lambda1 * s.s1 + w.lambda2 * s.s2 + w.lambda3 * s.s3;
   return s;

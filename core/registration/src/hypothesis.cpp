@@ -9,14 +9,23 @@ namespace shr {
 RegistrationModel::RegistrationModel(const FaceModel& m, Eigen::Matrix3Xf shape)
     : model(&m), vertices(std::move(shape)), fps(m.fp_points(vertices)) {}
 
+void project_hypothesis(const RegistrationModel& m, const WeakPerspective& pose, Hypothesis& h) {
+  h.pose = pose;
+  const Eigen::Matrix<float, 2, 4> p = pose.matrix();
+  h.fps.resize(2, kNumFPs);
+  h.fps.noalias() = p.leftCols<3>() * m.fps;
+  h.fps.colwise() += p.col(3);
+  const std::array<int, kNumNFPs> chosen = march_contour(*m.model, m.vertices, pose);
+  Eigen::Matrix<float, 3, kNumNFPs> nfp3;
+  for (int i = 0; i < kNumNFPs; ++i) nfp3.col(i) = m.vertices.col(chosen[i]);
+  h.nfps.resize(2, kNumNFPs);
+  h.nfps.noalias() = p.leftCols<3>() * nfp3;
+  h.nfps.colwise() += p.col(3);
+}
+
 Hypothesis project_hypothesis(const RegistrationModel& m, const WeakPerspective& pose) {
   Hypothesis h;
-  h.pose = pose;
-  h.fps = pose.project(m.fps);
-  const std::array<int, kNumNFPs> chosen = march_contour(*m.model, m.vertices, pose);
-  Eigen::Matrix3Xf nfp3(3, kNumNFPs);
-  for (int i = 0; i < kNumNFPs; ++i) nfp3.col(i) = m.vertices.col(chosen[i]);
-  h.nfps = pose.project(nfp3);
+  project_hypothesis(m, pose, h);
   return h;
 }
 

@@ -6,7 +6,7 @@
 namespace shr {
 
 ScoredPose score_move(const RegistrationModel& model, const ScoreMaps& maps, const MoveQuery& q,
-                      Action a, const ScoreWeights& weights) {
+                      Action a, const ScoreWeights& weights, Hypothesis& projected) {
   if (q.sp < 0 || q.sp >= q.before.sp_positions.cols()) {
     throw std::invalid_argument("move: SP " + std::to_string(q.sp) + " is not one of the " +
                                 std::to_string(q.before.sp_positions.cols()) + " SPs");
@@ -16,7 +16,13 @@ ScoredPose score_move(const RegistrationModel& model, const ScoreMaps& maps, con
   return score_hypothesis(model, maps,
                           {q.before.sp_fps, moved, q.before.detected, q.before.fit_with,
                            q.before.visible},
-                          weights);
+                          weights, projected);
+}
+
+ScoredPose score_move(const RegistrationModel& model, const ScoreMaps& maps, const MoveQuery& q,
+                      Action a, const ScoreWeights& weights) {
+  Hypothesis projected;
+  return score_move(model, maps, q, a, weights, projected);
 }
 
 Action MoveAlternatives::best() const {

@@ -12,7 +12,8 @@ namespace shr {
 
 namespace {
 
-// Fits and scores a hypothesis; invalid (score -inf) when too few points remain.
+// Fits and scores a hypothesis; invalid (score -inf) when too few points remain. The
+// `projected` forms keep the hypothesis's projection for its τ.
 class Scorer {
  public:
   Scorer(const RegistrationInput& in, const ScoreMaps& maps, const Trace& trace,
@@ -22,10 +23,14 @@ class Scorer {
   ScoredPose score(const Eigen::Matrix2Xf& sps) const {
     return score_hypothesis(in_.model, maps_, query(sps), params_.weights);
   }
+  ScoredPose score(const Eigen::Matrix2Xf& sps, Hypothesis& projected) const {
+    return score_hypothesis(in_.model, maps_, query(sps), params_.weights, projected);
+  }
 
   // The hypothesis after SP `j` of `sps` takes action `a` (move_alternatives.h).
-  ScoredPose score_move(const Eigen::Matrix2Xf& sps, int j, float step, Action a) const {
-    return shr::score_move(in_.model, maps_, {query(sps), j, step}, a, params_.weights);
+  ScoredPose score_move(const Eigen::Matrix2Xf& sps, int j, float step, Action a,
+                        Hypothesis& projected) const {
+    return shr::score_move(in_.model, maps_, {query(sps), j, step}, a, params_.weights, projected);
   }
 
   ScoredPose baseline(const std::array<bool, kNumFPs>& use) const {
@@ -35,9 +40,13 @@ class Scorer {
                             params_.weights);
   }
 
-  Eigen::VectorXf state(const ScoredPose& h) const {
-    if (!h.valid) return Eigen::VectorXf::Zero(kStateSize);
-    return state_descriptor(maps_, project_hypothesis(in_.model, h.pose), trace_.visible);
+  // τ of a scored hypothesis, from the projection its score sampled.
+  void state(const ScoredPose& h, const Hypothesis& projected, Eigen::VectorXf& tau) const {
+    if (!h.valid) {
+      tau.setZero(kStateSize);
+    } else {
+      state_descriptor(maps_, projected, trace_.visible, tau);
+    }
   }
 
  private:
@@ -69,36 +78,45 @@ ScoredPose or_fp_all(const ScoredPose& p, const ScoredPose& fp_all) {
   return f;
 }
 
-// The N · T1 · T2 moves of Algorithm 1, from the initial hypothesis.
+// The N · T1 · T2 moves of Algorithm 1, from the initial hypothesis. Each hypothesis is
+// projected once (its score and its τ share the projection); the only allocations of a move
+// are its record in the trace.
 void run_moves(const RegistrationInput& in, Policy& policy, const RefinementParams& params,
                const Scorer& scorer, Trace& trace) {
   const float step = params.step_fraction * in.sample.omega();
   std::mt19937_64 rng(params.seed);
-  Eigen::Matrix2Xf seed_positions = trace.init.positions;
+  Eigen::Matrix2Xf seed_positions = trace.init.positions, sps;
   const int n = static_cast<int>(params.sp_fps.size());
   trace.moves.reserve(static_cast<size_t>(params.iterations * params.steps * n));
+  Hypothesis projected;                                 // the current hypothesis's landmarks
+  std::array<Hypothesis, kNumActions> looked_at_projected;  // the look-aheads'
   for (int it = 0; it < params.iterations; ++it) {
     for (int j = 0; j < n; ++j) {
-      Eigen::Matrix2Xf sps = seed_positions;
-      ScoredPose current = scorer.score(sps);
+      sps = seed_positions;
+      ScoredPose current = scorer.score(sps, projected);
       const float s0 = current.score.s;  // s^{j,0}
       policy.begin(j);
       for (int t = 1; t <= params.steps; ++t) {
         Move m;
         m.iteration = it, m.sp = j, m.step = t;
-        m.state = scorer.state(current);
+        scorer.state(current, projected, m.state);
         // What the policy looked ahead at is kept: the move it picks is not scored twice.
         std::array<std::optional<ScoredPose>, kNumActions> looked_at;
         const std::function<float(Action)> score_after = [&](Action a) {
-          looked_at[static_cast<int>(a)] = scorer.score_move(sps, j, step, a);
-          return looked_at[static_cast<int>(a)]->score.s;
+          const int k = static_cast<int>(a);
+          looked_at[k] = scorer.score_move(sps, j, step, a, looked_at_projected[k]);
+          return looked_at[k]->score.s;
         };
         const PolicyDecision d = policy.decide({m.state, score_after}, rng);
         m.probabilities = d.probabilities;
         m.action = d.action;
         sps.col(j) += action_offset(d.action, step);
-        const auto& seen = looked_at[static_cast<int>(d.action)];
-        current = seen ? *seen : scorer.score(sps);
+        if (const auto& seen = looked_at[static_cast<int>(d.action)]) {
+          current = *seen;
+          std::swap(projected, looked_at_projected[static_cast<int>(d.action)]);
+        } else {
+          current = scorer.score(sps, projected);
+        }
         m.sp_positions = sps;
         m.pose = current.pose;
         m.score = current.score;
@@ -114,10 +132,20 @@ void run_moves(const RegistrationInput& in, Policy& policy, const RefinementPara
   }
 }
 
+// The caller's blurred maps, when they are blurred as the parameters say.
+const ScoreMaps& checked_maps(const ScoreMaps& maps, const RefinementParams& p) {
+  if (maps.blur != p.blur)
+    throw std::invalid_argument("refinement: the maps were blurred with sigma " +
+                                std::to_string(maps.blur) + ", the parameters say " +
+                                std::to_string(p.blur));
+  return maps;
+}
+
 }  // namespace
 
 ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
-                            const HypothesisQuery& q, const ScoreWeights& weights) {
+                            const HypothesisQuery& q, const ScoreWeights& weights,
+                            Hypothesis& projected) {
   ScoredPose r;
   try {
     r.pose = fit_hypothesis(model, q.sp_fps, q.sp_positions, q.detected, q.fit_with);
@@ -125,14 +153,23 @@ ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& map
     r.score.s = -std::numeric_limits<float>::infinity();
     return r;
   }
-  r.score = alignment_score(maps, project_hypothesis(model, r.pose), q.visible, weights);
+  project_hypothesis(model, r.pose, projected);
+  r.score = alignment_score(maps, projected, q.visible, weights);
   r.valid = true;
   return r;
 }
 
+ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
+                            const HypothesisQuery& q, const ScoreWeights& weights) {
+  Hypothesis projected;
+  return score_hypothesis(model, maps, q, weights, projected);
+}
+
 Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams& params) {
   check(params);
-  const ScoreMaps maps = ScoreMaps::from(in.sample, params.blur);
+  std::optional<ScoreMaps> own;
+  const ScoreMaps& maps = in.maps ? checked_maps(*in.maps, params)
+                                  : own.emplace(ScoreMaps::from(in.sample, params.blur));
   Trace trace;
   trace.sample_id = in.sample.id;
   trace.policy = policy.name();

@@ -39,19 +39,22 @@ namespace {
 // at every move) and the inspection view of it.
 template <typename FpVisitor, typename NfpVisitor>
 void visit_samples(const ScoreMaps& maps, const Hypothesis& h, FpVisitor&& fp, NfpVisitor&& nfp) {
+  const std::array<Eigen::Vector2f, kFpDescriptorBits>& pattern = fp_pattern();
+  const Eigen::Matrix2f fp_to_map = maps.fp.map_to_image.leftCols<2>().inverse();
   for (int k = 0; k < kNumFPs; ++k) {
     const cv::Mat& map = maps.fp.maps[k];
-    const Eigen::Vector2f c = maps.fp.to_map(h.fps.col(k));
+    const Eigen::Vector2f c = fp_to_map * (h.fps.col(k) - maps.fp.map_to_image.col(2));
     const float centre = sample_bilinear(map, c);
     for (int i = 0; i < kFpDescriptorBits; ++i) {
-      const Eigen::Vector2f at = c + fp_pattern()[i];
+      const Eigen::Vector2f at = c + pattern[i];
       fp(k, c, centre, i, at, sample_bilinear(map, at));
     }
   }
-  // NFP normals from the sampling lines' tangents, in map pixels.
+  // NFP normals from the sampling lines' tangents, in map pixels (fixed-size: no allocation).
   const Eigen::Matrix2f to_map = maps.nfp_to_image.leftCols<2>().inverse();
-  const Eigen::Matrix2Xf nfps = to_map * (h.nfps.colwise() - maps.nfp_to_image.col(2));
-  const Eigen::Matrix2Xf tangents = nfp_tangents(nfps);
+  Eigen::Matrix<float, 2, kNumNFPs> nfps, tangents;
+  for (int k = 0; k < kNumNFPs; ++k) nfps.col(k) = to_map * (h.nfps.col(k) - maps.nfp_to_image.col(2));
+  nfp_tangents(nfps, tangents);
   for (int k = 0; k < kNumNFPs; ++k) {
     const Eigen::Vector2f c = nfps.col(k), n(-tangents(1, k), tangents(0, k));
     const float centre = sample_bilinear(maps.nfp_sum, c);
@@ -102,9 +105,9 @@ StateSamples state_samples(const ScoreMaps& maps, const Hypothesis& h,
   return out;
 }
 
-Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
-                                 const std::array<bool, kNumFPs>& visible) {
-  Eigen::VectorXf tau = Eigen::VectorXf::Zero(kStateSize);
+void state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
+                      const std::array<bool, kNumFPs>& visible, Eigen::VectorXf& tau) {
+  tau.setZero(kStateSize);
   visit_samples(
       maps, h,
       [&](int k, const Eigen::Vector2f&, float centre, int i, const Eigen::Vector2f&, float v) {
@@ -121,6 +124,12 @@ Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
     tau[at++] = (h.fps(0, k) - mean.x()) / sd.x();
     tau[at++] = (h.fps(1, k) - mean.y()) / sd.y();
   }
+}
+
+Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
+                                 const std::array<bool, kNumFPs>& visible) {
+  Eigen::VectorXf tau;
+  state_descriptor(maps, h, visible, tau);
   return tau;
 }
 

@@ -27,6 +27,7 @@ struct ScoreMaps {
   ConfidenceMaps fp;  // blurred H_a
   cv::Mat nfp_sum;    // blurred H_b^Σ
   Eigen::Matrix<float, 2, 3> nfp_to_image = Eigen::Matrix<float, 2, 3>::Identity();
+  float blur = 0;  // the Gaussian's sigma, map pixels
 
   // Throws std::invalid_argument when the sample lacks either set of maps.
   static ScoreMaps from(const Sample& sample, float blur_sigma = kDefaultScoreBlur);
@@ -36,9 +37,10 @@ struct AlignmentScore {
   float s1 = 0, s2 = 0, s3 = 0, s = 0;
 };
 
-// The sampling lines Θ1 and Θ2 of a hypothesis's NFPs.
-Eigen::Matrix2Xf contour_line(const Eigen::Matrix2Xf& nfps);     // Θ1: NFPs 0-16
-Eigen::Matrix2Xf nose_ridge_line(const Eigen::Matrix2Xf& nfps);  // Θ2: NFPs 17-20
+// The sampling lines Θ1 and Θ2 of a hypothesis's NFPs, as views of `nfps`.
+using LineView = Eigen::Block<const Eigen::Matrix2Xf, 2, Eigen::Dynamic, true>;
+LineView contour_line(const Eigen::Matrix2Xf& nfps);     // Θ1: NFPs 0-16
+LineView nose_ridge_line(const Eigen::Matrix2Xf& nfps);  // Θ2: NFPs 17-20
 
 // What s3 samples along one sampling line: the points (image pixels) and blurred H_b^Σ there.
 struct LineSamples {

@@ -29,6 +29,8 @@ struct Hypothesis {
 
 // Projects the model's landmarks; only the landmark vertices are projected, not the mesh.
 Hypothesis project_hypothesis(const RegistrationModel& model, const WeakPerspective& pose);
+// The same into `h`, whose matrices keep their storage (the refinement projects every move).
+void project_hypothesis(const RegistrationModel& model, const WeakPerspective& pose, Hypothesis& h);
 
 // x_h = [x_c; x_v]: the SPs at `sp_positions` (2 x N) stand in for their FPs `sp_fps`; the
 // other FPs take part where `visible`, at their detected positions `fps` (2 x 19).

@@ -22,6 +22,9 @@ struct MoveQuery {
 // not a column of q.before.sp_positions.
 ScoredPose score_move(const RegistrationModel& model, const ScoreMaps& maps, const MoveQuery& q,
                       Action a, const ScoreWeights& weights = {});
+// The same, projecting into `projected` (score_hypothesis's buffered form).
+ScoredPose score_move(const RegistrationModel& model, const ScoreMaps& maps, const MoveQuery& q,
+                      Action a, const ScoreWeights& weights, Hypothesis& projected);
 
 // The action with the highest score, the first on ties: the greedy policy's choice.
 Action best_action(const std::array<float, kNumActions>& scores);

@@ -39,6 +39,9 @@ struct RegistrationInput {
   const VisibilityModel& visibility;
   const ReferenceDatabase* references = nullptr;
   RetrievalFeature feature = {};  // empty: the one `references` records it was built with
+  // H_a and H_b blurred once for the image (ScoreMaps::from with the parameters' blur), so
+  // that registering one image several times blurs it once; null: refine blurs them.
+  const ScoreMaps* maps = nullptr;
 };
 
 // One hypothesis as the refinement scores it: P fitted to the SPs `sp_positions` standing in
@@ -55,9 +58,14 @@ struct HypothesisQuery {
 };
 ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
                             const HypothesisQuery& query, const ScoreWeights& weights = {});
+// The same, projecting into `projected` (its storage reused), which then holds the
+// hypothesis's landmarks for τ: the refinement projects each hypothesis once.
+ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& maps,
+                            const HypothesisQuery& query, const ScoreWeights& weights,
+                            Hypothesis& projected);
 
-// Throws std::invalid_argument for a sample without maps, bad parameters, or maps from
-// which no pose can be fitted at all.
+// Throws std::invalid_argument for a sample without maps, bad parameters, input.maps blurred
+// otherwise than params.blur, or maps from which no pose can be fitted at all.
 Trace refine(const RegistrationInput& input, Policy& policy, const RefinementParams& params = {});
 
 }  // namespace shr

@@ -53,5 +53,8 @@ StateSamples state_samples(const ScoreMaps& maps, const Hypothesis& h,
 // τ: the bits of state_samples, then the z-scores.
 Eigen::VectorXf state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
                                  const std::array<bool, kNumFPs>& visible);
+// The same into `tau` (sized once, then reused: nothing is allocated).
+void state_descriptor(const ScoreMaps& maps, const Hypothesis& h,
+                      const std::array<bool, kNumFPs>& visible, Eigen::VectorXf& tau);
 
 }  // namespace shr

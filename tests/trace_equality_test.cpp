@@ -2,7 +2,10 @@
 // samples (default face, three occlusion levels, the shipped policy networks and greedy),
 // recorded before the inner loop was optimised, in tests/data/reference_traces.csv. Every
 // move must match: iteration, SP, step and action exactly, the bits of τ exactly (a hash),
-// and the probabilities, SP position, pose and scores within 1e-6 (relative above 1).
+// and the SP position, pose and scores within 1e-6 (relative above 1), the probabilities
+// within 5e-5: a build for another instruction set (SHR_NATIVE, AVX-512) sums the policy's
+// matrix-vector products in another order, which moved one probability by 1.2e-5 and nothing
+// else beyond 1e-6.
 //
 // Regenerate (only when a change is meant to alter registrations, and say so):
 //   SHR_UPDATE_GOLDEN=1 build/tests/shr_core_tests --gtest_filter='TraceEquality.*'
@@ -23,7 +26,7 @@
 namespace shr {
 namespace {
 
-constexpr double kTolerance = 1e-6;
+constexpr double kTolerance = 1e-6, kProbabilityTolerance = 5e-5;
 
 std::string reference_path() {
   return std::string(SHR_TEST_GOLDEN_DIR) + "/../data/reference_traces.csv";
@@ -104,6 +107,8 @@ std::vector<std::string> split(const std::string& line) {
 // Both kinds of line start with five exact fields (a run's: "run", sample, policy, moves,
 // best move); the numbers after them are compared within the tolerance.
 constexpr size_t kExactFields = 5;
+// A move's line then has its four action probabilities.
+constexpr size_t kProbabilityFields = 4;
 
 void expect_same_line(const std::string& want, const std::string& have, size_t row) {
   const std::vector<std::string> w = split(want), h = split(have);
@@ -113,7 +118,8 @@ void expect_same_line(const std::string& want, const std::string& have, size_t r
       ASSERT_EQ(w[k], h[k]) << "row " << row << " field " << k << ": " << want << " vs " << have;
     } else {
       const double a = std::stod(w[k]), b = std::stod(h[k]);
-      EXPECT_LE(std::abs(a - b), kTolerance * std::max(1.0, std::abs(a)))
+      const bool probability = w[0] != "run" && k < kExactFields + kProbabilityFields;
+      EXPECT_LE(std::abs(a - b), (probability ? kProbabilityTolerance : kTolerance) * std::max(1.0, std::abs(a)))
           << "row " << row << " field " << k << ": " << want << " vs " << have;
     }
   }

@@ -41,7 +41,8 @@ Scene make_scene(Sample sample, const FaceModel* model, const FaceModel* true_mo
       r.maps = ScoreMaps::from(sample, r.params.blur);
       r.fp_max = largest_value(r.maps.fp.maps);
       r.nfp_max = largest_value({r.maps.nfp_sum});
-      const RegistrationInput input = setup.input_for(sample, registered);
+      RegistrationInput input = setup.input_for(sample, registered);
+      input.maps = &r.maps;  // blurred above, for the layers too
       r.visibility = &input.visibility;
       r.had_references = input.references != nullptr;
       r.trace = refine(input, *setup.make_policy(engine.policy, &sample), setup.settings().params);

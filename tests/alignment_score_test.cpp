@@ -251,5 +251,27 @@ TEST(ScoreMaps, NeedBothMaps) {
   EXPECT_THROW(ScoreMaps::from(s), std::invalid_argument);
 }
 
+// Every map is checked before it is scored: a single NaN or infinity anywhere in any map is
+// refused, naming the map.
+TEST(ConfidenceMaps, ValidationFindsANonFiniteValueAnywhere) {
+  ConfidenceMaps maps;
+  maps.map_to_image << 2, 0, 0, 0, 2, 0;
+  for (int k = 0; k < kNumFPs; ++k) maps.maps.push_back(cv::Mat(13, 17, CV_32F, cv::Scalar(0.25f)));
+  EXPECT_NO_THROW(maps.validate("H_a", kNumFPs));
+  for (const float bad : {std::nanf(""), INFINITY, -INFINITY}) {
+    for (const cv::Point at : {cv::Point(0, 0), cv::Point(16, 12), cv::Point(9, 5)}) {
+      ConfidenceMaps broken = maps;
+      broken.maps[7] = maps.maps[7].clone();
+      broken.maps[7].at<float>(at) = bad;
+      try {
+        broken.validate("H_a", kNumFPs);
+        ADD_FAILURE() << bad << " at " << at << " not refused";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "H_a: map 7 holds NaN or Inf");
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shr

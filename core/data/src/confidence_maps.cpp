@@ -14,7 +14,7 @@ Eigen::Vector2f ConfidenceMaps::to_image(const Eigen::Vector2f& map_point) const
 }
 
 Eigen::Vector2f ConfidenceMaps::to_map(const Eigen::Vector2f& image_point) const {
-  return map_to_image.leftCols<2>().inverse() * (image_point - map_to_image.col(2));
+  return ImageToMap(map_to_image)(image_point);
 }
 
 cv::Mat ConfidenceMaps::sum() const {

@@ -51,7 +51,7 @@ std::string beside(const JsonValue& file, const std::string& path) {
 
 int DetectorDescription::map_count() const { return fp ? kNumFPs : kNumNFPs; }
 
-void torch_threads(int threads) { torch_runtime().set_threads(std::max(1, threads)); }
+void torch_threads(int threads) { torch_runtime().set_threads(threads); }
 
 std::string default_detector_path(bool fp) {
   return (fs::path(asset_dir()) / "detectors" / (fp ? "fp_net.json" : "nfp_net.json")).string();

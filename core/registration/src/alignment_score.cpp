@@ -40,10 +40,9 @@ AlignmentScore alignment_score(const ScoreMaps& maps, const Hypothesis& h,
                                const std::array<bool, kNumFPs>& visible, const ScoreWeights& w) {
   double visible_sum = 0, occluded_sum = 0;
   int visible_count = 0, occluded_count = 0;
-  const Eigen::Matrix2f to_map = maps.fp.map_to_image.leftCols<2>().inverse();
+  const ImageToMap to_map(maps.fp.map_to_image);
   for (int k = 0; k < kNumFPs; ++k) {
-    const Eigen::Vector2f at = to_map * (h.fps.col(k) - maps.fp.map_to_image.col(2));
-    const float v = sample_bilinear(maps.fp.maps[k], at);
+    const float v = sample_bilinear(maps.fp.maps[k], to_map(h.fps.col(k)));
     (visible[k] ? visible_sum : occluded_sum) += v;
     ++(visible[k] ? visible_count : occluded_count);
   }

@@ -40,10 +40,10 @@ namespace {
 template <typename FpVisitor, typename NfpVisitor>
 void visit_samples(const ScoreMaps& maps, const Hypothesis& h, FpVisitor&& fp, NfpVisitor&& nfp) {
   const std::array<Eigen::Vector2f, kFpDescriptorBits>& pattern = fp_pattern();
-  const Eigen::Matrix2f fp_to_map = maps.fp.map_to_image.leftCols<2>().inverse();
+  const ImageToMap fp_to_map(maps.fp.map_to_image);
   for (int k = 0; k < kNumFPs; ++k) {
     const cv::Mat& map = maps.fp.maps[k];
-    const Eigen::Vector2f c = fp_to_map * (h.fps.col(k) - maps.fp.map_to_image.col(2));
+    const Eigen::Vector2f c = fp_to_map(h.fps.col(k));
     const float centre = sample_bilinear(map, c);
     for (int i = 0; i < kFpDescriptorBits; ++i) {
       const Eigen::Vector2f at = c + pattern[i];
@@ -51,9 +51,9 @@ void visit_samples(const ScoreMaps& maps, const Hypothesis& h, FpVisitor&& fp, N
     }
   }
   // NFP normals from the sampling lines' tangents, in map pixels (fixed-size: no allocation).
-  const Eigen::Matrix2f to_map = maps.nfp_to_image.leftCols<2>().inverse();
+  const ImageToMap to_map(maps.nfp_to_image);
   Eigen::Matrix<float, 2, kNumNFPs> nfps, tangents;
-  for (int k = 0; k < kNumNFPs; ++k) nfps.col(k) = to_map * (h.nfps.col(k) - maps.nfp_to_image.col(2));
+  for (int k = 0; k < kNumNFPs; ++k) nfps.col(k) = to_map(h.nfps.col(k));
   nfp_tangents(nfps, tangents);
   for (int k = 0; k < kNumNFPs; ++k) {
     const Eigen::Vector2f c = nfps.col(k), n(-tangents(1, k), tangents(0, k));

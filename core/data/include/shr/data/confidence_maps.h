@@ -14,6 +14,17 @@ namespace shr {
 
 inline constexpr int kDefaultMapSize = 80;  // the paper's 80x80
 
+// Image pixels to map pixels: the inverse of a map-to-image transform, taken once for the
+// many points a score or τ maps (~600 a move).
+struct ImageToMap {
+  explicit ImageToMap(const Eigen::Matrix<float, 2, 3>& map_to_image)
+      : linear(map_to_image.leftCols<2>().inverse()), origin(map_to_image.col(2)) {}
+  Eigen::Vector2f operator()(const Eigen::Vector2f& image_point) const { return linear * (image_point - origin); }
+
+  Eigen::Matrix2f linear;
+  Eigen::Vector2f origin;
+};
+
 struct ConfidenceMaps {
   std::vector<cv::Mat> maps;  // CV_32F, all of one size
   Eigen::Matrix<float, 2, 3> map_to_image = Eigen::Matrix<float, 2, 3>::Identity();
@@ -67,11 +78,11 @@ void for_each_polyline_point(const Eigen::Matrix<float, 2, 3>& map_to_image,
                              const Eigen::MatrixBase<Polyline>& image_polyline, float step,
                              Visit&& visit) {
   if (image_polyline.cols() == 0) return;
-  const Eigen::Matrix2f to_map = map_to_image.leftCols<2>().inverse();
-  Eigen::Vector2f a = to_map * (image_polyline.col(0) - map_to_image.col(2));
+  const ImageToMap to_map(map_to_image);
+  Eigen::Vector2f a = to_map(image_polyline.col(0));
   visit(a);
   for (Eigen::Index i = 0; i + 1 < image_polyline.cols(); ++i) {
-    const Eigen::Vector2f b = to_map * (image_polyline.col(i + 1) - map_to_image.col(2));
+    const Eigen::Vector2f b = to_map(image_polyline.col(i + 1));
     const float length = (b - a).norm();
     const int n = std::max(1, static_cast<int>(std::ceil(length / std::max(step, 1e-3f))));
     for (int k = 1; k <= n; ++k) visit(Eigen::Vector2f(a + (b - a) * (static_cast<float>(k) / n)));

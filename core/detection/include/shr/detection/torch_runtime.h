@@ -1,6 +1,6 @@
-// libtorch behind a plugin (libshr_torch.so, built from core/learn): the process loads it,
-// and with it libtorch, the first time a network runs, so that the viewer and the commands
-// that run no network start without it. The plugin is built with the rest, from the same
+// libtorch behind a plugin (libshr_torch.so: app/torch_plugin.cpp on core/learn): the
+// process loads it, and with it libtorch, the first time a network runs, so that the viewer
+// and the commands that run no network start without it. The plugin is built with the rest, from the same
 // sources and compiler, so this C++ interface is its ABI.
 #pragma once
 

@@ -482,3 +482,8 @@ set_tests_properties(layering.synthetic_from_registration PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr/synthetic/detector_model.h: No such file")
 set_tests_properties(layering.report_from_evaluation PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr/report/plot.h: No such file")
+
+# docs/bad-inputs.md names the tests that check each bad input; this keeps it true.
+add_test(NAME docs.bad_inputs_table
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_table.sh
+                 ${PROJECT_SOURCE_DIR}/docs/bad-inputs.md ${CMAKE_BINARY_DIR} 40)

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_line.h"
+#include "shr/data/image_file.h"
 #include "shr/data/sample_io.h"
 #include "shr/data/validation_split.h"
 #include "shr/detection/photo_sample.h"
@@ -118,16 +119,15 @@ Sample DetectorContext::read(const std::string& path, const std::optional<cv::Re
     s.provenance = p.dump();
     return s;
   }
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw std::runtime_error(path + ": cannot read the image (missing, or not an image)");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const cv::Mat rgb = read_rgb_image(path);
+  if (rgb.empty()) throw std::runtime_error(path + ": cannot read the image (missing, or not an image)");
   cv::Rect2f box;
   std::string from = "given";
   if (given) {
     box = *given;
   } else if (!options_.box.empty()) {
     box = cv::Rect2f(options_.box[0], options_.box[1], options_.box[2], options_.box[3]);
+    check_landmark_box(box, options_.context, "--box");
   } else if (const auto face = detect_face(rgb, options_.cascade)) {
     box = landmark_box_of_face(*face), from = "detected";
   } else {

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -63,6 +64,9 @@ void synth(SynthOptions o) {
     apply_detector_json(o.config.detector, text, o.detector);
   }
   validate(o.config);
+  if (o.first > std::numeric_limits<int>::max() - (o.count - 1))  // the last index must not wrap
+    throw CLI::ValidationError("--first", std::to_string(o.first) + " with --count " + std::to_string(o.count) +
+                                              ": the last sample's index would pass 2147483647");
   fs::create_directories(o.out);
   bool has_samples = true;
   try {

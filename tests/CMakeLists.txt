@@ -15,8 +15,8 @@ add_executable(shr_core_tests
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
   contour_test.cpp
-  csv_test.cpp
   corrections_test.cpp
+  csv_test.cpp
   detector_model_test.cpp
   evaluation_test.cpp
   face_detection_test.cpp
@@ -24,6 +24,7 @@ add_executable(shr_core_tests
   face_view_test.cpp
   failure_causes_test.cpp
   ibug_pts_test.cpp
+  inner_loop_floor_test.cpp
   json_formats_test.cpp
   lambda_selection_test.cpp
   landmark_layout_test.cpp
@@ -33,15 +34,14 @@ add_executable(shr_core_tests
   metrics_test.cpp
   move_alternatives_test.cpp
   npy_test.cpp
-  paper_figures_test.cpp
   occluders_test.cpp
-  plugin_test.cpp
+  paper_figures_test.cpp
   plot_test.cpp
+  plugin_test.cpp
   policy_network_test.cpp
   projected_model_test.cpp
+  reader_limits_test.cpp
   refinement_test.cpp
-  trace_equality_test.cpp
-  inner_loop_floor_test.cpp
   registered_shape_test.cpp
   registration_result_test.cpp
   registration_setup_test.cpp
@@ -54,10 +54,11 @@ add_executable(shr_core_tests
   statistics_test.cpp
   summary_test.cpp
   synthetic_world_test.cpp
+  trace_equality_test.cpp
+  version_test.cpp
   visibility_test.cpp
   weak_perspective_fit_test.cpp
   weak_perspective_test.cpp
-  version_test.cpp
   yaw_limit_test.cpp
 )
 target_compile_definitions(shr_core_tests PRIVATE ${shr_test_definitions})
@@ -461,6 +462,17 @@ add_test(NAME cli.maps.no_face
                  --out ${SHR_TEST_OUTPUT_DIR}/no_face)
 set_tests_properties(cli.maps.no_face PROPERTIES FIXTURES_REQUIRED cli_detectors
                      PASS_REGULAR_EXPRESSION "help_overlay.png: no face found \\(give its landmark box")
+# A box from a flag is range-checked before any pixel arithmetic in int (was a signed
+# overflow in polyline_points, an abort under UBSan); a --first whose last index passes
+# INT_MAX is refused (was sample id "-2147483648").
+add_test(NAME cli.register.refuses_a_box_far_outside_the_image
+         COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000000.png --box -1e9 -1e9 1e10 1e10)
+set_tests_properties(cli.register.refuses_a_box_far_outside_the_image PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "--box \\(-1e\\+09 -1e\\+09 1e\\+10 1e\\+10\\) lies outside \\+-1000000 pixels")
+add_test(NAME cli.synth.refuses_a_first_index_that_wraps
+         COMMAND $<TARGET_FILE:shr> synth --first 2147483647 --count 2 --out ${SHR_TEST_OUTPUT_DIR}/wrapping_synth)
+set_tests_properties(cli.synth.refuses_a_first_index_that_wraps PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--first: 2147483647 with --count 2: the last sample's index would pass 2147483647")
 
 # The stages stack (core/README.md): a header of a stage above, or of learn/ from shr_core,
 # is not on the include path. Each target is built by its test only.

@@ -21,6 +21,7 @@ struct Layout {
   bool with_tl = true;
   bool zero_index = false;  // a 0 in tl (it is 1-based)
   size_t pc_rows_less = 0;  // a shapePC with the wrong number of rows
+  bool fractional_index = false;  // a 1.5 in tl
 };
 
 // The BFM2009 layout: shapeMU 3N x 1, shapePC 3N x K, shapeEV K x 1 (standard deviations),
@@ -42,6 +43,7 @@ void write_bfm2009(const std::string& path, const Layout& layout) {
       for (size_t k = 0; k < 3; ++k) tl[k * m + t] = g.triangles(k, t) + 1.0;
     }
     if (layout.zero_index) tl[4] = 0.0;
+    if (layout.fractional_index) tl[4] = 1.5;
     write_variable(mat, "tl", tl, m, 3);
   }
   write_variable(mat, "texMU", std::vector<double>(n3, 51.0), n3, 1);
@@ -81,6 +83,11 @@ TEST(Bfm2009Loader, BadFilesNameTheFileAndTheField) {
       test::load_error(zero).find("'tl' holds a vertex index outside [1, 100] (it is 1-based)"),
       std::string::npos)
       << test::load_error(zero);
+
+  // Was truncated to vertex 1 by the cast to int.
+  const std::string fraction = (dir / "fraction.mat").string();
+  write_bfm2009(fraction, {true, false, 0, true});
+  EXPECT_EQ(test::load_error(fraction), fraction + ": 'tl' holds a vertex index that is not a whole number");
 
   const std::string pc = (dir / "pc.mat").string();
   write_bfm2009(pc, {true, false, 3});

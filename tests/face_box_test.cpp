@@ -27,6 +27,8 @@ TEST(FaceBox, IsTheProvenancesLandmarkBoxElseTheRoi) {
   EXPECT_EQ(face_box(s), s.roi) << "an empty box is no box";
   s.provenance = R"({"landmark_box": [1, "2", 3, 4]})";
   EXPECT_EQ(face_box(s), s.roi) << "a malformed box is no box";
+  s.provenance = R"({"landmark_box": [1, 2, 1e39, 4]})";
+  EXPECT_EQ(face_box(s), s.roi) << "a box past float's range is no box (was an infinite one)";
   s.provenance = "not json";
   EXPECT_EQ(face_box(s), s.roi);
 }

@@ -52,7 +52,7 @@ TEST(JsonFile, TellsWholeNumbersFromFractionsAndFloatsFromOverflow) {
   const JsonValue r = doc.root();
   EXPECT_EQ(r.at("n").integer(), 3);
   EXPECT_EQ(error_of([&] { r.at("f").integer(); }), "n.json: field 'f' is not a whole number");
-  EXPECT_EQ(error_of([&] { r.at("big").integer(); }), "n.json: field 'big' is not a whole number");
+  EXPECT_EQ(error_of([&] { r.at("big").integer(); }), "n.json: field 'big' is out of range (10000000000.0)");
   EXPECT_EQ(r.at("f").real(), 2.5f);
   EXPECT_EQ(r.at("huge").number(), 1e39);  // a double holds it, a float does not
   EXPECT_EQ(error_of([&] { r.at("huge").real(); }), "n.json: field 'huge' is out of range");
@@ -148,6 +148,13 @@ TEST(JsonFormats, Sample) {
             path + ": field 'truth.occluders[0].height' is a string, not a number");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["roi"].erase("y"); }, read),
             path + ": field 'roi.y' is missing");
+  // Finite as a double, infinite as a float: was read as inf, every NRME then printed 0.0000.
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["roi"]["width"] = 1e39; }, read),
+            path + ": field 'roi.width' is out of range");
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["truth"]["fp"][2] = {3, 2e6}; }, read),
+            path + ": field 'truth.fp[2]' lies outside +-1000000 pixels");
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["truth"]["occluders"][0]["x"] = -3e9; }, read),
+            path + ": field 'truth.occluders[0]' lies outside +-1000000 pixels");
   EXPECT_EQ(test::error_after_edit(
                 path, [](json& d) { d["version"] = kSampleFormatVersion + 1; }, read),
             path + ": field 'version' is " + std::to_string(kSampleFormatVersion + 1) +
@@ -179,6 +186,18 @@ TEST(JsonFormats, Trace) {
             path + ": field 'moves[0].score.s2' is missing");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["moves"][0]["action"] = "jump"; }, read),
             path + ": field 'moves[0].action' is not an action (up, down, left or right)");
+  // Indices are checked against what they index: best_positions() read past the moves.
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["best_move"] = 7; }, read),
+            path + ": field 'best_move' is 7; it must be -1 to 1");
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["moves"][0]["sp"] = 2; }, read),
+            path + ": field 'moves[0].sp' is 2; it must be 0 to 1");
+  // R R^T = I holds for a mirror too: a rotation read anywhere must have determinant +1.
+  EXPECT_EQ(test::error_after_edit(
+                path, [](json& d) { d["moves"][1]["pose"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}; }, read),
+            path + ": field 'moves[1].pose.rotation' is a reflection (determinant -1), not a rotation");
+  EXPECT_EQ(test::error_after_edit(
+                path, [](json& d) { d["moves"][1]["pose"]["rotation"][0] = {2, 0, 0}; }, read),
+            path + ": field 'moves[1].pose.rotation' is not a rotation (R R^T differs from I by 3.000000)");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["format"] = "shr-sample"; }, read),
             path + ": field 'format' is not \"shr-trace\" (it is \"shr-sample\")");
 }
@@ -193,6 +212,9 @@ TEST(JsonFormats, VisibilityModel) {
             path + ": field 'zeta[4]' is a boolean, not a number");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["occluded"].erase("mean"); }, read),
             path + ": field 'occluded.mean' is missing");
+  // A mean of 1e39 was read as inf and judged every FP visible.
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["visible"]["mean"][0] = 1e39; }, read),
+            path + ": field 'visible.mean[0]' is out of range");
   EXPECT_EQ(test::error_after_edit(
                 path, [](json& d) { d["visible"]["covariance"] = {{0, 0}, {0, 0}}; }, read),
             path + ": field 'visible.covariance' is not positive definite");
@@ -215,6 +237,9 @@ TEST(JsonFormats, ReferenceDatabase) {
             path + ": field 'references[0].feature' is missing");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["references"][0]["fp"].erase(0); }, read),
             path + ": field 'references[0].fp' must be a list of 19 [x, y] points");
+  EXPECT_EQ(test::error_after_edit(
+                path, [](json& d) { d["references"] = {d["references"][0], d["references"][0]}; d["references"][1]["feature"] = {1, 2}; }, read),
+            path + ": field 'references[1].feature' has 2 elements, not 3");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["version"] = 2; }, read),
             path + ": field 'version' is 2; this build reads versions 1 to 1");
 }
@@ -233,8 +258,12 @@ TEST(JsonFormats, PolicySet) {
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d.erase("weights"); }, read),
             path + ": field 'weights' is missing");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["architecture"]["hidden"] = 0; }, read),
-            path + ": field 'architecture' is not valid (policy network: input, hidden and "
-                   "fc_layers must be positive)");
+            path + ": field 'architecture.hidden' is 0; it must be 1 to 1024");
+  // A huge hidden size is refused before its weights are allocated (was std::bad_alloc).
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["architecture"]["hidden"] = 1000000000; }, read),
+            path + ": field 'architecture.hidden' is 1000000000; it must be 1 to 1024");
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["architecture"]["fc_layers"] = 100000000; }, read),
+            path + ": field 'architecture.fc_layers' is 100000000; it must be 1 to 64");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["version"] = 2; }, read),
             path + ": field 'version' is 2; this build reads versions 1 to 1");
 }
@@ -253,6 +282,9 @@ TEST(JsonFormats, LandmarkSidecar) {
             path + ": field 'ibug68' is missing");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["jaw_left_extended"][0] = -1; }, read),
             path + ": field 'jaw_left_extended[0]' is negative, not a vertex id");
+  // 2^32 was taken as vertex 0.
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["ibug68"][5] = 4294967296; }, read),
+            path + ": field 'ibug68[5]' is out of range (4294967296)");
   EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["units"] = "inch"; }, read),
             path + ": field 'units' must be \"mm\", \"cm\" or \"m\", not \"inch\"");
 }
@@ -269,6 +301,9 @@ TEST(JsonFormats, DetectorModelParameters) {
   EXPECT_EQ(apply(R"({"visible_sigma": "wide"})"),
             "d.json: field 'visible_sigma' is a string, not a number");
   EXPECT_EQ(apply(R"({"clutter_blobs": 2.5})"), "d.json: field 'clutter_blobs' is not a whole number");
+  // 1e9 blobs ran for minutes; 1e12 was a float-to-int conversion out of range.
+  EXPECT_EQ(apply(R"({"clutter_blobs": 1e9})"), "d.json: field 'clutter_blobs' is 1000000000; it must be 0 to 1000");
+  EXPECT_EQ(apply(R"({"clutter_blobs": 1e12})"), "d.json: field 'clutter_blobs' is out of range (1000000000000.0)");
   EXPECT_EQ(apply(R"({"pixel_noise": -1})"), "d.json: field 'pixel_noise' must be a non-negative number");
   EXPECT_EQ(apply("[1, 2]"), "d.json: is a list, not an object");
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_edit.h"
 #include "shr/data/npy.h"
 #include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
@@ -137,6 +138,10 @@ TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
          d["truth"]["pose"]["rotation"][0] = {2, 0, 0};
        },
        "field 'truth.pose.rotation' is not a rotation"},
+      {[](json& d) {
+         d["truth"]["pose"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}};  // a mirror
+       },
+       "field 'truth.pose.rotation' is a reflection (determinant -1), not a rotation"},
       {[](json& d) { d["truth"]["fp_visibility"]["self_occluded"][0] = 1; },
        "field 'truth.fp_visibility.self_occluded[0]' is a number, not a boolean"},
       {[](json& d) { d["truth"]["occluders"][0].erase("width"); },
@@ -147,6 +152,17 @@ TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
     EXPECT_NE(error.find(expected), std::string::npos)
         << "expected: " << expected << "\n     got: " << error;
   }
+}
+
+TEST(SampleIo, MapsPastTheMapSideCapAreRefused) {
+  const Sample s = small_sample();
+  if (s.image.empty()) GTEST_SKIP() << "the default model (npm package) is not available here";
+  const auto dir = test::scratch_dir();
+  const std::string path = write_sample(dir.string(), s);
+  write_npy((dir / "wide.fp.npy").string(), {{19, 1, 600}, std::vector<float>(19 * 600, 0.0f)});
+  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["maps"]["fp"]["file"] = "wide.fp.npy"; },
+                                   [](const std::string& p) { read_sample(p); }),
+            path + ": field 'maps.fp.file' holds maps of 600x1 pixels; at most 512 a side are read");
 }
 
 TEST(SampleIo, NotJsonAndEmptyFolders) {

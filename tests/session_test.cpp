@@ -149,6 +149,14 @@ TEST(Session, BadGeneratorSettingsNameTheField) {
             std::string::npos);
 }
 
+TEST(Session, ASampleIndexPastIntIsRefusedNotWrapped) {
+  // 2^40 was read as sample 0.
+  EXPECT_EQ(test::error_message([] {
+              ui::parse_session(R"({"format":"shr-session","version":1,"sample":1099511627776})", "s.json");
+            }),
+            "s.json: field 'sample' is out of range (1099511627776)");
+}
+
 TEST(Session, ARestoredGeneratorMakesTheSavedSample) {
   auto model = test::default_model();
   if (!model) GTEST_SKIP() << "the default model (npm package) is not available here";

@@ -125,7 +125,14 @@ TEST(TorchScriptDetector, BadDescriptionsNameTheProblem) {
   EXPECT_NE(bad(head + R"("net": "fp", "module": "missing.pt", )" + io + "}").find("missing.pt does not exist"),
             std::string::npos);
   EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 0, "height": 5}, "output": {"width": 80, "height": 80}})")
-                .find("field 'input' must be 1 to 4096"),
+                .find("field 'input.width' is 0; it must be 1 to 1024"),
+            std::string::npos);
+  // A 4096x4096 input ran for minutes on every face: the caps are limits.h's.
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 4096, "height": 4096}, "output": {"width": 80, "height": 80}})")
+                .find("field 'input.width' is 4096; it must be 1 to 1024"),
+            std::string::npos);
+  EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 160, "height": 160}, "output": {"width": 80, "height": 600}})")
+                .find("field 'output.height' is 600; it must be 1 to 512"),
             std::string::npos);
   EXPECT_NE(bad(head + R"("net": "fp", "module": "m.pt", "input": {"width": 9, "height": 9, "std": [1, 0, 1]}, "output": {"width": 80, "height": 80}})")
                 .find("field 'input.std' must be positive"),

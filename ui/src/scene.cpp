@@ -56,7 +56,7 @@ Scene make_scene(Sample sample, const FaceModel* model, const FaceModel* true_mo
     MeshOverlay mesh;
     mesh.model_name = true_model->name;
     mesh.vertex_count = true_model->vertex_count();
-    mesh.shape = true_model->shape(truth->identity, truth->expression);
+    mesh.shape = true_shape(sample, *true_model);
     mesh.triangles = true_model->triangles;
     mesh.pose = truth->pose->camera;
     mesh.projected = project_model(*true_model, mesh.shape, mesh.pose);

@@ -1,5 +1,6 @@
 #include "shr/common/json_file.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -70,6 +72,12 @@ std::vector<JsonValue> JsonValue::elements(int count) const {
   return out;
 }
 
+std::vector<JsonValue> JsonValue::elements_at_most(size_t max) const {
+  if (value_->is_array() && value_->size() > max)
+    fail("has " + std::to_string(value_->size()) + " elements, more than the " + std::to_string(max) + " read");
+  return elements();
+}
+
 double JsonValue::number() const {
   if (!value_->is_number()) fail(std::string("is ") + type_name(*value_) + ", not a number");
   const double v = value_->get<double>();
@@ -85,11 +93,18 @@ float JsonValue::real() const {
 
 int JsonValue::integer() const {
   const double v = number();
-  if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
-      v > std::numeric_limits<int>::max()) {
-    fail("is not a whole number");
-  }
+  if (v != std::floor(v)) fail("is not a whole number");
+  // Compared as a double, before the conversion: 4294967296 must not wrap to 0.
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail("is out of range (" + value_->dump() + ")");
   return static_cast<int>(v);
+}
+
+int JsonValue::integer(int lo, int hi) const {
+  const int v = integer();
+  if (v < lo || v > hi)
+    fail("is " + std::to_string(v) + "; it must be " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v;
 }
 
 bool JsonValue::boolean() const {
@@ -172,6 +187,8 @@ Eigen::Matrix2Xf JsonValue::points(int count) const {
       list[i].fail("is not an [x, y] pair of numbers");
     }
     const std::vector<float> v = list[i].reals();
+    if (std::abs(v[0]) > limits::kMaxCoordinate || std::abs(v[1]) > limits::kMaxCoordinate)
+      list[i].fail("lies outside +-" + std::to_string(static_cast<int>(limits::kMaxCoordinate)) + " pixels");
     p.col(static_cast<Eigen::Index>(i)) << v[0], v[1];
   }
   return p;
@@ -190,6 +207,14 @@ Eigen::MatrixXf JsonValue::matrix(int rows, int cols) const {
     for (int c = 0; c < cols; ++c) m(r, c) = v[static_cast<size_t>(c)];
   }
   return m;
+}
+
+Eigen::Matrix3f JsonValue::rotation() const {
+  const Eigen::Matrix3f r = matrix(3, 3);
+  const float err = (r * r.transpose() - Eigen::Matrix3f::Identity()).norm();
+  if (!(err <= 1e-3f)) fail("is not a rotation (R R^T differs from I by " + std::to_string(err) + ")");
+  if (!(r.determinant() > 0)) fail("is a reflection (determinant -1), not a rotation");
+  return r;
 }
 
 float JsonValue::real_or(std::string_view key, float fallback) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,8 @@
 #include <opencv2/objdetect.hpp>
 #include <stdexcept>
 #include <vector>
+
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -108,7 +111,24 @@ std::optional<cv::Rect2f> matching_face(const std::vector<cv::Rect2f>& faces, Fa
   return best;
 }
 
+void check_landmark_box(const cv::Rect2f& b, float context, const std::string& what) {
+  const auto bad = [&](const std::string& why) {
+    char box[128];
+    std::snprintf(box, sizeof box, " (%g %g %g %g) ", b.x, b.y, b.width, b.height);
+    throw std::runtime_error(what + box + why);
+  };
+  if (!(std::isfinite(b.x) && std::isfinite(b.y) && b.width > 0 && b.height > 0 &&
+        std::isfinite(b.width) && std::isfinite(b.height)))
+    bad("must be finite with a positive width and height");
+  if (std::abs(b.x) > limits::kMaxCoordinate || std::abs(b.y) > limits::kMaxCoordinate)
+    bad("lies outside +-" + std::to_string(static_cast<int>(limits::kMaxCoordinate)) + " pixels");
+  if (!(context * std::max(b.width, b.height) <= limits::kMaxImageSide))
+    bad("is too large: its crop would be more than " + std::to_string(limits::kMaxImageSide) +
+        " pixels a side");
+}
+
 cv::Rect network_crop(const cv::Rect2f& landmark_box, float context) {
+  check_landmark_box(landmark_box, context, "the landmark box");
   const cv::Rect2f c = square_crop(landmark_box, context);
   const int side = std::max(1, static_cast<int>(std::lround(c.width)));
   return {static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y)), side, side};

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/excerpt.h"
+#include "shr/data/image_file.h"
 
 namespace shr {
 
@@ -45,7 +45,7 @@ Eigen::Matrix2Xf read_pts(const std::string& path, int expected) {
     Eigen::Vector2f p;
     std::string rest;
     if (!(s >> p.x() >> p.y()) || (s >> rest) || !p.allFinite()) {
-      throw std::runtime_error(where + "expected two numbers, got '" + line + "'");
+      throw std::runtime_error(where + "expected two numbers, got '" + excerpt(line) + "'");
     }
     points.emplace_back(p - Eigen::Vector2f::Ones());  // 1-based pixel centres
   }
@@ -84,9 +84,8 @@ Sample read_pts_sample(const std::string& pts_path) {
   for (const char* ext : {".jpg", ".jpeg", ".png", ".JPG", ".PNG"}) {
     const fs::path image = fs::path(pts_path).replace_extension(ext);
     if (!fs::exists(image)) continue;
-    const cv::Mat bgr = cv::imread(image.string(), cv::IMREAD_COLOR);
-    if (bgr.empty()) throw std::runtime_error(image.string() + ": not an image OpenCV can read");
-    cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
+    s.image = read_rgb_image(image.string());
+    if (s.image.empty()) throw std::runtime_error(image.string() + ": not an image OpenCV can read");
     break;
   }
   if (s.image.empty()) {

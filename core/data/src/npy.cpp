@@ -5,7 +5,11 @@
 #include <fstream>
 #include <numeric>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
+
+#include "shr/common/excerpt.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -30,15 +34,39 @@ size_t element_count(const std::vector<size_t>& shape) {
   return std::accumulate(shape.begin(), shape.end(), size_t{1}, std::multiplies<>());
 }
 
+// The header's shape tuple, "(19, 80, 80)" or "(3,)": whole numbers only (a "-1" is refused,
+// not read as 1), their product checked against limits::kMaxArrayElements as it is formed so
+// that it can neither overflow nor ask for more than the cap.
 std::vector<size_t> parse_shape(const std::string& text, const std::string& path) {
+  const auto bad = [&](const std::string& why) {
+    throw std::runtime_error(path + ": .npy header's 'shape' (" + excerpt(text) + ") " + why);
+  };
   std::vector<size_t> shape;
-  const std::regex number("\\d+");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
-       it != std::sregex_iterator(); ++it) {
-    shape.push_back(std::stoull(it->str()));
+  size_t product = 1;
+  std::istringstream items(text);
+  for (std::string d; std::getline(items, d, ',');) {
+    d.erase(0, d.find_first_not_of(" \t"));
+    d.erase(d.find_last_not_of(" \t") + 1);
+    if (d.empty() && items.eof() && !shape.empty()) break;  // Python's "(3,)"
+    if (d.empty() || d.size() > 12 || d.find_first_not_of("0123456789") != std::string::npos)
+      bad("holds '" + excerpt(d, 12) + "', not a dimension of 0 or more");
+    shape.push_back(std::stoull(d));
+    if (shape.back() > 0 && product > limits::kMaxArrayElements / shape.back())
+      bad("declares more than " + std::to_string(limits::kMaxArrayElements) + " values");
+    product *= shape.back();
   }
-  if (shape.empty()) throw std::runtime_error(path + ": .npy header has an empty shape");
+  if (shape.empty()) bad("is empty");
   return shape;
+}
+
+// The bytes left after the header: a declared shape the file cannot hold is refused before
+// anything is allocated for it.
+size_t bytes_left(std::ifstream& in) {
+  const std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(here);
+  return here < 0 || end < here ? 0 : static_cast<size_t>(end - here);
 }
 
 template <typename T>
@@ -106,6 +134,7 @@ NpyArray read_npy(const std::string& path) {
     throw std::runtime_error(path + ": .npy format version " + std::to_string(major) +
                              " is not supported");
   }
+  if (length > bytes_left(in)) throw std::runtime_error(path + ": .npy header is truncated");
   std::string header(length, '\0');
   in.read(header.data(), static_cast<std::streamsize>(length));
   if (static_cast<size_t>(in.gcount()) != length) {
@@ -129,7 +158,12 @@ NpyArray read_npy(const std::string& path) {
   }
   NpyArray out;
   out.shape = parse_shape(m[1].str(), path);
-  out.data.resize(element_count(out.shape));
+  const size_t count = element_count(out.shape), bytes = count * (kind == "f4" ? 4 : 8);
+  if (bytes_left(in) < bytes) {
+    throw std::runtime_error(path + ": .npy data is truncated (" + std::to_string(bytes_left(in)) +
+                             " of " + std::to_string(bytes) + " bytes)");
+  }
+  out.data.resize(count);
   const bool swap = (order == '>') == little_endian_host();
   if (kind == "f4") {
     read_values<float>(in, out, swap, path);

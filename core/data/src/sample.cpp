@@ -1,6 +1,9 @@
 #include "shr/data/sample.h"
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "shr/common/json_file.h"
 
 namespace shr {
 
@@ -14,15 +17,14 @@ std::string maps_provenance(const Sample& sample, const std::string& key) {
 cv::Rect2f face_box(const Sample& sample) {
   const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
   const auto box = p.is_object() ? p.find("landmark_box") : p.end();
-  if (p.is_object() && box != p.end() && box->is_array() && box->size() == 4) {
-    float v[4];
-    for (int i = 0; i < 4; ++i) {
-      if (!(*box)[i].is_number()) return sample.roi;
-      v[i] = (*box)[i].get<float>();
-    }
+  if (box == p.end()) return sample.roi;
+  try {
+    // Through the JSON reader's checks: a 1e39 is out of float's range, not an inf box.
+    const std::vector<float> v = JsonValue(*box, "provenance").reals(4);
     if (v[2] > 0 && v[3] > 0) return {v[0], v[1], v[2], v[3]};
+  } catch (const std::runtime_error&) {
   }
-  return sample.roi;
+  return sample.roi;  // a provenance is a record, not an input: a bad box falls back
 }
 
 std::string box_from(const Sample& sample) {

@@ -1,6 +1,7 @@
 #include "shr/data/sample_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -9,9 +10,11 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 #include "shr/common/tool_provenance.h"
 #include "shr/data/corrections.h"
 #include "shr/data/ibug_pts.h"
+#include "shr/data/image_file.h"
 #include "shr/data/npy.h"
 
 namespace shr {
@@ -122,6 +125,9 @@ ConfidenceMaps read_maps(const JsonValue& m, int count, const fs::path& dir) {
   }
   ConfidenceMaps maps;
   const int h = static_cast<int>(a.shape[1]), w = static_cast<int>(a.shape[2]);
+  if (h > limits::kMaxMapSide || w > limits::kMaxMapSide)
+    file.fail("holds maps of " + std::to_string(w) + "x" + std::to_string(h) + " pixels; at most " +
+              std::to_string(limits::kMaxMapSide) + " a side are read");
   for (int k = 0; k < count; ++k) {
     maps.maps.push_back(
         cv::Mat(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w).clone());
@@ -135,13 +141,22 @@ ConfidenceMaps read_maps(const JsonValue& m, int count, const fs::path& dir) {
   return maps;
 }
 
+// {x, y, width, height} in image pixels, within +-limits::kMaxCoordinate: the ROI and the
+// occluders reach int pixel arithmetic (crops, fills).
+cv::Rect2f read_rect(const JsonValue& o) {
+  const cv::Rect2f r(o.at("x").real(), o.at("y").real(), o.at("width").real(), o.at("height").real());
+  for (const float v : {r.x, r.y, r.width, r.height})
+    if (std::abs(v) > limits::kMaxCoordinate)
+      o.fail("lies outside +-" + std::to_string(static_cast<int>(limits::kMaxCoordinate)) + " pixels");
+  return r;
+}
+
 std::vector<Occluder> read_occluders(const JsonValue& truth) {
   std::vector<Occluder> out;
   const auto list = truth.find("occluders");
   if (!list) return out;
   for (const JsonValue& o : list->elements()) {
-    const cv::Rect2f rect(o.at("x").real(), o.at("y").real(), o.at("width").real(),
-                          o.at("height").real());
+    const cv::Rect2f rect = read_rect(o);
     if (!(rect.width >= 0 && rect.height >= 0)) o.fail("has a negative size");
     out.push_back({rect, o.text_or("texture", "")});
   }
@@ -154,14 +169,9 @@ PoseTruth read_pose(const JsonValue& pose) {
   p.pitch = pose.at("pitch").real();
   p.roll = pose.at("roll").real();
   p.camera.scale = pose.at("scale").real();
-  p.camera.rotation = pose.at("rotation").matrix(3, 3);
+  p.camera.rotation = pose.at("rotation").rotation();
   p.camera.translation = pose.at("translation").vector(2);
   if (!(p.camera.scale > 0)) pose.at("scale").fail("must be positive");
-  const float err =
-      (p.camera.rotation * p.camera.rotation.transpose() - Eigen::Matrix3f::Identity()).norm();
-  if (err > 1e-3f)
-    pose.at("rotation").fail("is not a rotation (R R^T differs from I by " +
-                             std::to_string(err) + ")");
   return p;
 }
 
@@ -236,21 +246,24 @@ Sample read_sample(const std::string& json_path, ImagePixels pixels) {
   const JsonValue image = r.at("image");
   const fs::path image_path = dir / image.at("file").text();
   const int width = image.at("width").integer(), height = image.at("height").integer();
+  try {
+    check_image_size(image_path.string());  // what validate checks, register needs
+  } catch (const std::runtime_error& e) {
+    image.at("file").fail(std::string("names ") + e.what());
+  }
   if (pixels == ImagePixels::Skipped) {
     if (!fs::is_regular_file(image_path)) image.at("file").fail("names " + image_path.string() + ", which does not exist");
   } else {
-    const cv::Mat bgr = cv::imread(image_path.string(), cv::IMREAD_COLOR);
-    if (bgr.empty())
+    s.image = read_rgb_image(image_path.string());
+    if (s.image.empty())
       image.at("file").fail("names " + image_path.string() + ", which is not a readable image");
-    cv::cvtColor(bgr, s.image, cv::COLOR_BGR2RGB);
     if (width != s.image.cols || height != s.image.rows) {
       image.fail("says " + std::to_string(width) + "x" + std::to_string(height) + ", the file is " +
                  std::to_string(s.image.cols) + "x" + std::to_string(s.image.rows));
     }
   }
   const JsonValue roi = r.at("roi");
-  s.roi = {roi.at("x").real(), roi.at("y").real(), roi.at("width").real(),
-           roi.at("height").real()};
+  s.roi = read_rect(roi);
   if (!(s.roi.width > 0 && s.roi.height > 0)) roi.fail("must have a positive width and height");
   if (const auto maps = r.find("maps")) {
     if (const auto fp = maps->find("fp")) s.fp_maps = read_maps(*fp, kNumFPs, dir);

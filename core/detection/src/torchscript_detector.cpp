@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "shr/detection/network_input.h"
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 #include "shr/detection/torch_runtime.h"
 #include "shr/model/landmark_layout.h"
 
@@ -28,10 +30,9 @@ std::vector<std::string> layout_names(bool fp) {
   return names;
 }
 
-cv::Size positive_size(const JsonValue& j) {
-  const int w = j.at("width").integer(), h = j.at("height").integer();
-  if (w < 1 || h < 1 || w > 4096 || h > 4096) j.fail("must be 1 to 4096 pixels a side");
-  return {w, h};
+// A width and height of 1 to `max` pixels (limits.h: a CPU runs the net on every face).
+cv::Size positive_size(const JsonValue& j, int max) {
+  return {j.at("width").integer(1, max), j.at("height").integer(1, max)};
 }
 
 // An (R, G, B) triple, or `fallback` for each when absent.
@@ -67,13 +68,13 @@ DetectorDescription load_detector_description(const std::string& path) {
   d.fp = net.text() == "fp";
   d.module_path = beside(root.at("module"), path);
   const JsonValue input = root.at("input");
-  d.input = positive_size(input);
+  d.input = positive_size(input, limits::kMaxDetectorInputSide);
   d.mean = triple(input, "mean", 0.0f);
   d.stddev = triple(input, "std", 1.0f);
   for (float s : d.stddev)
     if (!(s > 0)) input.at("std").fail("must be positive");
   const JsonValue output = root.at("output");
-  d.output = positive_size(output);
+  d.output = positive_size(output, limits::kMaxMapSide);
   const std::vector<std::string> names = layout_names(d.fp);
   if (const auto order = output.find("order")) {
     const std::vector<JsonValue> listed = order->elements();
@@ -97,8 +98,7 @@ DetectorDescription load_detector_description(const std::string& path) {
   if (const auto r = root.find("references")) d.references = beside(*r, path);
   if (const auto p = root.find("policy")) d.policy = beside(*p, path);
   if (const auto feature = root.find("feature_output")) {
-    d.feature_output = feature->integer();
-    if (*d.feature_output < 1) feature->fail("must be 1 or more");
+    d.feature_output = feature->integer(1, std::numeric_limits<int>::max());
   }
   return d;
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "loader_common.h"
+#include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
 
 namespace shr {
@@ -17,6 +18,14 @@ using MatVar = std::unique_ptr<matvar_t, decltype(&Mat_VarFree)>;
 
 // A numeric 2-D variable as a column-major double matrix (MATLAB's own order).
 Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* name, bool required) {
+  // The declared dimensions first, so that a huge one is refused before matio allocates it.
+  if (MatVar info(Mat_VarReadInfo(mat, name), Mat_VarFree); info && info->rank == 2) {
+    const size_t rows = info->dims[0], cols = info->dims[1];
+    if (cols > 0 && rows > limits::kMaxArrayElements / cols)
+      throw std::runtime_error(path + ": variable '" + name + "' is " + std::to_string(rows) + "x" +
+                               std::to_string(cols) + ", more than the " +
+                               std::to_string(limits::kMaxArrayElements) + " values a variable may hold");
+  }
   MatVar var(Mat_VarRead(mat, name), Mat_VarFree);
   if (!var) {
     if (required) throw std::runtime_error(path + ": missing variable '" + name + "'");
@@ -85,6 +94,9 @@ FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
   const Eigen::MatrixXd tl = read_matrix(mat.get(), path, "tl", true);
   if (tl.cols() != 3 || tl.rows() == 0) {
     throw std::runtime_error(path + ": 'tl' is " + shape_text(tl) + ", expected Mx3");
+  }
+  if ((tl.array() != tl.array().floor()).any()) {
+    throw std::runtime_error(path + ": 'tl' holds a vertex index that is not a whole number");
   }
   if (tl.minCoeff() < 1 || tl.maxCoeff() > static_cast<double>(n)) {
     throw std::runtime_error(path + ": 'tl' holds a vertex index outside [1, " + std::to_string(n) +

@@ -7,11 +7,18 @@
 #include <vector>
 
 #include "loader_common.h"
+#include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
 
 namespace shr {
 
 namespace {
+
+std::string dims_text(const std::vector<hsize_t>& dims) {
+  std::string s;
+  for (size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
+  return s.empty() ? "a scalar" : s;
+}
 
 // An HDF5 identifier closed by its own function when it goes out of scope.
 struct Handle {
@@ -65,7 +72,15 @@ class H5Reader {
     dims.assign(rank, 0);
     H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
     hsize_t count = 1;
-    for (hsize_t d : dims) count *= d;
+    for (hsize_t d : dims) {
+      // Checked as it is formed, before anything is allocated: a huge declared basis must
+      // not wrap, nor become a std::bad_alloc that names no file.
+      if (d > 0 && count > limits::kMaxArrayElements / d)
+        throw std::runtime_error(path_ + ": dataset '" + name + "' declares " + dims_text(dims) +
+                                 " values, more than the " + std::to_string(limits::kMaxArrayElements) +
+                                 " a dataset may hold");
+      count *= d;
+    }
     std::vector<T> values(count);
     const hid_t type = std::is_same_v<T, float> ? H5T_NATIVE_FLOAT : H5T_NATIVE_INT;
     if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
@@ -103,12 +118,6 @@ class H5Reader {
   std::string path_;
   hid_t file_ = -1;
 };
-
-std::string dims_text(const std::vector<hsize_t>& dims) {
-  std::string s;
-  for (size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
-  return s.empty() ? "a scalar" : s;
-}
 
 // Reads `group`/model/{mean,pcaBasis,pcaVariance} for a model with n vertices.
 LinearBasis read_basis(const H5Reader& h5, const std::string& group, int n,

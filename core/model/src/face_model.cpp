@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "shr/common/limits.h"
+
 namespace shr {
 
 namespace {
@@ -23,6 +25,9 @@ void add_basis(Eigen::Matrix3Xf& vertices, const std::optional<LinearBasis>& bas
 void check_basis(const std::optional<LinearBasis>& basis, int vertex_count, const char* what,
                  const std::string& source) {
   if (!basis) return;
+  if (static_cast<size_t>(basis->size()) > limits::kMaxBasisComponents)
+    throw std::invalid_argument(source + ": " + what + " basis has " + std::to_string(basis->size()) +
+                                " components, more than " + std::to_string(limits::kMaxBasisComponents));
   if (basis->basis.rows() != 3 * vertex_count || basis->basis.cols() != basis->size()) {
     throw std::invalid_argument(
         source + ": " + what + " basis is " + std::to_string(basis->basis.rows()) + "x" +
@@ -75,6 +80,11 @@ Eigen::Matrix3Xf FaceModel::fp_points(const Eigen::Matrix3Xf& vertices) const {
 void FaceModel::validate() const {
   const int n = vertex_count();
   if (n < 3) throw std::invalid_argument(source + ": the model has no usable vertices");
+  if (static_cast<size_t>(n) > limits::kMaxMeshVertices || static_cast<size_t>(triangles.cols()) > limits::kMaxMeshTriangles)
+    throw std::invalid_argument(source + ": the model has " + std::to_string(n) + " vertices and " +
+                                std::to_string(triangles.cols()) + " triangles, more than " +
+                                std::to_string(limits::kMaxMeshVertices) + " and " +
+                                std::to_string(limits::kMaxMeshTriangles));
   if (!mean.allFinite()) throw std::invalid_argument(source + ": mean shape has NaN or Inf");
   if (triangles.cols() == 0) throw std::invalid_argument(source + ": the model has no triangles");
   if (triangles.minCoeff() < 0 || triangles.maxCoeff() >= n) {

@@ -15,6 +15,8 @@
 #include "loader_common.h"
 #include "shr/model/face_model_io.h"
 
+#include "shr/common/limits.h"
+
 namespace shr {
 
 namespace {
@@ -34,6 +36,8 @@ void read_obj(const std::string& path, FaceModel& model) {
     if (tag == "v") {
       Eigen::Vector3f v;
       if (!(s >> v.x() >> v.y() >> v.z())) throw std::runtime_error(where + "bad vertex");
+      if (vertices.size() == limits::kMaxMeshVertices)
+        throw std::runtime_error(where + "more than " + std::to_string(limits::kMaxMeshVertices) + " vertices");
       vertices.push_back(v);
     } else if (tag == "f") {
       std::vector<int> corners;
@@ -51,6 +55,8 @@ void read_obj(const std::string& path, FaceModel& model) {
         corners.push_back(index);
       }
       if (corners.size() < 3) throw std::runtime_error(where + "a face needs 3 corners");
+      if (triangles.size() + corners.size() - 2 > limits::kMaxMeshTriangles)
+        throw std::runtime_error(where + "more than " + std::to_string(limits::kMaxMeshTriangles) + " triangles");
       for (size_t k = 1; k + 1 < corners.size(); ++k) {
         triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
       }

@@ -9,6 +9,7 @@
 
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 #include "shr/common/tool_provenance.h"
 #include "shr/common/load_once.h"
 #include "shr/data/npy.h"
@@ -283,9 +284,10 @@ PolicySet load_policy_set(const std::string& json_path) {
   check_format(root, kFormat, kVersion);
   const JsonValue a = root.at("architecture");
   PolicyArchitecture arch;
-  arch.input = a.at("input").integer();
-  arch.hidden = a.at("hidden").integer();
-  arch.fc_layers = a.at("fc_layers").integer();
+  // Capped before shaped() allocates hidden x hidden matrices for them.
+  arch.input = a.at("input").integer(1, limits::kMaxPolicyInput);
+  arch.hidden = a.at("hidden").integer(1, limits::kMaxPolicyHidden);
+  arch.fc_layers = a.at("fc_layers").integer(1, limits::kMaxPolicyLayers);
   arch.leaky_slope = a.at("leaky_slope").real();
   PolicySet set;
   set.sp_fps = root.at("sp_fps").integers();

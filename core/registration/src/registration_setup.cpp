@@ -66,7 +66,17 @@ RegistrationModel RegistrationSetup::model_for(const Sample& s) const {
 
 RegistrationModel RegistrationSetup::model_for(const Sample& s, const FaceModel& m) const {
   const bool own = !settings_.generic && settings_.model.empty() && s.truth;
-  return RegistrationModel(m, own ? m.shape(s.truth->identity, s.truth->expression) : m.mean);
+  return RegistrationModel(m, own ? true_shape(s, m) : m.mean);
+}
+
+Eigen::Matrix3Xf true_shape(const Sample& s, const FaceModel& m) {
+  if (!s.truth) return m.mean;
+  try {
+    return m.shape(s.truth->identity, s.truth->expression);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("sample '" + s.id + "': field 'truth.identity' or 'truth.expression' does not fit " +
+                             m.name + " (" + e.what() + ")");
+  }
 }
 
 const VisibilityModel& RegistrationSetup::visibility_for(const Sample& s) const {

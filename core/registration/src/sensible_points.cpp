@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 #include "shr/common/load_once.h"
 #include "shr/registration/visibility.h"
 
@@ -131,8 +132,9 @@ ReferenceDatabase load_reference_database(const std::string& path) {
       feature->fail(std::string("is unknown: ") + e.what());
     }
   }
-  for (const JsonValue& r : root.at("references").elements()) {
-    db.features.push_back(r.at("feature").vector());
+  for (const JsonValue& r : root.at("references").elements_at_most(limits::kMaxReferenceShapes)) {
+    // Retrieval compares features element by element: every one as long as the first.
+    db.features.push_back(r.at("feature").vector(db.features.empty() ? -1 : static_cast<int>(db.features[0].size())));
     db.shapes.push_back(r.at("fp").points(kNumFPs));
   }
   if (db.shapes.empty()) root.fail("holds no references");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -29,7 +30,7 @@ json pose(const WeakPerspective& p) {
 WeakPerspective pose(const JsonValue& j) {
   WeakPerspective p;
   p.scale = j.at("scale").real();
-  p.rotation = j.at("rotation").matrix(3, 3);
+  p.rotation = j.at("rotation").rotation();
   p.translation = j.at("translation").vector(2);
   return p;
 }
@@ -137,10 +138,10 @@ Trace read_trace(const std::string& path) {
   t.fp_all = scored(root.at("fp_all"));
   t.fp_vis = scored(root.at("fp_vis"));
   t.initial = scored(root.at("initial"));
-  for (const JsonValue& j : root.at("moves").elements()) {
+  for (const JsonValue& j : root.at("moves").elements_at_most(limits::kMaxTraceMoves)) {
     Move m;
     m.iteration = j.at("iteration").integer();
-    m.sp = j.at("sp").integer();
+    m.sp = j.at("sp").integer(0, static_cast<int>(t.sp_fps.size()) - 1);  // an index into sp_fps
     m.step = j.at("step").integer();
     m.state = j.at("state").vector();
     m.probabilities = j.at("probabilities").reals<kNumActions>();
@@ -151,7 +152,7 @@ Trace read_trace(const std::string& path) {
     m.reward = j.at("reward").real();
     t.moves.push_back(std::move(m));
   }
-  t.best_move = root.at("best_move").integer();
+  t.best_move = root.at("best_move").integer(-1, static_cast<int>(t.moves.size()) - 1);  // indexes moves
   t.best = scored(root.at("best"));
   if (const auto j = root.find("shape")) {
     t.shape = RegisteredShape{j->at("identity").vector(), j->at("expression").vector(),

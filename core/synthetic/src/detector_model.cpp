@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -125,7 +126,7 @@ void apply_detector_json(DetectorModel& model, const std::string& json_text,
     const JsonValue value = root.at(key);
     if (!(value.number() >= 0)) value.fail("must be a non-negative number");
     if (key == "clutter_blobs") {
-      model.clutter_blobs = value.integer();
+      model.clutter_blobs = value.integer(0, limits::kMaxClutterBlobs);  // each a pass over the map
       continue;
     }
     const auto* p = std::find_if(std::begin(kParameters), std::end(kParameters),

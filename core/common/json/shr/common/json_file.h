@@ -30,11 +30,14 @@ class JsonValue {
   // The elements of this list; fails when this is no list, or (count >= 0) a list of
   // another length.
   std::vector<JsonValue> elements(int count = -1) const;
+  // The elements of a list of at most `max` (a reader's cap, limits.h).
+  std::vector<JsonValue> elements_at_most(size_t max) const;
 
   // Typed values; each fails naming the field when the value has another type.
   double number() const;  // finite
   float real() const;     // finite, within float's range
   int integer() const;    // a whole number within int's range
+  int integer(int lo, int hi) const;  // a whole number in [lo, hi] (a reader's cap, limits.h)
   bool boolean() const;
   std::string text() const;
   // A list of finite numbers (count >= 0: of that length).
@@ -47,10 +50,13 @@ class JsonValue {
   template <size_t N>
   std::array<bool, N> booleans() const { return as_array<N>(booleans(static_cast<int>(N))); }
   // The Eigen forms of the files' geometry: a list of finite floats; a list of [x, y] pairs
-  // as the columns of a 2xN matrix; a rows x cols matrix written as a list of rows.
+  // (image pixels, within +-limits::kMaxCoordinate) as the columns of a 2xN matrix; a
+  // rows x cols matrix written as a list of rows.
   Eigen::VectorXf vector(int count = -1) const;
   Eigen::Matrix2Xf points(int count = -1) const;
   Eigen::MatrixXf matrix(int rows, int cols) const;
+  // A 3x3 rotation: orthonormal (R R^T = I within 1e-3) with determinant +1, not a reflection.
+  Eigen::Matrix3f rotation() const;
   // A member with a default when absent.
   float real_or(std::string_view key, float fallback) const;
   int integer_or(std::string_view key, int fallback) const;

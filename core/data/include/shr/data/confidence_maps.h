@@ -72,7 +72,8 @@ Eigen::Matrix2Xf polyline_points(const Eigen::Matrix<float, 2, 3>& map_to_image,
                                  const Eigen::Matrix2Xf& image_polyline, float step = 1.0f);
 
 // The same points, each handed to `visit` as it is made (nothing stored: s3 samples ~60 of
-// them at every hypothesis).
+// them at every hypothesis); at most kMaxPolylineSteps of them a segment.
+inline constexpr float kMaxPolylineSteps = 65536.0f;
 template <typename Polyline, typename Visit>
 void for_each_polyline_point(const Eigen::Matrix<float, 2, 3>& map_to_image,
                              const Eigen::MatrixBase<Polyline>& image_polyline, float step,
@@ -84,7 +85,11 @@ void for_each_polyline_point(const Eigen::Matrix<float, 2, 3>& map_to_image,
   for (Eigen::Index i = 0; i + 1 < image_polyline.cols(); ++i) {
     const Eigen::Vector2f b = to_map(image_polyline.col(i + 1));
     const float length = (b - a).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(length / std::max(step, 1e-3f))));
+    // Clamped as a float, before the conversion: a point far outside the map (any finite
+    // input) must not overflow int, nor make billions of samples; kMaxPolylineSteps is
+    // hundreds of times an 80x80 map's diagonal.
+    const float steps = std::ceil(length / std::max(step, 1e-3f));
+    const int n = steps >= 1 ? static_cast<int>(std::min(steps, kMaxPolylineSteps)) : 1;
     for (int k = 1; k <= n; ++k) visit(Eigen::Vector2f(a + (b - a) * (static_cast<float>(k) / n)));
     a = b;
   }

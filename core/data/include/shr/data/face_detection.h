@@ -69,9 +69,15 @@ inline constexpr float kMatchingIou = 0.3f;
 std::optional<cv::Rect2f> matching_face(const std::vector<cv::Rect2f>& faces, FaceBoxOffsets offsets,
                                         const cv::Rect2f& true_landmark_box);
 
+// Checks a landmark box (given by a flag or a file, or detected) before any pixel arithmetic
+// in int: finite, a positive size, x and y within +-limits::kMaxCoordinate, and the crop
+// network_crop makes of it at most limits::kMaxImageSide a side. Throws std::runtime_error
+// "WHAT (X Y W H) ..." saying which.
+void check_landmark_box(const cv::Rect2f& landmark_box, float context, const std::string& what);
+
 // The square the networks see, in whole image pixels: `context` times the larger side of the
 // landmark box (face_view.h's square_crop: the networks were trained on such views); it may
-// reach past the image, whose outside reads as black.
+// reach past the image, whose outside reads as black. Checks the box first (check_landmark_box).
 cv::Rect network_crop(const cv::Rect2f& landmark_box, float context = kViewContext);
 
 // The pixels of `box` (zero where it leaves the image).

@@ -86,4 +86,9 @@ class RegistrationSetup {
   std::string visibility_error_, networks_error_;
 };
 
+// The sample's true shape in `model`: its truth's identity and expression coefficients on
+// the model's bases. Throws std::runtime_error naming the sample, the field and the model
+// when they do not fit it (a sample made with another model).
+Eigen::Matrix3Xf true_shape(const Sample& sample, const FaceModel& model);
+
 }  // namespace shr

@@ -1,0 +1,25 @@
+// Reading a photo or a sample's image: its size is read from the file's header (PNG's IHDR,
+// JPEG's SOF) and checked against limits::kMaxImageSide and kMaxImagePixels before anything
+// is decoded, so that a header claiming 60000x60000 gets a line naming the file instead of
+// a 10 GB allocation or OpenCV's raw assertion.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+namespace shr {
+
+// The width and height a PNG or JPEG header declares; nullopt for other formats and for
+// headers too short or malformed to say (the decoder then judges the file).
+std::optional<cv::Size> image_header_size(const std::string& path);
+
+// Throws std::runtime_error "PATH: the image is WxH pixels; ..." when its header declares
+// more than the caps (nothing when it declares nothing: the decoder judges such files).
+void check_image_size(const std::string& path);
+
+// The image as 8-bit RGB, checked by check_image_size first; an empty Mat when it is missing
+// or not an image OpenCV decodes.
+cv::Mat read_rgb_image(const std::string& path);
+
+}  // namespace shr

@@ -1,7 +1,7 @@
 # The executables: shr-studio (viewer, or headless --render-to) and shr (command line).
 # What the executables and the torch plugin share of the command line: its record, progress
-# bars and the detector input.
-add_library(shr_app STATIC command_line.cpp detector_input.cpp progress.cpp)
+# bars, the detector input and the training log.
+add_library(shr_app STATIC command_line.cpp detector_input.cpp progress.cpp training_log.cpp)
 target_link_libraries(shr_app PUBLIC shr_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(shr_app PRIVATE -Wall -Wextra)
 

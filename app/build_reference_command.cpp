@@ -52,6 +52,7 @@ void add_build_reference_command(CLI::App& cli) {
     const std::vector<std::string> entries = entries_in_split(o->datasets, o->split);
     if (o->choose_layer) learning().choose_feature_layer(entries, o->detectors.fp_net);
     DetectorContext detectors(o->detectors);
+    BatchErrors errors;
     std::vector<std::string> kept = entries;
     if (o->max_references > 0 && static_cast<int>(entries.size()) > o->max_references) {
       kept.clear();
@@ -59,7 +60,7 @@ void add_build_reference_command(CLI::App& cli) {
         kept.push_back(entries[static_cast<size_t>(i) * entries.size() / o->max_references]);
     }
     const std::vector<Sample> samples =
-        read_all(kept, "maps", [&](const std::string& e) { return detectors.read(e); });
+        read_all(kept, "maps", [&](const std::string& e) { return detectors.read(e); }, errors);
     std::string feature = o->feature;
     if (feature == "auto") {
       feature = "fp-net";
@@ -69,6 +70,7 @@ void add_build_reference_command(CLI::App& cli) {
     const ReferenceDatabase db = build_reference_database(samples, feature);
     save_reference_database(db, o->out);
     std::printf("wrote %d references (feature %s) to %s\n", db.size(), feature.c_str(), o->out.c_str());
+    errors.check(kept.size(), "entries");
   });
 }
 

@@ -10,8 +10,10 @@ namespace shr::app {
 
 void run_choose_feature_layer(const std::vector<std::string>& entries, const std::string& fp_net) {
   std::vector<Sample> faces;
-  for (Sample& s : read_all(entries, "read", [](const std::string& e) { return read_dataset_entry(e); }))
+  BatchErrors errors;
+  for (Sample& s : read_all(entries, "read", [](const std::string& e) { return read_dataset_entry(e); }, errors))
     if (s.truth) faces.push_back(std::move(s));
+  errors.check(entries.size(), "entries");  // a layer chosen without them would not be the paper's
   const FaceModel face = load_face_model("default");
   const std::vector<int> classes = pose_classes(faces, RegistrationModel(face, face.mean));
   const FeatureLayerChoice c = choose_feature_layer(fp_net, faces, classes);

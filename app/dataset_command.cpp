@@ -1,8 +1,10 @@
 // shr dataset list|validate DIR: what a dataset folder holds, and whether all of it reads.
 #include <cstdio>
 
+#include "batch_errors.h"
 #include "commands.h"
 #include "progress.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 
 namespace shr::app {
@@ -28,17 +30,10 @@ void list(const std::string& dir) {
   const std::vector<std::string> entries = list_dataset(dir);
   std::printf("%-14s %-9s %-12s %6s %6s %6s %8s %8s %7s\n", "id", "image", "maps", "yaw", "pitch",
               "roll", "FP self", "FP ext", "occl.%");
-  int bad = 0;
+  BatchErrors errors;
   for (const std::string& path : entries) {
     Sample s;
-    try {
-      s = read_dataset_entry(path);
-    } catch (const std::exception& e) {
-      std::fflush(stdout);
-      std::fprintf(stderr, "error: %s\n", e.what());
-      ++bad;
-      continue;
-    }
+    if (!errors.attempt(path, [&] { s = read_dataset_entry(path); })) continue;
     const auto& t = s.truth;
     char pose[32] = "     -      -      -";
     if (t && t->pose)
@@ -54,7 +49,7 @@ void list(const std::string& dir) {
                 t ? count_hidden(t->fp_visibility, true) : 0, 100.0f * covered / s.roi.area());
   }
   std::printf("%zu samples in %s\n", entries.size(), dir.c_str());
-  if (bad) throw std::runtime_error(std::to_string(bad) + " samples do not read (see above)");
+  errors.check(entries.size(), "samples");
 }
 
 // Outside the image is legal (a cropped face), but worth a warning: most tools will clip.
@@ -73,27 +68,31 @@ int landmarks_outside(const Sample& s) {
 void validate_dataset(const std::string& dir) {
   const std::vector<std::string> entries = list_dataset(dir);
   Progress progress("validate", static_cast<int>(entries.size()));
-  int bad = 0, warned = 0;
+  BatchErrors errors;
+  int warned = 0;
   for (const std::string& path : entries) {
-    try {
+    errors.attempt(path, [&] {
       const Sample s = read_dataset_entry(path);
       if (const int n = landmarks_outside(s)) {
         std::fprintf(stderr, "warning: %s: %d ground-truth landmarks outside the image\n",
                      path.c_str(), n);
         ++warned;
       }
-    } catch (const std::exception& e) {
-      std::fflush(stdout);
-      std::fprintf(stderr, "error: %s\n", e.what());
-      ++bad;
-    }
+    });
     progress.advance();
   }
   progress.finish();
-  std::printf("%zu samples, %d bad, %d with warnings\n", entries.size(), bad, warned);
-  if (bad)
-    throw std::runtime_error(dir + ": " + std::to_string(bad) + " of " +
-                             std::to_string(entries.size()) + " samples do not read");
+  // What an interrupted write left: no entry names these files, so no read above met them.
+  const std::vector<std::string> leftovers = torn_write_leftovers(dir);
+  for (const std::string& f : leftovers)
+    std::fprintf(stderr, "error: %s: left by an interrupted write (no entry names it); write the "
+                 "sample again or remove the file\n", f.c_str());
+  std::printf("%zu samples, %d bad, %d with warnings, %zu files left by interrupted writes\n",
+              entries.size(), errors.count(), warned, leftovers.size());
+  errors.check(entries.size(), "samples of " + dir);
+  if (!leftovers.empty())
+    throw std::runtime_error(dir + ": " + std::to_string(leftovers.size()) +
+                             " files left by interrupted writes (see above)");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 
 namespace shr::app {
@@ -41,6 +42,7 @@ void add_maps_command(CLI::App& cli) {
     DetectorContext detectors(o->detectors);
     detectors.fp();  // the networks load (or fail) once, before any photo
     const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
+    check_dataset_output_folder("--out", o->out);
     std::filesystem::create_directories(o->out);
     Progress progress("maps", static_cast<int>(entries.size()));
     int written = 0, failed = 0;

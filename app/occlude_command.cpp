@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "batch_errors.h"
 #include "command_line.h"
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
 #include "shr/data/occluders.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 
 namespace shr::app {
@@ -44,25 +46,29 @@ void add_occlude_command(CLI::App& cli) {
   add_split_options(*c, o->split);
   c->callback([o] {
     const std::vector<std::string> entries = entries_in_split({o->dataset}, o->split);
+    check_dataset_output_folder("--out", o->out);
     std::filesystem::create_directories(o->out);
     Progress progress("occlude", static_cast<int>(entries.size()));
+    BatchErrors errors;
     int written = 0;
     for (size_t i = 0; i < entries.size(); ++i) {
-      Sample s = read_dataset_entry(entries[i]);
-      occlude_sample(s, o->level, o->patches, o->seed * 1000003u + i);
-      s.provenance = nlohmann::json{{"made_by", "shr occlude"},
-                                    {"from", entries[i]},
-                                    {"level", o->level},
-                                    {"seed", o->seed},
-                                    {"command", command_line()}}
-                         .dump();
-      write_sample(o->out, s);
-      ++written;
+      written += errors.attempt(entries[i], [&] {
+        Sample s = read_dataset_entry(entries[i]);
+        occlude_sample(s, o->level, o->patches, o->seed * 1000003u + i);
+        s.provenance = nlohmann::json{{"made_by", "shr occlude"},
+                                      {"from", entries[i]},
+                                      {"level", o->level},
+                                      {"seed", o->seed},
+                                      {"command", command_line()}}
+                           .dump();
+        write_sample(o->out, s);
+      });
       progress.advance();
     }
     progress.finish();
     std::printf("wrote %d occluded samples (%.0f%% of each face ROI) to %s\n", written,
                 100.0 * o->level, o->out.c_str());
+    errors.check(entries.size(), "entries");
   });
 }
 

@@ -19,6 +19,7 @@
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/common/tool_provenance.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/metrics.h"
 #include "shr/model/face_model_io.h"
@@ -118,6 +119,7 @@ void run(const Options& o) {
   const FaceModel model = load_face_model(model_ref);
   const std::vector<std::string> entries = entries_in_split(o.datasets, o.split);
   check_unique_ids(entries);
+  check_dataset_output_folder("--out", o.out);
   fs::create_directories(o.out);
 
   const int n = static_cast<int>(entries.size());

@@ -6,6 +6,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "shr/common/version.h"
+#include "usage_error.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{
@@ -32,8 +33,9 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    return shr::app::exit_status(cli, e);
   } catch (const std::exception& e) {
+    std::fflush(stdout);  // the error after what the command printed before it
     std::fprintf(stderr, "shr: %s\n", e.what());
     return 1;
   }

@@ -5,13 +5,12 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "detector_input.h"
 #include "model_options.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/common/version.h"
+#include "shr/data/image_file.h"
 #include "shr/model/face_model_io.h"
 #include "shr/ui/headless.h"
 #include "shr/ui/layers.h"
@@ -19,23 +18,9 @@
 #include "shr/ui/session.h"
 #include "shr/ui/view_request.h"
 #include "shr/ui/window.h"
+#include "usage_error.h"
 
 namespace {
-
-void write_png(const std::string& path, const cv::Mat& rgb) {
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) {
-    throw std::runtime_error(path +
-                             ": cannot write the image (check the folder and the .png extension)");
-  }
-}
 
 // Where flags and notes go: the folder's shr-review.csv, or beside a single file.
 std::string review_file_for(const std::string& input) {
@@ -138,7 +123,11 @@ int main(int argc, char** argv) {
                  "With --render-to: also draw this many more frames and print the mean frame time")
       ->check(CLI::Range(0, 10000));
   cli.set_version_flag("--version", shr::shr_version_string(), "The version and the commit it was built from");
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return shr::app::exit_status(cli, e);
+  }
 
   try {
     shr::ui::Session session;
@@ -228,7 +217,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "shr-studio: %s\n", frame.request_error.c_str());
         return 2;
       }
-      write_png(render_to, frame.image);
+      shr::write_image_atomically(render_to, frame.image);
       std::printf("wrote %s (%dx%d)\n", render_to.c_str(), width, height);
       if (timed_frames > 0) {
         std::printf("%d frames: %.2f ms a frame (%.0f frames per second)\n", timed_frames,

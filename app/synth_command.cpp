@@ -11,6 +11,7 @@
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/common/tool_provenance.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 #include "shr/model/face_model_io.h"
 #include "shr/synthetic/synthetic_world.h"
@@ -50,6 +51,27 @@ void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
   write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
 }
 
+// Whether `dir` holds a dataset that shr synth made (its dataset.json says so).
+bool is_synth_dataset(const fs::path& dir) {
+  std::ifstream in(dir / "dataset.json");
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  return doc.is_object() && doc.value("format", "") == "shr-dataset" &&
+         doc.value("generator", "") == "shr synth";
+}
+
+// synth writes into an empty (or missing) folder, or into a dataset of its own: there with
+// --overwrite only when it holds samples. Never over a user's other files.
+void check_output_folder(const std::string& out, bool overwrite) {
+  if (!fs::exists(out) || (fs::is_directory(out) && fs::is_empty(out))) return;
+  if (!fs::is_directory(out)) throw std::runtime_error("--out " + out + ": is a file, not a folder");
+  if (!is_synth_dataset(out))
+    throw std::runtime_error("--out " + out +
+                             ": holds files that are not a dataset shr synth made (no shr synth "
+                             "dataset.json); choose an empty folder");
+  if (!overwrite && !sample_entries(out).empty())
+    throw std::runtime_error("--out " + out + ": holds samples already; pass --overwrite to replace them");
+}
+
 void synth(SynthOptions o) {
   o.config.image = {o.image, o.image};
   o.config.maps = {o.maps, o.maps};
@@ -63,28 +85,24 @@ void synth(SynthOptions o) {
     apply_detector_json(o.config.detector, text, o.detector);
   }
   validate(o.config);
+  check_output_folder(o.out, o.overwrite);
   fs::create_directories(o.out);
-  bool has_samples = true;
-  try {
-    list_dataset(o.out);
-  } catch (const std::runtime_error&) {
-    has_samples = false;
-  }
-  if (has_samples && !o.overwrite) {
-    throw std::runtime_error(o.out + ": holds samples already; pass --overwrite to replace them");
-  }
   const FaceModel model = load_face_model(o.model.model, o.model.landmarks);
   o.config = for_model(o.config, model);
   if (!o.config.pose.fixed) std::printf("yaw drawn in +-%.0f degrees\n", *o.config.pose.yaw_max);
   write_dataset_document(o, model);
 
   Progress progress("synth", o.count);
+  std::vector<std::string> written(static_cast<size_t>(o.count));
   parallel_for(o.count, o.threads, [&](int i) {
-    write_sample(o.out, synthesize(model, o.model.model, o.config, o.seed, o.first + i));
+    written[i] = write_sample(o.out, synthesize(model, o.model.model, o.config, o.seed, o.first + i));
     progress.advance();
   });
   progress.finish();
   std::printf("wrote %d samples to %s\n", o.count, o.out.c_str());
+  // --overwrite: the old samples it did not rewrite would otherwise mix with the new dataset.
+  if (const int removed = remove_entries_except(o.out, {written.begin(), written.end()}))
+    std::printf("removed %d samples of the old dataset\n", removed);
 }
 
 }  // namespace

@@ -16,13 +16,13 @@ namespace {
 void read_faces(const TrainDetectorOptions& o, std::vector<Sample>& train,
                 std::vector<Sample>& validation) {
   for (const std::string& dir : o.data)
-    for (Sample& s : load_dataset(dir)) {
+    for (Sample& s : load_whole_dataset(dir)) {
       if (!s.truth) continue;
       const bool held_out = o.validation.empty() && in_validation_split(s.id, o.validation_fraction);
       (held_out ? validation : train).push_back(std::move(s));
     }
   for (const std::string& dir : o.validation)
-    for (Sample& s : load_dataset(dir))
+    for (Sample& s : load_whole_dataset(dir))
       if (s.truth) validation.push_back(std::move(s));
   if (o.limit > 0 && static_cast<int>(train.size()) > o.limit) train.resize(o.limit);
   if (o.limit > 0 && static_cast<int>(validation.size()) > o.limit) validation.resize(o.limit);

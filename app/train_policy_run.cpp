@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -10,6 +10,7 @@
 #include "dataset_loading.h"
 #include "learning_runs.h"
 #include "progress.h"
+#include "training_log.h"
 #include "shr/common/parallel.h"
 #include "shr/learn/policy_training.h"
 #include "shr/model/face_model_io.h"
@@ -108,7 +109,7 @@ void run_train_policy(TrainPolicyOptions o) {
   validate(config);
   std::vector<Sample> train_samples;
   for (const std::string& dir : o.data) {
-    std::vector<Sample> s = load_dataset(dir);
+    std::vector<Sample> s = load_whole_dataset(dir);
     std::move(s.begin(), s.end(), std::back_inserter(train_samples));
   }
   if (o.synthetic > 0) {
@@ -119,7 +120,7 @@ void run_train_policy(TrainPolicyOptions o) {
   const Episodes train_set = make_episodes(setup, std::move(train_samples), "training");
   std::optional<Episodes> validation;
   if (!o.validation.empty()) {
-    validation = make_episodes(setup, load_dataset(o.validation), "validation");
+    validation = make_episodes(setup, load_whole_dataset(o.validation), "validation");
   } else if (o.validation_count > 0) {
     // A different seed: samples the training set never saw.
     validation = make_episodes(setup, synthesize_set(o.synth_model, config, o.synth_seed + 7919,
@@ -152,11 +153,7 @@ void run_train_policy(TrainPolicyOptions o) {
                 evaluate_policy(greedy, validation->inputs, protocol, 0, threads));
     std::printf("\n");
   }
-  const bool new_log = !o.resume || !fs::exists(out / "training.csv");
-  std::ofstream log(out / "training.csv", new_log ? std::ios::trunc : std::ios::app);
-  if (new_log)
-    log << "epoch,seconds,train_reward,train_gain,train_best,validation_reward,validation_gain,"
-           "validation_best\n";
+  TrainingLog log((out / "training.csv").string(), trainer.epochs_done(), o.resume);
   while (trainer.epochs_done() < o.epochs) {
     Progress progress("epoch " + std::to_string(trainer.epochs_done() + 1),
                       static_cast<int>(train_set.inputs.size()));
@@ -169,10 +166,10 @@ void run_train_policy(TrainPolicyOptions o) {
       progress.advance_to(done);
     });
     progress.finish();
-    trainer.save_checkpoint(checkpoint.string());
     std::printf("epoch %d/%d (%.0f s): ", e.epoch, o.epochs, e.seconds);
     report_line("train", e.total);
-    log << e.epoch << ',' << e.seconds << ',' << e.total.mean_reward << ',' << e.total.mean_gain
+    std::ostringstream row;
+    row << e.seconds << ',' << e.total.mean_reward << ',' << e.total.mean_gain
         << ',' << e.total.mean_best;
     if (validation) {
       const PolicySet now = trainer.policies();
@@ -182,11 +179,16 @@ void run_train_policy(TrainPolicyOptions o) {
       const BatchReport v = evaluate_policy(network, validation->inputs, protocol, 0, threads);
       std::printf("; ");
       report_line("validation", v);
-      log << ',' << v.mean_reward << ',' << v.mean_gain << ',' << v.mean_best;
+      row << ',' << v.mean_reward << ',' << v.mean_gain << ',' << v.mean_best;
+    } else {
+      row << ",,,";  // every row as wide as the header: CSV readers refuse ragged rows
     }
     std::printf("\n");
     std::fflush(stdout);  // a line per epoch in logs too
-    log << '\n' << std::flush;
+    // The log before the checkpoint: a run killed between the two repeats the epoch on
+    // --resume, and TrainingLog drops the row of the epoch it repeats.
+    log.add(e.epoch, row.str());
+    trainer.save_checkpoint(checkpoint.string());
   }
   const std::string policy_path = (out / "policy.json").string();
   save_policy_set(policy_path, trainer.policies(provenance(o, setup, trainer.epochs_done())));

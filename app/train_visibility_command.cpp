@@ -65,8 +65,9 @@ void add_train_visibility_command(CLI::App& cli) {
   c->add_flag("--generic", o->registration.generic, "The model's mean shape even when a sample knows its own");
   c->callback([o] {
     std::vector<Sample> samples;
+    BatchErrors errors;
     for (const std::string& d : o->datasets)
-      for (Sample& s : load_dataset(d)) samples.push_back(std::move(s));
+      for (Sample& s : load_dataset(d, errors)) samples.push_back(std::move(s));
     const RegistrationSetup setup(o->registration, {});
     VisibilityTraining training = o->training;
     training.zeta_max = 1.0f / training.zeta_min;
@@ -76,6 +77,7 @@ void add_train_visibility_command(CLI::App& cli) {
     save_visibility_model(m, o->out);
     print_report(m, r);
     std::printf("wrote %s\n", o->out.c_str());
+    errors.check(samples.size() + static_cast<size_t>(errors.count()), "samples");
   });
 }
 

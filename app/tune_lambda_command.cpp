@@ -1,7 +1,9 @@
 // shr tune-lambda: the weights λ of the alignment score, chosen as in Section 5.
+#include <algorithm>
 #include <cstdio>
 #include <thread>
 
+#include "batch_errors.h"
 #include "commands.h"
 #include "progress.h"
 #include "registration_options.h"
@@ -16,34 +18,38 @@ namespace {
 
 // Every hypothesis of the protocol on every sample with ground truth: s1, s2, s3 and NRME.
 std::vector<ImageHypotheses> collect(const RegistrationSetup& setup, PolicyKind policy,
-                                     const std::string& dir,
-                                     int threads) {
+                                     const std::string& dir, int threads,
+                                     BatchErrors& errors) {
   const std::vector<std::string> entries = list_dataset(dir);
   std::vector<ImageHypotheses> images(entries.size());
   Progress progress("register " + dir, static_cast<int>(entries.size()));
   parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
-    const Sample s = read_dataset_entry(entries[i]);
-    if (!s.truth || !s.truth->pose)
-      throw std::runtime_error(entries[i] + ": has no ground-truth pose, which NRME needs");
-    const RegistrationModel model = setup.model_for(s);
-    const Trace t = setup.register_sample(s, model, policy);
-    const Evaluation e = evaluate(s, model, t);
-    for (size_t m = 0; m < t.moves.size(); ++m) {
-      const AlignmentScore& a = t.moves[m].score;
-      images[i].push_back({a.s1, a.s2, a.s3, e.move_nrme[m]});
-    }
+    errors.attempt(entries[i], [&] {
+      const Sample s = read_dataset_entry(entries[i]);
+      if (!s.truth || !s.truth->pose) throw std::runtime_error("has no ground-truth pose, which NRME needs");
+      const RegistrationModel model = setup.model_for(s);
+      const Trace t = setup.register_sample(s, model, policy);
+      const Evaluation e = evaluate(s, model, t);
+      for (size_t m = 0; m < t.moves.size(); ++m) {
+        const AlignmentScore& a = t.moves[m].score;
+        images[i].push_back({a.s1, a.s2, a.s3, e.move_nrme[m]});
+      }
+    });
     progress.advance();
   });
   progress.finish();
+  images.erase(std::remove_if(images.begin(), images.end(), [](const ImageHypotheses& h) { return h.empty(); }),
+               images.end());  // the entries that failed
   return images;
 }
 
 void tune(const RegistrationOptions& options, const std::string& first_dir,
           const std::string& second_dir, int threads) {
   const RegistrationSetup setup = options.setup();
-  const std::vector<ImageHypotheses> first = collect(setup, options.policy(), first_dir, threads);
+  BatchErrors errors;
+  const std::vector<ImageHypotheses> first = collect(setup, options.policy(), first_dir, threads, errors);
   const std::vector<ImageHypotheses> second =
-      second_dir.empty() ? first : collect(setup, options.policy(), second_dir, threads);
+      second_dir.empty() ? first : collect(setup, options.policy(), second_dir, threads, errors);
   const LambdaSelection sel = select_lambda(first, second);
   const ScoreWeights& used = setup.settings().params.weights;
   std::printf("policy %s, %zu + %zu images\n", options.policies.front().c_str(),
@@ -60,6 +66,8 @@ void tune(const RegistrationOptions& options, const std::string& first_dir,
   std::printf("  this run's %.2f %.2f %.2f: %.4f\n", used.lambda1, used.lambda2, used.lambda3,
               mean_ndcg(second, used.lambda1, used.lambda2, used.lambda3));
   std::printf("use it: --lambda %.2f %.2f %.2f\n", sel.lambda1, sel.lambda2, sel.lambda3);
+  errors.check(first.size() + (second_dir.empty() ? 0 : second.size()) + static_cast<size_t>(errors.count()),
+               "samples");
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ add_executable(shr_core_tests
   bfm2017_loader_test.cpp
   contour_test.cpp
   csv_test.cpp
+  dataset_folder_test.cpp
   corrections_test.cpp
   detector_model_test.cpp
   evaluation_test.cpp
@@ -42,6 +43,7 @@ add_executable(shr_core_tests
   refinement_test.cpp
   trace_equality_test.cpp
   inner_loop_floor_test.cpp
+  interrupted_writes_test.cpp
   registered_shape_test.cpp
   registration_result_test.cpp
   registration_setup_test.cpp
@@ -70,7 +72,8 @@ add_dependencies(shr_core_tests shr_torch)
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
 add_executable(shr_learn_tests detector_input_test.cpp detector_training_test.cpp
                                feature_layer_test.cpp learn_json_formats_test.cpp
-                               policy_training_test.cpp torchscript_detector_test.cpp)
+                               policy_training_test.cpp torchscript_detector_test.cpp
+                               training_log_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
 target_include_directories(shr_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(shr_learn_tests PRIVATE shr_app shr_learn shr_core GTest::gtest_main
@@ -191,6 +194,70 @@ foreach(file 000002.json 000002.png 000002.fp.npy 000002.nfp.npy)
   set_tests_properties(cli.synth.deterministic.${file} PROPERTIES
                        FIXTURES_REQUIRED "cli_dataset;cli_dataset_1t")
 endforeach()
+
+# Nothing a user has is lost (issue 18): synth writes only into an empty folder or a dataset of
+# its own; --overwrite removes the old samples it does not rewrite; a torn write is reported;
+# batch commands name a bad entry and go on; usage errors exit 2.
+set(shr $<TARGET_FILE:shr>)
+set(cli_mine ${SHR_TEST_OUTPUT_DIR}/cli_users_folder)
+add_test(NAME cli.synth.keeps_a_users_files
+         COMMAND sh -c "rm -rf ${cli_mine} && mkdir -p ${cli_mine} && echo mine > ${cli_mine}/000000.png; ${shr} synth --count 1 --out ${cli_mine} --overwrite; echo exit=$?; cat ${cli_mine}/000000.png")
+set_tests_properties(cli.synth.keeps_a_users_files PROPERTIES PASS_REGULAR_EXPRESSION
+                     "shr: --out [^\n]*cli_users_folder: holds files that are not a dataset shr synth made[^\n]*choose an empty folder\nexit=1\nmine\n$")
+set(cli_mine_occluded ${SHR_TEST_OUTPUT_DIR}/cli_users_folder_occluded)
+add_test(NAME cli.occlude.keeps_a_users_files
+         COMMAND sh -c "rm -rf ${cli_mine_occluded} && mkdir -p ${cli_mine_occluded} && echo mine > ${cli_mine_occluded}/000000.png; ${shr} occlude ${cli_dataset} --out ${cli_mine_occluded}; echo exit=$?; cat ${cli_mine_occluded}/000000.png")
+set_tests_properties(cli.occlude.keeps_a_users_files PROPERTIES FIXTURES_REQUIRED cli_dataset PASS_REGULAR_EXPRESSION
+                     "shr: --out [^\n]*: holds files that are not a dataset in the sample format; choose an empty folder\nexit=1\nmine\n$")
+set(cli_foreign ${SHR_TEST_OUTPUT_DIR}/cli_foreign_dataset)
+add_test(NAME cli.synth.keeps_a_foreign_dataset_json
+         COMMAND sh -c "rm -rf ${cli_foreign} && mkdir -p ${cli_foreign} && echo '{\"format\": \"shr-dataset\", \"generator\": \"my tool\"}' > ${cli_foreign}/dataset.json; ${shr} synth --count 1 --out ${cli_foreign}; echo exit=$?; cat ${cli_foreign}/dataset.json")
+set_tests_properties(cli.synth.keeps_a_foreign_dataset_json PROPERTIES PASS_REGULAR_EXPRESSION
+                     "holds files that are not a dataset shr synth made.*exit=1\n.*\"my tool\"")
+set(cli_fewer ${SHR_TEST_OUTPUT_DIR}/cli_fewer_samples)
+add_test(NAME cli.synth.overwrite_removes_the_old_samples
+         COMMAND sh -c "rm -rf ${cli_fewer}; ${shr} synth --count 6 --out ${cli_fewer} --image-size 64 --map-size 16 >/dev/null && echo mine > ${cli_fewer}/notes.txt && ${shr} synth --count 2 --seed 5 --out ${cli_fewer} --image-size 64 --map-size 16 --overwrite && ${shr} dataset list ${cli_fewer} | tail -1; ls ${cli_fewer} | wc -l")
+set_tests_properties(cli.synth.overwrite_removes_the_old_samples PROPERTIES PASS_REGULAR_EXPRESSION
+                     "wrote 2 samples to [^\n]*\nremoved 4 samples of the old dataset\n2 samples in [^\n]*\n *10\n$")
+set(cli_torn ${SHR_TEST_OUTPUT_DIR}/cli_torn_dataset)
+add_test(NAME cli.dataset.validate_reports_a_torn_write
+         COMMAND sh -c "rm -rf ${cli_torn}; ${shr} synth --count 2 --out ${cli_torn} --image-size 64 --map-size 16 >/dev/null && rm ${cli_torn}/000001.json && ${shr} dataset validate ${cli_torn}; echo exit=$?")
+set_tests_properties(cli.dataset.validate_reports_a_torn_write PROPERTIES PASS_REGULAR_EXPRESSION
+                     "error: [^\n]*000001.fp.npy: left by an interrupted write \\(no entry names it\\)[^\n]*\n.*000001.png: left by.*1 samples, 0 bad, 0 with warnings, 3 files left by interrupted writes\n.*exit=1")
+foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-such-flag"
+              "missing_required;synth" "unknown_command;frobnicate")
+  list(GET usage 0 name)
+  list(GET usage 1 arguments)
+  add_test(NAME cli.usage_error_exits_2.${name} COMMAND sh -c "${shr} ${arguments}; echo exit=$?")
+  set_tests_properties(cli.usage_error_exits_2.${name} PROPERTIES PASS_REGULAR_EXPRESSION "\nexit=2\n$")
+endforeach()
+add_test(NAME cli.usage_error_exits_2.studio COMMAND sh -c "$<TARGET_FILE:shr-studio> --no-such-flag; echo exit=$?")
+set_tests_properties(cli.usage_error_exits_2.studio PROPERTIES PASS_REGULAR_EXPRESSION "\nexit=2\n$")
+add_test(NAME cli.help_exits_0 COMMAND sh -c "${shr} synth --help >/dev/null; echo exit=$?; $<TARGET_FILE:shr-studio> --help > /dev/null; echo exit=$?")
+set_tests_properties(cli.help_exits_0 PROPERTIES PASS_REGULAR_EXPRESSION "^exit=0\nexit=0\n$")
+# A copy of the dataset with one entry that does not read, for the batch commands.
+set(cli_one_bad ${SHR_TEST_OUTPUT_DIR}/cli_dataset_one_bad)
+add_test(NAME cli.batch.dataset_with_a_bad_entry
+         COMMAND sh -c "rm -rf ${cli_one_bad} && cp -r ${cli_dataset} ${cli_one_bad} && echo '{\"format\": \"shr-sample\"' > ${cli_one_bad}/000002.json")
+set_tests_properties(cli.batch.dataset_with_a_bad_entry PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     FIXTURES_SETUP cli_one_bad)
+foreach(batch "occlude;occlude ${cli_one_bad} --out ${SHR_TEST_OUTPUT_DIR}/cli_occluded_one_bad;wrote 5 occluded samples[^\n]*\n.*1 of 6 entries failed"
+              "tune_lambda;tune-lambda ${cli_one_bad} --policy greedy;lambda = .*1 of 6 samples failed"
+              "train_visibility;train-visibility ${cli_one_bad} --out ${SHR_TEST_OUTPUT_DIR}/cli_visibility_one_bad.json;wrote [^\n]*cli_visibility_one_bad.json\n.*1 of 6 samples failed"
+              "build_reference;build-reference ${cli_one_bad} --out ${SHR_TEST_OUTPUT_DIR}/cli_references_one_bad.json;wrote 5 references.*1 of 6 entries failed")
+  list(GET batch 0 name)
+  list(GET batch 1 arguments)
+  list(GET batch 2 expected)
+  add_test(NAME cli.batch.${name}_names_a_bad_entry_and_goes_on COMMAND sh -c "${shr} ${arguments} 2>&1; echo exit=$?")
+  set_tests_properties(cli.batch.${name}_names_a_bad_entry_and_goes_on PROPERTIES FIXTURES_REQUIRED cli_one_bad
+                       PASS_REGULAR_EXPRESSION "error: [^\n]*000002.json: [^\n]*\n.*${expected} \\(see above\\)\nexit=1\n$")
+endforeach()
+# Identical input and seed give identical traces, at 1 and 2 threads and on a second run.
+set(cli_traces ${SHR_TEST_OUTPUT_DIR}/cli_determinism)
+add_test(NAME cli.register.traces_do_not_depend_on_threads_or_runs
+         COMMAND sh -c "rm -rf ${cli_traces}; for run in 1t:1 2t:2 again:1; do ${shr} register ${cli_dataset} --quiet --threads \${run#*:} --trace ${cli_traces}/\${run%:*} || exit 1; done; diff -r ${cli_traces}/1t ${cli_traces}/2t && diff -r ${cli_traces}/1t ${cli_traces}/again && ls ${cli_traces}/1t | wc -l")
+set_tests_properties(cli.register.traces_do_not_depend_on_threads_or_runs PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "^ *6\n$")
 
 # The engine from the command line, on the dataset above.
 add_test(NAME cli.register.sample

@@ -30,5 +30,17 @@ TEST(Csv, TablesKnowTheirColumnsAndRefuseRaggedRows) {
             std::string::npos);
 }
 
+TEST(Csv, AQuotedFieldMaySpanLines) {
+  const CsvTable t = parse_csv("id,note\r\n1,\"first line\nsecond, \"\"quoted\"\"\"\r\n2,plain\r\n", "r.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][1], "first line\nsecond, \"quoted\"");
+  EXPECT_EQ(t.rows[1][0], "2");
+  EXPECT_EQ(test::error_message([] { parse_csv("a,b\n1,\"open\n2,3\n", "r.csv"); }),
+            "r.csv, line 2: a quote is left open");
+  const std::vector<CsvRecord> records = csv_records("a\n\"x\ny\"\nz\n");
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[2].line, 4) << "a record's line is where it starts";
+}
+
 }  // namespace
 }  // namespace shr

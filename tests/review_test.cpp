@@ -98,6 +98,32 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
             "r.csv: line 2 is not id,flagged (0 or 1),note,...");
 }
 
+TEST(Review, NotesWithLineBreaksQuotesAndCommasRoundTrip) {
+  std::vector<ui::ReviewRow> rows = {row(0, 0.01f), row(1, 0.02f)};
+  rows[0].flagged = true;
+  rows[0].note = "two lines,\nthe second \"quoted\"\r\nand a third";
+  const auto flags = ui::parse_review_flags(ui::review_csv(rows), "r.csv");
+  ASSERT_EQ(flags.size(), 2u);
+  EXPECT_EQ(flags.at("s0").note, rows[0].note);
+  EXPECT_TRUE(flags.at("s0").flagged);
+  EXPECT_FALSE(flags.at("s1").flagged) << "the row after a multi-line note is read as a row";
+}
+
+TEST(Review, ReadsAReviewThatPythonsCsvModuleWrote) {
+  // The bytes of csv.writer(f).writerows(...) in Python 3: \r\n line ends, a note with a
+  // newline, a comma and quotes inside one quoted field.
+  const std::string python =
+      "id,flagged,note\r\n000001,1,\"occluded by a hand,\nsee \"\"left eye\"\"\"\r\n000002,0,\r\n";
+  const auto flags = ui::parse_review_flags(python, "r.csv");
+  ASSERT_EQ(flags.size(), 2u);
+  EXPECT_TRUE(flags.at("000001").flagged);
+  EXPECT_EQ(flags.at("000001").note, "occluded by a hand,\nsee \"left eye\"");
+  EXPECT_EQ(flags.at("000002").note, "");
+  EXPECT_EQ(test::error_message([] { ui::parse_review_flags("id,flagged,note\na,1,x\nb,1,\"open\n\n", "r.csv"); }),
+            "r.csv: line 3 is not id,flagged (0 or 1),note,...")
+      << "a quote never closed names the line its record starts on";
+}
+
 TEST(Review, ARowIsWhatTheViewerWouldShow) {
   const auto source = test::default_sample_source();
   if (!source) GTEST_SKIP() << "the default model (npm package) is not available here";

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shr/common/atomic_file.h"
 #include "shr/common/csv.h"
 #include "shr/data/corrections.h"
 #include "shr/evaluation/metrics.h"
@@ -253,16 +254,18 @@ std::string review_csv(const std::vector<ReviewRow>& rows) {
 }
 
 std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std::string& what) {
-  std::istringstream in(csv);
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("id,flagged,note", 0) != 0)
+  const std::vector<CsvRecord> records = csv_records(csv);
+  const auto is_header = [](const CsvRecord& r) {
+    return r.fields && r.fields->size() >= 3 && (*r.fields)[0] == "id" &&
+           (*r.fields)[1] == "flagged" && (*r.fields)[2] == "note";
+  };
+  if (records.empty() || !is_header(records[0]))
     throw std::runtime_error(what + ": not a review CSV (its header is not \"" + kCsvHeader + "\")");
   std::map<std::string, Flag> flags;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty() || line == "\r") continue;
-    const auto fields = csv_fields(line);
+  for (size_t i = 1; i < records.size(); ++i) {
+    const auto& fields = records[i].fields;
     if (!fields || fields->size() < 3 || ((*fields)[1] != "0" && (*fields)[1] != "1")) {
-      throw std::runtime_error(what + ": line " + std::to_string(number) +
+      throw std::runtime_error(what + ": line " + std::to_string(records[i].line) +
                                " is not id,flagged (0 or 1),note,...");
     }
     flags[(*fields)[0]] = {(*fields)[1] == "1", (*fields)[2]};
@@ -371,8 +374,7 @@ void DatasetReview::set_note(int index, const std::string& note) {
 }
 
 void DatasetReview::save() const {
-  std::ofstream out(csv_path_);
-  if (!(out << review_csv(rows()))) throw std::runtime_error(csv_path_ + ": cannot write the review");
+  write_file_atomically(csv_path_, [&](std::ostream& out) { out << review_csv(rows()); });
 }
 
 }  // namespace shr::ui

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
 #include "shr/ui/layers.h"
 #include "shr/ui/review.h"
@@ -160,8 +161,7 @@ Session parse_session(const std::string& text, const std::string& what) {
 }
 
 void save_session(const std::string& path, const Session& session) {
-  std::ofstream out(path);
-  if (!(out << session_json(session))) throw std::runtime_error(path + ": cannot write session");
+  write_file_atomically(path, [&](std::ostream& out) { out << session_json(session); });
 }
 
 Session load_session(const std::string& path) {

@@ -53,22 +53,37 @@ int CsvTable::column(const std::string& name) const {
   return at == header.end() ? -1 : static_cast<int>(at - header.begin());
 }
 
-CsvTable parse_csv(const std::string& text, const std::string& what) {
+std::vector<CsvRecord> csv_records(const std::string& text) {
   std::istringstream in(text);
-  CsvTable table;
+  std::vector<CsvRecord> records;
   std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
+  for (int number = 1, next = 1; std::getline(in, line); number = ++next) {
     if (line.empty() || line == "\r") continue;
-    const auto fields = csv_fields(line);
-    const std::string where = what + ", line " + std::to_string(number);
-    if (!fields) throw std::runtime_error(where + ": a quote is left open");
+    auto fields = csv_fields(line);
+    // A quoted field may hold line breaks (RFC 4180, as Python's csv writes a note): the
+    // record goes on over the next lines until its quote closes.
+    for (std::string more; !fields && std::getline(in, more); ++next) {
+      line += "\n" + more;
+      fields = csv_fields(line);
+    }
+    records.push_back({number, std::move(fields)});
+  }
+  return records;
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& what) {
+  CsvTable table;
+  for (const CsvRecord& record : csv_records(text)) {
+    const std::string where = what + ", line " + std::to_string(record.line);
+    if (!record.fields) throw std::runtime_error(where + ": a quote is left open");
+    const std::vector<std::string>& fields = *record.fields;
     if (table.header.empty()) {
-      table.header = *fields;
-    } else if (fields->size() != table.header.size()) {
-      throw std::runtime_error(where + ": " + std::to_string(fields->size()) + " fields, the header has " +
+      table.header = fields;
+    } else if (fields.size() != table.header.size()) {
+      throw std::runtime_error(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
                                std::to_string(table.header.size()));
     } else {
-      table.rows.push_back(*fields);
+      table.rows.push_back(fields);
     }
   }
   if (table.header.empty()) throw std::runtime_error(what + ": no CSV header (the file is empty)");

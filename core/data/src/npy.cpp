@@ -1,5 +1,7 @@
 #include "shr/data/npy.h"
 
+#include "shr/common/atomic_file.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -70,18 +72,17 @@ void write_npy(const std::string& path, const NpyArray& array) {
   const size_t unpadded = kMagicSize + 2 + 2 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header.push_back('\n');
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot write");
-  const uint16_t length = static_cast<uint16_t>(header.size());
-  out.write(kMagic, kMagicSize);
-  out.put(1).put(0);
-  out.put(static_cast<char>(length & 0xff)).put(static_cast<char>(length >> 8));
-  out << header;
-  for (float v : array.data) {
-    const float le = little_endian_host() ? v : byte_swapped(v);
-    out.write(reinterpret_cast<const char*>(&le), sizeof le);
-  }
-  if (!out) throw std::runtime_error(path + ": write failed");
+  write_file_atomically(path, [&](std::ostream& out) {
+    const uint16_t length = static_cast<uint16_t>(header.size());
+    out.write(kMagic, kMagicSize);
+    out.put(1).put(0);
+    out.put(static_cast<char>(length & 0xff)).put(static_cast<char>(length >> 8));
+    out << header;
+    for (float v : array.data) {
+      const float le = little_endian_host() ? v : byte_swapped(v);
+      out.write(reinterpret_cast<const char*>(&le), sizeof le);
+    }
+  });
 }
 
 NpyArray read_npy(const std::string& path) {

@@ -1,6 +1,7 @@
 #include "shr/data/sample_io.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "shr/common/tool_provenance.h"
 #include "shr/data/corrections.h"
 #include "shr/data/ibug_pts.h"
+#include "shr/data/image_file.h"
 #include "shr/data/npy.h"
 
 namespace shr {
@@ -105,9 +107,22 @@ Eigen::VectorXf optional_vector(const JsonValue& parent, std::string_view key) {
   return v ? v->vector() : Eigen::VectorXf();
 }
 
+// The file an entry names, inside its dataset folder: a dataset from elsewhere must not make a
+// reader open (or a later correction write) /etc/... or ../../ (kAllowOutsidePaths opts out).
+fs::path file_in_dataset(const JsonValue& file, const fs::path& dir) {
+  const fs::path name = file.text();
+  const bool outside = name.is_absolute() ||
+                       std::any_of(name.begin(), name.end(), [](const fs::path& p) { return p == ".."; });
+  const char* allow = std::getenv(kAllowOutsidePaths);
+  if (outside && !(allow && std::string(allow) == "1"))
+    file.fail("names " + name.string() + ", outside the dataset folder (set " + kAllowOutsidePaths +
+              "=1 to allow it)");
+  return dir / name;
+}
+
 ConfidenceMaps read_maps(const JsonValue& m, int count, const fs::path& dir) {
   const JsonValue file = m.at("file");
-  const fs::path npy_path = dir / file.text();
+  const fs::path npy_path = file_in_dataset(file, dir);
   NpyArray a;
   try {
     a = read_npy(npy_path.string());
@@ -188,11 +203,10 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   const fs::path base = fs::path(dir) / sample.id;
   json doc = {{"format", kFormat}, {"version", kSampleFormatVersion}, {"id", sample.id}};
   const std::string image_file = sample.id + ".png";
-  cv::Mat bgr;
-  cv::cvtColor(sample.image, bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite((fs::path(dir) / image_file).string(), bgr)) {
-    throw std::runtime_error((fs::path(dir) / image_file).string() + ": cannot write the image");
-  }
+  const std::string json_path = base.string() + ".json";
+  // The JSON is the entry's commit point (dataset_folder.h): gone while its files change.
+  fs::remove(json_path);
+  write_image_atomically((fs::path(dir) / image_file).string(), sample.image);
   doc["image"] = {
       {"file", image_file}, {"width", sample.image.cols}, {"height", sample.image.rows}};
   doc["roi"] = {{"x", sample.roi.x},
@@ -213,7 +227,6 @@ std::string write_sample(const std::string& dir, const Sample& sample) {
   json provenance = sample.provenance.empty() ? json::object() : json::parse(sample.provenance, nullptr, false);
   if (provenance.is_discarded()) provenance = sample.provenance;
   doc["provenance"] = with_tool_provenance(std::move(provenance));
-  const std::string json_path = base.string() + ".json";
   write_json_file(json_path, doc, 1);
   return json_path;
 }
@@ -234,7 +247,7 @@ Sample read_sample(const std::string& json_path, ImagePixels pixels) {
   Sample s;
   s.id = r.at("id").text();
   const JsonValue image = r.at("image");
-  const fs::path image_path = dir / image.at("file").text();
+  const fs::path image_path = file_in_dataset(image.at("file"), dir);
   const int width = image.at("width").integer(), height = image.at("height").integer();
   if (pixels == ImagePixels::Skipped) {
     if (!fs::is_regular_file(image_path)) image.at("file").fail("names " + image_path.string() + ", which does not exist");

@@ -15,6 +15,7 @@
 
 #include "detector_network.h"
 #include "network_input.h"
+#include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/common/seed_mix.h"
@@ -122,9 +123,7 @@ json settings_json(const DetectorTrainingSettings& s) {
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error(path.string() + ": cannot write");
+  write_file_atomically(path.string(), [&](std::ostream& out) { out << text; });
 }
 
 // The shr-detector description of an exported network.
@@ -318,18 +317,21 @@ class Trainer {
   void export_network() {
     net_.train(false);
     const std::string stem = detector_stem(s_.fp);
-    net_.save((out_ / (stem + ".pt")).string());
+    write_via_temporary_path((out_ / (stem + ".pt")).string(),
+                             [&](const std::string& temporary) { net_.save(temporary); });
     write_text(out_ / (stem + ".json"), description(s_.fp, provenance()).dump(2) + "\n");
   }
 
   void save_checkpoint(int epoch) {
-    const fs::path dir = out_ / "checkpoint";
-    fs::create_directories(dir);
-    net_.save((dir / "net.pt").string());
-    torch::save(*optimizer_, (dir / "optimizer.pt").string());
-    write_text(dir / "state.json",
-               json{{"epoch", epoch}, {"settings", settings_json(s_)}, {"history", history_json(history_)}}
-                       .dump(2));
+    write_folder_atomically((out_ / "checkpoint").string(), [&](const std::string& staging) {
+      const fs::path dir(staging);
+      net_.save((dir / "net.pt").string());
+      torch::save(*optimizer_, (dir / "optimizer.pt").string());
+      write_text(dir / "state.json", json{{"epoch", epoch},
+                                          {"settings", settings_json(s_)},
+                                          {"history", history_json(history_)}}
+                                         .dump(2));
+    });
     write_history(out_ / "training.csv", history_);
   }
 

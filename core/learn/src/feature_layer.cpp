@@ -8,6 +8,7 @@
 
 #include "detector_network.h"
 #include "network_input.h"
+#include "shr/common/atomic_file.h"
 #include "shr/data/face_view.h"
 #include "shr/detection/torchscript_detector.h"
 #include "shr/model/weak_perspective.h"
@@ -98,7 +99,7 @@ FeatureLayerChoice choose_feature_layer(const std::string& description, const st
     if (c >= 0) ++seen[c], ++choice.faces;
   choice.classes = static_cast<int>(seen.size());
   m.setattr("feature_layer", choice.chosen);
-  m.save(d.module_path);
+  write_via_temporary_path(d.module_path, [&](const std::string& temporary) { m.save(temporary); });
   return choice;
 }
 

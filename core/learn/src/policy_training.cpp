@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 
@@ -394,14 +395,15 @@ PolicySet PolicyTrainer::policies(const std::string& provenance) const {
 }
 
 void PolicyTrainer::save_checkpoint(const std::string& dir) const {
-  fs::create_directories(dir);
-  save_policy_set((fs::path(dir) / "policy.json").string(), policies());
-  torch::save(*impl_->optimizer, (fs::path(dir) / "optimizer.pt").string());
-  const nlohmann::json state = {{"format", "shr-policy-checkpoint"},
-                                {"version", 1},
-                                {"epochs_done", epochs_done_},
-                                {"seed", impl_->params.seed}};
-  write_json_file((fs::path(dir) / "state.json").string(), state, 1);
+  write_folder_atomically(dir, [&](const std::string& staging) {
+    save_policy_set((fs::path(staging) / "policy.json").string(), policies());
+    torch::save(*impl_->optimizer, (fs::path(staging) / "optimizer.pt").string());
+    const nlohmann::json state = {{"format", "shr-policy-checkpoint"},
+                                  {"version", 1},
+                                  {"epochs_done", epochs_done_},
+                                  {"seed", impl_->params.seed}};
+    write_json_file((fs::path(staging) / "state.json").string(), state, 1);
+  });
 }
 
 void PolicyTrainer::load_checkpoint(const std::string& dir) {

@@ -1,7 +1,9 @@
 // Writing a file so that readers see either the old contents or the new, never a part: the
-// contents go to a temporary file beside it, which then replaces it by a rename (atomic on one
-// file system). An annotator's correction or a session must not leave half a file behind when
-// the disk fills or the writer throws.
+// contents go to a temporary file beside it, which is flushed to the disk (fsync) and then
+// replaces it by a rename (atomic on one file system), after which the folder is flushed too.
+// An annotator's correction or a session must not leave half a file behind when the disk
+// fills, the writer throws or is killed, or the machine loses power (without the fsync, ext4
+// may commit the rename before the data: an empty file after a crash).
 #pragma once
 
 #include <functional>
@@ -15,5 +17,24 @@ namespace shr {
 // removed and `path` is left as it was; the error is std::runtime_error "PATH: cannot write"
 // (with the reason), or what `write` threw.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+// The same for writers that take a file name, not a stream (cv::imwrite, torch::save, a
+// TorchScript module's save): `write` is given the temporary path to write.
+void write_via_temporary_path(const std::string& path,
+                              const std::function<void(const std::string& temporary)>& write);
+
+// The same for a folder of files that belong together (a training checkpoint: weights,
+// optimiser, state): `write` fills a new folder beside `dir`, which then takes `dir`'s place
+// in one atomic exchange of the two names; the previous folder stays whole until then, and is
+// removed after. Folders that a killed writer left beside `dir` are removed first.
+void write_folder_atomically(const std::string& dir,
+                             const std::function<void(const std::string& staging)>& write);
+
+// Flushes a file or a folder to the disk; throws naming it when that fails.
+void sync_to_disk(const std::string& path);
+
+// Whether `name` is one of the temporary files these writers leave when they are killed
+// before the rename (NAME.tmp-PID-N): never data, safe to remove.
+bool is_temporary_file_name(const std::string& name);
 
 }  // namespace shr

@@ -8,6 +8,9 @@
 //   ID.nfp.npy   H_b as float32 [21, H, W]  (optional)
 // A folder of 300-W files (NAME.pts beside NAME.jpg) is read as a dataset too.
 // Every reader throws std::runtime_error naming the file and the field that is wrong.
+// The files an entry names resolve inside its folder: an absolute path or one with ".." is
+// refused (a dataset from elsewhere is untrusted) unless the environment variable
+// SHR_ALLOW_OUTSIDE_PATHS is 1.
 #pragma once
 
 #include <string>
@@ -18,8 +21,11 @@
 namespace shr {
 
 inline constexpr int kSampleFormatVersion = 1;
+inline constexpr char kAllowOutsidePaths[] = "SHR_ALLOW_OUTSIDE_PATHS";
 
-// Writes the sample's entry into `dir` (which must exist); returns the JSON's path.
+// Writes the sample's entry into `dir` (which must exist); returns the JSON's path. Each file
+// is written atomically and the JSON last, after removing an old one: a writer killed
+// part-way leaves no entry, and files that dataset_folder.h finds, never a mixed one.
 std::string write_sample(const std::string& dir, const Sample& sample);
 
 // Replaces the ground truth in an entry's JSON document (atomically), leaving the rest of it

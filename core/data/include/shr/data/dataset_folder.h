@@ -1,0 +1,36 @@
+// The files of a dataset folder beyond reading one entry: which files an entry owns, what an
+// interrupted write left behind, and removing entries whole. A sample's write commits at one
+// point, its JSON (sample_io.h: an entry being rewritten loses its JSON first and gets it back
+// last), so a writer killed part-way leaves the old entry or no entry, never new pixels and
+// maps under old ground truth; what it leaves is found here.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace shr {
+
+// The sample-format entries of `dir` (list_dataset's .json entries); empty when it holds none,
+// is missing, or is a folder of 300-W files.
+std::vector<std::string> sample_entries(const std::string& dir);
+
+// The files an entry's JSON names inside its folder (image, maps), and the JSON itself; only
+// the JSON when it does not parse.
+std::vector<std::string> entry_files(const std::string& json_path);
+
+// Files a killed writer left in a sample-format dataset folder: temporaries (NAME.tmp-PID-N)
+// and an entry's image or maps (ID.png, ID.jpg, ID.fp.npy, ID.nfp.npy) with no ID.json, which no
+// entry names. Empty for a folder of 300-W files.
+std::vector<std::string> torn_write_leftovers(const std::string& dir);
+
+// Removes every sample entry of `dir` (list_dataset) whose JSON is not in `kept`, the JSON
+// first; returns how many it removed. Never touches a file no removed entry names.
+int remove_entries_except(const std::string& dir, const std::set<std::string>& kept);
+
+// A command that writes samples (occlude, maps, reconstruct) writes into a missing or empty
+// folder or a dataset in the sample format, never over a folder of a user's other files (a
+// 000000.png of theirs): throws "FLAG DIR: holds files that are not a dataset ..." otherwise.
+void check_dataset_output_folder(const std::string& flag, const std::string& dir);
+
+}  // namespace shr

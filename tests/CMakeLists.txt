@@ -199,16 +199,18 @@ endforeach()
 # its own; --overwrite removes the old samples it does not rewrite; a torn write is reported;
 # batch commands name a bad entry and go on; usage errors exit 2.
 set(shr $<TARGET_FILE:shr>)
-set(cli_mine ${SHR_TEST_OUTPUT_DIR}/cli_users_folder)
-add_test(NAME cli.synth.keeps_a_users_files
-         COMMAND sh -c "rm -rf ${cli_mine} && mkdir -p ${cli_mine} && echo mine > ${cli_mine}/000000.png; ${shr} synth --count 1 --out ${cli_mine} --overwrite; echo exit=$?; cat ${cli_mine}/000000.png")
-set_tests_properties(cli.synth.keeps_a_users_files PROPERTIES PASS_REGULAR_EXPRESSION
-                     "shr: --out [^\n]*cli_users_folder: holds files that are not a dataset shr synth made[^\n]*choose an empty folder\nexit=1\nmine\n$")
-set(cli_mine_occluded ${SHR_TEST_OUTPUT_DIR}/cli_users_folder_occluded)
-add_test(NAME cli.occlude.keeps_a_users_files
-         COMMAND sh -c "rm -rf ${cli_mine_occluded} && mkdir -p ${cli_mine_occluded} && echo mine > ${cli_mine_occluded}/000000.png; ${shr} occlude ${cli_dataset} --out ${cli_mine_occluded}; echo exit=$?; cat ${cli_mine_occluded}/000000.png")
-set_tests_properties(cli.occlude.keeps_a_users_files PROPERTIES FIXTURES_REQUIRED cli_dataset PASS_REGULAR_EXPRESSION
-                     "shr: --out [^\n]*: holds files that are not a dataset in the sample format; choose an empty folder\nexit=1\nmine\n$")
+# A user's 000000.png in the folder, and no samples: refused, even with --overwrite, and kept.
+foreach(writer "synth;synth --count 1 --overwrite;not a dataset shr synth made[^\n]*"
+               "occlude;occlude ${cli_dataset};not a dataset in the sample format")
+  list(GET writer 0 name)
+  list(GET writer 1 arguments)
+  list(GET writer 2 message)
+  set(mine ${SHR_TEST_OUTPUT_DIR}/cli_users_folder_${name})
+  add_test(NAME cli.${name}.keeps_a_users_files
+           COMMAND sh -c "rm -rf ${mine} && mkdir -p ${mine} && echo mine > ${mine}/000000.png; ${shr} ${arguments} --out ${mine}; echo exit=$?; cat ${mine}/000000.png")
+  set_tests_properties(cli.${name}.keeps_a_users_files PROPERTIES FIXTURES_REQUIRED cli_dataset PASS_REGULAR_EXPRESSION
+                       "shr: --out [^\n]*cli_users_folder_${name}: holds files that are ${message}; choose an empty folder\nexit=1\nmine\n$")
+endforeach()
 set(cli_foreign ${SHR_TEST_OUTPUT_DIR}/cli_foreign_dataset)
 add_test(NAME cli.synth.keeps_a_foreign_dataset_json
          COMMAND sh -c "rm -rf ${cli_foreign} && mkdir -p ${cli_foreign} && echo '{\"format\": \"shr-dataset\", \"generator\": \"my tool\"}' > ${cli_foreign}/dataset.json; ${shr} synth --count 1 --out ${cli_foreign}; echo exit=$?; cat ${cli_foreign}/dataset.json")

@@ -106,7 +106,7 @@ Sample generation_sample(const Sample& base, int generation) {
   Sample s = base;
   s.image.setTo(cv::Scalar::all(generation * 40 % 256));
   for (auto* maps : {&s.fp_maps, &s.nfp_maps})
-    for (cv::Mat& m : (*maps)->maps) m.setTo(static_cast<float>(generation));
+    for (cv::Mat& m : (*maps)->maps) m.setTo(generation * 1e-3f);  // a confidence stays in [0, 1]
   s.truth->fps.setConstant(static_cast<float>(generation));
   return s;
 }
@@ -133,8 +133,8 @@ TEST(InterruptedWrites, AKilledSampleWriterLeavesTheOldEntryTheNewOrNone) {
     const Sample s = read_sample(entry);
     const int g = generation_of(s);
     EXPECT_EQ(s.image.at<cv::Vec3b>(0, 0)[0], g * 40 % 256) << "pixels of another generation than the truth";
-    EXPECT_EQ(s.nfp_maps->maps.back().at<float>(0, 0), static_cast<float>(g)) << "maps of another generation";
-    EXPECT_EQ(s.fp_maps->maps.front().at<float>(0, 0), static_cast<float>(g));
+    EXPECT_EQ(s.nfp_maps->maps.back().at<float>(0, 0), g * 1e-3f) << "maps of another generation";
+    EXPECT_EQ(s.fp_maps->maps.front().at<float>(0, 0), g * 1e-3f);
   });
   std::printf("entry absent after %d of %d kills\n", absent, kKills);
 }

@@ -69,7 +69,9 @@ std::vector<std::string> torn_write_leftovers(const std::string& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
     const std::string name = e.path().filename().string();
     const std::string id = owner_id(name);
-    const bool orphan = sample_format && !id.empty() && !named.count(name) &&
+    // Maps files are the sample format's alone: an orphan even where no entry is left.
+    const bool maps = e.path().extension() == ".npy";
+    const bool orphan = (sample_format || maps) && !id.empty() && !named.count(name) &&
                         !fs::exists(fs::path(dir) / (id + ".json")) &&
                         !fs::exists(fs::path(dir) / (id + ".pts"));
     if (is_temporary_file_name(name) || orphan) leftovers.push_back(e.path().string());

@@ -10,8 +10,9 @@
 namespace shr {
 
 void write_image_atomically(const std::string& path, const cv::Mat& rgb) {
-  cv::Mat bgr = rgb;
+  cv::Mat bgr;  // a new buffer: converting into a copy of `rgb`'s header would swap its pixels
   if (rgb.channels() == 3) cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  else bgr = rgb;
   std::vector<uchar> bytes;
   bool encoded = false;
   try {

@@ -21,7 +21,7 @@ std::vector<std::string> entry_files(const std::string& json_path);
 
 // Files a killed writer left in a sample-format dataset folder: temporaries (NAME.tmp-PID-N)
 // and an entry's image or maps (ID.png, ID.jpg, ID.fp.npy, ID.nfp.npy) with no ID.json, which no
-// entry names. Empty for a folder of 300-W files.
+// entry names (the maps even when no entry is left). Empty for a folder of 300-W files.
 std::vector<std::string> torn_write_leftovers(const std::string& dir);
 
 // Removes every sample entry of `dir` (list_dataset) whose JSON is not in `kept`, the JSON

@@ -1,7 +1,10 @@
-// Reading a photo or a sample's image: its size is read from the file's header (PNG's IHDR,
-// JPEG's SOF) and checked against limits::kMaxImageSide and kMaxImagePixels before anything
-// is decoded, so that a header claiming 60000x60000 gets a line naming the file instead of
-// a 10 GB allocation or OpenCV's raw assertion.
+// Image files, read and written. Reading a photo or a sample's image: its size is read from the
+// file's header (PNG's IHDR, JPEG's SOF) and checked against limits::kMaxImageSide and
+// kMaxImagePixels before anything is decoded, so that a header claiming 60000x60000 gets a
+// line naming the file instead of a 10 GB allocation or OpenCV's raw assertion. Writing one:
+// OpenCV encodes it in memory (by the path's extension) and the bytes replace the file in one
+// rename (atomic_file.h), so a killed writer never leaves a truncated PNG that decodes as a
+// half-grey image.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -21,5 +24,10 @@ void check_image_size(const std::string& path);
 // The image as 8-bit RGB, checked by check_image_size first; an empty Mat when it is missing
 // or not an image OpenCV decodes.
 cv::Mat read_rgb_image(const std::string& path);
+
+// Writes an RGB (or grey) image to `path` (.png, .jpg, ... by its extension); throws
+// std::runtime_error "PATH: cannot write the image (...)" when the extension is unknown or the
+// folder cannot be written, leaving `path` as it was.
+void write_image_atomically(const std::string& path, const cv::Mat& rgb);
 
 }  // namespace shr

@@ -31,6 +31,7 @@ set(SHR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/app)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShrDependencies)
+include(ShrSanitizers)
 
 add_subdirectory(core)
 add_subdirectory(ui)

@@ -11,7 +11,12 @@ add_library(shr_torch MODULE torch_plugin.cpp train_detector_run.cpp train_polic
                              choose_feature_layer_run.cpp)
 target_link_libraries(shr_torch PRIVATE shr_app shr_learn shr_core nlohmann_json::nlohmann_json)
 target_compile_options(shr_torch PRIVATE -Wall -Wextra)
-target_link_options(shr_torch PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(shr_torch PRIVATE -Wl,--exclude-libs,ALL)
+# The sanitizer runtime is in the executable that loads the plugin, so that a sanitized plugin
+# has undefined symbols by design.
+if(NOT SHR_SANITIZE)
+  target_link_options(shr_torch PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(shr_torch PROPERTIES CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${SHR_PLUGIN_DIR})
 
 add_executable(shr-studio shr_studio_main.cpp)

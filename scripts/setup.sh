@@ -15,6 +15,7 @@ packages=(
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev
+  clang-14 libclang-rt-14-dev   # the sanitized build and the fuzz targets (scripts/sanitize.sh, fuzz.sh)
 )
 mediapipe_package="@mediapipe/face_mesh"
 mediapipe_version="0.4.1657299874"   # keep in step with core/model/include/shr/model/mediapipe_face.h

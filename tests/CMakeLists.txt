@@ -487,3 +487,8 @@ set_tests_properties(layering.report_from_evaluation PROPERTIES
 add_test(NAME docs.bad_inputs_table
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_table.sh
                  ${PROJECT_SOURCE_DIR}/docs/bad-inputs.md ${CMAKE_BINARY_DIR} 40)
+
+# The libFuzzer targets (the sanitized build, SHR_FUZZ; scripts/fuzz.sh runs them).
+if(SHR_FUZZ)
+  add_subdirectory(fuzz)
+endif()

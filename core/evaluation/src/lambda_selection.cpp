@@ -87,7 +87,8 @@ LambdaSelection select_lambda(const std::vector<ImageHypotheses>& first,
   const float l3 = 1 - l1;
   const auto [share, n2] = mean_best_mix(
       second,
-      [&](const HypothesisRecord& h) { return std::make_pair(l1 * h.s1 + l3 * h.s3, h.s2); },
+      // l1 by copy: C++17 lambdas cannot capture a structured binding (clang refuses it).
+      [&, l1 = l1](const HypothesisRecord& h) { return std::make_pair(l1 * h.s1 + l3 * h.s3, h.s2); },
       step);
   if (n2 == 0) throw std::invalid_argument("lambda selection: no image orders its hypotheses");
   sel.stage2_share = share, sel.stage2_images = n2;

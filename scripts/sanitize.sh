@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The sanitized build and test run: configures and builds ./build-sanitize with clang,
+# AddressSanitizer + UndefinedBehaviorSanitizer (SHR_SANITIZE) and the fuzz targets (SHR_FUZZ;
+# one build folder serves both, scripts/fuzz.sh runs them), then runs the suite there. Any
+# sanitizer report fails the test that made it.
+#   scripts/sanitize.sh [--build-only [NINJA_TARGET...]] [-- CTEST_ARG...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${SHR_SANITIZE_BUILD:-build-sanitize}
+build_only=0 targets=() ctest_args=()
+if [[ ${1:-} == --build-only ]]; then build_only=1; shift; fi
+while (($#)); do
+  if [[ $1 == -- ]]; then shift; ctest_args=("$@"); break; fi
+  targets+=("$1"); shift
+done
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+CC=${CC:-clang-14} CXX=${CXX:-clang++-14} cmake -S . -B "$build" -G Ninja \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHR_NATIVE=OFF -DSHR_SANITIZE=ON -DSHR_FUZZ=ON \
+  "${launcher[@]}" >/dev/null
+cmake --build "$build" ${targets[@]+--target "${targets[@]}"}
+((build_only)) && exit 0
+
+# halt_on_error: the first report ends the test (and fails it); the one leak suppressed is
+# Mesa's EGL driver's (tests/sanitizers/lsan.supp says why).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=0:detect_leaks=1:print_stacktrace=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=1}
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ${ctest_args[@]+"${ctest_args[@]}"}

@@ -1,0 +1,19 @@
+# libFuzzer targets, one per reader, each NAME_fuzz.cpp (scripts/fuzz.sh runs them over a copy
+# of corpus/NAME; README.md says how those seeds were made).
+set(shr_fuzz_core_targets npy pts sample trace policy detector detector_model visibility
+                          references sidecar obj h5 mat)
+set(shr_fuzz_ui_targets session review)  # the viewer's readers (no GL context needed)
+foreach(target ${shr_fuzz_core_targets} ${shr_fuzz_ui_targets})
+  add_executable(${target}_fuzz ${target}_fuzz.cpp)
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  # GTest for ../test_support.h, whose model fixtures the model loaders' targets share.
+  target_compile_definitions(${target}_fuzz PRIVATE ${shr_test_definitions})
+  target_link_libraries(${target}_fuzz PRIVATE shr_core GTest::gtest)
+endforeach()
+foreach(target ${shr_fuzz_ui_targets})
+  target_link_libraries(${target}_fuzz PRIVATE shr_ui)
+endforeach()
+# The targets, for scripts/fuzz.sh.
+list(TRANSFORM shr_fuzz_core_targets APPEND _fuzz OUTPUT_VARIABLE core_names)
+list(TRANSFORM shr_fuzz_ui_targets APPEND _fuzz OUTPUT_VARIABLE ui_names)
+add_custom_target(fuzz_targets DEPENDS ${core_names} ${ui_names})

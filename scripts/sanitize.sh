@@ -27,4 +27,8 @@ cmake --build "$build" ${targets[@]+--target "${targets[@]}"}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=0:detect_leaks=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=1}
+# Mesa's driver, kept loaded past eglTerminate so that LeakSanitizer sees its memory is still
+# referenced (lsan.supp says why).
+mesa_driver=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+if [[ -f $mesa_driver ]]; then export LD_PRELOAD=$mesa_driver${LD_PRELOAD:+:$LD_PRELOAD}; fi
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ${ctest_args[@]+"${ctest_args[@]}"}

@@ -6,9 +6,13 @@ set(shr_fuzz_ui_targets session review)  # the viewer's readers (no GL context n
 foreach(target ${shr_fuzz_core_targets} ${shr_fuzz_ui_targets})
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
-  # GTest for ../test_support.h, whose model fixtures the model loaders' targets share.
+  # ../test_support.h (the model loaders' targets take its sidecar) needs GTest and these.
   target_compile_definitions(${target}_fuzz PRIVATE ${shr_test_definitions})
   target_link_libraries(${target}_fuzz PRIVATE shr_core GTest::gtest)
+  # fuzz.NAME: every seed (and every input a fuzz run found, crash-*) read once, so that the
+  # sanitized test run checks them all.
+  file(GLOB seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}/*)
+  add_test(NAME fuzz.${target} COMMAND ${target}_fuzz ${seeds})
 endforeach()
 foreach(target ${shr_fuzz_ui_targets})
   target_link_libraries(${target}_fuzz PRIVATE shr_ui)

@@ -20,19 +20,31 @@ inline std::string_view bytes(const uint8_t* data, size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }
 
-// A folder of this process's own (under TMPDIR, else /dev/shm, which is memory, else /tmp):
-// parallel fuzzers (-jobs, -fork) each write their inputs into their own one.
-inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
+// A folder of this process's own (under TMPDIR, else /dev/shm, which is memory, else /tmp),
+// removed at exit: parallel fuzzers (-jobs, -fork) each write their inputs into their own one.
+class ScratchDir {
+ public:
+  ScratchDir() {
     const char* tmp = std::getenv("TMPDIR");
     const std::filesystem::path base = tmp                                   ? tmp
                                        : std::filesystem::exists("/dev/shm") ? "/dev/shm"
                                                                              : "/tmp";
-    const auto d = base / ("shr-fuzz-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+    path_ = base / ("shr-fuzz-" + std::to_string(getpid()));
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline const std::filesystem::path& scratch_dir() {
+  static const ScratchDir dir;
+  return dir.path();
 }
 
 // Writes `contents` to `name` in the scratch folder (replacing it); returns its path.

@@ -63,8 +63,7 @@ bool is_synth_dataset(const fs::path& dir) {
 // synth writes into an empty (or missing) folder, or into a dataset of its own: there with
 // --overwrite only when it holds samples. Never over a user's other files.
 void check_output_folder(const std::string& out, bool overwrite) {
-  if (!fs::exists(out) || (fs::is_directory(out) && fs::is_empty(out))) return;
-  if (!fs::is_directory(out)) throw std::runtime_error("--out " + out + ": is a file, not a folder");
+  if (is_fresh_output_folder("--out", out)) return;
   if (!is_synth_dataset(out))
     throw std::runtime_error("--out " + out +
                              ": holds files that are not a dataset shr synth made (no shr synth "

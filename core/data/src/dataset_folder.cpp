@@ -93,9 +93,14 @@ int remove_entries_except(const std::string& dir, const std::set<std::string>& k
   return removed;
 }
 
-void check_dataset_output_folder(const std::string& flag, const std::string& dir) {
-  if (!fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir))) return;
+bool is_fresh_output_folder(const std::string& flag, const std::string& dir) {
+  if (!fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir))) return true;
   if (!fs::is_directory(dir)) throw std::runtime_error(flag + " " + dir + ": is a file, not a folder");
+  return false;
+}
+
+void check_dataset_output_folder(const std::string& flag, const std::string& dir) {
+  if (is_fresh_output_folder(flag, dir)) return;
   if (sample_entries(dir).empty() && !fs::exists(fs::path(dir) / "dataset.json"))
     throw std::runtime_error(flag + " " + dir +
                              ": holds files that are not a dataset in the sample format; choose an empty folder");

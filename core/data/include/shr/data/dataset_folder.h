@@ -28,6 +28,10 @@ std::vector<std::string> torn_write_leftovers(const std::string& dir);
 // first; returns how many it removed. Never touches a file no removed entry names.
 int remove_entries_except(const std::string& dir, const std::set<std::string>& kept);
 
+// Whether an output folder `dir` is missing or empty, so that a command may write into it
+// freely; throws "FLAG DIR: is a file, not a folder" when it is a file.
+bool is_fresh_output_folder(const std::string& flag, const std::string& dir);
+
 // A command that writes samples (occlude, maps, reconstruct) writes into a missing or empty
 // folder or a dataset in the sample format, never over a folder of a user's other files (a
 // 000000.png of theirs): throws "FLAG DIR: holds files that are not a dataset ..." otherwise.

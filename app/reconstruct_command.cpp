@@ -214,7 +214,9 @@ void add_reconstruct_command(CLI::App& cli) {
                 "lambda_exp: the same for the expression coefficients")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  c->add_option("--threads", o->threads, "Worker threads")->capture_default_str();
+  c->add_option("--threads", o->threads, "Worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   add_split_options(*c, o->split);
   c->callback([o] { run(*o); });
 }

@@ -28,6 +28,25 @@ std::string review_file_for(const std::string& input) {
   return input + ".shr-review.csv";
 }
 
+// --move's values: a name, or a move number from 1 in plain digits ("12abc" is no move).
+// Whether the number is within the registration's moves is known only once it has run.
+const CLI::Validator kMoveValue(
+    [](std::string& s) -> std::string {
+      if (s == "initial" || s == "best" || s == "fp-all" || s == "fp-vis") return {};
+      const bool number = !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") ==
+                          std::string::npos && std::stoi(s) >= 1;
+      return number ? "" : "--move takes initial, best, fp-all, fp-vis or a move number, not '" + s + "'";
+    },
+    "MOVE");
+
+const CLI::Validator kLandmarkValue(
+    [](std::string& s) -> std::string {
+      return shr::ui::landmark_from_name(s)
+                 ? ""
+                 : "--inspect takes fp:K (K 0-18) or nfp:K (K 0-20), not '" + s + "'";
+    },
+    "LANDMARK");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +94,7 @@ int main(int argc, char** argv) {
   cli.add_option("--move", move,
                  "The hypothesis to show: initial, best, fp-all or fp-vis (the baselines), or a "
                  "move number of the registration (1 to N*T1*T2; out of range: an error)")
+      ->check(kMoveValue)
       ->capture_default_str();
   cli.add_option("--policy", policy,
                  "What moves the SPs: network (the shipped policy networks), greedy or random")
@@ -91,7 +111,8 @@ int main(int argc, char** argv) {
     if (row.flag) cli.add_flag(row.flag, row.flag_help);  // --shaded, --descriptors, ...
   cli.add_option("--inspect", inspect,
                  "List one landmark's samples and bits in the inspector (top right): fp:K (0-18) or "
-                 "nfp:K (0-20)");
+                 "nfp:K (0-20)")
+      ->check(kLandmarkValue);
   cli.add_option("--references", references,
                  "Reference database for SP retrieval on turned faces (shr build-reference); "
                  "without one the SPs start by reprojection");
@@ -146,11 +167,7 @@ int main(int argc, char** argv) {
     // Real data: where the face was found (or given) matters as much as the mesh.
     if (given("INPUT")) view.layers.face_box = true;
     if (play) view.playback.playing = true;
-    if (given("--inspect")) {
-      view.nav.inspect = shr::ui::landmark_from_name(inspect);
-      if (!view.nav.inspect)
-        throw std::runtime_error("--inspect takes fp:K (K 0-18) or nfp:K (K 0-20), not '" + inspect + "'");
-    }
+    if (given("--inspect")) view.nav.inspect = shr::ui::landmark_from_name(inspect);  // checked
     if (given("--sample")) view.nav.sample_index = sample;
     if (given("--map")) view.layers.map = *shr::ui::map_layer_from_name(layer);  // CLI11 checked it
     if (given("--map-index")) view.layers.map_index = map_index;
@@ -165,12 +182,7 @@ int main(int argc, char** argv) {
     } else if (move == "fp-all" || move == "fp-vis") {
       view.nav.move = move == "fp-all" ? shr::ui::kMoveFpAll : shr::ui::kMoveFpVis;
     } else if (given("--move") && move != "initial") {
-      try {
-        view.nav.move = std::stoi(move) - 1;
-      } catch (const std::exception&) {
-        throw std::runtime_error("--move takes initial, best, fp-all, fp-vis or a move number, not '" +
-                                 move + "'");
-      }
+      view.nav.move = std::stoi(move) - 1;  // kMoveValue checked the digits
     } else if (given("--move")) {
       view.nav.move = -1;
     }

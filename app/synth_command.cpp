@@ -156,7 +156,8 @@ void add_synth_command(CLI::App& cli) {
       ->check(CLI::Range(0.0f, 180.0f))
       ->capture_default_str();
   s->add_option("--pose", o->fixed, "Fix every sample at YAW PITCH ROLL degrees instead")
-      ->expected(3);
+      ->expected(3)
+      ->check(CLI::Range(-180.0f, 180.0f));
   s->add_option("--shape-truncation", c.shape_truncation,
                 "Identity coefficients ~ N(0, 1) truncated at this; 0: the mean (generic) shape")
       ->check(CLI::NonNegativeNumber)

@@ -22,18 +22,29 @@ void add_train_detector_command(CLI::App& cli) {
                 "Photos of --data held out for validation (a stable hash of each photo's name)")
       ->check(CLI::Range(0.0f, 0.9f))
       ->capture_default_str();
-  c->add_option("--limit", o->limit, "Use at most this many training and validation faces (0: all)");
+  c->add_option("--limit", o->limit, "Use at most this many training and validation faces (0: all)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--epochs", s.epochs, "Passes over the training faces")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--batch", s.batch, "Faces per step")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--lr", s.learning_rate, "Adam's learning rate (cosine-decayed to 1/20)")->capture_default_str();
+  c->add_option("--lr", s.learning_rate, "Adam's learning rate (cosine-decayed to 1/20)")
+      ->check(CLI::Range(1e-7f, 1.0f))
+      ->capture_default_str();
   c->add_option("--width", s.width, "Channels at the 80x80 scale (doubling per coarser scale)")
       ->check(CLI::Range(4, 64))
       ->capture_default_str();
   c->add_option("--sigma", s.sigma, "Target Gaussian width, map pixels")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--rotation", a.rotation, "Augmentation: rotation range, degrees")->capture_default_str();
-  c->add_option("--scale", a.scale, "Augmentation: scale range (log-uniform in 1/(1+s)..1+s)")->capture_default_str();
-  c->add_option("--translation", a.translation, "Augmentation: shift range, fraction of the view")->capture_default_str();
-  c->add_option("--colour", a.colour, "Augmentation: contrast/brightness/saturation jitter")->capture_default_str();
+  c->add_option("--rotation", a.rotation, "Augmentation: rotation range, degrees")
+      ->check(CLI::Range(0.0f, 180.0f))
+      ->capture_default_str();
+  c->add_option("--scale", a.scale, "Augmentation: scale range (log-uniform in 1/(1+s)..1+s)")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  c->add_option("--translation", a.translation, "Augmentation: shift range, fraction of the view")
+      ->check(CLI::Range(0.0f, 0.5f))
+      ->capture_default_str();
+  c->add_option("--colour", a.colour, "Augmentation: contrast/brightness/saturation jitter")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   c->add_option("--occlusion-probability", a.occlusion_probability, "Augmentation: views given an occluder")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
@@ -45,7 +56,7 @@ void add_train_detector_command(CLI::App& cli) {
   c->add_option("--occluded-spread", s.occluded_spread, "Its target's width, times --sigma")
       ->check(CLI::Range(1.0f, 10.0f))
       ->capture_default_str();
-  c->add_option("--init", s.init, "Start from this network (a .pt of shr train-detector): fine-tuning");
+  c->add_option("--init", s.init, "Start from this network (the .json shr train-detector wrote, or the .pt it names): fine-tuning");
   c->add_option("--seed", s.seed, "Seed of the weights, the order and the augmentation")->capture_default_str();
   c->add_option("--threads", s.threads, "Threads")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");

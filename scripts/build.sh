@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Configures and builds SHR Studio into ./build (Ninja, RelWithDebInfo at -O3), for this
-# machine's instruction set (SHR_NATIVE=OFF scripts/build.sh: portable binaries).
+# machine's instruction set (SHR_NATIVE=OFF scripts/build.sh: portable binaries), through
+# ccache when it is installed (scripts/setup.sh installs it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/ccache_launcher.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${SHR_BUILD_TYPE:-RelWithDebInfo}" \
-  -DSHR_NATIVE="${SHR_NATIVE:-ON}" >/dev/null
+  -DSHR_NATIVE="${SHR_NATIVE:-ON}" "${launcher[@]}" >/dev/null
 cmake --build build

@@ -14,12 +14,7 @@ while (($#)); do
   targets+=("$1"); shift
 done
 
-launcher=()
-if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  # Paths taken relative to the checkout, so that another clone of the same commit hits the cache.
-  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
-fi
+source scripts/ccache_launcher.sh
 CC=${CC:-clang-14} CXX=${CXX:-clang++-14} cmake -S . -B "$build" -G Ninja \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHR_NATIVE=OFF -DSHR_SANITIZE=ON -DSHR_FUZZ=ON \
   "${launcher[@]}" >/dev/null

@@ -228,7 +228,9 @@ add_test(NAME cli.dataset.validate_reports_a_torn_write
 set_tests_properties(cli.dataset.validate_reports_a_torn_write PROPERTIES PASS_REGULAR_EXPRESSION
                      "error: [^\n]*000001.fp.npy: left by an interrupted write \\(no entry names it\\)[^\n]*\n.*000001.png: left by.*1 samples, 0 bad, 0 with warnings, 3 files left by interrupted writes\n.*exit=1")
 foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-such-flag"
-              "missing_required;synth" "unknown_command;frobnicate")
+              "missing_required;synth" "unknown_command;frobnicate"
+              "train_detector_lr;train-detector --data x --out y --lr 5"
+              "train_detector_rotation;train-detector --data x --out y --rotation -1")
   list(GET usage 0 name)
   list(GET usage 1 arguments)
   add_test(NAME cli.usage_error_exits_2.${name} COMMAND sh -c "${shr} ${arguments}; echo exit=$?")
@@ -444,9 +446,19 @@ add_test(NAME cli.studio.shows_a_baseline
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_fp_vis.png --width 640 --height 480)
 set_tests_properties(cli.studio.shows_a_baseline PROPERTIES
                      PASS_REGULAR_EXPRESSION "wrote .*cli_fp_vis.png \\(640x480\\)")
-add_test(NAME cli.studio.rejects_a_bad_move COMMAND $<TARGET_FILE:shr-studio> --move twelve --render-to x.png)
-set_tests_properties(cli.studio.rejects_a_bad_move PROPERTIES
-                     PASS_REGULAR_EXPRESSION "--move takes initial, best, fp-all, fp-vis or a move number, not 'twelve'")
+# A value that is no move or no landmark is a usage error (exit 2), "12abc" as much as "twelve".
+foreach(bad "move.twelve;--move;twelve;--move takes initial, best, fp-all, fp-vis or a move number, not 'twelve'"
+            "move.12abc;--move;12abc;--move takes initial, best, fp-all, fp-vis or a move number, not '12abc'"
+            "landmark.fp19;--inspect;fp:19;--inspect takes fp:K \\(K 0-18\\) or nfp:K \\(K 0-20\\), not 'fp:19'")
+  list(GET bad 0 name)
+  list(GET bad 1 flag)
+  list(GET bad 2 value)
+  list(GET bad 3 message)
+  add_test(NAME cli.studio.rejects_a_bad_${name}
+           COMMAND sh -c "$<TARGET_FILE:shr-studio> ${flag} ${value} --render-to x.png; echo exit=$?")
+  set_tests_properties(cli.studio.rejects_a_bad_${name} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "${message}.*exit=2")
+endforeach()
 # Out of range is an error (exit code 2, with the flag, the value and the range), not clamped.
 foreach(request "move;999;--move 999 is out of range: this registration has moves 1 to 360"
                 "sample;1000000;--sample 1000000 is out of range: there are 1000000 samples, 0 to 999999"
@@ -469,10 +481,6 @@ add_test(NAME cli.studio.renders_the_inspection_layers
                  --render-to ${SHR_TEST_OUTPUT_DIR}/cli_inspect.png --width 640 --height 480)
 set_tests_properties(cli.studio.renders_the_inspection_layers PROPERTIES
                      PASS_REGULAR_EXPRESSION "wrote .*cli_inspect.png \\(640x480\\)")
-add_test(NAME cli.studio.rejects_a_bad_landmark
-         COMMAND $<TARGET_FILE:shr-studio> --inspect fp:19 --render-to x.png)
-set_tests_properties(cli.studio.rejects_a_bad_landmark PROPERTIES
-                     PASS_REGULAR_EXPRESSION "--inspect takes fp:K \\(K 0-18\\) or nfp:K \\(K 0-20\\), not 'fp:19'")
 add_test(NAME cli.studio.missing_references
          COMMAND $<TARGET_FILE:shr-studio> --references /nonexistent/refs.json --render-to x.png)
 set_tests_properties(cli.studio.missing_references PROPERTIES
@@ -557,12 +565,15 @@ foreach(case learn_from_core:shr_core synthetic_from_registration:shr_registrati
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${name})
   set_tests_properties(layering.${name} PROPERTIES RESOURCE_LOCK build_tree)
 endforeach()
-set_tests_properties(layering.learn_from_core PROPERTIES
-                     PASS_REGULAR_EXPRESSION "shr/learn/policy_training.h: No such file")
-set_tests_properties(layering.synthetic_from_registration PROPERTIES
-                     PASS_REGULAR_EXPRESSION "shr/synthetic/detector_model.h: No such file")
-set_tests_properties(layering.report_from_evaluation PROPERTIES
-                     PASS_REGULAR_EXPRESSION "shr/report/plot.h: No such file")
+# A missing header as GCC ("H: No such file") and clang ("'H' file not found") report it.
+foreach(case learn_from_core:learn/policy_training.h synthetic_from_registration:synthetic/detector_model.h
+             report_from_evaluation:report/plot.h)
+  string(REPLACE ":" ";" case ${case})
+  list(GET case 0 name)
+  list(GET case 1 header)
+  set_tests_properties(layering.${name} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "shr/${header}(: No such file|' file not found)")
+endforeach()
 
 # docs/bad-inputs.md names the tests that check each bad input; this keeps it true.
 add_test(NAME docs.bad_inputs_table

@@ -101,6 +101,37 @@ TEST(InterruptedWrites, AKilledFolderWriterLeavesTheOldCheckpointOrTheNew) {
     EXPECT_EQ(e.path().filename(), "checkpoint") << "left behind: " << e.path();
 }
 
+TEST(InterruptedWrites, AKilledPairWriterLeavesTheOldPairOrTheNew) {
+  // A description "GENERATION NAME" and the data it names, as a policy's manifest and weights.
+  const fs::path dir = test::scratch_dir(), description = dir / "policy.json";
+  const auto write = [&](int g) {
+    const char fill = static_cast<char>('a' + g % 26);
+    write_described_file(
+        description.string(), ".npy",
+        [&](const std::string& temporary) {
+          write_file_atomically(temporary, [&](std::ostream& out) { out << std::string(1 << 20, fill); });
+        },
+        [&](const std::string& name) {
+          write_file_atomically(description.string(), [&](std::ostream& out) { out << fill << " " << name; });
+        });
+  };
+  write(0);
+  kill_writer_repeatedly(write, [&] {
+    const std::string text = contents(description);
+    ASSERT_GT(text.size(), 2u);
+    const std::string data = contents(dir / text.substr(2));
+    ASSERT_EQ(data.size(), size_t{1} << 20) << "the description names missing or torn data";
+    EXPECT_EQ(data.find_first_not_of(text[0]), std::string::npos) << "data of another generation";
+  });
+  write(1);  // the next write removes what killed writers left, and the older data
+  int files = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    ++files;
+    EXPECT_FALSE(is_temporary_file_name(e.path().filename().string())) << e.path();
+  }
+  EXPECT_EQ(files, 2);
+}
+
 // A sample whose pixels, maps and truth all carry `generation`, to find a mixed entry.
 Sample generation_sample(const Sample& base, int generation) {
   Sample s = base;

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
 
 #include "shr/data/npy.h"
 #include "test_support.h"
@@ -96,18 +101,26 @@ PolicySet three_networks() {
   return set;
 }
 
+// The weights file a policy file names.
+std::filesystem::path weights_of(const std::filesystem::path& json_path) {
+  std::ifstream in(json_path);
+  return json_path.parent_path() / nlohmann::json::parse(in).at("weights").get<std::string>();
+}
+
 TEST(PolicySetFile, RoundTripsExactly) {
   const auto dir = test::scratch_dir();
   const PolicySet set = three_networks();
   save_policy_set((dir / "p.json").string(), set);
-  EXPECT_TRUE(std::filesystem::exists(dir / "p.npy"));
+  const std::filesystem::path weights = weights_of(dir / "p.json");
+  EXPECT_TRUE(std::regex_match(weights.filename().string(), std::regex("p\\.[0-9a-f]{16}\\.npy")))
+      << weights;
   const PolicySet back = load_policy_set((dir / "p.json").string());
   EXPECT_EQ(back.sp_fps, set.sp_fps);
   ASSERT_EQ(back.networks.size(), 3u);
   for (size_t k = 0; k < 3; ++k) EXPECT_EQ(back.networks[k].flatten(), set.networks[k].flatten());
   EXPECT_NE(back.provenance.find("\"trained_by\":\"test\""), std::string::npos);
   // numpy's view of the weights: [networks, parameters], row-major tensors in manifest order.
-  const NpyArray a = read_npy((dir / "p.npy").string());
+  const NpyArray a = read_npy(weights.string());
   ASSERT_EQ(a.shape, (std::vector<size_t>{3, set.networks[0].parameter_count()}));
   EXPECT_EQ(a.data[1], set.networks[0].fc_weight[0](0, 1));  // fc0.weight[0][1]
 }
@@ -122,19 +135,43 @@ TEST(PolicySetFile, BadFilesAreNamedWithTheirProblem) {
                 .find(path + ": field 'format' is not \"shr-policy\""),
             std::string::npos);
   save_policy_set(path, three_networks());
-  std::filesystem::remove(dir / "p.npy");
-  EXPECT_NE(test::error_message([&] { load_policy_set(path); }).find("p.npy"), std::string::npos);
+  const std::string weights = weights_of(path).string();
+  std::filesystem::remove(weights);
+  EXPECT_NE(test::error_message([&] { load_policy_set(path); }).find(weights), std::string::npos);
   // Weights of the wrong size for the architecture.
-  write_npy((dir / "p.npy").string(), {{3, 10}, std::vector<float>(30, 0.0f)});
+  write_npy(weights, {{3, 10}, std::vector<float>(30, 0.0f)});
   EXPECT_NE(test::error_message([&] { load_policy_set(path); })
                 .find("expected 3 x 76740 weights for this architecture"),
             std::string::npos);
   // A NaN weight.
   NpyArray nan{{3, 76740}, std::vector<float>(3 * 76740, 0.0f)};
   nan.data[5] = std::nanf("");
-  write_npy((dir / "p.npy").string(), nan);
+  write_npy(weights, nan);
   EXPECT_NE(test::error_message([&] { load_policy_set(path); }).find("non-finite"),
             std::string::npos);
+}
+
+TEST(PolicySetFile, ASaveReplacesTheWeightsItsManifestNames) {
+  const auto dir = test::scratch_dir();
+  const std::string path = (dir / "p.json").string();
+  write_npy((dir / "p.npy").string(), {{1}, {0.0f}});  // the name saves used to give them
+  PolicySet set = three_networks();
+  save_policy_set(path, set);
+  const std::filesystem::path first = weights_of(path);
+  save_policy_set(path, set);  // the same bytes: the same file
+  EXPECT_EQ(weights_of(path), first);
+  set.networks[1].out_bias[2] += 1;
+  save_policy_set(path, set);
+  const std::filesystem::path second = weights_of(path);
+  EXPECT_NE(second, first);
+  EXPECT_EQ(load_policy_set(path).networks[1].out_bias[2], set.networks[1].out_bias[2]);
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  std::vector<std::string> expected{"p.json", second.filename().string()};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(left, expected)
+      << "the weights of earlier saves are removed";
 }
 
 TEST(NetworkPolicy, TakesTheMostLikelyActionAndRecordsTheProbabilities) {

@@ -1,13 +1,14 @@
 #include "shr/common/atomic_file.h"
 
 #include <atomic>
-#include <cstdio>  // renameat2 (glibc, _GNU_SOURCE)
 #include <cerrno>
-#include <cstdio>
+#include <cstdio>  // renameat2 (glibc, _GNU_SOURCE)
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <stdexcept>
 #include <unistd.h>
@@ -39,6 +40,29 @@ void remove_abandoned_staging(const std::filesystem::path& dir) {
     if (name.rfind(dir.filename().string() + kTemporaryMark, 0) == 0 && is_temporary_file_name(name))
       fs::remove_all(e.path(), error);
   }
+}
+
+// 16 hex digits of the FNV-1a hash of a file's bytes: a name for the file's contents (no
+// security rests on it; a collision would only keep an old data file).
+std::string content_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read back what was written");
+  uint64_t h = 14695981039346656037ull;
+  for (auto it = std::istreambuf_iterator<char>(in); it != std::istreambuf_iterator<char>(); ++it)
+    h = (h ^ static_cast<unsigned char>(*it)) * 1099511628211ull;
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// STEM + EXTENSION or STEM.<16 hex> + EXTENSION: a data file `write_described_file` wrote.
+bool is_data_file_of(const std::string& name, const std::string& stem, const std::string& extension) {
+  static const std::regex hash_part("\\.[0-9a-f]{16}");
+  if (name.size() < stem.size() + extension.size() || name.rfind(stem, 0) != 0 ||
+      name.compare(name.size() - extension.size(), extension.size(), extension) != 0)
+    return false;
+  const std::string middle = name.substr(stem.size(), name.size() - stem.size() - extension.size());
+  return middle.empty() || std::regex_match(middle, hash_part);
 }
 
 }  // namespace
@@ -108,6 +132,44 @@ void write_file_atomically(const std::string& path,
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write (the disk may be full)");
   });
+}
+
+std::string write_described_file(const std::string& description_path, const std::string& extension,
+                                 const std::function<void(const std::string&)>& write_data,
+                                 const std::function<void(const std::string&)>& write_description) {
+  namespace fs = std::filesystem;
+  const fs::path folder = folder_of(description_path);
+  const std::string stem = fs::path(description_path).stem().string();
+  const std::string temporary = temporary_beside((folder / (stem + extension)).string());
+  std::string name;
+  bool existed = false;
+  try {
+    write_data(temporary);
+    name = stem + "." + content_hash(temporary) + extension;
+    existed = fs::exists(folder / name);  // the same bytes: the file stays as it is
+    sync_to_disk(temporary);
+    if (std::rename(temporary.c_str(), (folder / name).c_str()) != 0)
+      throw std::runtime_error((folder / name).string() + ": cannot write (" + std::strerror(errno) + ")");
+    sync_to_disk(folder.string());
+    write_description(name);
+  } catch (...) {
+    std::remove(temporary.c_str());
+    if (!name.empty() && !existed) std::remove((folder / name).c_str());
+    throw;
+  }
+  // Older data, and what writers of this pair killed before their rename left.
+  const std::string description_name = fs::path(description_path).filename().string();
+  const auto left_by_a_killed_writer = [&](const std::string& other) {
+    return is_temporary_file_name(other) && (other.rfind(stem + extension + kTemporaryMark, 0) == 0 ||
+                                             other.rfind(description_name + kTemporaryMark, 0) == 0);
+  };
+  std::error_code error;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, error)) {
+    const std::string other = e.path().filename().string();
+    if (other != name && (is_data_file_of(other, stem, extension) || left_by_a_killed_writer(other)))
+      fs::remove(e.path(), error);
+  }
+  return name;
 }
 
 }  // namespace shr

@@ -143,8 +143,10 @@ FaceView augmented_face_view(const Sample& s, int size, float context,
   std::mt19937_64 rng(seed);
   const float degrees = uniform(rng, -a.rotation, a.rotation);
   const float zoom = std::exp(uniform(rng, -std::log1p(a.scale), std::log1p(a.scale)));
-  const Eigen::Vector2f shift(uniform(rng, -a.translation, a.translation) * size,
-                              uniform(rng, -a.translation, a.translation) * size);
+  // y before x: the order of the datasets so far (core/README.md, random draws).
+  const float shift_y = uniform(rng, -a.translation, a.translation) * size;
+  const float shift_x = uniform(rng, -a.translation, a.translation) * size;
+  const Eigen::Vector2f shift(shift_x, shift_y);
   const bool mirror = a.mirror && uniform(rng, 0, 1) < 0.5f;
   FaceView v =
       warp(s, size, image_to_view(landmark_crop(s, context), size, degrees, zoom, shift, mirror),

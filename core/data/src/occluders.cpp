@@ -12,6 +12,13 @@ float uniform(std::mt19937_64& rng, float lo, float hi) {
   return std::uniform_real_distribution<float>(lo, hi)(rng);
 }
 
+// Channels last to first: the order of the datasets so far (core/README.md, random draws).
+cv::Vec3b random_colour(std::mt19937_64& rng) {
+  cv::Vec3b c;
+  for (int k = 2; k >= 0; --k) c[k] = static_cast<uchar>(uniform(rng, 0, 255));
+  return c;
+}
+
 }  // namespace
 
 std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level,
@@ -26,8 +33,10 @@ std::vector<Occluder> place_occluders(const cv::Rect2f& roi, float level,
     float w = std::sqrt(area * aspect), h = std::sqrt(area / aspect);
     if (w > roi.width) w = roi.width, h = area / w;  // keep the area: the ROI bounds one side
     if (h > roi.height) h = roi.height, w = std::min(roi.width, area / h);
-    const cv::Rect2f rect(roi.x + uniform(rng, 0, roi.width - w),
-                          roi.y + uniform(rng, 0, roi.height - h), w, h);
+    // y before x: the order of the datasets so far (core/README.md, random draws).
+    const float y = roi.y + uniform(rng, 0, roi.height - h);
+    const float x = roi.x + uniform(rng, 0, roi.width - w);
+    const cv::Rect2f rect(x, y, w, h);
     out.push_back({rect, kTextures[std::uniform_int_distribution<int>(0, 2)(rng)]});
   }
   return out;
@@ -42,16 +51,12 @@ void draw_occluder(cv::Mat& image, const cv::Mat& clean, const Occluder& o, std:
   if (r.empty()) return;
   cv::Mat patch(r.size(), CV_8UC3);
   if (o.texture == "solid") {
-    patch.setTo(cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)),
-                          static_cast<uchar>(uniform(rng, 0, 255)),
-                          static_cast<uchar>(uniform(rng, 0, 255))));
+    patch.setTo(random_colour(rng));
   } else if (o.texture == "noise") {
     cv::Mat coarse(std::max(2, r.height / 6), std::max(2, r.width / 6), CV_8UC3);
     for (int y = 0; y < coarse.rows; ++y)
       for (int x = 0; x < coarse.cols; ++x)
-        coarse.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(uniform(rng, 0, 255)),
-                                               static_cast<uchar>(uniform(rng, 0, 255)),
-                                               static_cast<uchar>(uniform(rng, 0, 255)));
+        coarse.at<cv::Vec3b>(y, x) = random_colour(rng);
     cv::resize(coarse, patch, r.size(), 0, 0, cv::INTER_NEAREST);
   } else {
     const int x =

@@ -20,6 +20,7 @@
 #include "shr/common/parallel.h"
 #include "shr/common/seed_mix.h"
 #include "shr/common/tool_provenance.h"
+#include "shr/detection/torchscript_detector.h"
 #include "shr/model/landmark_layout.h"
 #include "shr/registration/visibility.h"
 
@@ -126,15 +127,15 @@ void write_text(const fs::path& path, const std::string& text) {
   write_file_atomically(path.string(), [&](std::ostream& out) { out << text; });
 }
 
-// The shr-detector description of an exported network.
-json description(bool fp, const json& provenance) {
+// The shr-detector description of an exported network, its TorchScript file `module`.
+json description(bool fp, const std::string& module, const json& provenance) {
   json order = json::array();
   if (fp) for (const FpDefinition& d : fp_layout()) order.push_back(d.name);
   else for (const NfpDefinition& d : nfp_layout()) order.push_back(d.name);
   json d = {{"format", "shr-detector"},
             {"version", 1},
             {"net", fp ? "fp" : "nfp"},
-            {"module", detector_stem(fp) + ".pt"},
+            {"module", module},
             {"input",
              {{"width", detail::kNetworkInput},
               {"height", detail::kNetworkInput},
@@ -207,7 +208,7 @@ class Trainer {
       save_checkpoint(epoch);
       if (progress.epoch) progress.epoch(e);
     }
-    if (!fs::exists(out_ / (detector_stem(s_.fp) + ".pt"))) export_network();
+    if (!fs::exists(out_ / (detector_stem(s_.fp) + ".json"))) export_network();
     return history_;
   }
 
@@ -216,7 +217,9 @@ class Trainer {
     if (s_.init.empty()) {
       net_ = s_.fp ? detail::make_fp_net(s_.width, s_.seed) : detail::make_nfp_net(s_.width, s_.seed);
     } else {
-      net_ = load_network(s_.init);
+      // The description shr train-detector wrote, or the module it names.
+      const bool described = fs::path(s_.init).extension() == ".json";
+      net_ = load_network(described ? load_detector_description(s_.init).module_path : s_.init);
       if (net_.hasattr("feature_layer") != s_.fp)
         throw std::invalid_argument(s_.init + ": not an " + std::string(s_.fp ? "FP" : "NFP") +
                                     "-net of shr train-detector");
@@ -317,9 +320,14 @@ class Trainer {
   void export_network() {
     net_.train(false);
     const std::string stem = detector_stem(s_.fp);
-    write_via_temporary_path((out_ / (stem + ".pt")).string(),
-                             [&](const std::string& temporary) { net_.save(temporary); });
-    write_text(out_ / (stem + ".json"), description(s_.fp, provenance()).dump(2) + "\n");
+    // The module under a name of its own, then the description naming it: an export killed
+    // half-way leaves the previous network and its description whole.
+    const fs::path json_path = out_ / (stem + ".json");
+    write_described_file(
+        json_path.string(), ".pt", [&](const std::string& temporary) { net_.save(temporary); },
+        [&](const std::string& module) {
+          write_text(json_path, description(s_.fp, module, provenance()).dump(2) + "\n");
+        });
   }
 
   void save_checkpoint(int epoch) {

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "shr/common/asset_dir.h"
+#include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
 #include "shr/common/tool_provenance.h"
@@ -250,7 +251,6 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
   if (set.networks.empty() || set.networks.size() != set.sp_fps.size())
     throw std::invalid_argument(json_path + ": a policy set needs one network per SP");
   const PolicyArchitecture& a = set.networks.front().arch;
-  const fs::path weights = fs::path(json_path).replace_extension(".npy");
   NpyArray array;
   array.shape = {set.networks.size(), set.networks.front().parameter_count()};
   for (const PolicyNetworkWeights& w : set.networks) {
@@ -263,7 +263,7 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
   json tensors = json::array();
   for (const auto& [name, shape] : set.networks.front().tensor_shapes())
     tensors.push_back({{"name", name}, {"shape", shape}});
-  const json doc = {
+  json doc = {
       {"format", kFormat},
       {"version", kVersion},
       {"architecture",
@@ -271,11 +271,16 @@ void save_policy_set(const std::string& json_path, const PolicySet& set) {
         {"activation", "leaky_relu"}, {"leaky_slope", a.leaky_slope}, {"recurrent", "lstm"},
         {"actions", {"up", "down", "left", "right"}}}},
       {"sp_fps", set.sp_fps},
-      {"weights", weights.filename().string()},
       {"tensors", tensors},
       {"provenance", with_tool_provenance(set.provenance.empty() ? json::object() : json::parse(set.provenance))}};
-  write_npy(weights.string(), array);
-  write_json_file(json_path, doc, 1);
+  // The weights under a name of their own, then the manifest naming them: a save killed
+  // half-way leaves the previous pair whole.
+  write_described_file(
+      json_path, ".npy", [&](const std::string& temporary) { write_npy(temporary, array); },
+      [&](const std::string& weights) {
+        doc["weights"] = weights;
+        write_json_file(json_path, doc, 1);
+      });
 }
 
 PolicySet load_policy_set(const std::string& json_path) {

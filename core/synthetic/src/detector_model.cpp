@@ -55,8 +55,10 @@ void add_gaussian(cv::Mat& map, const Eigen::Vector2f& centre, float amplitude, 
 // Faint blobs and pixel noise, then clipped to [0, 1] as a sigmoid output would be.
 void add_clutter_and_clip(const DetectorModel& m, cv::Mat& map, std::mt19937_64& rng) {
   for (int b = 0; b < m.clutter_blobs; ++b) {
-    const Eigen::Vector2f at(uniform(rng, 0, static_cast<float>(map.cols - 1)),
-                             uniform(rng, 0, static_cast<float>(map.rows - 1)));
+    // y before x: the order of the datasets so far (core/README.md, random draws).
+    const float y = uniform(rng, 0, static_cast<float>(map.rows - 1));
+    const float x = uniform(rng, 0, static_cast<float>(map.cols - 1));
+    const Eigen::Vector2f at(x, y);
     add_gaussian(map, at, uniform(rng, 0, m.clutter_amplitude), m.clutter_sigma);
   }
   std::normal_distribution<float> noise(0.0f, m.pixel_noise);

@@ -65,10 +65,13 @@ cv::Mat make_background(const cv::Size& size, Rng& rng) {
   }
   cv::Mat coarse(6, 6, CV_32FC3);
   for (int y = 0; y < coarse.rows; ++y)
-    for (int x = 0; x < coarse.cols; ++x)
-      coarse.at<cv::Vec3f>(y, x) =
-          cv::Vec3f::all(uniform(rng, -30, 30)) +
-          cv::Vec3f(uniform(rng, -8, 8), uniform(rng, -8, 8), uniform(rng, -8, 8));
+    for (int x = 0; x < coarse.cols; ++x) {
+      // The tint's channels last to first, then the grey: the order of the datasets so far
+      // (core/README.md, random draws).
+      cv::Vec3f tint;
+      for (int k = 2; k >= 0; --k) tint[k] = uniform(rng, -8, 8);
+      coarse.at<cv::Vec3f>(y, x) = cv::Vec3f::all(uniform(rng, -30, 30)) + tint;
+    }
   cv::Mat blotches;
   cv::resize(coarse, blotches, size, 0, 0, cv::INTER_CUBIC);
   cv::Mat out(size, CV_8UC3);
@@ -95,8 +98,10 @@ WeakPerspective frame_camera(const FaceModel& model, const Eigen::Matrix3Xf& ver
   p.scale = c.face_fraction * side / std::max({box.width, box.height, 1e-6f}) *
             (1.0f + uniform(rng, -c.scale_jitter, c.scale_jitter));
   const Eigen::Vector2f box_centre(box.x + 0.5f * box.width, box.y + 0.5f * box.height);
-  const Eigen::Vector2f shift(uniform(rng, -c.translation_jitter, c.translation_jitter) * side,
-                              uniform(rng, -c.translation_jitter, c.translation_jitter) * side);
+  // y before x: the order of the datasets so far (core/README.md, random draws).
+  const float shift_y = uniform(rng, -c.translation_jitter, c.translation_jitter) * side;
+  const float shift_x = uniform(rng, -c.translation_jitter, c.translation_jitter) * side;
+  const Eigen::Vector2f shift(shift_x, shift_y);
   const Eigen::Vector2f image_centre(0.5f * (c.image.width - 1), 0.5f * (c.image.height - 1));
   p.translation = image_centre + shift - p.scale * box_centre;
   return p;
@@ -152,11 +157,14 @@ Sample synthesize(const FaceModel& model, const std::string& model_ref, const Sy
   if (!c.pose.fixed && !c.pose.yaw_max)
     return synthesize(model, model_ref, for_model(c, model), seed, index);
   Rng rng(sample_seed(seed, index));
-  const Eigen::Vector3f angles =
-      c.pose.fixed ? *c.pose.fixed
-                   : Eigen::Vector3f(draw_angle(rng, c.pose.kind, *c.pose.yaw_max),
-                                     draw_angle(rng, c.pose.kind, c.pose.pitch_max),
-                                     draw_angle(rng, c.pose.kind, c.pose.roll_max));
+  Eigen::Vector3f angles;
+  if (c.pose.fixed) {
+    angles = *c.pose.fixed;
+  } else {  // roll, pitch, yaw: the order of the datasets so far (core/README.md, random draws)
+    angles[2] = draw_angle(rng, c.pose.kind, c.pose.roll_max);
+    angles[1] = draw_angle(rng, c.pose.kind, c.pose.pitch_max);
+    angles[0] = draw_angle(rng, c.pose.kind, *c.pose.yaw_max);
+  }
   GroundTruth truth;
   truth.model = model_ref;
   truth.identity = draw_coefficients(rng, model.identity, 1.0f, c.shape_truncation);
@@ -172,7 +180,9 @@ Sample synthesize(const FaceModel& model, const std::string& model_ref, const Sy
   const float tone = uniform(rng, 0, 1);  // light to dark skin
   ro.albedo = (1 - tone) * Eigen::Vector3f(0.93f, 0.78f, 0.68f) +
               tone * Eigen::Vector3f(0.42f, 0.28f, 0.2f);
-  ro.light = Eigen::Vector3f(uniform(rng, -0.6f, 0.6f), uniform(rng, -0.2f, 0.7f), 1.0f);
+  // y before x: the order of the datasets so far (core/README.md, random draws).
+  const float light_y = uniform(rng, -0.2f, 0.7f);
+  ro.light = Eigen::Vector3f(uniform(rng, -0.6f, 0.6f), light_y, 1.0f);
   const RenderedFace render = render_face(vertices, model.triangles, model.color, camera, ro);
   const ProjectedModel projected = project_model(model, vertices, camera, &render);
   truth.fps = projected.fps;

@@ -30,6 +30,20 @@ void write_via_temporary_path(const std::string& path,
 void write_folder_atomically(const std::string& dir,
                              const std::function<void(const std::string& staging)>& write);
 
+// The same for a description and the data file it names, which must change together (a
+// policy's NAME.json and its weights; a detector's NAME.json and its TorchScript module):
+// `write_data` writes the data to the temporary path it is given, which then takes a name of
+// its own, "STEM.<16 hex digits of a hash of its bytes>EXTENSION" beside `description_path`,
+// so that it never replaces the data the current description names; then
+// `write_description(name)` writes the description naming it (atomically: the moment the pair
+// changes); then the data files the description had before (STEM.<16 hex>EXTENSION and
+// STEMEXTENSION) are removed, with the temporary files of this pair's killed writers. Killed
+// at any point, the writer leaves the old pair or the new one.
+// Returns the data file's name.
+std::string write_described_file(const std::string& description_path, const std::string& extension,
+                                 const std::function<void(const std::string& temporary)>& write_data,
+                                 const std::function<void(const std::string& name)>& write_description);
+
 // Flushes a file or a folder to the disk; throws naming it when that fails.
 void sync_to_disk(const std::string& path);
 

@@ -79,7 +79,9 @@ struct PolicySet {
 
 // Throws std::runtime_error naming the file and the problem.
 PolicySet load_policy_set(const std::string& json_path);
-// Writes json_path and the weights beside it (same stem, .npy).
+// Writes json_path and the weights beside it, NAME.<hash of the bytes>.npy, which the JSON
+// names; the two change together (atomic_file.h: write_described_file), and the weights of
+// the previous save are removed.
 void save_policy_set(const std::string& json_path, const PolicySet& set);
 // assets/policy/default.json: the shipped networks.
 std::string default_policy_path();

@@ -4,7 +4,7 @@
 # the copy, never to the repository), and prints a table of execs and coverage per target.
 # Fails when any target crashed, leaked, timed out or ran out of memory; the input that did it
 # is kept and named.
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     (targets: all in tests/fuzz but h5 by default)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     (targets: all in tests/fuzz by default)
 # Builds ./build-sanitize first (scripts/sanitize.sh --build-only); SHR_FUZZ_NO_BUILD=1 takes it
 # as it is. SHR_FUZZ_FLAGS adds libFuzzer flags (a long run that goes on past what it finds:
 # "-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1").
@@ -14,12 +14,8 @@ seconds=${1:-30}
 [[ $seconds =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: SECONDS must be a positive whole number, not '$seconds'" >&2; exit 2; }
 shift $(($# ? 1 : 0))
 targets=("$@")
-# By default every target but h5: Debian's libhdf5 (1.10.8) itself crashes (a NULL memcpy in
-# H5F__accum_read under H5G__stab_lookup) and leaks (~1 MB an input) on crafted files, within
-# seconds of fuzzing; nothing in our reader can stop that, so a model .h5 is trusted input
-# (README) until the loader reads HDF5 in a child process. `scripts/fuzz.sh 30 h5` runs it.
 if ((${#targets[@]} == 0)); then
-  for f in tests/fuzz/*_fuzz.cpp; do t=${f##*/}; t=${t%_fuzz.cpp}; [[ $t == h5 ]] || targets+=("$t"); done
+  for f in tests/fuzz/*_fuzz.cpp; do t=${f##*/}; targets+=("${t%_fuzz.cpp}"); done
 fi
 for t in "${targets[@]}"; do
   [[ -f tests/fuzz/${t}_fuzz.cpp ]] || { echo "fuzz.sh: no target '$t' (tests/fuzz/${t}_fuzz.cpp)" >&2; exit 2; }

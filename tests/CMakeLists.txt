@@ -14,6 +14,7 @@ add_executable(shr_core_tests
   atomic_file_test.cpp
   bfm2009_loader_test.cpp
   bfm2017_loader_test.cpp
+  child_process_test.cpp
   contour_test.cpp
   dataset_folder_test.cpp
   corrections_test.cpp

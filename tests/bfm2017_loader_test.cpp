@@ -127,6 +127,22 @@ TEST(Bfm2017Loader, BadFilesNameTheFileAndTheField) {
   EXPECT_EQ(test::load_error(text), text + ": not an HDF5 file");
 }
 
+// tests/fuzz/findings/h5-libhdf5-segv makes Debian's libhdf5 1.10.8 read through a NULL
+// pointer while a dataset is looked up. Read in a child process, it is an error naming the
+// file, and the process goes on.
+TEST(Bfm2017Loader, AFileThatCrashesTheHdf5LibraryIsAnErrorNamingIt) {
+  const std::string crafted = std::string(SHR_TEST_GOLDEN_DIR) + "/../fuzz/findings/h5-libhdf5-segv";
+  const auto dir = test::scratch_dir();
+  const std::string sidecar = (dir / "landmarks.json").string();
+  test::write_text(sidecar, test::sidecar_json());
+  EXPECT_EQ(test::error_message([&] { load_bfm2017(crafted, sidecar); }),
+            crafted + ": the HDF5 library crashed reading the file (signal 11, segmentation fault): "
+                      "the file is corrupt or not a model");
+  const std::string good = (dir / "m.h5").string();
+  write_bfm2017(good, {});
+  EXPECT_EQ(load_bfm2017(good, sidecar).vertex_count(), 100);
+}
+
 TEST(Bfm2017Loader, LoadsTheSharedIctModelUnchanged) {
   const auto path = test::ict_model_path();
   SHR_SKIP_WITHOUT(path, "../shared/models/ict-facekit");

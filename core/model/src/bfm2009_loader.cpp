@@ -1,10 +1,13 @@
-// BFM2009 01_MorphableModel.mat, read through matio (MATLAB v4, v5 and v7.3 files).
+// BFM2009 01_MorphableModel.mat, read through matio (MATLAB v4, v5 and v7.3 files) in a child
+// process: matio reads v7.3 files through Debian's libhdf5 1.10, which crashes on crafted
+// files (shr/common/child_process.h).
 #include <matio.h>
 
 #include <Eigen/Core>
 #include <memory>
 #include <stdexcept>
 
+#include "array_bundle.h"
 #include "loader_common.h"
 #include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
@@ -13,6 +16,7 @@ namespace shr {
 
 namespace {
 
+using detail::ArrayBundle;
 using MatFile = std::unique_ptr<mat_t, decltype(&Mat_Close)>;
 using MatVar = std::unique_ptr<matvar_t, decltype(&Mat_VarFree)>;
 
@@ -69,6 +73,29 @@ Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* nam
   return m;
 }
 
+// Everything that calls matio, run in the child process: the variables a model is built from,
+// column-major (an optional one the file lacks is 0x0).
+std::string read_variables(const std::string& path) {
+  MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), Mat_Close);
+  if (!mat) throw std::runtime_error(path + ": not a MATLAB .mat file matio can read");
+  ArrayBundle out;
+  for (const std::string name : {"shapeMU", "shapePC", "shapeEV", "tl", "texMU"}) {
+    const Eigen::MatrixXd m = read_matrix(mat.get(), path, name.c_str(), name != "texMU");
+    out.add(name, {static_cast<uint64_t>(m.rows()), static_cast<uint64_t>(m.cols())}, m.data());
+  }
+  return out.bytes();
+}
+
+// The rest runs in the parent, on what the child read.
+
+Eigen::MatrixXd matrix(const ArrayBundle& arrays, const std::string& path, const char* name) {
+  std::vector<uint64_t> dims;
+  std::vector<double> values = arrays.get<double>(name, dims);
+  if (dims.size() != 2)
+    throw std::runtime_error(path + ": the reader's result is malformed ('" + name + "' is not a matrix)");
+  return Eigen::Map<Eigen::MatrixXd>(values.data(), dims[0], dims[1]);
+}
+
 std::string shape_text(const Eigen::MatrixXd& m) {
   return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
 }
@@ -76,22 +103,21 @@ std::string shape_text(const Eigen::MatrixXd& m) {
 }  // namespace
 
 FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
-  MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), Mat_Close);
-  if (!mat) throw std::runtime_error(path + ": not a MATLAB .mat file matio can read");
-
-  const Eigen::MatrixXd mu = read_matrix(mat.get(), path, "shapeMU", true);
+  const ArrayBundle arrays = ArrayBundle::parse(
+      detail::read_in_child_process(path, "matio", [&] { return read_variables(path); }), path);
+  const Eigen::MatrixXd mu = matrix(arrays, path, "shapeMU");
   if (mu.cols() != 1 || mu.rows() == 0 || mu.rows() % 3 != 0) {
     throw std::runtime_error(path + ": 'shapeMU' is " + shape_text(mu) + ", expected 3Nx1");
   }
   const Eigen::Index n = mu.rows() / 3;
-  const Eigen::MatrixXd pc = read_matrix(mat.get(), path, "shapePC", true);
-  const Eigen::MatrixXd ev = read_matrix(mat.get(), path, "shapeEV", true);
+  const Eigen::MatrixXd pc = matrix(arrays, path, "shapePC");
+  const Eigen::MatrixXd ev = matrix(arrays, path, "shapeEV");
   if (ev.cols() != 1 || pc.rows() != mu.rows() || pc.cols() != ev.rows()) {
     throw std::runtime_error(path + ": 'shapePC' is " + shape_text(pc) + " and 'shapeEV' is " +
                              shape_text(ev) + ", expected " + std::to_string(mu.rows()) +
                              "xK and Kx1");
   }
-  const Eigen::MatrixXd tl = read_matrix(mat.get(), path, "tl", true);
+  const Eigen::MatrixXd tl = matrix(arrays, path, "tl");
   if (tl.cols() != 3 || tl.rows() == 0) {
     throw std::runtime_error(path + ": 'tl' is " + shape_text(tl) + ", expected Mx3");
   }
@@ -111,7 +137,7 @@ FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
   // shapeEV holds standard deviations; the model keeps variances (face_model.h).
   model.identity = LinearBasis{pc.cast<float>(), ev.col(0).array().square().cast<float>(), {}};
 
-  const Eigen::MatrixXd tex = read_matrix(mat.get(), path, "texMU", false);
+  const Eigen::MatrixXd tex = matrix(arrays, path, "texMU");
   if (tex.size() > 0) {
     if (tex.rows() != mu.rows() || tex.cols() != 1) {
       throw std::runtime_error(path + ": 'texMU' is " + shape_text(tex) + ", expected " +

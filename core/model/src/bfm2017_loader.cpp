@@ -1,4 +1,5 @@
-// BFM2017/2019 model files (HDF5), read through HDF5's C API.
+// BFM2017/2019 model files (HDF5), read through HDF5's C API in a child process: Debian's
+// libhdf5 1.10 crashes on crafted files (shr/common/child_process.h).
 #include <hdf5.h>
 
 #include <Eigen/Core>
@@ -6,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "array_bundle.h"
 #include "loader_common.h"
 #include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
@@ -14,7 +16,9 @@ namespace shr {
 
 namespace {
 
-std::string dims_text(const std::vector<hsize_t>& dims) {
+using detail::ArrayBundle;
+
+std::string dims_text(const std::vector<uint64_t>& dims) {
   std::string s;
   for (size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
   return s.empty() ? "a scalar" : s;
@@ -57,9 +61,9 @@ class H5Reader {
     return true;
   }
 
-  // Reads a dataset as row-major values of type T with its dimensions.
+  // Reads a dataset as row-major values of type T into `out`, with its dimensions.
   template <typename T>
-  std::vector<T> read(const std::string& name, std::vector<hsize_t>& dims) const {
+  void read(const std::string& name, ArrayBundle& out) const {
     if (!has(name)) throw std::runtime_error(path_ + ": missing dataset '" + name + "'");
     Handle set{H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0) throw std::runtime_error(path_ + ": '" + name + "' is not a dataset");
@@ -69,8 +73,9 @@ class H5Reader {
       throw std::runtime_error(path_ + ": dataset '" + name + "' has rank " + std::to_string(rank) +
                                ", expected 0, 1 or 2");
     }
-    dims.assign(rank, 0);
-    H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+    std::vector<hsize_t> extent(rank, 0);
+    H5Sget_simple_extent_dims(space.id, extent.data(), nullptr);
+    const std::vector<uint64_t> dims(extent.begin(), extent.end());
     hsize_t count = 1;
     for (hsize_t d : dims) {
       // Checked as it is formed, before anything is allocated: a huge declared basis must
@@ -86,7 +91,7 @@ class H5Reader {
     if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
       throw std::runtime_error(path_ + ": dataset '" + name + "' is not numeric or is corrupt");
     }
-    return values;
+    out.add(name, dims, values.data());
   }
 
   std::string string_attribute(const std::string& object, const char* attribute) const {
@@ -112,27 +117,47 @@ class H5Reader {
     return s.substr(0, s.find('\0'));
   }
 
-  const std::string& path() const { return path_; }
-
  private:
   std::string path_;
   hid_t file_ = -1;
 };
 
-// Reads `group`/model/{mean,pcaBasis,pcaVariance} for a model with n vertices.
-LinearBasis read_basis(const H5Reader& h5, const std::string& group, int n,
-                       Eigen::VectorXf* mean_out) {
-  std::vector<hsize_t> dm, db, dv;
-  auto mean = h5.read<float>(group + "/model/mean", dm);
-  auto basis = h5.read<float>(group + "/model/pcaBasis", db);
-  auto variance = h5.read<float>(group + "/model/pcaVariance", dv);
-  const hsize_t rows = 3 * static_cast<hsize_t>(n);
+void read_basis_datasets(const H5Reader& h5, const std::string& group, ArrayBundle& out) {
+  for (const char* name : {"/model/mean", "/model/pcaBasis", "/model/pcaVariance"})
+    h5.read<float>(group + name, out);
+}
+
+// Everything that calls HDF5, run in the child process: the datasets a model is built from,
+// as the file holds them, and the expression names.
+std::string read_datasets(const std::string& path) {
+  const H5Reader h5(path);
+  ArrayBundle out;
+  h5.read<int>("shape/representer/cells", out);
+  read_basis_datasets(h5, "shape", out);
+  if (h5.has("expression")) {
+    read_basis_datasets(h5, "expression", out);
+    out.add_text("expression/model/names", h5.string_attribute("expression/model", "names"));
+  }
+  if (h5.has("color")) h5.read<float>("color/model/mean", out);
+  return out.bytes();
+}
+
+// The rest runs in the parent, on what the child read.
+
+// `group`/model/{mean,pcaBasis,pcaVariance} for a model with n vertices.
+LinearBasis read_basis(const ArrayBundle& arrays, const std::string& path, const std::string& group,
+                       int n, Eigen::VectorXf* mean_out) {
+  std::vector<uint64_t> dm, db, dv;
+  auto mean = arrays.get<float>(group + "/model/mean", dm);
+  auto basis = arrays.get<float>(group + "/model/pcaBasis", db);
+  auto variance = arrays.get<float>(group + "/model/pcaVariance", dv);
+  const uint64_t rows = 3 * static_cast<uint64_t>(n);
   if (mean.size() != rows) {
-    throw std::runtime_error(h5.path() + ": '" + group + "/model/mean' is " + dims_text(dm) +
+    throw std::runtime_error(path + ": '" + group + "/model/mean' is " + dims_text(dm) +
                              ", expected " + std::to_string(rows) + " values");
   }
   if (db.size() != 2 || db[0] != rows || db[1] != variance.size()) {
-    throw std::runtime_error(h5.path() + ": '" + group + "/model/pcaBasis' is " + dims_text(db) +
+    throw std::runtime_error(path + ": '" + group + "/model/pcaBasis' is " + dims_text(db) +
                              ", expected " + std::to_string(rows) + "x" +
                              std::to_string(variance.size()));
   }
@@ -144,8 +169,7 @@ LinearBasis read_basis(const H5Reader& h5, const std::string& group, int n,
   return out;
 }
 
-std::vector<std::string> expression_names(const H5Reader& h5) {
-  const std::string text = h5.string_attribute("expression/model", "names");
+std::vector<std::string> expression_names(const std::string& text) {
   if (text.empty()) return {};
   try {
     return nlohmann::json::parse(text).get<std::vector<std::string>>();
@@ -157,13 +181,15 @@ std::vector<std::string> expression_names(const H5Reader& h5) {
 }  // namespace
 
 FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
-  const H5Reader h5(path);
+  const ArrayBundle arrays = ArrayBundle::parse(
+      detail::read_in_child_process(path, "the HDF5 library", [&] { return read_datasets(path); }),
+      path);
   FaceModel model;
   model.name = "BFM2017 (" + path + ")";
   model.source = path;
 
-  std::vector<hsize_t> dc;
-  auto cells = h5.read<int>("shape/representer/cells", dc);
+  std::vector<uint64_t> dc;
+  auto cells = arrays.get<int>("shape/representer/cells", dc);
   if (dc.size() != 2 || dc[0] != 3) {
     throw std::runtime_error(path + ": 'shape/representer/cells' is " + dims_text(dc) +
                              ", expected 3xM");
@@ -171,24 +197,24 @@ FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
   model.triangles =
       Eigen::Map<Eigen::Matrix<int, 3, Eigen::Dynamic, Eigen::RowMajor>>(cells.data(), 3, dc[1]);
 
-  std::vector<hsize_t> dm;
-  const auto mean_values = h5.read<float>("shape/model/mean", dm);
+  std::vector<uint64_t> dm;
+  const auto mean_values = arrays.get<float>("shape/model/mean", dm);
   if (mean_values.empty() || mean_values.size() % 3 != 0) {
     throw std::runtime_error(path + ": 'shape/model/mean' has " +
                              std::to_string(mean_values.size()) + " values, not a multiple of 3");
   }
   const int n = static_cast<int>(mean_values.size() / 3);
   Eigen::VectorXf mean;
-  model.identity = read_basis(h5, "shape", n, &mean);
+  model.identity = read_basis(arrays, path, "shape", n, &mean);
   model.mean = Eigen::Map<Eigen::Matrix3Xf>(mean.data(), 3, n);
 
-  if (h5.has("expression")) {
-    model.expression = read_basis(h5, "expression", n, nullptr);
-    model.expression->names = expression_names(h5);
+  if (arrays.has("expression/model/pcaBasis")) {
+    model.expression = read_basis(arrays, path, "expression", n, nullptr);
+    model.expression->names = expression_names(arrays.text("expression/model/names"));
   }
-  if (h5.has("color")) {
-    std::vector<hsize_t> dcol;
-    auto color = h5.read<float>("color/model/mean", dcol);
+  if (arrays.has("color/model/mean")) {
+    std::vector<uint64_t> dcol;
+    auto color = arrays.get<float>("color/model/mean", dcol);
     if (color.size() != mean_values.size()) {
       throw std::runtime_error(path + ": 'color/model/mean' is " + dims_text(dcol) + ", expected " +
                                std::to_string(mean_values.size()) + " values");

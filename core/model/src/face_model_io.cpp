@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "loader_common.h"
+#include "shr/common/child_process.h"
 #include "shr/model/landmark_sidecar.h"
 #include "shr/model/mediapipe_face.h"
 
@@ -33,6 +34,16 @@ void finish_model(FaceModel& model, const std::string& landmarks, bool apply_uni
     model.validate();
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
+  }
+}
+
+std::string read_in_child_process(const std::string& path, const std::string& library,
+                                  const std::function<std::string()>& read) {
+  try {
+    return run_in_child_process(path, read);
+  } catch (const ChildProcessDied& e) {
+    throw std::runtime_error(path + ": " + library + " crashed reading the file (" + e.cause() +
+                             "): the file is corrupt or not a model");
   }
 }
 

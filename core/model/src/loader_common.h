@@ -1,6 +1,7 @@
 // What every face-model loader does last (internal to core).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "shr/model/face_model.h"
@@ -11,6 +12,13 @@ namespace shr::detail {
 // model by the sidecar's units when `apply_units`, builds the landmark table and validates
 // the model. Throws std::runtime_error naming the file.
 void finish_model(FaceModel& model, const std::string& landmarks, bool apply_units);
+
+// Runs `read`, which reads `path` through `library` and returns what it read, in a child
+// process (shr/common/child_process.h), and returns that. A crash of the library on a crafted
+// file is std::runtime_error "PATH: the HDF5 library crashed reading the file (signal 11,
+// segmentation fault): the file is corrupt or not a model"; `read`'s own errors pass through.
+std::string read_in_child_process(const std::string& path, const std::string& library,
+                                  const std::function<std::string()>& read);
 
 // ".h5" for "Face.H5": loaders dispatch on the extension, whatever its case.
 std::string lowercase_extension(const std::string& path);

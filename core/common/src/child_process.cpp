@@ -7,8 +7,10 @@
 #include <cctype>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 
 // Defined when a sanitizer runtime is linked (the fuzz build), null otherwise.
 extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
@@ -17,9 +19,10 @@ namespace shr {
 
 namespace {
 
-// The child's message starts with one of these; the rest is the result or the error.
+// The child's message: a tag, the body's size (8 bytes), the body: the result or the error.
 constexpr char kResult = 'R';
 constexpr char kError = 'E';
+constexpr size_t kHeaderSize = 1 + sizeof(uint64_t);
 
 bool write_all(int fd, const char* data, size_t size) {
   while (size > 0) {
@@ -32,16 +35,44 @@ bool write_all(int fd, const char* data, size_t size) {
   return true;
 }
 
-// Reads `fd` to its end; false on a read error.
-bool read_all(int fd, std::string& out) {
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+// Reads `size` bytes into `data`, fewer only where the pipe ends; how many, or -1 on a read
+// error (errno says which).
+ssize_t read_up_to(int fd, char* data, size_t size) {
+  size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::read(fd, data + got, size - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;
-    if (n == 0) return true;
-    out.append(buffer, static_cast<size_t>(n));
+    if (n < 0) return -1;
+    if (n == 0) break;
+    got += static_cast<size_t>(n);
   }
+  return static_cast<ssize_t>(got);
+}
+
+struct Message {
+  char tag = 0;
+  std::string body;
+  bool complete = false;  // the declared body whole, and nothing after it
+};
+
+// Reads the child's message to the pipe's end. The body is allocated once at its declared
+// size: grown as it came, its copies would touch several times its megabytes.
+Message receive(int fd, const std::string& name) {
+  Message m;
+  char header[kHeaderSize];
+  ssize_t n = read_up_to(fd, header, kHeaderSize);
+  if (n == static_cast<ssize_t>(kHeaderSize)) {
+    uint64_t size;
+    std::memcpy(&size, header + 1, sizeof size);
+    m.tag = header[0];
+    m.body.resize(size);
+    n = read_up_to(fd, m.body.data(), size);
+    char extra;
+    m.complete = n == static_cast<ssize_t>(size) && read_up_to(fd, &extra, 1) == 0;
+  }
+  if (n < 0)
+    throw std::runtime_error(name + ": cannot read the child process's result (" + std::strerror(errno) + ")");
+  return m;
 }
 
 // The child dies by the signal itself, not by a crash handler of the parent's (a backtrace
@@ -53,21 +84,23 @@ void restore_default_crash_handling() {
 
 [[noreturn]] void run_child(int fd, const std::string& name, const std::function<std::string()>& work) {
   restore_default_crash_handling();
-  char tag = kResult;
+  char header[kHeaderSize] = {kResult};
   std::string body;
   try {
     body = work();
   } catch (const std::runtime_error& e) {
-    tag = kError;
+    header[0] = kError;
     body = e.what();
   } catch (const std::exception& e) {
-    tag = kError;
+    header[0] = kError;
     body = name + ": " + e.what();
   } catch (...) {
-    tag = kError;
+    header[0] = kError;
     body = name + ": an exception that is not a std::exception";
   }
-  const bool sent = write_all(fd, &tag, 1) && write_all(fd, body.data(), body.size());
+  const uint64_t size = body.size();
+  std::memcpy(header + 1, &size, sizeof size);
+  const bool sent = write_all(fd, header, kHeaderSize) && write_all(fd, body.data(), body.size());
   ::_exit(sent ? 0 : 1);
 }
 
@@ -105,9 +138,13 @@ std::string run_in_child_process(const std::string& name, const std::function<st
     run_child(fds[1], name, work);
   }
   ::close(fds[1]);
-  std::string message;
-  const bool read = read_all(fds[0], message);
-  const int read_error = errno;
+  Message message;
+  std::exception_ptr read_failure;  // rethrown after the wait, so that no child is left behind
+  try {
+    message = receive(fds[0], name);
+  } catch (...) {
+    read_failure = std::current_exception();
+  }
   ::close(fds[0]);  // before the wait: a child still writing gets EPIPE and ends
   const int status = wait_for(child);
 
@@ -117,18 +154,15 @@ std::string run_in_child_process(const std::string& name, const std::function<st
                                " (" + signal_text(signal) + ")",
                            "signal " + std::to_string(signal) + ", " + signal_text(signal));
   }
+  if (read_failure) std::rethrow_exception(read_failure);
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (!read)
-    throw std::runtime_error(name + ": cannot read the child process's result (" +
-                             std::strerror(read_error) + ")");
-  if (code != 0 || message.empty() || (message[0] != kResult && message[0] != kError)) {
+  if (code != 0 || !message.complete || (message.tag != kResult && message.tag != kError)) {
     throw ChildProcessDied(name + ": the child process exited with status " + std::to_string(code) +
                                " and no result",
                            "exit status " + std::to_string(code) + ", no result");
   }
-  if (message[0] == kError) throw std::runtime_error(message.substr(1));
-  message.erase(0, 1);
-  return message;
+  if (message.tag == kError) throw std::runtime_error(message.body);
+  return std::move(message.body);
 }
 
 }  // namespace shr

@@ -8,10 +8,14 @@ namespace shr::detail {
 
 namespace {
 
-// An entry: u32 name length, name, type, u32 rank, u64 dimensions, values (native order: the
+// An entry: u32 name length, name, type, u32 rank, u64 dimensions, zeros up to a multiple of 8
+// bytes (so that a reader can read values of any type in place), values (native order: the
 // bundle never leaves the machine).
 constexpr char kText = 't';
 constexpr uint32_t kMaxRank = 8;
+constexpr size_t kAlignment = alignof(double);
+
+size_t padding(size_t offset) { return (kAlignment - offset % kAlignment) % kAlignment; }
 
 template <typename T>
 constexpr char type_of() {
@@ -66,26 +70,28 @@ class Cursor {
 
 }  // namespace
 
-void ArrayBundle::add_entry(const std::string& name, char type, const std::vector<uint64_t>& dims,
-                            const void* values, size_t size) {
+char* ArrayBundle::add_entry(const std::string& name, char type, const std::vector<uint64_t>& dims,
+                             size_t size) {
   append(bytes_, static_cast<uint32_t>(name.size()));
   bytes_ += name;
   bytes_ += type;
   append(bytes_, static_cast<uint32_t>(dims.size()));
   for (const uint64_t d : dims) append(bytes_, d);
+  bytes_.append(padding(bytes_.size()), '\0');
   entries_[name] = Entry{type, dims, bytes_.size(), size};
-  bytes_.append(static_cast<const char*>(values), size);
+  bytes_.resize(bytes_.size() + size);
+  return bytes_.data() + bytes_.size() - size;
 }
 
 template <typename T>
-void ArrayBundle::add(const std::string& name, const std::vector<uint64_t>& dims, const T* values) {
+T* ArrayBundle::add(const std::string& name, const std::vector<uint64_t>& dims) {
   size_t count = 1;
   for (const uint64_t d : dims) count *= d;  // the reader checked its dimensions against the caps
-  add_entry(name, type_of<T>(), dims, values, count * sizeof(T));
+  return reinterpret_cast<T*>(add_entry(name, type_of<T>(), dims, count * sizeof(T)));
 }
 
 void ArrayBundle::add_text(const std::string& name, const std::string& text) {
-  add_entry(name, kText, {text.size()}, text.data(), text.size());
+  text.copy(add_entry(name, kText, {text.size()}, text.size()), text.size());
 }
 
 ArrayBundle ArrayBundle::parse(std::string bytes, const std::string& source) {
@@ -109,6 +115,7 @@ ArrayBundle ArrayBundle::parse(std::string bytes, const std::string& source) {
       size *= d;
       e.dims.push_back(d);
     }
+    in.take(padding(in.at()));
     e.offset = in.at();
     e.size = size;
     in.take(size);
@@ -140,9 +147,9 @@ std::string ArrayBundle::text(const std::string& name) const {
   return bytes_.substr(e.offset, e.size);
 }
 
-template void ArrayBundle::add(const std::string&, const std::vector<uint64_t>&, const int32_t*);
-template void ArrayBundle::add(const std::string&, const std::vector<uint64_t>&, const float*);
-template void ArrayBundle::add(const std::string&, const std::vector<uint64_t>&, const double*);
+template int32_t* ArrayBundle::add(const std::string&, const std::vector<uint64_t>&);
+template float* ArrayBundle::add(const std::string&, const std::vector<uint64_t>&);
+template double* ArrayBundle::add(const std::string&, const std::vector<uint64_t>&);
 template std::vector<int32_t> ArrayBundle::get(const std::string&, std::vector<uint64_t>&) const;
 template std::vector<float> ArrayBundle::get(const std::string&, std::vector<uint64_t>&) const;
 template std::vector<double> ArrayBundle::get(const std::string&, std::vector<uint64_t>&) const;

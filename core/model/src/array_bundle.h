@@ -6,20 +6,25 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shr::detail {
 
 class ArrayBundle {
  public:
-  ArrayBundle() = default;
+  // Room for `expected_bytes` (the file's size is a good guess): every byte the child process
+  // writes is a page the kernel copies or clears for it, so the bundle is not grown by copies.
+  explicit ArrayBundle(size_t expected_bytes = 0) { bytes_.reserve(expected_bytes); }
 
-  // Adds an array of int32, float or double values, row- or column-major as the reader had
-  // them, with its dimensions (none: a scalar).
+  // Adds an array of int32, float or double values with its dimensions (none: a scalar), row-
+  // or column-major as the reader has them, and returns where its values go (valid until the
+  // next add), for the reader to read them into.
   template <typename T>
-  void add(const std::string& name, const std::vector<uint64_t>& dims, const T* values);
+  T* add(const std::string& name, const std::vector<uint64_t>& dims);
   void add_text(const std::string& name, const std::string& text);
-  const std::string& bytes() const { return bytes_; }
+  // The packed bundle, moved out (no copy of the megabytes).
+  std::string bytes() && { return std::move(bytes_); }
 
   // The bundle `bytes` packs; throws std::runtime_error naming `source` (the file that was
   // read) when they are not exactly one bundle.
@@ -39,8 +44,7 @@ class ArrayBundle {
     std::vector<uint64_t> dims;
     size_t offset, size;  // of the values in bytes_
   };
-  void add_entry(const std::string& name, char type, const std::vector<uint64_t>& dims,
-                 const void* values, size_t size);
+  char* add_entry(const std::string& name, char type, const std::vector<uint64_t>& dims, size_t size);
   const Entry& entry(const std::string& name, char type) const;
 
   std::string bytes_;

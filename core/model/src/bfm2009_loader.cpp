@@ -4,10 +4,11 @@
 #include <matio.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
-#include "array_bundle.h"
 #include "loader_common.h"
 #include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
@@ -75,15 +76,16 @@ Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* nam
 
 // Everything that calls matio, run in the child process: the variables a model is built from,
 // column-major (an optional one the file lacks is 0x0).
-std::string read_variables(const std::string& path) {
+ArrayBundle read_variables(const std::string& path) {
   MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), Mat_Close);
   if (!mat) throw std::runtime_error(path + ": not a MATLAB .mat file matio can read");
-  ArrayBundle out;
+  ArrayBundle out(std::filesystem::file_size(path));
   for (const std::string name : {"shapeMU", "shapePC", "shapeEV", "tl", "texMU"}) {
     const Eigen::MatrixXd m = read_matrix(mat.get(), path, name.c_str(), name != "texMU");
-    out.add(name, {static_cast<uint64_t>(m.rows()), static_cast<uint64_t>(m.cols())}, m.data());
+    const std::vector<uint64_t> dims{static_cast<uint64_t>(m.rows()), static_cast<uint64_t>(m.cols())};
+    std::copy_n(m.data(), m.size(), out.add<double>(name, dims));
   }
-  return out.bytes();
+  return out;
 }
 
 // The rest runs in the parent, on what the child read.
@@ -103,8 +105,8 @@ std::string shape_text(const Eigen::MatrixXd& m) {
 }  // namespace
 
 FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
-  const ArrayBundle arrays = ArrayBundle::parse(
-      detail::read_in_child_process(path, "matio", [&] { return read_variables(path); }), path);
+  const ArrayBundle arrays =
+      detail::read_in_child_process(path, "matio", [&] { return read_variables(path); });
   const Eigen::MatrixXd mu = matrix(arrays, path, "shapeMU");
   if (mu.cols() != 1 || mu.rows() == 0 || mu.rows() % 3 != 0) {
     throw std::runtime_error(path + ": 'shapeMU' is " + shape_text(mu) + ", expected 3Nx1");

@@ -3,11 +3,11 @@
 #include <hdf5.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>
 
-#include "array_bundle.h"
 #include "loader_common.h"
 #include "shr/common/limits.h"
 #include "shr/model/face_model_io.h"
@@ -61,7 +61,7 @@ class H5Reader {
     return true;
   }
 
-  // Reads a dataset as row-major values of type T into `out`, with its dimensions.
+  // Reads a dataset into `out` as row-major values of type T, with its dimensions.
   template <typename T>
   void read(const std::string& name, ArrayBundle& out) const {
     if (!has(name)) throw std::runtime_error(path_ + ": missing dataset '" + name + "'");
@@ -86,12 +86,11 @@ class H5Reader {
                                  " a dataset may hold");
       count *= d;
     }
-    std::vector<T> values(count);
+    T* values = out.add<T>(name, dims);
     const hid_t type = std::is_same_v<T, float> ? H5T_NATIVE_FLOAT : H5T_NATIVE_INT;
-    if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    if (count > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0) {
       throw std::runtime_error(path_ + ": dataset '" + name + "' is not numeric or is corrupt");
     }
-    out.add(name, dims, values.data());
   }
 
   std::string string_attribute(const std::string& object, const char* attribute) const {
@@ -129,9 +128,9 @@ void read_basis_datasets(const H5Reader& h5, const std::string& group, ArrayBund
 
 // Everything that calls HDF5, run in the child process: the datasets a model is built from,
 // as the file holds them, and the expression names.
-std::string read_datasets(const std::string& path) {
+ArrayBundle read_datasets(const std::string& path) {
   const H5Reader h5(path);
-  ArrayBundle out;
+  ArrayBundle out(std::filesystem::file_size(path));
   h5.read<int>("shape/representer/cells", out);
   read_basis_datasets(h5, "shape", out);
   if (h5.has("expression")) {
@@ -139,7 +138,7 @@ std::string read_datasets(const std::string& path) {
     out.add_text("expression/model/names", h5.string_attribute("expression/model", "names"));
   }
   if (h5.has("color")) h5.read<float>("color/model/mean", out);
-  return out.bytes();
+  return out;
 }
 
 // The rest runs in the parent, on what the child read.
@@ -181,9 +180,8 @@ std::vector<std::string> expression_names(const std::string& text) {
 }  // namespace
 
 FaceModel load_bfm2017(const std::string& path, const std::string& landmarks) {
-  const ArrayBundle arrays = ArrayBundle::parse(
-      detail::read_in_child_process(path, "the HDF5 library", [&] { return read_datasets(path); }),
-      path);
+  const ArrayBundle arrays =
+      detail::read_in_child_process(path, "the HDF5 library", [&] { return read_datasets(path); });
   FaceModel model;
   model.name = "BFM2017 (" + path + ")";
   model.source = path;

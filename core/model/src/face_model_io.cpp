@@ -37,10 +37,10 @@ void finish_model(FaceModel& model, const std::string& landmarks, bool apply_uni
   }
 }
 
-std::string read_in_child_process(const std::string& path, const std::string& library,
-                                  const std::function<std::string()>& read) {
+ArrayBundle read_in_child_process(const std::string& path, const std::string& library,
+                                  const std::function<ArrayBundle()>& read) {
   try {
-    return run_in_child_process(path, read);
+    return ArrayBundle::parse(run_in_child_process(path, [&] { return read().bytes(); }), path);
   } catch (const ChildProcessDied& e) {
     throw std::runtime_error(path + ": " + library + " crashed reading the file (" + e.cause() +
                              "): the file is corrupt or not a model");

@@ -8,12 +8,17 @@
 // stdio buffer of the parent runs or is flushed a second time in it. The parent reads the pipe
 // to its end before it waits for the child, so a result larger than the pipe never deadlocks.
 //
-// Cost: one fork per call and the result copied through the pipe; MEASURE_ME.
+// Cost: a fork per call, and every page the child writes is copied or cleared for it. Loading
+// the ICT-FaceKit BFM2017 model (8 MB of arrays) took 102 ms in process and 228 ms through a
+// child (medians of 3 x 7 runs on the 2-core development VM, where a fork alone costs 9 ms and
+// first touching memory 2.7 ms a MiB; not measured on other machines).
+//
+// No opt-out: to debug `work` under gdb, `set follow-fork-mode child`.
 //
 // Caveats. After fork only the calling thread exists in the child: `work` must not need a lock
-// another thread of the parent may hold (malloc is safe; the readers that run here touch no
-// state the parent shares). Coverage inside the child is invisible to libFuzzer. To debug
-// `work` under gdb, `set follow-fork-mode child`.
+// another thread of the parent may hold (malloc is safe; the readers that run here use
+// libraries the parent no longer calls itself). Coverage inside the child is invisible to
+// libFuzzer.
 #pragma once
 
 #include <functional>

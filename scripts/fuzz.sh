@@ -27,7 +27,11 @@ fi
 
 # Per input: -timeout seconds (a hang is a finding) and -rss_limit_mb (so is an allocation of
 # gigabytes, which libFuzzer's malloc limit catches at the call); leaks are findings too.
+# mat's is 60 s: matio's Mat_VarReadInfo inflates a compressed variable whole to report its
+# shape, so a 14 KB file declaring 2^28 zeros (the cap) takes about 7 s on 2 cores before it can
+# be refused (13.7 s when matio ran in process); slow, but bounded by the cap, and no crash.
 per_input_timeout=${SHR_FUZZ_TIMEOUT:-10}
+timeout_for() { if [[ $1 == mat && -z ${SHR_FUZZ_TIMEOUT:-} ]]; then echo 60; else echo "$per_input_timeout"; fi; }
 rss_limit_mb=${SHR_FUZZ_RSS_MB:-2048}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
@@ -42,7 +46,7 @@ for t in "${targets[@]}"; do
   cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
   status=0
   TMPDIR=$work/tmp "$build/tests/fuzz/${t}_fuzz" "$work/corpus" -max_total_time="$seconds" \
-    -timeout="$per_input_timeout" -rss_limit_mb="$rss_limit_mb" -detect_leaks=1 \
+    -timeout="$(timeout_for "$t")" -report_slow_units="$(timeout_for "$t")" -rss_limit_mb="$rss_limit_mb" -detect_leaks=1 \
     -print_final_stats=1 -artifact_prefix="$work/" ${SHR_FUZZ_FLAGS:-} >"$work/log" 2>&1 || status=$?
   rm -rf "$work/tmp"
   # libFuzzer's last status line, "#RUNS ... cov: C ft: F corp: N/SIZE ..." (in fork mode

@@ -91,8 +91,9 @@ TEST(Bfm2009Loader, BadFilesNameTheFileAndTheField) {
 
   const std::string pc = (dir / "pc.mat").string();
   write_bfm2009(pc, {true, false, 3});
-  EXPECT_NE(test::load_error(pc).find("'shapePC' is 297x2"), std::string::npos)
-      << test::load_error(pc);
+  // Refused from its declared size, before its values are read.
+  EXPECT_EQ(test::load_error(pc),
+            pc + ": 'shapePC' is 297x2 and 'shapeEV' is 2x1, expected 300xK and Kx1");
 
   const std::string text = (dir / "text.mat").string();
   test::write_text(text, "MATLAB? no");

@@ -21,6 +21,45 @@ using detail::ArrayBundle;
 using MatFile = std::unique_ptr<mat_t, decltype(&Mat_Close)>;
 using MatVar = std::unique_ptr<matvar_t, decltype(&Mat_VarFree)>;
 
+// The shapes a model's variables must have together: shapeMU 3Nx1, shapePC 3NxK, shapeEV Kx1,
+// tl Mx3, texMU 3Nx1 or absent (0x0). Checked twice with one message: on the shapes the file
+// declares, before any values are read (a small compressed file may declare hundreds of
+// megabytes), and on what the child process sent back.
+struct Shape {
+  size_t rows = 0, cols = 0;
+};
+struct Shapes {
+  Shape mu, pc, ev, tl, tex;
+};
+
+std::string shape_text(const Shape& s) { return std::to_string(s.rows) + "x" + std::to_string(s.cols); }
+
+void check_shapes(const std::string& path, const Shapes& s) {
+  if (s.mu.cols != 1 || s.mu.rows == 0 || s.mu.rows % 3 != 0)
+    throw std::runtime_error(path + ": 'shapeMU' is " + shape_text(s.mu) + ", expected 3Nx1");
+  if (s.ev.cols != 1 || s.pc.rows != s.mu.rows || s.pc.cols != s.ev.rows)
+    throw std::runtime_error(path + ": 'shapePC' is " + shape_text(s.pc) + " and 'shapeEV' is " +
+                             shape_text(s.ev) + ", expected " + std::to_string(s.mu.rows) +
+                             "xK and Kx1");
+  if (s.tl.cols != 3 || s.tl.rows == 0)
+    throw std::runtime_error(path + ": 'tl' is " + shape_text(s.tl) + ", expected Mx3");
+  if (s.tex.rows * s.tex.cols > 0 && (s.tex.rows != s.mu.rows || s.tex.cols != 1))
+    throw std::runtime_error(path + ": 'texMU' is " + shape_text(s.tex) + ", expected " +
+                             std::to_string(s.mu.rows) + "x1");
+}
+
+// A variable's declared shape (0x0 when an optional one is absent), from its header alone.
+Shape declared_shape(mat_t* mat, const std::string& path, const char* name, bool required) {
+  const MatVar info(Mat_VarReadInfo(mat, name), Mat_VarFree);
+  if (!info) {
+    if (required) throw std::runtime_error(path + ": missing variable '" + name + "'");
+    return {};
+  }
+  if (info->rank != 2)
+    throw std::runtime_error(path + ": variable '" + name + "' is not a real numeric matrix");
+  return {info->dims[0], info->dims[1]};
+}
+
 // A numeric 2-D variable as a column-major double matrix (MATLAB's own order).
 Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* name, bool required) {
   // The declared dimensions first, so that a huge one is refused before matio allocates it.
@@ -79,6 +118,9 @@ Eigen::MatrixXd read_matrix(mat_t* mat, const std::string& path, const char* nam
 ArrayBundle read_variables(const std::string& path) {
   MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), Mat_Close);
   if (!mat) throw std::runtime_error(path + ": not a MATLAB .mat file matio can read");
+  const auto declared = [&](const char* name) { return declared_shape(mat.get(), path, name, true); };
+  check_shapes(path, {declared("shapeMU"), declared("shapePC"), declared("shapeEV"), declared("tl"),
+                      declared_shape(mat.get(), path, "texMU", false)});
   ArrayBundle out(std::filesystem::file_size(path));
   for (const std::string name : {"shapeMU", "shapePC", "shapeEV", "tl", "texMU"}) {
     const Eigen::MatrixXd m = read_matrix(mat.get(), path, name.c_str(), name != "texMU");
@@ -98,31 +140,18 @@ Eigen::MatrixXd matrix(const ArrayBundle& arrays, const std::string& path, const
   return Eigen::Map<Eigen::MatrixXd>(values.data(), dims[0], dims[1]);
 }
 
-std::string shape_text(const Eigen::MatrixXd& m) {
-  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
-}
+Shape shape_of(const Eigen::MatrixXd& m) { return {static_cast<size_t>(m.rows()), static_cast<size_t>(m.cols())}; }
 
 }  // namespace
 
 FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
   const ArrayBundle arrays =
       detail::read_in_child_process(path, "matio", [&] { return read_variables(path); });
-  const Eigen::MatrixXd mu = matrix(arrays, path, "shapeMU");
-  if (mu.cols() != 1 || mu.rows() == 0 || mu.rows() % 3 != 0) {
-    throw std::runtime_error(path + ": 'shapeMU' is " + shape_text(mu) + ", expected 3Nx1");
-  }
+  const Eigen::MatrixXd mu = matrix(arrays, path, "shapeMU"), pc = matrix(arrays, path, "shapePC"),
+                        ev = matrix(arrays, path, "shapeEV"), tl = matrix(arrays, path, "tl"),
+                        tex = matrix(arrays, path, "texMU");
+  check_shapes(path, {shape_of(mu), shape_of(pc), shape_of(ev), shape_of(tl), shape_of(tex)});
   const Eigen::Index n = mu.rows() / 3;
-  const Eigen::MatrixXd pc = matrix(arrays, path, "shapePC");
-  const Eigen::MatrixXd ev = matrix(arrays, path, "shapeEV");
-  if (ev.cols() != 1 || pc.rows() != mu.rows() || pc.cols() != ev.rows()) {
-    throw std::runtime_error(path + ": 'shapePC' is " + shape_text(pc) + " and 'shapeEV' is " +
-                             shape_text(ev) + ", expected " + std::to_string(mu.rows()) +
-                             "xK and Kx1");
-  }
-  const Eigen::MatrixXd tl = matrix(arrays, path, "tl");
-  if (tl.cols() != 3 || tl.rows() == 0) {
-    throw std::runtime_error(path + ": 'tl' is " + shape_text(tl) + ", expected Mx3");
-  }
   if ((tl.array() != tl.array().floor()).any()) {
     throw std::runtime_error(path + ": 'tl' holds a vertex index that is not a whole number");
   }
@@ -139,12 +168,7 @@ FaceModel load_bfm2009(const std::string& path, const std::string& landmarks) {
   // shapeEV holds standard deviations; the model keeps variances (face_model.h).
   model.identity = LinearBasis{pc.cast<float>(), ev.col(0).array().square().cast<float>(), {}};
 
-  const Eigen::MatrixXd tex = matrix(arrays, path, "texMU");
   if (tex.size() > 0) {
-    if (tex.rows() != mu.rows() || tex.cols() != 1) {
-      throw std::runtime_error(path + ": 'texMU' is " + shape_text(tex) + ", expected " +
-                               std::to_string(mu.rows()) + "x1");
-    }
     model.color = (Eigen::Map<const Eigen::Matrix3Xd>(tex.data(), 3, n) / 255.0).cast<float>();
   }
   detail::finish_model(model, landmarks, false);

@@ -16,6 +16,8 @@ packages=(
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev
   clang-14 libclang-rt-14-dev   # the sanitized build and the fuzz targets (scripts/sanitize.sh, fuzz.sh)
+  pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/)
+  help2man   # the man pages, made from --help
 )
 mediapipe_package="@mediapipe/face_mesh"
 mediapipe_version="0.4.1657299874"   # keep in step with core/model/include/shr/model/mediapipe_face.h

@@ -2,9 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "command_line.h"
 #include "commands.h"
+#include "environment.h"
 #include "shr/common/version.h"
 #include "usage_error.h"
 
@@ -29,7 +31,12 @@ int main(int argc, char** argv) {
   shr::app::add_reconstruct_command(cli);
   shr::app::add_train_detector_command(cli);
   shr::app::add_measure_boxes_command(cli);
+  cli.footer(shr::app::environment_help());
   shr::app::set_command_line(argc, argv);
+  if (const std::string unknown = shr::app::unknown_command(cli, argc, argv); !unknown.empty()) {
+    std::fprintf(stderr, "%s\n", unknown.c_str());
+    return shr::app::kUsageErrorStatus;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "detector_input.h"
+#include "environment.h"
 #include "model_options.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/common/version.h"
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
                  "With --render-to: also draw this many more frames and print the mean frame time")
       ->check(CLI::Range(0, 10000));
   cli.set_version_flag("--version", shr::shr_version_string(), "The version and the commit it was built from");
+  cli.footer(shr::app::environment_help());
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,7 +20,7 @@ fi
 for t in "${targets[@]}"; do
   [[ -f tests/fuzz/${t}_fuzz.cpp ]] || { echo "fuzz.sh: no target '$t' (tests/fuzz/${t}_fuzz.cpp)" >&2; exit 2; }
 done
-build=${SHR_SANITIZE_BUILD:-build-sanitize}
+build=build-sanitize   # CMakePresets.json's asan
 if [[ ${SHR_FUZZ_NO_BUILD:-0} != 1 ]]; then
   scripts/sanitize.sh --build-only "${targets[@]/%/_fuzz}"
 fi

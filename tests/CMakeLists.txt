@@ -135,6 +135,35 @@ add_test(NAME cli.missing_model_is_one_clear_line
          COMMAND $<TARGET_FILE:shr> model-info --model /nonexistent/face.h5)
 set_tests_properties(cli.missing_model_is_one_clear_line PROPERTIES
                      PASS_REGULAR_EXPRESSION "^shr: /nonexistent/face.h5: no such file\n$")
+# The command line's conventions: an unknown command is named, with the commands there are; the
+# environment the code reads is documented; bash completion and man pages come from --help.
+add_test(NAME cli.unknown_command_says_so COMMAND $<TARGET_FILE:shr> frobnicate)
+set_tests_properties(cli.unknown_command_says_so PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^shr: unknown command 'frobnicate' \\(the commands: model-info, synth, [^)]*; shr --help says what each does\\)\n$")
+add_test(NAME cli.environment_is_documented
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/environment_documented.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:shr> $<TARGET_FILE:shr-studio>)
+set_tests_properties(cli.environment_is_documented PROPERTIES PASS_REGULAR_EXPRESSION "variables, each in the README")
+set(completions ${CMAKE_BINARY_DIR}/share/bash-completion/completions)
+foreach(case "command;shr sy;1;^synth$" "option;shr synth --cou;2;^--count$"
+             "nested;shr dataset v;2;^validate$" "after_options;shr --version reg;2;^register$"
+             "file;shr register ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_d;2;data/broken_dataset$"
+             "studio;shr-studio --ren;1;^--render-to$")
+  list(GET case 0 name)
+  list(GET case 1 words)
+  list(GET case 2 word)
+  list(GET case 3 expected)
+  string(REGEX MATCH "^[^ ]+" exe "${words}")
+  string(REPLACE "-" "_" function "_${exe}")
+  add_test(NAME cli.completion.${name}
+           COMMAND bash -c "source ${completions}/${exe} && COMP_WORDS=(${words}) COMP_CWORD=${word} && ${function} && printf '%s\n' \"\${COMPREPLY[@]}\"")
+  set_tests_properties(cli.completion.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
+if(SHR_HELP2MAN)
+  add_test(NAME cli.man_page COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/share/man/man1/shr.1)
+  set_tests_properties(cli.man_page PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\\.TH SHR \"1\".*SHR Studio command line.*\\.SH COMMANDS.*\\.SS \"shr synth\".*--count.*\\.SS \"shr dataset validate\"")
+endif()
 add_test(NAME cli.help_lists_commands COMMAND $<TARGET_FILE:shr> --help)
 set_tests_properties(cli.help_lists_commands PROPERTIES
                      PASS_REGULAR_EXPRESSION "model-info.*synth.*dataset")
@@ -585,3 +614,11 @@ add_test(NAME docs.bad_inputs_table
 if(SHR_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The installed package and the source tree as other projects use them; not in the sanitized
+# build, whose libraries only link into sanitized programs.
+if(NOT SHR_SANITIZE)
+  add_subdirectory(package)
+endif()
+add_test(NAME docs.readme_cpp_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_cpp_example.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.readme_cpp_example PROPERTIES PASS_REGULAR_EXPRESSION "cmake: 3 lines.*cpp: [0-9]+ lines")

@@ -1,11 +1,22 @@
 #include "shr/baselines/dlib_baseline.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "shr/baselines/dlib_face_detector.h"
 #include "shr/model/landmark_layout.h"
 
 namespace shr {
+
+std::string default_dlib_predictor() {
+  if (const char* env = std::getenv("SHR_DLIB_PREDICTOR"); env && *env) return env;
+  return "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+}
+
+DlibFace dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& truth) {
+  if (const auto face = matching_face(detect_dlib_faces(rgb), kDlibOffsets, truth)) return {*face, true};
+  return {face_box_of_landmarks(truth, kDlibOffsets), false};
+}
 
 DlibBaseline dlib_baseline(const Sample& s, const DlibShapePredictor& dlib, bool oracle) {
   if (!s.truth) throw std::invalid_argument(s.id + ": dlib's baseline needs the true landmarks for its box");

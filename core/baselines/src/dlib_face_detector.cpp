@@ -25,9 +25,4 @@ std::vector<cv::Rect2f> detect_dlib_faces(const cv::Mat& rgb, int upsample) {
   return faces;
 }
 
-DlibFace dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& truth) {
-  if (const auto face = matching_face(detect_dlib_faces(rgb), kDlibOffsets, truth)) return {*face, true};
-  return {face_box_of_landmarks(truth, kDlibOffsets), false};
-}
-
 }  // namespace shr

@@ -4,7 +4,6 @@
 #include <dlib/opencv/cv_image.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -13,11 +12,6 @@ namespace shr {
 struct DlibShapePredictor::Model {
   dlib::shape_predictor predictor;
 };
-
-std::string default_dlib_predictor() {
-  if (const char* env = std::getenv("SHR_DLIB_PREDICTOR"); env && *env) return env;
-  return "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
-}
 
 DlibShapePredictor::DlibShapePredictor(const std::string& path) : model_(std::make_unique<Model>()) {
   if (!std::filesystem::exists(path))

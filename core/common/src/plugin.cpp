@@ -1,5 +1,7 @@
 #include "shr/common/plugin.h"
 
+#include "shr/common/asset_dir.h"
+
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -17,10 +19,12 @@ namespace fs = std::filesystem;
 std::vector<std::string> plugin_dirs() {
   std::vector<std::string> dirs;
   if (const char* dir = std::getenv("SHR_PLUGIN_DIR"); dir && *dir) dirs.emplace_back(dir);
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) dirs.push_back(exe.parent_path().string());
+  if (const std::string bin = executable_dir(); !bin.empty()) {
+    dirs.push_back(bin);
+    dirs.push_back((fs::path(bin) / SHR_PLUGINS_FROM_BIN).lexically_normal().string());
+  }
   dirs.emplace_back(SHR_PLUGIN_BUILD_DIR);
+  dirs.emplace_back(SHR_INSTALLED_PLUGIN_DIR);
   return dirs;
 }
 

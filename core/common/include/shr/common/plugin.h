@@ -1,7 +1,9 @@
 // Shared libraries the process loads only when it needs them (dlopen): libtorch costs a
 // process ~0.6 s of CPU to load, which the viewer and the commands that run no network should
-// not pay. A plugin is looked for, in this order, in $SHR_PLUGIN_DIR, beside the executable,
-// and in the build tree that made it (so that tests and build/app/ find it as built).
+// not pay. A plugin is looked for, in this order, in $SHR_PLUGIN_DIR, beside the executable
+// (the build tree's layout), in BIN/../lib/shr-studio (the installed layout), in the build tree
+// that made it (tests, and programs that link the libraries as built) and in the configured
+// install prefix's lib/shr-studio (programs that link the installed libraries).
 #pragma once
 
 #include <string>

@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHR_BUILD_PYTHON "Build the Python module shr (python/; needs pybind11-dev)" ON)
 option(SHR_NATIVE "Compile for this machine's instruction set (-march=native): faster, but the
        binaries may not run on another processor (scripts/build.sh turns it on)" OFF)
 
@@ -36,6 +37,11 @@ include(ShrSanitizers)
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+# Not in sanitized or fuzz builds: a sanitized module cannot be loaded into an unsanitized
+# interpreter.
+if(SHR_BUILD_PYTHON AND NOT SHR_SANITIZE AND NOT SHR_FUZZ)
+  add_subdirectory(python)
+endif()
 if(SHR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,6 +2,8 @@
 or made from NumPy arrays) gives the same trace."""
 import json
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -81,3 +83,17 @@ def test_the_traces_file_reads_back_as_written(entry, tmp_path):
     again = shr.read_trace(path)
     assert again.actions == trace.actions
     np.testing.assert_array_equal(again.scores, trace.scores)
+
+
+def test_other_threads_run_while_a_registration_does(entry):
+    sample = shr.read_sample(str(entry))
+    # 100 iterations of greedy moves: about 0.1 s inside C++.
+    worker = threading.Thread(target=shr.register, args=(sample, "greedy"), kwargs={"iterations": 100})
+    start = time.perf_counter()
+    worker.start()
+    ticks = [start]
+    while worker.is_alive():  # Python work on this thread, timed
+        ticks.append(time.perf_counter())
+    took = ticks[-1] - start
+    # Held, the GIL would stop this loop for the whole registration.
+    assert took > 0.05 and max(np.diff(ticks)) < took / 2, (took, max(np.diff(ticks)))

@@ -10,11 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # What to build. A project that adds this one with add_subdirectory gets the libraries and the
-# command line, without the tests.
+# command line, without the tests and the Python module.
 option(SHR_BUILD_VIEWER "The viewer shr-studio and its library (GLFW, OpenGL, EGL, Dear ImGui)" ON)
 option(SHR_WITH_TORCH "libtorch: the torch plugin that runs FP-net and NFP-net and trains, and shr::learn" ON)
 option(SHR_WITH_DLIB "dlib's landmark baseline, shr::dlib (without it, the baseline says it is not built)" ON)
 option(SHR_BUILD_TESTS "Build the GoogleTest suite (needs the viewer, libtorch and dlib)" ${PROJECT_IS_TOP_LEVEL})
+option(SHR_BUILD_PYTHON "Build the Python module shr (python/; needs pybind11-dev)" ${PROJECT_IS_TOP_LEVEL})
 option(SHR_NATIVE "Compile for this machine's instruction set (-march=native): faster, but the
        binaries may not run on another processor (scripts/build.sh turns it on)" OFF)
 if(SHR_BUILD_TESTS AND NOT (SHR_BUILD_VIEWER AND SHR_WITH_TORCH AND SHR_WITH_DLIB))
@@ -65,6 +66,11 @@ if(SHR_BUILD_VIEWER)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+# Not in sanitized or fuzz builds: a sanitized module cannot be loaded into an unsanitized
+# interpreter.
+if(SHR_BUILD_PYTHON AND NOT SHR_SANITIZE AND NOT SHR_FUZZ)
+  add_subdirectory(python)
+endif()
 shr_install_package()
 if(SHR_BUILD_TESTS)
   enable_testing()

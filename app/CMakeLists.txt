@@ -27,6 +27,7 @@ add_dependencies(shr-studio shr_torch)
 add_executable(shr
   shr_main.cpp
   ablation_command.cpp
+  annotations_command.cpp
   bench_command.cpp
   build_reference_command.cpp
   dataset_command.cpp

@@ -4,6 +4,7 @@
 #include "batch_errors.h"
 #include "commands.h"
 #include "progress.h"
+#include "shr/data/corrections.h"
 #include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 
@@ -57,10 +58,7 @@ int landmarks_outside(const Sample& s) {
   if (!s.truth) return 0;
   int n = 0;
   for (const Eigen::Matrix2Xf* p : {&s.truth->fps, &s.truth->nfps}) {
-    for (Eigen::Index i = 0; i < p->cols(); ++i) {
-      const float x = (*p)(0, i), y = (*p)(1, i);
-      n += x < -0.5f || y < -0.5f || x > s.image.cols - 0.5f || y > s.image.rows - 0.5f;
-    }
+    for (Eigen::Index i = 0; i < p->cols(); ++i) n += !on_image(p->col(i), s.image.size());
   }
   return n;
 }

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   shr::app::add_reconstruct_command(cli);
   shr::app::add_train_detector_command(cli);
   shr::app::add_measure_boxes_command(cli);
+  shr::app::add_annotations_command(cli);
   shr::app::set_command_line(argc, argv);
   try {
     cli.parse(argc, argv);

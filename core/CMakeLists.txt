@@ -29,7 +29,8 @@ target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
           PRIVATE assimp::assimp shr_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
 target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})
-shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json)
+find_package(EXPAT REQUIRED)  # the CVAT XML reader
+shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json EXPAT::EXPAT)
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration PRIVATE shr_json)

@@ -15,6 +15,7 @@ packages=(
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev
+  libexpat1-dev   # the CVAT XML reader (core/data's cvat_xml)
   clang-14 libclang-rt-14-dev   # the sanitized build and the fuzz targets (scripts/sanitize.sh, fuzz.sh)
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/)
   help2man   # the man pages, made from --help

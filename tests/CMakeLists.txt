@@ -29,6 +29,7 @@ add_executable(shr_core_tests
   inner_loop_floor_test.cpp
   json_formats_test.cpp
   lambda_selection_test.cpp
+  landmark_annotations_test.cpp
   landmark_layout_test.cpp
   mediapipe_face_test.cpp
   mesh_export_test.cpp
@@ -228,10 +229,32 @@ add_test(NAME cli.dataset.validate_reports_a_torn_write
          COMMAND sh -c "rm -rf ${cli_torn}; ${shr} synth --count 2 --out ${cli_torn} --image-size 64 --map-size 16 >/dev/null && rm ${cli_torn}/000001.json && ${shr} dataset validate ${cli_torn}; echo exit=$?")
 set_tests_properties(cli.dataset.validate_reports_a_torn_write PROPERTIES PASS_REGULAR_EXPRESSION
                      "error: [^\n]*000001.fp.npy: left by an interrupted write \\(no entry names it\\)[^\n]*\n.*000001.png: left by.*1 samples, 0 bad, 0 with warnings, 3 files left by interrupted writes\n.*exit=1")
+# shr annotations: a dataset to CVAT and back leaves it unchanged; a point edited in the file
+# comes back as that landmark moved, the original kept; an image not in the dataset is refused
+# before anything changes; labelme gets one file per image; --flagged takes a review's flags.
+set(cli_annot ${SHR_TEST_OUTPUT_DIR}/cli_annotations)
+add_test(NAME cli.annotations.cvat_round_trip_then_an_edit
+         COMMAND sh -c "rm -rf ${cli_annot} && ${shr} synth --count 2 --out ${cli_annot}/data --image-size 128 --map-size 16 >/dev/null && ${shr} annotations export ${cli_annot}/data --format cvat --all --out ${cli_annot}/a.xml && ${shr} annotations import ${cli_annot}/a.xml ${cli_annot}/data && sed '0,/label=\"chin\"/s/label=\"chin\" source=\"manual\" occluded=\"[01]\" points=\"[^\"]*\"/label=\"chin\" source=\"manual\" occluded=\"0\" points=\"64.5,100.5\"/' ${cli_annot}/a.xml > ${cli_annot}/b.xml && ${shr} annotations import ${cli_annot}/b.xml ${cli_annot}/data && ls ${cli_annot}/data")
+set_tests_properties(cli.annotations.cvat_round_trip_then_an_edit PROPERTIES FIXTURES_SETUP cli_annotations
+                     PASS_REGULAR_EXPRESSION "wrote 2 images \\(38 landmarks each\\) to [^\n]*a.xml\n2 images read, 0 entries corrected, 2 unchanged\n[^\n]*000000.json: 1 landmarks moved \\(mean [0-9.]+ px, largest [0-9.]+ px\\), [01] occluded flags changed\n2 images read, 1 entries corrected, 1 unchanged\n.*000000.orig.json")
+add_test(NAME cli.annotations.refuses_an_image_not_in_the_dataset
+         COMMAND sh -c "sed '0,/name=\"[^\"]*\"/s//name=\"elsewhere.png\"/' ${cli_annot}/a.xml > ${cli_annot}/c.xml; ${shr} annotations import ${cli_annot}/c.xml ${cli_annot}/data; echo exit=$?")
+set_tests_properties(cli.annotations.refuses_an_image_not_in_the_dataset PROPERTIES FIXTURES_REQUIRED cli_annotations
+                     PASS_REGULAR_EXPRESSION "^shr: [^\n]*c.xml: <image name=\"elsewhere.png\"> \\(line [0-9]+\\): the image elsewhere.png is not in [^\n]*data\nexit=1\n$")
+add_test(NAME cli.annotations.labelme_one_file_per_image
+         COMMAND sh -c "${shr} annotations export ${cli_annot}/data --format labelme --all --out ${cli_annot}/labelme && ls ${cli_annot}/labelme && ${shr} annotations import ${cli_annot}/labelme ${cli_annot}/data")
+set_tests_properties(cli.annotations.labelme_one_file_per_image PROPERTIES FIXTURES_REQUIRED cli_annotations
+                     PASS_REGULAR_EXPRESSION "wrote 2 images [^\n]*\n000000.json\n000001.json\n2 images read, 0 entries corrected, 2 unchanged\n$")
+add_test(NAME cli.annotations.exports_the_flagged_samples
+         COMMAND sh -c "printf 'id,flagged,note\\n000001,1,\"the chin\"\\n000000,0,\\n' > ${cli_annot}/review.csv && ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/review.csv --out ${cli_annot}/flagged.xml && grep -c '<image ' ${cli_annot}/flagged.xml && printf 'id,flagged,note\\n000009,1,\\n' > ${cli_annot}/other.csv; ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/other.csv --out ${cli_annot}/other.xml; echo exit=$?")
+set_tests_properties(cli.annotations.exports_the_flagged_samples PROPERTIES FIXTURES_REQUIRED cli_annotations
+                     PASS_REGULAR_EXPRESSION "wrote 1 images [^\n]*\n1\nshr: [^\n]*other.csv: flags sample '000009', which [^\n]*data does not hold\nexit=1\n$")
 foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-such-flag"
               "missing_required;synth" "unknown_command;frobnicate"
               "train_detector_lr;train-detector --data x --out y --lr 5"
-              "train_detector_rotation;train-detector --data x --out y --rotation -1")
+              "train_detector_rotation;train-detector --data x --out y --rotation -1"
+              "annotations_neither_flagged_nor_all;annotations export x --format cvat --out y"
+              "annotations_unknown_format;annotations export x --format coco --all --out y")
   list(GET usage 0 name)
   list(GET usage 1 arguments)
   add_test(NAME cli.usage_error_exits_2.${name} COMMAND sh -c "${shr} ${arguments}; echo exit=$?")

@@ -78,23 +78,23 @@ TEST(Review, CsvKeepsFlagsAndNotesAndNamesBadLines) {
   EXPECT_NE(csv.find("\ns1,0,,0.3,,,,,,,,,,,,,,,,,,,1\n"), std::string::npos)
       << "unknown: empty; corrected by hand";
   // A file of the version before these columns still gives its flags.
-  const auto old = ui::parse_review_flags(
+  const auto old = parse_review_flags(
       "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors\n"
       "a,1,look,0.5,0.4,0.01,0.02,0.03,1\n", "old.csv");
   ASSERT_EQ(old.count("a"), 1u);
   EXPECT_TRUE(old.at("a").flagged);
   EXPECT_EQ(old.at("a").note, "look");
-  const auto flags = ui::parse_review_flags(csv, "r.csv");
+  const auto flags = parse_review_flags(csv, "r.csv");
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_TRUE(flags.at("s0").flagged);
   EXPECT_EQ(flags.at("s0").note, rows[0].note);
   EXPECT_FALSE(flags.at("s1").flagged);
-  EXPECT_EQ(test::error_message([] { ui::parse_review_flags("name,score\n", "r.csv"); }).rfind(
+  EXPECT_EQ(test::error_message([] { parse_review_flags("name,score\n", "r.csv"); }).rfind(
                 "r.csv: not a review CSV", 0),
             0u);
-  EXPECT_EQ(test::error_message([] { ui::parse_review_flags("id,flagged,note\na,yes,x\n", "r.csv"); }),
+  EXPECT_EQ(test::error_message([] { parse_review_flags("id,flagged,note\na,yes,x\n", "r.csv"); }),
             "r.csv: line 2 is not id,flagged (0 or 1),note,...");
-  EXPECT_EQ(test::error_message([] { ui::parse_review_flags("id,flagged,note\na,1,\"open\n", "r.csv"); }),
+  EXPECT_EQ(test::error_message([] { parse_review_flags("id,flagged,note\na,1,\"open\n", "r.csv"); }),
             "r.csv: line 2 is not id,flagged (0 or 1),note,...");
 }
 
@@ -102,7 +102,7 @@ TEST(Review, NotesWithLineBreaksQuotesAndCommasRoundTrip) {
   std::vector<ui::ReviewRow> rows = {row(0, 0.01f), row(1, 0.02f)};
   rows[0].flagged = true;
   rows[0].note = "two lines,\nthe second \"quoted\"\r\nand a third";
-  const auto flags = ui::parse_review_flags(ui::review_csv(rows), "r.csv");
+  const auto flags = parse_review_flags(ui::review_csv(rows), "r.csv");
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_EQ(flags.at("s0").note, rows[0].note);
   EXPECT_TRUE(flags.at("s0").flagged);
@@ -114,12 +114,12 @@ TEST(Review, ReadsAReviewThatPythonsCsvModuleWrote) {
   // newline, a comma and quotes inside one quoted field.
   const std::string python =
       "id,flagged,note\r\n000001,1,\"occluded by a hand,\nsee \"\"left eye\"\"\"\r\n000002,0,\r\n";
-  const auto flags = ui::parse_review_flags(python, "r.csv");
+  const auto flags = parse_review_flags(python, "r.csv");
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_TRUE(flags.at("000001").flagged);
   EXPECT_EQ(flags.at("000001").note, "occluded by a hand,\nsee \"left eye\"");
   EXPECT_EQ(flags.at("000002").note, "");
-  EXPECT_EQ(test::error_message([] { ui::parse_review_flags("id,flagged,note\na,1,x\nb,1,\"open\n\n", "r.csv"); }),
+  EXPECT_EQ(test::error_message([] { parse_review_flags("id,flagged,note\na,1,x\nb,1,\"open\n\n", "r.csv"); }),
             "r.csv: line 3 is not id,flagged (0 or 1),note,...")
       << "a quote never closed names the line its record starts on";
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "shr/common/atomic_file.h"
@@ -197,7 +196,7 @@ std::optional<int> next_failure(const std::vector<ReviewRow>& rows, int from, bo
 
 namespace {
 
-// The columns of earlier versions first: their files still read (parse_review_flags).
+// The columns of earlier versions first: their files still read (review_flags.h).
 constexpr const char* kCsvHeader =
     "id,flagged,note,s_shr,s_fp_vis,nrme_shr,nrme_fp_all,nrme_fp_vis,visibility_errors,"
     "nme_fp_net,nme_shr,nme_dlib,landmark_failures,occluded,yaw,pitch,roll,pose_from,"
@@ -253,26 +252,6 @@ std::string review_csv(const std::vector<ReviewRow>& rows) {
   return csv;
 }
 
-std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std::string& what) {
-  const std::vector<CsvRecord> records = csv_records(csv);
-  const auto is_header = [](const CsvRecord& r) {
-    return r.fields && r.fields->size() >= 3 && (*r.fields)[0] == "id" &&
-           (*r.fields)[1] == "flagged" && (*r.fields)[2] == "note";
-  };
-  if (records.empty() || !is_header(records[0]))
-    throw std::runtime_error(what + ": not a review CSV (its header is not \"" + kCsvHeader + "\")");
-  std::map<std::string, Flag> flags;
-  for (size_t i = 1; i < records.size(); ++i) {
-    const auto& fields = records[i].fields;
-    if (!fields || fields->size() < 3 || ((*fields)[1] != "0" && (*fields)[1] != "1")) {
-      throw std::runtime_error(what + ": line " + std::to_string(records[i].line) +
-                               " is not id,flagged (0 or 1),note,...");
-    }
-    flags[(*fields)[0]] = {(*fields)[1] == "1", (*fields)[2]};
-  }
-  return flags;
-}
-
 namespace {
 
 // The row of a sample that did not load.
@@ -294,11 +273,7 @@ DatasetReview::DatasetReview(std::unique_ptr<SampleSource> source, std::string c
       policy_(source_->engine().policy),
       size_(source_->size()) {
   std::map<std::string, Flag> flags;
-  if (std::ifstream in(csv_path_); in) {
-    std::stringstream text;
-    text << in.rdbuf();
-    flags = parse_review_flags(text.str(), csv_path_);
-  }
+  if (std::ifstream(csv_path_)) flags = read_review_flags(csv_path_);
   rows_.resize(static_cast<size_t>(size_));
   for (int i = 0; i < size_; ++i) {
     ReviewRow& r = rows_[static_cast<size_t>(i)];

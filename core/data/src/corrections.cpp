@@ -56,15 +56,18 @@ bool is_occluded(const GroundTruth& truth, const LandmarkId& l) {
   return truth.nfp_visibility && !truth.nfp_visibility->visible(l.index);
 }
 
+bool on_image(const Eigen::Vector2f& p, const cv::Size& image) {
+  return p.allFinite() && p.x() >= -0.5f && p.y() >= -0.5f && p.x() <= image.width - 0.5f &&
+         p.y() <= image.height - 0.5f;
+}
+
 void apply_edit(GroundTruth& truth, const LandmarkEdit& edit, const cv::Size& image) {
   const LandmarkId& l = edit.landmark;
   if (l.index < 0 || l.index >= (l.fp ? kNumFPs : kNumNFPs))
     throw std::invalid_argument(landmark_text(l) + ": no such landmark");
   if (edit.moved_to) {
     const Eigen::Vector2f p = *edit.moved_to;
-    // Pixel centres run from 0 to size - 1; a landmark may lie anywhere on the pixels.
-    if (!p.allFinite() || p.x() < -0.5f || p.y() < -0.5f || p.x() > image.width - 0.5f ||
-        p.y() > image.height - 0.5f) {
+    if (!on_image(p, image)) {
       throw std::invalid_argument(landmark_text(l) + ": (" + std::to_string(p.x()) + ", " +
                                   std::to_string(p.y()) + ") lies outside the " +
                                   std::to_string(image.width) + "x" +

@@ -76,21 +76,23 @@ void write_pts(const std::string& path, const Eigen::Matrix2Xf& points) {
   });
 }
 
-Sample read_pts_sample(const std::string& pts_path) {
+std::string pts_image(const std::string& pts_path) {
   namespace fs = std::filesystem;
-  const Eigen::Matrix2Xf ibug = read_pts(pts_path);
-  Sample s;
-  s.id = fs::path(pts_path).stem().string();
   for (const char* ext : {".jpg", ".jpeg", ".png", ".JPG", ".PNG"}) {
     const fs::path image = fs::path(pts_path).replace_extension(ext);
-    if (!fs::exists(image)) continue;
-    s.image = read_rgb_image(image.string());
-    if (s.image.empty()) throw std::runtime_error(image.string() + ": not an image OpenCV can read");
-    break;
+    if (fs::exists(image)) return image.string();
   }
-  if (s.image.empty()) {
-    throw std::runtime_error(pts_path + ": no image beside it (" + s.id + ".jpg or .png)");
-  }
+  throw std::runtime_error(pts_path + ": no image beside it (" +
+                           fs::path(pts_path).stem().string() + ".jpg or .png)");
+}
+
+Sample read_pts_sample(const std::string& pts_path) {
+  const Eigen::Matrix2Xf ibug = read_pts(pts_path);
+  Sample s;
+  s.id = std::filesystem::path(pts_path).stem().string();
+  const std::string image = pts_image(pts_path);
+  s.image = read_rgb_image(image);
+  if (s.image.empty()) throw std::runtime_error(image + ": not an image OpenCV can read");
   GroundTruth truth;
   truth.fps = fps_from_ibug68(ibug);
   truth.nfps = nfps_from_ibug68(ibug);

@@ -316,4 +316,11 @@ Sample read_dataset_entry(const std::string& path, ImagePixels pixels) {
   return fs::path(path).extension() == ".pts" ? read_pts_sample(path) : read_sample(path, pixels);
 }
 
+std::string entry_image(const std::string& path) {
+  if (fs::path(path).extension() == ".pts") return pts_image(path);
+  const JsonDocument doc = read_json_file(path, "the sample");
+  check_format(doc.root(), kFormat, kSampleFormatVersion);
+  return file_in_dataset(doc.root().at("image").at("file"), fs::path(path).parent_path()).string();
+}
+
 }  // namespace shr

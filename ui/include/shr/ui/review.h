@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "shr/data/review_flags.h"
 #include "shr/evaluation/failure_causes.h"
 #include "shr/ui/review_metric.h"
 #include "shr/ui/sample_source.h"
@@ -82,14 +83,7 @@ std::vector<int> sorted_rows(const std::vector<ReviewRow>& rows, ReviewColumn co
 // unknown; the cause tags' keys joined by ';'; corrected, 0 or 1). Notes are quoted as RFC
 // 4180 says.
 std::string review_csv(const std::vector<ReviewRow>& rows);
-// The flags and notes of a review CSV, by sample id. Throws std::runtime_error naming `what`
-// and the line when the file is not such a CSV; the CSVs of earlier versions, with fewer
-// metric columns, read as well.
-struct Flag {
-  bool flagged = false;
-  std::string note;
-};
-std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std::string& what);
+// The flags and notes read back: parse_review_flags (shr/data/review_flags.h).
 
 // Registers every sample of a source on a worker thread, one row at a time; the rows can be
 // read (a copy) while it runs. Flags and notes are set here and saved to `csv_path` at once.

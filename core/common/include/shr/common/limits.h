@@ -53,4 +53,8 @@ constexpr int kMaxClutterBlobs = 1000;
 constexpr size_t kMaxReferenceShapes = 1'000'000;
 constexpr size_t kMaxTraceMoves = 1'000'000;
 
+// An annotation tool's file (CVAT XML, labelme JSON), read whole: 256 MiB. A CVAT file of all
+// 300-W's ~4000 faces, 38 landmarks each, is ~20 MB.
+constexpr size_t kMaxAnnotationFileBytes = size_t{1} << 28;
+
 }  // namespace shr::limits

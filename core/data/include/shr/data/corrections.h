@@ -35,6 +35,10 @@ std::vector<LandmarkId> same_point(const LandmarkId& l);
 // Whether the truth says `l` is hidden (self- or externally occluded); false without flags.
 bool is_occluded(const GroundTruth& truth, const LandmarkId& l);
 
+// Whether a point lies on the image's pixels: pixel centres run from 0 to size - 1, and a
+// landmark may lie anywhere on the pixels, up to half a pixel past the outer centres.
+bool on_image(const Eigen::Vector2f& p, const cv::Size& image);
+
 // Applies `edit` to `truth` (flags are created, all visible, where the truth has none).
 // Throws std::invalid_argument naming the landmark when it does not exist, or when the
 // point is not finite or lies outside `image`.

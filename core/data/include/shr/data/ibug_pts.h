@@ -20,6 +20,10 @@ Eigen::Matrix2Xf read_pts(const std::string& path, int expected = kNumIbug);
 // when it cannot be written, std::invalid_argument when a point is not finite.
 void write_pts(const std::string& path, const Eigen::Matrix2Xf& points);
 
+// The photo beside NAME.pts: NAME.jpg, .jpeg or .png; throws std::runtime_error naming the
+// .pts file when there is none.
+std::string pts_image(const std::string& pts_path);
+
 // A Sample from NAME.pts and the image beside it (NAME.jpg, .jpeg or .png): ground-truth FPs
 // and NFPs, the ROI from them, no maps, pose or visibility.
 Sample read_pts_sample(const std::string& pts_path);

@@ -50,4 +50,8 @@ std::vector<std::string> list_dataset(const std::string& dir);
 // maps, always decodes its image).
 Sample read_dataset_entry(const std::string& path, ImagePixels pixels = ImagePixels::Decoded);
 
+// The image file an entry (list_dataset's) reads its pixels from, without reading them: the
+// file its JSON names, or the photo beside a .pts. Throws as the readers do.
+std::string entry_image(const std::string& path);
+
 }  // namespace shr

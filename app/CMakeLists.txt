@@ -36,6 +36,7 @@ add_executable(shr
   shr_main.cpp
   environment.cpp
   ablation_command.cpp
+  annotations_command.cpp
   bench_command.cpp
   build_reference_command.cpp
   dataset_command.cpp

@@ -15,16 +15,16 @@ function(help out)
 endfunction()
 
 # parse(TEXT OPTIONS_VAR COMMANDS_VAR): the options (CLI11's "  -c,--count" lines) and the
-# commands (the lines under "SUBCOMMANDS:") a --help lists.
+# commands (the lines under CLI11's "Subcommands:") a --help lists.
 function(parse text options_var commands_var)
   string(REPLACE "\n" ";" lines "${text}")
   set(options "")
   set(commands "")
   set(in_commands FALSE)
   foreach(line IN LISTS lines)
-    if(line MATCHES "^[A-Z]+:")
+    if(line MATCHES "^[A-Z][A-Za-z ]*:")
       set(in_commands FALSE)
-      if(line MATCHES "^SUBCOMMANDS:")
+      if(line MATCHES "^Subcommands:")
         set(in_commands TRUE)
       endif()
     elseif(in_commands AND line MATCHES "^  ([a-z][a-z0-9-]*)")
@@ -100,10 +100,13 @@ complete -o filenames -F ${function_name} ${NAME}
 ")
 
 if(HELP2MAN)
+  # The page is named NAME (help2man would take the first word of --version: shr-studio).
+  execute_process(COMMAND ${EXE} --version OUTPUT_VARIABLE version OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REGEX REPLACE "^[^ ]+" "${NAME}" version "${version}")
   file(MAKE_DIRECTORY ${OUT}/man/man1)
   set(include ${OUT}/man/${NAME}.h2m)
   file(WRITE ${include} "[COMMANDS]\n${man_commands}")
-  execute_process(COMMAND ${HELP2MAN} --no-info --name=${DESCRIPTION}
+  execute_process(COMMAND ${HELP2MAN} --no-info --name=${DESCRIPTION} --version-string=${version}
                           --include=${include} --output=${OUT}/man/man1/${NAME}.1 ${EXE}
                   RESULT_VARIABLE failed)
   if(failed)

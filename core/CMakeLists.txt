@@ -45,7 +45,7 @@ target_compile_options(shr_json PRIVATE -Wall -Wextra)
 target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE shr_common)
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
           PRIVATE assimp::assimp shr_json HDF5::HDF5 PkgConfig::MATIO)
-shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json)
+shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json EXPAT::EXPAT)
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)
 shr_stage(evaluation USES registration PRIVATE shr_json)

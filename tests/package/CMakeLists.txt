@@ -14,7 +14,7 @@ endif()
 
 add_test(NAME package.install COMMAND sh -c "rm -rf ${prefix} && ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix} >/dev/null && ls ${prefix}/bin ${prefix}/lib/cmake/shr ${prefix}/lib/pkgconfig ${prefix}/share/shr-studio/assets")
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP shr_installed
-                     PASS_REGULAR_EXPRESSION "shr\nshr-studio\n.*shrConfig.cmake\nshrConfigVersion.cmake\nshrTargets.cmake.*shr.pc.*models")
+                     PASS_REGULAR_EXPRESSION "shr\nshr-studio\n.*shrConfig.cmake\nshrConfigVersion.cmake\n.*shrTargets.cmake\n.*shr.pc\n.*models")
 
 add_test(NAME package.find_package
          COMMAND sh -c "rm -rf ${out}/find_package && ${CMAKE_COMMAND} -S ${consumer} -B ${out}/find_package -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release >/dev/null && ${CMAKE_COMMAND} --build ${out}/find_package >/dev/null && cd ${out}/find_package && ./register_one && ${no_torch_no_gl}")

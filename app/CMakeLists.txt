@@ -83,6 +83,8 @@ function(shr_command_line_docs exe description)
             -DDESCRIPTION=${description} -DHELP2MAN=${SHR_HELP2MAN}
             -P ${PROJECT_SOURCE_DIR}/cmake/CommandLineDocs.cmake
     COMMENT "The man page and bash completion of ${exe}" VERBATIM)
+  # A change of the script relinks, so that the files are made again.
+  set_property(TARGET ${exe} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/CommandLineDocs.cmake)
   install(FILES ${docs}/bash-completion/completions/${exe}
           DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
   if(SHR_HELP2MAN)

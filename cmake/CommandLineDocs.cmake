@@ -77,20 +77,26 @@ list(TRANSFORM known PREPEND "\"")
 list(TRANSFORM known APPEND "\"")
 list(JOIN known "|" known_pattern)
 
-set(function_name "_${NAME}")
-string(REPLACE "-" "_" function_name "${function_name}")
-file(WRITE ${OUT}/bash-completion/completions/${NAME}
-"# bash completion for ${NAME}: its commands and options, made from its --help when it was built.
-${function_name}() {
-  local cur=\${COMP_WORDS[COMP_CWORD]} command=\"\" word words i
-  for ((i = 1; i < COMP_CWORD; ++i)); do
+# The words before the cursor name the command being completed (a program without commands has
+# only its options).
+set(walk "")
+if(known)
+  set(walk "  for ((i = 1; i < COMP_CWORD; ++i)); do
     word=\${COMP_WORDS[i]}
     [[ \$word == -* ]] && continue
     case \"\${command:+\$command }\$word\" in
       ${known_pattern}) command=\"\${command:+\$command }\$word\" ;;
     esac
   done
-  case \"\$command\" in
+")
+endif()
+set(function_name "_${NAME}")
+string(REPLACE "-" "_" function_name "${function_name}")
+file(WRITE ${OUT}/bash-completion/completions/${NAME}
+"# bash completion for ${NAME}: its commands and options, made from its --help when it was built.
+${function_name}() {
+  local cur=\${COMP_WORDS[COMP_CWORD]} command=\"\" word words i
+${walk}  case \"\$command\" in
 ${cases}  esac
   COMPREPLY=(\$(compgen -W \"\$words\" -- \"\$cur\"))
   # Not an option nor a command: a file (a dataset folder, a sample, a model).

@@ -51,6 +51,10 @@ function(shr_install_package)
   install(FILES ${PROJECT_BINARY_DIR}/package/shrConfig.cmake
                 ${PROJECT_BINARY_DIR}/package/shrConfigVersion.cmake
           DESTINATION ${SHR_INSTALL_CMAKE_DIR})
+  set(SHR_PC_CFLAGS "")
+  if(SHR_NATIVE)
+    set(SHR_PC_CFLAGS -march=native)  # core/CMakeLists.txt says why
+  endif()
   file(RELATIVE_PATH shr_pc_to_prefix ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
   configure_file(${PROJECT_SOURCE_DIR}/cmake/shr.pc.in ${PROJECT_BINARY_DIR}/package/shr.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/package/shr.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -26,6 +26,11 @@ endfunction()
 
 # shr_core: the engine without libtorch or dlib.
 shr_stage(common PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+# Eigen's fixed-size types are aligned for the instruction set, so code compiled for another one
+# corrupts them: what links a -march=native build is compiled with it too (shr.pc says so too).
+if(SHR_NATIVE)
+  target_compile_options(shr_common INTERFACE -march=native)
+endif()
 # Where the assets and the plugins are (asset_dir.h, plugin.h): beside an installed executable
 # (relative, so that a moved prefix keeps them), the build tree, the configured prefix.
 file(RELATIVE_PATH shr_assets_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${SHR_INSTALL_FULL_ASSET_DIR})
@@ -44,7 +49,10 @@ target_include_directories(shr_json PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_compile_options(shr_json PRIVATE -Wall -Wextra)
 target_link_libraries(shr_json PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE shr_common)
 shr_stage(model USES common PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
-          PRIVATE assimp::assimp shr_json HDF5::HDF5 PkgConfig::MATIO)
+          PRIVATE assimp::assimp shr_json ${HDF5_C_LIBRARIES} PkgConfig::MATIO)
+# HDF5 by its files, not FindHDF5's target: a project that links the installed package then needs
+# no FindHDF5 (which needs the C language enabled).
+target_include_directories(shr_model PRIVATE ${HDF5_C_INCLUDE_DIRS})
 shr_stage(data USES model PUBLIC opencv_imgcodecs opencv_objdetect PRIVATE shr_json EXPAT::EXPAT)
 shr_stage(synthetic USES data PRIVATE shr_json)
 shr_stage(registration USES data PRIVATE shr_json)

@@ -146,10 +146,10 @@ add_test(NAME cli.environment_is_documented
                  $<TARGET_FILE:shr> $<TARGET_FILE:shr-studio>)
 set_tests_properties(cli.environment_is_documented PROPERTIES PASS_REGULAR_EXPRESSION "variables, each in the README")
 set(completions ${CMAKE_BINARY_DIR}/share/bash-completion/completions)
-foreach(case "command;shr sy;1;^synth$" "option;shr synth --cou;2;^--count$"
-             "nested;shr dataset v;2;^validate$" "after_options;shr --version reg;2;^register$"
-             "file;shr register ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_d;2;data/broken_dataset$"
-             "studio;shr-studio --ren;1;^--render-to$")
+foreach(case "command;shr sy;1;^synth\n$" "option;shr synth --cou;2;^--count\n$"
+             "nested;shr dataset v;2;^validate\n$" "after_options;shr --version reg;2;^register\n$"
+             "file;shr register ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_d;2;data/broken_dataset\n$"
+             "studio;shr-studio --ren;1;^--render-to\n$")
   list(GET case 0 name)
   list(GET case 1 words)
   list(GET case 2 word)

@@ -5,8 +5,9 @@ set(out ${SHR_TEST_OUTPUT_DIR}/package)
 set(prefix ${out}/prefix)
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set(registered "shr-studio ${PROJECT_VERSION}[^\n]*: 360 moves, s 0\\.[0-9]+ \\(initial 0\\.[0-9]+\\)\n")
-# What the consumer maps (ldd) has no libtorch and no GL.
-set(no_torch_no_gl "! ldd register_one | grep -E 'libtorch|libc10|libGL|libEGL|libglfw'")
+# What the consumer links (its NEEDED entries) has no libtorch and no GL. (ldd would list
+# libGLX: Debian's OpenCV core links it.)
+set(no_torch_no_gl "! readelf -d register_one | grep NEEDED | grep -E 'libtorch|libc10|libGL|libEGL|libOpenGL|libglfw'")
 # The add_subdirectory build compiles the engine again: through ccache where there is one.
 if(SHR_CCACHE)
   set(launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${SHR_CCACHE} -DCMAKE_C_COMPILER_LAUNCHER=${SHR_CCACHE}")
@@ -35,8 +36,8 @@ set_tests_properties(package.moved_prefix_keeps_its_defaults PROPERTIES FIXTURES
                      PASS_REGULAR_EXPRESSION "SHR_ASSET_DIR [^\n]*now: ${moved}/share/shr-studio/assets\\)\nfile=${moved}/lib/shr-studio/libshr_torch.so\n$")
 
 # The source tree added to a project builds the engine without the optional parts (a build of
-# its own: minutes).
+# its own, unoptimised to save minutes).
 add_test(NAME package.add_subdirectory
-         COMMAND sh -c "export CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1; ${CMAKE_COMMAND} -S ${consumer} -B ${out}/add_subdirectory -G Ninja -DSHR_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release ${launcher} >/dev/null && ${CMAKE_COMMAND} --build ${out}/add_subdirectory --target register_one >/dev/null && cd ${out}/add_subdirectory && ./register_one && ${no_torch_no_gl}")
+         COMMAND sh -c "export CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1; ${CMAKE_COMMAND} -S ${consumer} -B ${out}/add_subdirectory -G Ninja -DSHR_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Debug ${launcher} >/dev/null && ${CMAKE_COMMAND} --build ${out}/add_subdirectory --target register_one >/dev/null && cd ${out}/add_subdirectory && ./register_one && ${no_torch_no_gl}")
 set_tests_properties(package.add_subdirectory PROPERTIES TIMEOUT 1800
                      PASS_REGULAR_EXPRESSION "^${registered}$")

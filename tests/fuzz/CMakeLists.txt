@@ -1,7 +1,7 @@
 # libFuzzer targets, one per reader, each NAME_fuzz.cpp (scripts/fuzz.sh runs them over a copy
 # of corpus/NAME; README.md says how those seeds were made).
 set(shr_fuzz_core_targets npy pts sample trace policy detector detector_model visibility
-                          references sidecar obj h5 mat review)
+                          references sidecar obj h5 mat review cvat labelme)
 set(shr_fuzz_ui_targets session)  # the viewer's readers (no GL context needed)
 foreach(target ${shr_fuzz_core_targets} ${shr_fuzz_ui_targets})
   add_executable(${target}_fuzz ${target}_fuzz.cpp)

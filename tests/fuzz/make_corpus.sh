@@ -29,6 +29,8 @@ seed session view.session.json Session.ARestoredSessionRendersWhatWasShown/view.
 seed session generator.session.json Session.ARestoredGeneratorMakesTheSavedSample/generator.session.json
 seed review review.csv Review.AnotherPolicyRegistersTheTableAgain/shr-review.csv
 seed review corrected.csv CorrectionEditing.ADragIsPreviewedThenSavedAndRegisteredAgain/shr-review.csv
+seed cvat two_images.xml cli_annotations/a.xml
+seed labelme one_image.json cli_annotations/labelme/000000.json
 seed policy json_npy JsonFormats.PolicySet/p.json JsonFormats.PolicySet/p.npy
 seed detector fp_net.json LearnJsonFormats/fp_net.json
 seed visibility v.json JsonFormats.VisibilityModel/v.json

@@ -145,25 +145,28 @@ add_test(NAME cli.environment_is_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/environment_documented.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:shr> $<TARGET_FILE:shr-studio>)
 set_tests_properties(cli.environment_is_documented PROPERTIES PASS_REGULAR_EXPRESSION "variables, each in the README")
-set(completions ${CMAKE_BINARY_DIR}/share/bash-completion/completions)
-foreach(case "command;shr sy;1;^synth\n$" "option;shr synth --cou;2;^--count\n$"
-             "nested;shr dataset v;2;^validate\n$" "after_options;shr --version reg;2;^register\n$"
-             "file;shr register ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_d;2;data/broken_dataset\n$"
-             "studio;shr-studio --ren;1;^--render-to\n$")
-  list(GET case 0 name)
-  list(GET case 1 words)
-  list(GET case 2 word)
-  list(GET case 3 expected)
-  string(REGEX MATCH "^[^ ]+" exe "${words}")
-  string(REPLACE "-" "_" function "_${exe}")
-  add_test(NAME cli.completion.${name}
-           COMMAND bash -c "source ${completions}/${exe} && COMP_WORDS=(${words}) COMP_CWORD=${word} && ${function} && printf '%s\n' \"\${COMPREPLY[@]}\"")
-  set_tests_properties(cli.completion.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
-endforeach()
-if(SHR_HELP2MAN)
-  add_test(NAME cli.man_page COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/share/man/man1/shr.1)
-  set_tests_properties(cli.man_page PROPERTIES PASS_REGULAR_EXPRESSION
-                       "\\.TH SHR \"1\".*SHR Studio command line.*\\.SH COMMANDS.*\\.SS \"shr synth\".*--count.*\\.SS \"shr dataset validate\"")
+# The sanitized build makes no man pages or completions (app/CMakeLists.txt says why).
+if(NOT SHR_SANITIZE)
+  set(completions ${CMAKE_BINARY_DIR}/share/bash-completion/completions)
+  foreach(case "command;shr sy;1;^synth\n$" "option;shr synth --cou;2;^--count\n$"
+               "nested;shr dataset v;2;^validate\n$" "after_options;shr --version reg;2;^register\n$"
+               "file;shr register ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_d;2;data/broken_dataset\n$"
+               "studio;shr-studio --ren;1;^--render-to\n$")
+    list(GET case 0 name)
+    list(GET case 1 words)
+    list(GET case 2 word)
+    list(GET case 3 expected)
+    string(REGEX MATCH "^[^ ]+" exe "${words}")
+    string(REPLACE "-" "_" function "_${exe}")
+    add_test(NAME cli.completion.${name}
+             COMMAND bash -c "source ${completions}/${exe} && COMP_WORDS=(${words}) COMP_CWORD=${word} && ${function} && printf '%s\n' \"\${COMPREPLY[@]}\"")
+    set_tests_properties(cli.completion.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+  endforeach()
+  if(SHR_HELP2MAN)
+    add_test(NAME cli.man_page COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/share/man/man1/shr.1)
+    set_tests_properties(cli.man_page PROPERTIES PASS_REGULAR_EXPRESSION
+                         "\\.TH SHR \"1\".*SHR Studio command line.*\\.SH COMMANDS.*\\.SS \"shr synth\".*--count.*\\.SS \"shr dataset validate\"")
+  endif()
 endif()
 add_test(NAME cli.help_lists_commands COMMAND $<TARGET_FILE:shr> --help)
 set_tests_properties(cli.help_lists_commands PROPERTIES

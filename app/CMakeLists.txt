@@ -40,8 +40,10 @@ add_executable(shr
   bench_command.cpp
   build_reference_command.cpp
   dataset_command.cpp
+  dataset_tables.cpp
   maps_command.cpp
   measure_boxes_command.cpp
+  merge_command.cpp
   occlude_command.cpp
   reconstruct_command.cpp
   learning.cpp

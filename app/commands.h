@@ -13,6 +13,7 @@ void add_dataset_command(CLI::App& cli);
 void add_train_visibility_command(CLI::App& cli);
 void add_build_reference_command(CLI::App& cli);
 void add_register_command(CLI::App& cli);
+void add_merge_command(CLI::App& cli);
 void add_bench_command(CLI::App& cli);
 void add_train_policy_command(CLI::App& cli);
 void add_tune_lambda_command(CLI::App& cli);

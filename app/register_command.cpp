@@ -1,17 +1,15 @@
-// shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset.
+// shr register SAMPLE_OR_DATASET: SHR on one sample or a whole dataset (or one shard of it).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <functional>
 #include <filesystem>
-#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 #include "commands.h"
+#include "dataset_tables.h"
 #include "detector_input.h"
-#include "percent.h"
 #include "progress.h"
 #include "registration_export.h"
 #include "registration_runs.h"
@@ -21,11 +19,12 @@
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
 #include "shr/common/parallel.h"
+#include "shr/common/shard.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/evaluation/metrics.h"
 #include "shr/evaluation/results.h"
-#include "shr/evaluation/summary.h"
+#include "shr/evaluation/shard_result.h"
 #include "shr/registration/trace_io.h"
 
 namespace shr::app {
@@ -34,17 +33,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The 19 FPs' errors over ω of one face (the paper's Table 2): FP-net's detections, FP-net+SHR
-// with each policy, dlib's when asked; and which FPs the truth says are occluded. Where the
-// networks' crop came from (detector_input.h's box_from), and whether it and dlib's box were
-// the true landmark box's (a fallback, or --crop truth).
-struct LandmarkErrors {
-  Eigen::VectorXf fp_net, dlib;
-  std::vector<Eigen::VectorXf> shr;
-  std::array<bool, kNumFPs> occluded{};
-  std::string box_from;
-  bool crop_from_truth = false, dlib_from_truth = false;
-};
+// --shard's values: "I/N" with 0 <= I < N (shard.h).
+const CLI::Validator kShardValue(
+    [](std::string& text) -> std::string {
+      try {
+        parse_shard(text);
+        return {};
+      } catch (const std::invalid_argument& e) {
+        return e.what();
+      }
+    },
+    "I/N");
 
 LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   const std::string from = box_from(s);
@@ -140,184 +139,53 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
   return rows;
 }
 
-// Column c of a table row: FP(All), FP(Vis), then +SHR with each policy.
-struct Row {
-  float occlusion = 0;
-  std::vector<float> score;
-  std::vector<std::optional<float>> error;  // none: no ground truth
-  bool fallback = false;  // too few FPs judged visible: FP(Vis) and +SHR are FP(All)
-  // Each FP's decision against the truth's, where it has visibility.
-  std::optional<std::array<OcclusionDecisions, kNumFPs>> visibility;
-  std::optional<LandmarkErrors> landmarks;
-  std::vector<ResultRow> results;  // results.h's rows of every method
-};
-
-// One line of the landmark table: a method's faces at one occlusion level, and how many of
-// them it was given the true landmark box for.
-void print_landmark_line(int level, const std::string& method,
-                         const std::vector<const LandmarkErrors*>& faces,
-                         const std::function<const Eigen::VectorXf&(const LandmarkErrors&)>& errors,
-                         bool LandmarkErrors::*from_truth) {
-  std::vector<Eigen::VectorXf> per_face;
-  std::vector<std::array<bool, kNumFPs>> occluded;
-  int occluded_count = 0, true_boxes = 0;
-  for (const LandmarkErrors* f : faces) {
-    per_face.push_back(errors(*f)), occluded.push_back(f->occluded);
-    occluded_count += static_cast<int>(std::count(f->occluded.begin(), f->occluded.end(), true));
-    true_boxes += f->*from_truth;
-  }
-  const LandmarkSummary s = summarise_landmarks(per_face, occluded);
-  std::printf("%7d%%  %-26s %6zu  %8.4f  ", level, method.c_str(), faces.size(), s.nme);
-  if (s.occluded_nme) std::printf("%8.4f (%5d)", *s.occluded_nme, occluded_count);
-  else std::printf("%8s %7s", "-", "");
-  std::printf("  %6.1f%%%13d\n", 100.0 * s.failures, true_boxes);
-}
-
-// What the networks' crops (as each sample's provenance says) and dlib's boxes were, over the
-// table's faces.
-void print_box_rules(const std::vector<const LandmarkErrors*>& faces, const DetectorOptions& o, bool dlib) {
-  int own = 0, oracle = 0, fell_back = 0, dlib_truth = 0;
-  for (const LandmarkErrors* f : faces) {
-    own += f->box_from.empty(), oracle += f->box_from == "truth", fell_back += f->box_from == kNoDetection;
-    dlib_truth += f->dlib_from_truth;
-  }
-  const int n = static_cast<int>(faces.size()), cropped = n - own - oracle;
-  if (own == n) std::printf("crops: the samples' own maps");
-  else if (oracle == n - own) std::printf("crops: %s", crop_rule("truth").c_str());
-  else std::printf("crops: %s (%d of %d faces fell back to the true box)", crop_rule("detector").c_str(), fell_back, cropped);
-  if (oracle && cropped) std::printf("; %d faces by the TRUE LANDMARKS (oracle)", oracle);
-  if (own && own < n) std::printf("; %d faces came with their own maps", own);
-  std::printf("\n");
-  if (!dlib) return;
-  if (o.crop == "truth") {
-    std::printf("dlib's box: TRUE LANDMARKS (oracle)\n");
-  } else {
-    std::printf("dlib's box: its HOG face detector's (image upsampled %dx), chosen by the same rule; "
-                "else the true box by its offsets (side %.3g, drop %.3g): %d of %d faces missed\n",
-                kDlibUpsample, kDlibLandmarkSide, kDlibLandmarkDrop, dlib_truth, n);
+// The id a dataset entry is assigned to a shard by; an entry whose id does not read goes by
+// its file name, and the shard it falls in reports why it cannot be registered.
+std::string sharding_id(const std::string& entry) {
+  try {
+    return entry_id(entry);
+  } catch (const std::exception&) {
+    return fs::path(entry).filename().string();
   }
 }
 
-void print_landmark_table(const std::map<int, std::vector<Row>>& by_level,
-                          const std::vector<std::string>& policies, const DetectorOptions& options) {
-  std::vector<const LandmarkErrors*> all;
-  for (const auto& [level, rows] : by_level)
-    for (const Row& r : rows)
-      if (r.landmarks) all.push_back(&*r.landmarks);
-  if (all.empty()) return;
-  std::printf("\nlandmarks: the 19 FPs' NME over sqrt(w h) of the true landmark box; FP-net+SHR "
-              "puts the registered model's projection where an FP is judged occluded\n");
-  print_box_rules(all, options, all.front()->dlib.size() > 0);
-  std::printf("%-9s %-26s %6s  %8s  %-16s  %s  %s\n", "occluded", "method", "faces", "NME",
-              "NME occluded FPs", "failure (NME > 0.04)", "true box");
-  for (const auto& [level, rows] : by_level) {
-    std::vector<const LandmarkErrors*> faces;
-    for (const Row& r : rows)
-      if (r.landmarks) faces.push_back(&*r.landmarks);
-    if (faces.empty()) continue;
-    const auto crop = &LandmarkErrors::crop_from_truth;
-    print_landmark_line(level, "FP-net", faces, [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.fp_net; }, crop);
-    for (size_t k = 0; k < policies.size(); ++k)
-      print_landmark_line(level, policies.size() > 1 ? "FP-net+SHR " + policies[k] : "FP-net+SHR", faces,
-                          [k](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.shr[k]; }, crop);
-    if (faces.front()->dlib.size())
-      print_landmark_line(level, "dlib (68-point predictor)", faces,
-                          [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib; },
-                          &LandmarkErrors::dlib_from_truth);
-  }
+// The places in the listing of the entries `shard` takes (every entry without one).
+std::vector<int> entries_of(const std::vector<std::string>& entries, const std::optional<Shard>& shard, int threads) {
+  std::vector<char> taken(entries.size(), 1);
+  if (shard) parallel_for(static_cast<int>(entries.size()), threads, [&](int i) { taken[i] = in_shard(sharding_id(entries[i]), *shard); });
+  std::vector<int> places;
+  for (size_t i = 0; i < entries.size(); ++i)
+    if (taken[i]) places.push_back(static_cast<int>(i));
+  return places;
 }
 
-void print_table(const std::map<int, std::vector<Row>>& by_level,
-                 const std::vector<std::string>& policies) {
-  std::vector<std::string> columns{"FP(All)", "FP(Vis)"};
-  for (const std::string& p : policies) columns.push_back(policies.size() > 1 ? "+" + p : "+SHR");
-  const int width = 9 * static_cast<int>(columns.size());
-  std::printf("\n%-9s %7s  %-*s  %-*s  %9s  %s\n", "occluded", "samples", width, "mean score s",
-              width, "mean NRME", "fallback", "judged occluded: precision recall");
-  std::printf("%-9s %7s ", "", "");
-  for (int twice = 0; twice < 2; ++twice) {
-    std::printf(" ");
-    for (const std::string& c : columns) std::printf(" %8s", c.c_str());
-  }
-  std::printf("\n");
-  for (const auto& [level, rows] : by_level) {
-    const size_t n = columns.size();
-    std::vector<double> score(n), error(n);
-    std::vector<int> known(n);
-    int fallbacks = 0;
-    std::optional<OcclusionDecisions> visibility;
-    for (const Row& r : rows) {
-      for (size_t c = 0; c < n; ++c) {
-        score[c] += r.score[c];
-        if (r.error[c]) error[c] += *r.error[c], ++known[c];
-      }
-      fallbacks += r.fallback;
-      if (r.visibility)
-        for (const OcclusionDecisions& d : *r.visibility) (visibility ? *visibility : visibility.emplace()) += d;
-    }
-    std::printf("%7d%%  %7zu  ", level, rows.size());
-    for (size_t c = 0; c < n; ++c) std::printf(" %8.4f", score[c] / rows.size());
-    std::printf(" ");
-    for (size_t c = 0; c < n; ++c) {
-      if (known[c]) {
-        std::printf(" %8.4f", error[c] / known[c]);
-      } else {
-        std::printf(" %8s", "-");
-      }
-    }
-    std::printf("  %9d", fallbacks);
-    if (visibility)
-      std::printf("  %9s %6s", percent(visibility->precision()).c_str(), percent(visibility->recall()).c_str());
-    std::printf("\n");
-  }
-  std::printf("(fallback: faces with fewer than 4 FPs judged visible, where FP(Vis) and +SHR are "
-              "FP(All))\n");
-}
-
-// Each FP's precision and recall of "occluded" at each occlusion level.
-void print_fp_visibility(const std::map<int, std::vector<Row>>& by_level) {
-  std::printf("\nvisibility per FP: precision / recall of 'occluded' (\"-\": none judged / none occluded)\n%-3s %-16s",
-              "FP", "name");
-  for (const auto& [level, rows] : by_level) std::printf(" %13d%%", level);
-  std::printf("\n");
-  for (int k = 0; k < kNumFPs; ++k) {
-    std::printf("%-3d %-16s", k, std::string(fp_layout()[k].name).c_str());
-    for (const auto& [level, rows] : by_level) {
-      OcclusionDecisions d;
-      for (const Row& r : rows)
-        if (r.visibility) d += (*r.visibility)[k];
-      std::printf(" %6s /%6s", percent(d.precision()).c_str(), percent(d.recall()).c_str());
-    }
-    std::printf("\n");
-  }
-}
-
-// A dataset's rows in its order, and how many samples could not be registered.
-struct Registered {
-  std::vector<ResultRow> rows;
-  int failed = 0;
-};
-
-// Prints the tables of a dataset's registrations (unless quiet).
-Registered register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
-                                        DetectorContext& detectors, const DlibShapePredictor* dlib,
-                                        const std::string& dir, const std::string& trace_dir,
-                                        int threads, bool per_fp, bool quiet,
-                                        const ExportOptions& exports) {
+// Registers a dataset's entries (one shard's, when given) and prints their tables (unless
+// quiet); the result has no metadata yet.
+ShardResult register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
+                             DetectorContext& detectors, const DlibShapePredictor* dlib, const std::string& dir,
+                             const std::string& trace_dir, int threads, bool per_fp, bool quiet,
+                             const ExportOptions& exports, const std::optional<Shard>& shard) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
   const std::vector<PolicyKind> kinds = options.policy_kinds();
-  Progress progress("register", static_cast<int>(entries.size()));
+  ShardResult result{shard.value_or(Shard{}), {}, policies, detectors.options().crop, static_cast<int>(entries.size()),
+                     listing_hash(entries), {}};
+  const std::vector<int> places = entries_of(entries, shard, threads);
+  if (shard && !quiet)
+    std::printf("shard %s: %zu of the dataset's %zu entries%s\n", shard_text(*shard).c_str(), places.size(),
+                entries.size(), places.empty() ? " (none: an empty result)" : "");
+  Progress progress("register", static_cast<int>(places.size()));
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::optional<Row>> rows(entries.size());
+  result.samples.resize(places.size());
   std::mutex stderr_mutex;
-  int failed = 0;
   if (!trace_dir.empty()) fs::create_directories(trace_dir);
-  parallel_for(static_cast<int>(entries.size()), threads, [&](int i) {
+  parallel_for(static_cast<int>(places.size()), threads, [&](int i) {
+    ShardSample& sample = result.samples[i];
+    sample.entry = places[i];
     try {
-      const Sample s = detectors.read(entries[i], std::nullopt, dlib ? ImagePixels::Decoded : ImagePixels::Skipped);
+      const Sample s = detectors.read(entries[sample.entry], std::nullopt, dlib ? ImagePixels::Decoded : ImagePixels::Skipped);
       const RegistrationModel model = setup.model_for(s);
-      Row row;
+      SampleFigures row;
       for (size_t k = 0; k < kinds.size(); ++k) {
         const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
         const Evaluation r = evaluate(s, model, t);
@@ -338,31 +206,22 @@ Registered register_dataset(const RegistrationOptions& options, const Registrati
         if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
         export_registration(exports, s, model, t, policies, policies[k]);
       }
-      rows[i] = std::move(row);
+      sample.figures = std::move(row);
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(stderr_mutex);
       std::fprintf(stderr, "error: %s\n", e.what());
-      ++failed;
+      sample.error = e.what();
     }
     progress.advance();
   });
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::vector<ResultRow> results;
-  std::map<int, std::vector<Row>> by_level;
-  for (auto& r : rows) {
-    if (!r) continue;
-    results.insert(results.end(), r->results.begin(), r->results.end());
-    by_level[occlusion_percent(r->occlusion)].push_back(std::move(*r));
+  if (!quiet && !places.empty()) {
+    print_dataset_tables(result.samples, policies, result.crop, per_fp);
+    std::printf("read and registered %zu samples in %.2f s: %.0f images/s on %d thread%s\n", places.size(),
+                seconds, static_cast<double>(places.size()) / seconds, threads, threads > 1 ? "s" : "");
   }
-  if (!quiet) {
-    print_table(by_level, policies);
-    print_landmark_table(by_level, policies, detectors.options());
-    if (per_fp) print_fp_visibility(by_level);
-    std::printf("read and registered %zu samples in %.2f s: %.0f images/s on %d thread%s\n", entries.size(),
-                seconds, static_cast<double>(entries.size()) / seconds, threads, threads > 1 ? "s" : "");
-  }
-  return {results, failed};
+  return result;
 }
 
 }  // namespace
@@ -401,19 +260,34 @@ void add_register_command(CLI::App& cli) {
   auto files = std::make_shared<ResultFiles>();
   add_result_file_options(*c, *files);
   add_export_options(*c, *exports);
-  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files, exports] {
+  auto shard = std::make_shared<std::optional<Shard>>();
+  c->add_option_function<std::string>("--shard", [shard](const std::string& text) { *shard = parse_shard(text); },
+                                      "Register only the dataset's shard I of N (0 <= I < N; a sample is in the "
+                                      "shard its id's FNV-1a hash modulo N says) and write the shard's result, "
+                                      "which shr merge reads, as --json")
+      ->type_name("I/N")
+      ->check(kShardValue)
+      ->needs(c->get_option("--json"));
+  c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files, exports, shard] {
+    const bool dataset = fs::is_directory(*target);
+    if (*shard && !dataset) throw std::runtime_error("--shard: " + *target + " is one sample, not a dataset folder");
     prepare_exports(*exports);
     const RegistrationSetup setup = options->setup();
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
-    const Registered r =
-        fs::is_directory(*target)
-            ? register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads,
-                               *per_fp, files->quiet, *exports)
-            : Registered{register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet, *exports)};
-    write_result_files(*files, r.rows, run_metadata(*options, {*target}));
-    if (r.failed) throw std::runtime_error(std::to_string(r.failed) + " samples could not be registered");
+    const Metadata metadata = run_metadata(*options, {*target});
+    if (!dataset) {
+      write_result_files(*files, register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet, *exports),
+                         metadata);
+      return;
+    }
+    ShardResult r = register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp,
+                                     files->quiet, *exports, *shard);
+    r.metadata = metadata;
+    if (*shard) write_shard_files(*files, r);
+    else write_result_files(*files, sample_rows(r.samples), metadata);
+    check_all_registered(r.samples);
   });
 }
 

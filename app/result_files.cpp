@@ -32,15 +32,27 @@ void add_result_file_options(CLI::App& c, ResultFiles& files) {
       ->each([](const std::string&) { set_progress_quiet(true); });
 }
 
-void write_result_files(const ResultFiles& files, const std::vector<ResultRow>& rows,
-                        const Metadata& metadata) {
+namespace {
+
+void write_files(const ResultFiles& files, const std::vector<ResultRow>& rows, const std::string& json) {
   const auto write = [&](const std::string& path, const std::string& text) {
     if (path.empty()) return;
     write_file_atomically(path, [&](std::ostream& out) { out << text; });
     if (!files.quiet) std::printf("wrote %s (%zu rows)\n", path.c_str(), rows.size());
   };
   write(files.csv, results_csv(rows));
-  write(files.json, results_json(rows, metadata));
+  write(files.json, json);
+}
+
+}  // namespace
+
+void write_result_files(const ResultFiles& files, const std::vector<ResultRow>& rows,
+                        const Metadata& metadata) {
+  write_files(files, rows, files.json.empty() ? "" : results_json(rows, metadata));
+}
+
+void write_shard_files(const ResultFiles& files, const ShardResult& shard) {
+  write_files(files, sample_rows(shard.samples), shard_result_json(shard));
 }
 
 }  // namespace shr::app

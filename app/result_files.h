@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shr/evaluation/results.h"
+#include "shr/evaluation/shard_result.h"
 
 namespace shr::app {
 
@@ -23,5 +24,9 @@ void add_result_file_options(CLI::App& c, ResultFiles& files);
 // be written.
 void write_result_files(const ResultFiles& files, const std::vector<ResultRow>& rows,
                         const Metadata& metadata);
+
+// The same for one shard of a dataset run: its rows as the CSV, its shard result
+// (shard_result.h) as the JSON.
+void write_shard_files(const ResultFiles& files, const ShardResult& shard);
 
 }  // namespace shr::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   shr::app::add_train_visibility_command(cli);
   shr::app::add_build_reference_command(cli);
   shr::app::add_register_command(cli);
+  shr::app::add_merge_command(cli);
   shr::app::add_bench_command(cli);
   shr::app::add_train_policy_command(cli);
   shr::app::add_tune_lambda_command(cli);

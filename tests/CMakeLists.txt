@@ -52,6 +52,8 @@ add_executable(shr_core_tests
   results_test.cpp
   sample_io_test.cpp
   sensible_points_test.cpp
+  shard_result_test.cpp
+  shard_test.cpp
   shape_fitting_test.cpp
   software_renderer_test.cpp
   sp_initialisation_error_test.cpp
@@ -316,6 +318,7 @@ add_test(NAME cli.register.traces_do_not_depend_on_threads_or_runs
          COMMAND sh -c "rm -rf ${cli_traces}; for run in 1t:1 2t:2 again:1; do ${shr} register ${cli_dataset} --quiet --threads \${run#*:} --trace ${cli_traces}/\${run%:*} || exit 1; done; diff -r ${cli_traces}/1t ${cli_traces}/2t && diff -r ${cli_traces}/1t ${cli_traces}/again && ls ${cli_traces}/1t | wc -l")
 set_tests_properties(cli.register.traces_do_not_depend_on_threads_or_runs PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "^ *6\n$")
+include(${CMAKE_CURRENT_SOURCE_DIR}/sharded_register.cmake)
 
 # The engine from the command line, on the dataset above.
 add_test(NAME cli.register.sample

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "shr/common/fnv1a.h"
+
 namespace shr {
 
 namespace {
@@ -47,9 +49,8 @@ void remove_abandoned_staging(const std::filesystem::path& dir) {
 std::string content_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read back what was written");
-  uint64_t h = 14695981039346656037ull;
-  for (auto it = std::istreambuf_iterator<char>(in); it != std::istreambuf_iterator<char>(); ++it)
-    h = (h ^ static_cast<unsigned char>(*it)) * 1099511628211ull;
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const uint64_t h = fnv1a(bytes);
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
   return text;

@@ -316,6 +316,13 @@ Sample read_dataset_entry(const std::string& path, ImagePixels pixels) {
   return fs::path(path).extension() == ".pts" ? read_pts_sample(path) : read_sample(path, pixels);
 }
 
+std::string entry_id(const std::string& path) {
+  if (fs::path(path).extension() == ".pts") return fs::path(path).stem().string();
+  const JsonDocument doc = read_json_file(path, "the sample");
+  check_format(doc.root(), kFormat, kSampleFormatVersion);
+  return doc.root().at("id").text();
+}
+
 std::string entry_image(const std::string& path) {
   if (fs::path(path).extension() == ".pts") return pts_image(path);
   const JsonDocument doc = read_json_file(path, "the sample");

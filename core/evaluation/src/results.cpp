@@ -10,6 +10,7 @@
 #include "shr/common/csv.h"
 #include "shr/evaluation/metrics.h"
 #include "shr/evaluation/statistics.h"
+#include "result_row_json.h"
 
 namespace shr {
 
@@ -140,7 +141,6 @@ namespace {
 
 // Six significant digits, as the CSV writes them (a float's own digits would print as 17).
 json real(double v) { return std::stod(csv_number(static_cast<float>(v))); }
-json optional_json(const std::optional<float>& v) { return v ? real(*v) : json(nullptr); }
 
 json box_json(const std::vector<float>& values) {
   if (values.empty()) return nullptr;
@@ -172,28 +172,31 @@ json group_json(const std::string& method, const std::string& level, const std::
           {"failure_rate", judged ? real(static_cast<double>(failures) / judged) : json(nullptr)}};
 }
 
-json row_json(const ResultRow& r) {
+}  // namespace
+
+json result_row_json(const ResultRow& r, RowNumbers numbers) {
+  const auto number = [numbers](const std::optional<float>& v) {
+    return !v ? json(nullptr) : numbers == RowNumbers::Exact ? json(*v) : real(*v);
+  };
   return {{"id", r.id},
-          {"occlusion", real(r.occlusion)},
+          {"occlusion", number(r.occlusion)},
           {"method", r.method},
-          {"s", optional_json(r.s)},
-          {"s1", optional_json(r.s1)},
-          {"s2", optional_json(r.s2)},
-          {"s3", optional_json(r.s3)},
-          {"nrme", optional_json(r.nrme)},
-          {"nme", optional_json(r.nme)},
-          {"occluded_nme", optional_json(r.occluded_nme)},
+          {"s", number(r.s)},
+          {"s1", number(r.s1)},
+          {"s2", number(r.s2)},
+          {"s3", number(r.s3)},
+          {"nrme", number(r.nrme)},
+          {"nme", number(r.nme)},
+          {"occluded_nme", number(r.occluded_nme)},
           {"occluded_fps", r.occluded_fps},
           {"failure", r.failure ? json(*r.failure) : json(nullptr)},
-          {"yaw", optional_json(r.yaw)},
-          {"pitch", optional_json(r.pitch)},
-          {"roll", optional_json(r.roll)},
+          {"yaw", number(r.yaw)},
+          {"pitch", number(r.pitch)},
+          {"roll", number(r.roll)},
           {"visibility_errors", r.visibility_errors ? json(*r.visibility_errors) : json(nullptr)},
-          {"time_ms", optional_json(r.time_ms)},
+          {"time_ms", number(r.time_ms)},
           {"fallback", r.fallback}};
 }
-
-}  // namespace
 
 std::string results_json(const std::vector<ResultRow>& rows, const Metadata& metadata) {
   json meta = json::object();
@@ -215,7 +218,7 @@ std::string results_json(const std::vector<ResultRow>& rows, const Metadata& met
     summary.push_back(group_json(m, "all", all));
   }
   json list = json::array();
-  for (const ResultRow& r : rows) list.push_back(row_json(r));
+  for (const ResultRow& r : rows) list.push_back(result_row_json(r, RowNumbers::SixDigits));
   return json{{"format", "shr-results"}, {"version", 1}, {"metadata", meta}, {"summary", summary}, {"rows", list}}
       .dump(1);
 }

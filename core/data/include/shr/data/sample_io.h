@@ -50,6 +50,10 @@ std::vector<std::string> list_dataset(const std::string& dir);
 // maps, always decodes its image).
 Sample read_dataset_entry(const std::string& path, ImagePixels pixels = ImagePixels::Decoded);
 
+// The id of an entry (list_dataset's) without reading its maps or pixels: its JSON's "id", the
+// name of a .pts without its extension (as the readers give it). Throws as the readers do.
+std::string entry_id(const std::string& path);
+
 // The image file an entry (list_dataset's) reads its pixels from, without reading them: the
 // file its JSON names, or the photo beside a .pts. Throws as the readers do.
 std::string entry_image(const std::string& path);

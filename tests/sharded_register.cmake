@@ -1,0 +1,50 @@
+# shr register --shard I/N and shr merge, on cli_dataset (6 samples; the FNV-1a of their ids
+# puts 3 in each of 2 shards, 2 in each of 3, none in shard 0 of 1000).
+set(cli_shards ${SHR_TEST_OUTPUT_DIR}/cli_shards)
+add_test(NAME cli.shard.registers_the_shards
+         COMMAND sh -c "rm -rf ${cli_shards} && mkdir -p ${cli_shards} && cd ${cli_shards} && ${shr} register ${cli_dataset} --threads 1 --csv one.csv --json one.json > one.txt && ${shr} register ${cli_dataset} --threads 1 --shard 0/2 --csv s0.csv --json s0.json && ${shr} register ${cli_dataset} --threads 2 --shard 1/2 --csv s1.csv --json s1.json && ${shr} register ${cli_dataset} --quiet --shard 1/2 --seed 5 --json seed5.json && ${shr} register ${cli_dataset} --quiet --shard 0/3 --json s0of3.json")
+set_tests_properties(cli.shard.registers_the_shards PROPERTIES FIXTURES_REQUIRED cli_dataset FIXTURES_SETUP cli_shards
+                     PASS_REGULAR_EXPRESSION "shard 0/2: 3 of the dataset's 6 entries.*shard 1/2: 3 of the dataset's 6 entries")
+# The merge of the shards (given out of order) is the one run: the same table, the same CSV and
+# JSON, rows in the same order. The registration's time (time_ms) is measured, so it is left out
+# of that comparison; the next test shows the merge copies it, and every other number, exactly.
+add_test(NAME cli.shard.merge_gives_one_runs_table_csv_and_json
+         COMMAND sh -c "cd ${cli_shards} && ${shr} merge s1.json s0.json --csv merged.csv --json merged.json > merged.txt && cut -d, -f1-16,18 one.csv > one.cut && cut -d, -f1-16,18 merged.csv > merged.cut && cmp one.cut merged.cut && grep -v '^read and registered\\|^wrote' one.txt > one.table && grep -v '^merged\\|^wrote' merged.txt > merged.table && diff one.table merged.table && grep -v '\"command\"\\|\"time_ms\"' one.json > one.cut.json && grep -v '\"command\"\\|\"time_ms\"' merged.json > merged.cut.json && diff one.cut.json merged.cut.json && grep -c '^ *25%' merged.table")
+# The tables' lines of cli_dataset's one level (25 %): the scores', FP-net's and FP-net+SHR's.
+set_tests_properties(cli.shard.merge_gives_one_runs_table_csv_and_json PROPERTIES FIXTURES_REQUIRED cli_shards
+                     PASS_REGULAR_EXPRESSION "^3\n$")
+add_test(NAME cli.shard.merge_keeps_every_number
+         COMMAND sh -c "cd ${cli_shards} && ${shr} register ${cli_dataset} --threads 1 --quiet --shard 0/1 --csv all.csv --json all.json && ${shr} merge all.json --quiet --csv all.merged.csv && cmp all.csv all.merged.csv && ${shr} merge s0.json s1.json --quiet --csv both.csv && tail -n +2 s0.csv > rows && tail -n +2 s1.csv >> rows && sort rows > rows.sorted && tail -n +2 both.csv | sort > both.sorted && cmp rows.sorted both.sorted && wc -l < both.sorted")
+set_tests_properties(cli.shard.merge_keeps_every_number PROPERTIES FIXTURES_REQUIRED cli_shards
+                     PASS_REGULAR_EXPRESSION "^ *30\n$")
+# Every sample in exactly one shard, for N = 1, 2, 3; shard 0 of 1000 gets none and says so.
+add_test(NAME cli.shard.shards_partition_the_dataset
+         COMMAND sh -c "cd ${cli_shards} && grep ',FP(All),' one.csv | cut -d, -f1 | sort > ids && for n in 1 2 3; do rm -f ids.$n; i=0; while [ $i -lt $n ]; do ${shr} register ${cli_dataset} --quiet --shard $i/$n --csv p.csv --json p.json || exit 1; grep ',FP(All),' p.csv | cut -d, -f1 >> ids.$n; i=$((i+1)); done; sort ids.$n | cmp - ids || exit 1; done; ${shr} register ${cli_dataset} --shard 0/1000 --json empty.json && ${shr} merge empty.json 2>&1; echo exit=$?")
+set_tests_properties(cli.shard.shards_partition_the_dataset PROPERTIES FIXTURES_REQUIRED cli_shards
+                     PASS_REGULAR_EXPRESSION "shard 0/1000: 0 of the dataset's 6 entries \\(none: an empty result\\)\nwrote empty.json \\(0 rows\\)\nshr: shard 1/1000 is missing[^\n]*\nexit=1\n$")
+foreach(refused
+        "a_missing_shard;s0.json;shard 1/2 is missing \\(1 of the 2 shards of s0.json's run given\\)"
+        "a_duplicate_shard;s0.json s1.json s0.json;s0.json: shard 0/2 again \\(s0.json is it too\\)"
+        "shards_of_other_settings;s0.json seed5.json;seed5.json: not a shard of the run of s0.json: its setting 'seed' is '5', not '[0-9]+'"
+        "shards_of_another_count;s0.json s0of3.json;s0of3.json: not a shard of the run of s0.json: shard 0/3, of 2 shards there")
+  list(GET refused 0 name)
+  list(GET refused 1 arguments)
+  list(GET refused 2 expected)
+  add_test(NAME cli.shard.merge_refuses_${name}
+           COMMAND sh -c "cd ${cli_shards} && ${shr} merge ${arguments} 2>&1; echo exit=$?")
+  set_tests_properties(cli.shard.merge_refuses_${name} PROPERTIES FIXTURES_REQUIRED cli_shards
+                       PASS_REGULAR_EXPRESSION "^shr: ${expected}\nexit=1\n$")
+endforeach()
+foreach(bad "3_of_2;3/2;the shards of 2 are 0/2 to 1/2" "0_of_0;0/0;has no shards" "a_of_b;a/b;is not a shard I/N"
+            "minus_1_of_2;-1/2;is not a shard I/N")
+  list(GET bad 0 name)
+  list(GET bad 1 value)
+  list(GET bad 2 expected)
+  add_test(NAME cli.shard.refuses_${name}
+           COMMAND sh -c "${shr} register ${cli_dataset} --shard=${value} --json ${SHR_TEST_OUTPUT_DIR}/cli_bad_shard.json 2>&1; echo exit=$?")
+  set_tests_properties(cli.shard.refuses_${name} PROPERTIES FIXTURES_REQUIRED cli_dataset
+                       PASS_REGULAR_EXPRESSION "--shard: [^\n]*${expected}[^\n]*\n.*exit=2\n$")
+endforeach()
+add_test(NAME cli.shard.needs_json COMMAND sh -c "${shr} register ${cli_dataset} --shard 0/2 2>&1; echo exit=$?")
+set_tests_properties(cli.shard.needs_json PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "--shard requires --json.*exit=2\n$")

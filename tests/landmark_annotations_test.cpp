@@ -216,6 +216,11 @@ TEST(CvatXml, MalformedAndHostileDocumentsNameTheFileTheElementAndTheProblem) {
   EXPECT_EQ(error("<annotations><version>1.0</version></annotations>"),
             "a.xml: <version> (line 1): is '1.0', not 1.1");
   EXPECT_EQ(error("<annotations/>"), "a.xml: <annotations> has no <version>");
+  // What <meta> holds is no shape, an <image> there neither (a fuzz input read an image's
+  // points there before any image, through an empty list's back()).
+  EXPECT_TRUE(parse_cvat_xml("<annotations><version>1.1</version><meta><image id=\"0\" name=\"f.png\" "
+                             "width=\"2\" height=\"2\"><points label=\"chin\" points=\"1,1\"/></image>"
+                             "</meta></annotations>", "a.xml").empty());
   EXPECT_EQ(error("<annotations><version>1.1</version>\n<track id=\"0\" label=\"chin\"/></annotations>"),
             "a.xml: <track> (line 2): is CVAT for video; export the task as CVAT for images 1.1");
   const std::string image = "<annotations><version>1.1</version>\n<image id=\"0\" name=\"f.png\" width=\"200\" height=\"200\">\n";

@@ -145,6 +145,8 @@ void start_element(void* data, const XML_Char* name, const XML_Char** attributes
   if (!r.problem.empty()) return;  // expat may call on after a stop
   if (parent.empty()) {
     if (element != "annotations") r.fail(where, "the document is not CVAT XML (its root is not <annotations>)");
+  } else if (std::find(r.open.begin(), r.open.end(), "meta") != r.open.end()) {
+    return;  // <meta> holds what it likes, an <image> of its own too: none is a shape's
   } else if (parent == "annotations") {
     if (element == "image") return start_image(r, attributes_of(attributes));
     if (element == "track")
@@ -156,8 +158,8 @@ void start_element(void* data, const XML_Char* name, const XML_Char** attributes
     else start_points(r, attributes_of(attributes));
   } else if (parent == "points") {
     if (element != "attribute") r.fail(where, "is not an element of a <points> shape");
-  } else if (std::find(r.open.begin(), r.open.end(), "meta") == r.open.end()) {
-    r.fail(where, "is not an element of CVAT for images 1.1");  // <meta> holds what it likes
+  } else {
+    r.fail(where, "is not an element of CVAT for images 1.1");
   }
 }
 

@@ -33,6 +33,12 @@ fi
 per_input_timeout=${SHR_FUZZ_TIMEOUT:-10}
 timeout_for() { if [[ $1 == mat && -z ${SHR_FUZZ_TIMEOUT:-} ]]; then echo 60; else echo "$per_input_timeout"; fi; }
 rss_limit_mb=${SHR_FUZZ_RSS_MB:-2048}
+# h5's and mat's libraries run in a forked child (child_process.h), which contains what they do:
+# a file declaring an 8 GB variable makes matio's Mat_VarReadInfo ask malloc for it there, and
+# the load is an error naming the file. libFuzzer's malloc hook is inherited by the child and
+# would report that allocation as the target's; their malloc limit is raised past it, while the
+# RSS limit, which libFuzzer's watchdog thread checks in the parent only, stays.
+malloc_limit_for() { if [[ $1 == mat || $1 == h5 ]]; then echo 65536; else echo "$rss_limit_mb"; fi; }
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 runs=$(mktemp -d "${TMPDIR:-/tmp}/shr-fuzz.XXXXXX")
@@ -46,7 +52,7 @@ for t in "${targets[@]}"; do
   cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
   status=0
   TMPDIR=$work/tmp "$build/tests/fuzz/${t}_fuzz" "$work/corpus" -max_total_time="$seconds" \
-    -timeout="$(timeout_for "$t")" -report_slow_units="$(timeout_for "$t")" -rss_limit_mb="$rss_limit_mb" -detect_leaks=1 \
+    -timeout="$(timeout_for "$t")" -report_slow_units="$(timeout_for "$t")" -rss_limit_mb="$rss_limit_mb" -malloc_limit_mb="$(malloc_limit_for "$t")" -detect_leaks=1 \
     -print_final_stats=1 -artifact_prefix="$work/" ${SHR_FUZZ_FLAGS:-} >"$work/log" 2>&1 || status=$?
   rm -rf "$work/tmp"
   # libFuzzer's last status line, "#RUNS ... cov: C ft: F corp: N/SIZE ..." (in fork mode

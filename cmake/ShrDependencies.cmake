@@ -14,6 +14,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 if(SHR_WITH_TORCH)
   find_package(Torch REQUIRED)
+  # Debian's libtorch is built on libgloo; the headers of c10d's Gloo process group include
+  # Gloo's (libgloo-dev).
+  find_path(GLOO_INCLUDE_DIR gloo/algorithm.h)
+  if(NOT GLOO_INCLUDE_DIR)
+    message(FATAL_ERROR "Gloo's headers (gloo/algorithm.h) are missing: install libgloo-dev "
+                        "(scripts/setup.sh does), or configure with -DSHR_WITH_TORCH=OFF")
+  endif()
 endif()
 if(SHR_WITH_DLIB)
   find_package(dlib REQUIRED)

@@ -77,6 +77,9 @@ shr_install_headers(common model data synthetic registration evaluation detectio
 # when a network runs or a training starts.
 if(SHR_WITH_TORCH)
   shr_stage(learn USES core PRIVATE ${TORCH_LIBRARIES} shr_json)
+  # c10d's Gloo process group (process_group.h): libtorch has it, its headers need Gloo's.
+  target_include_directories(shr_learn PRIVATE ${GLOO_INCLUDE_DIR})
+  set_source_files_properties(learn/src/process_group.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)
   shr_install_targets(shr_learn shr_learn)
   shr_install_headers(learn)
 endif()

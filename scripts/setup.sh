@@ -8,7 +8,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build pkg-config g++ ccache
-  libeigen3-dev libopencv-dev opencv-data libtorch-dev libassimp-dev libdlib-dev libdlib-data
+  libeigen3-dev libopencv-dev opencv-data libtorch-dev libgloo-dev libassimp-dev libdlib-dev libdlib-data
   libopenblas0-pthread
   libhdf5-dev libmatio-dev nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libgl-dev libegl-dev

@@ -77,7 +77,8 @@ add_dependencies(shr_core_tests shr_torch)
 # What trains in libtorch (a test binary of its own: libtorch is slow to load).
 add_executable(shr_learn_tests detector_input_test.cpp detector_training_test.cpp
                                feature_layer_test.cpp learn_json_formats_test.cpp
-                               policy_training_test.cpp torchscript_detector_test.cpp
+                               policy_training_test.cpp process_group_test.cpp
+                               torchscript_detector_test.cpp
                                training_log_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
 target_include_directories(shr_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ranks.h"
 #include "shr/synthetic/synthetic_world.h"
 #include "test_support.h"
 
@@ -35,7 +36,7 @@ TEST(ReinforceAdvantages, PreviousScoreBaselineCreditsEachMoveWithItsOwnRise) {
   p.baseline = ReinforceParams::Baseline::PreviousScore;
   // Rises over the score before each move: run 0 (0.1, 0.2, -0.1), run 1 (-0.1, 0, 0.1); the
   // per-step means (0, 0.1, 0) leave ±0.1 everywhere, ±1 once divided by their deviation.
-  const auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}, {-0.1f, -0.1f, 0.0f}}, p);
+  const auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}, {-0.1f, -0.1f, 0.0f}}, 3, p);
   const std::vector<double> expected{1, -1, 1, -1, -1, 1};  // [t * runs + run]
   ASSERT_EQ(adv.size(), expected.size());
   for (size_t k = 0; k < adv.size(); ++k) EXPECT_NEAR(adv[k], expected[k], 1e-5) << k;
@@ -46,12 +47,12 @@ TEST(ReinforceAdvantages, RewardToGoAndBestSoFarRewards) {
   p.discount = 1;
   p.baseline = ReinforceParams::Baseline::None;
   // Paper reward, reward-to-go: (0.6, 0.5, 0.2), scaled by one factor.
-  auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}}, p);
+  auto adv = reinforce_advantages({{0.1f, 0.3f, 0.2f}}, 3, p);
   EXPECT_NEAR(adv[0] / adv[2], 3.0, 1e-5);
   EXPECT_NEAR(adv[1] / adv[2], 2.5, 1e-5);
   // Best so far: rises above the run's best (0.1, 0, 0.2) sum to its best gain, 0.3.
   p.reward = ReinforceParams::Reward::BestSoFar;
-  adv = reinforce_advantages({{0.1f, 0.05f, 0.3f}}, p);
+  adv = reinforce_advantages({{0.1f, 0.05f, 0.3f}}, 3, p);
   EXPECT_NEAR(adv[0] / adv[2], 1.5, 1e-5);
   EXPECT_NEAR(adv[1] / adv[2], 1.0, 1e-5);
 }
@@ -124,6 +125,47 @@ TEST_F(PolicyTraining, ResumingFromACheckpointContinuesTheSameRun) {
   EXPECT_EQ(resumed.epochs_done(), 1);
   resumed.train_epoch(episodes_);  // epoch 2: the same order, seeds and Adam moments
   EXPECT_EQ(resumed.policies().networks[0].flatten(), straight.policies().networks[0].flatten());
+}
+
+// Data parallel: 2 ranks, each rolling out half of every batch of 4, make the updates of one
+// process on the same batches, up to the order of float additions: measured 1.9e-6 and 3.1e-6
+// at most after an epoch of 4 updates, Adam's first steps dividing each gradient by its own
+// size and so magnifying the last bits of small ones. Both ranks hold the same weights, bit
+// for bit. With the
+// look-ahead and entropy terms and the step-mean baseline too, whose normalisations are also
+// the whole batch's.
+TEST_F(PolicyTraining, TwoRanksMakeTheUpdatesOfOneProcessTo1e5) {
+  ReinforceParams extras = params_;
+  extras.lookahead = 0.5f, extras.entropy = 0.01f;
+  extras.baseline = ReinforceParams::Baseline::StepMean;
+  for (const ReinforceParams& params : {params_, extras}) {
+    PolicyTrainer one(initial(), protocol_, params);
+    const EpochReport alone = one.train_epoch(episodes_);
+    std::vector<PolicySet> ranks(2);
+    std::vector<EpochReport> reports(2);
+    test::run_ranks(2, [&](const ProcessGroup& group) {
+      ReinforceParams p = params;
+      p.threads = 1;
+      PolicyTrainer trainer(initial(), protocol_, p, &group);
+      reports[group.rank()] = trainer.train_epoch(episodes_);
+      ranks[group.rank()] = trainer.policies();
+    });
+    float worst = 0, moved = 0;
+    for (size_t j = 0; j < ranks[0].networks.size(); ++j) {
+      const std::vector<float> a = one.policies().networks[j].flatten(),
+                               b = ranks[0].networks[j].flatten(),
+                               start = initial().networks[j].flatten();
+      ASSERT_EQ(b, ranks[1].networks[j].flatten()) << "rank 1's network " << j;
+      for (size_t k = 0; k < a.size(); ++k)
+        worst = std::max(worst, std::abs(a[k] - b[k])), moved = std::max(moved, std::abs(a[k] - start[k]));
+    }
+    EXPECT_LT(worst, 1e-5f);
+    EXPECT_GT(moved, 1e-3f);  // it learnt: the comparison is not of untouched weights
+    EXPECT_EQ(reports[0].total.episodes, alone.total.episodes);
+    EXPECT_NEAR(reports[0].total.mean_reward, alone.total.mean_reward, 1e-9);
+    EXPECT_NEAR(reports[1].total.mean_best, alone.total.mean_best, 1e-9);
+    EXPECT_NEAR(reports[0].total.greedy_agreement, alone.total.greedy_agreement, 1e-9);
+  }
 }
 
 TEST_F(PolicyTraining, BadCheckpointsAndParametersAreRefused) {

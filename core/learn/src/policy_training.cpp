@@ -102,13 +102,24 @@ struct Rollout {
   std::vector<std::unique_ptr<Policy>> policies;  // as they ended each episode
 };
 
-// One registration per episode; an episode that cannot be registered at all is left out.
+const ProcessGroup& alone() {
+  static const ProcessGroup group;
+  return group;
+}
+
+// One registration per episode this rank owns; an episode that cannot be registered at all,
+// or that another rank owns, has no trace.
 Rollout rollout(const PolicyFactory& make_policy, const std::vector<RegistrationInput>& episodes,
-                const RefinementParams& refinement, uint64_t seed, int threads) {
+                const RefinementParams& refinement, uint64_t seed, int threads,
+                const ProcessGroup& group) {
   Rollout r;
   r.traces.resize(episodes.size());
   r.policies.resize(episodes.size());
-  parallel_for(static_cast<int>(episodes.size()), threads, [&](int i) {
+  std::vector<int> mine;
+  for (size_t i = 0; i < episodes.size(); ++i)
+    if (group.owns(i)) mine.push_back(static_cast<int>(i));
+  parallel_for(static_cast<int>(mine.size()), threads, [&](int k) {
+    const int i = mine[k];
     r.policies[i] = make_policy();
     RefinementParams p = refinement;
     p.seed = mix(seed, static_cast<uint64_t>(i));
@@ -121,19 +132,44 @@ Rollout rollout(const PolicyFactory& make_policy, const std::vector<Registration
   return r;
 }
 
-BatchReport summarise(const std::vector<std::optional<Trace>>& traces) {
-  BatchReport r;
-  double reward = 0, gain = 0, best = 0;
-  for (const auto& t : traces) {
-    if (!t) continue;
-    ++r.episodes;
-    for (const Move& m : t->moves) reward += reward_of(m), ++r.moves;
-    if (t->initial.valid) gain += t->best.score.s - t->initial.score.s;
-    best += t->best.score.s;
+// How often the networks' most likely action is the one greedy would take (the best of the
+// four look-ahead scores): {agreements, moves looked ahead}.
+std::array<double, 2> greedy_agreements(const Rollout& r) {
+  std::array<double, 2> counts{};
+  for (size_t e = 0; e < r.traces.size(); ++e) {
+    const auto* la = dynamic_cast<const LookaheadPolicy*>(r.policies[e].get());
+    if (!r.traces[e] || !la || la->lookahead.size() != r.traces[e]->moves.size()) continue;
+    for (size_t k = 0; k < la->lookahead.size(); ++k) {
+      const auto& p = r.traces[e]->moves[k].probabilities;
+      const auto& s = la->lookahead[k];
+      counts[0] += std::max_element(p.begin(), p.end()) - p.begin() ==
+                   std::max_element(s.begin(), s.end()) - s.begin();
+      ++counts[1];
+    }
   }
-  r.mean_best = r.episodes ? best / r.episodes : 0;
-  r.mean_reward = r.moves ? reward / r.moves : 0;
-  r.mean_gain = r.episodes ? gain / r.episodes : 0;
+  return counts;
+}
+
+// The group's report of a rollout; agreement -1 without look-ahead.
+BatchReport summarise(const Rollout& rollout, const ProcessGroup& group) {
+  // episodes, moves, Σ reward, Σ gain, Σ best s, agreements, moves looked ahead
+  std::vector<double> sums(7, 0.0);
+  for (const auto& t : rollout.traces) {
+    if (!t) continue;
+    ++sums[0];
+    for (const Move& m : t->moves) sums[2] += reward_of(m), ++sums[1];
+    if (t->initial.valid) sums[3] += t->best.score.s - t->initial.score.s;
+    sums[4] += t->best.score.s;
+  }
+  const std::array<double, 2> agreements = greedy_agreements(rollout);
+  sums[5] = agreements[0], sums[6] = agreements[1];
+  group.sum(sums, "summing the batch's rewards");
+  BatchReport r;
+  r.episodes = static_cast<int>(sums[0]), r.moves = static_cast<int>(sums[1]);
+  r.mean_reward = r.moves ? sums[2] / r.moves : 0;
+  r.mean_gain = r.episodes ? sums[3] / r.episodes : 0;
+  r.mean_best = r.episodes ? sums[4] / r.episodes : 0;
+  r.greedy_agreement = sums[6] > 0 ? sums[5] / sums[6] : -1;
   return r;
 }
 
@@ -151,9 +187,10 @@ void add(BatchReport& total, const BatchReport& b) {
   total.moves += b.moves, total.episodes += b.episodes;
 }
 
-// The runs of one SP in a batch, as the tensors of one sequence batch.
+// This rank's runs of one SP in a batch, as the tensors of one sequence batch.
 struct RunBatch {
   int steps = 0, runs = 0;
+  double group_runs = 0;  // the whole group's
   std::vector<float> states;    // [T, R, input]
   std::vector<int64_t> actions;  // [T, R]
   std::vector<float> advantages;  // [T, R]
@@ -174,7 +211,7 @@ std::array<float, kNumActions> lookahead_advantage(std::array<float, kNumActions
 }
 
 RunBatch gather_runs(const Rollout& rollout, int sp, int steps, int input,
-                     const ReinforceParams& p) {
+                     const ReinforceParams& p, const ProcessGroup& group) {
   std::vector<const Move*> firsts;  // the first move of each run of this SP
   std::vector<const std::array<float, kNumActions>*> looks;  // its look-ahead, if recorded
   for (size_t e = 0; e < rollout.traces.size(); ++e) {
@@ -189,7 +226,6 @@ RunBatch gather_runs(const Rollout& rollout, int sp, int steps, int input,
   }
   RunBatch b;
   b.steps = steps, b.runs = static_cast<int>(firsts.size());
-  if (b.runs == 0) return b;
   const size_t tr = static_cast<size_t>(steps) * b.runs;
   b.states.resize(tr * input);
   b.actions.resize(tr);
@@ -210,20 +246,22 @@ RunBatch gather_runs(const Rollout& rollout, int sp, int steps, int input,
       std::copy(m.state.data(), m.state.data() + input, b.states.begin() + at * input);
     }
   }
-  const std::vector<double> adv = reinforce_advantages(rewards, p);
+  const std::vector<double> adv = reinforce_advantages(rewards, steps, p, &group);
   b.advantages.assign(adv.begin(), adv.end());
-  const float scale = static_cast<float>(1.0 / (std::sqrt(sq / std::max<size_t>(1, b.lookahead.size())) + 1e-8));
+  std::vector<double> totals{static_cast<double>(b.runs), sq, static_cast<double>(b.lookahead.size())};
+  group.sum(totals, "summing the look-ahead advantages");
+  b.group_runs = totals[0];
+  const float scale = static_cast<float>(1.0 / (std::sqrt(totals[1] / std::max(1.0, totals[2])) + 1e-8));
   for (float& v : b.lookahead) v *= scale;
   return b;
 }
 
 }  // namespace
 
-std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards,
-                                         const ReinforceParams& p) {
+std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards, int steps,
+                                         const ReinforceParams& p, const ProcessGroup* in) {
+  const ProcessGroup& group = in ? *in : alone();
   const int runs = static_cast<int>(rewards.size());
-  if (runs == 0) return {};
-  const int steps = static_cast<int>(rewards.front().size());
   std::vector<double> adv(static_cast<size_t>(steps) * runs);
   for (int r = 0; r < runs; ++r) {
     if (static_cast<int>(rewards[r].size()) != steps)
@@ -245,49 +283,93 @@ std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& 
           previous && t > 0 ? g - weight * rewards[r][t - 1] : g;
     }
   }
-  if (p.baseline != ReinforceParams::Baseline::None) {
+  // The group's sums: per step, of the advantages (for the baseline), then the run count.
+  std::vector<double> sums(steps + 1, 0.0);
+  for (int t = 0; t < steps; ++t)
+    for (int r = 0; r < runs; ++r) sums[t] += adv[t * runs + r];
+  sums[steps] = runs;
+  group.sum(sums, "summing the advantages");
+  const double group_runs = sums[steps];
+  if (p.baseline != ReinforceParams::Baseline::None && group_runs > 0) {
     for (int t = 0; t < steps; ++t) {
-      double mean = 0;
-      for (int r = 0; r < runs; ++r) mean += adv[t * runs + r];
-      mean /= runs;
+      const double mean = sums[t] / group_runs;
       for (int r = 0; r < runs; ++r) adv[t * runs + r] -= mean;
     }
   }
-  double sq = 0;
-  for (double a : adv) sq += a * a;
-  const double scale = 1.0 / (std::sqrt(sq / adv.size()) + 1e-8);
+  std::vector<double> sq{0.0};
+  for (double a : adv) sq[0] += a * a;
+  group.sum(sq, "summing the advantages' squares");
+  const double scale = 1.0 / (std::sqrt(sq[0] / std::max(1.0, steps * group_runs)) + 1e-8);
   for (double& a : adv) a *= scale;
   return adv;
-}
-
-// How often the networks' most likely action is the one greedy would take (the best of the
-// four look-ahead scores); -1 without look-ahead.
-static double greedy_agreement(const Rollout& r) {
-  int agree = 0, moves = 0;
-  for (size_t e = 0; e < r.traces.size(); ++e) {
-    const auto* la = dynamic_cast<const LookaheadPolicy*>(r.policies[e].get());
-    if (!r.traces[e] || !la || la->lookahead.size() != r.traces[e]->moves.size()) continue;
-    for (size_t k = 0; k < la->lookahead.size(); ++k) {
-      const auto& p = r.traces[e]->moves[k].probabilities;
-      const auto& s = la->lookahead[k];
-      agree += std::max_element(p.begin(), p.end()) - p.begin() ==
-               std::max_element(s.begin(), s.end()) - s.begin();
-      ++moves;
-    }
-  }
-  return moves ? static_cast<double>(agree) / moves : -1;
 }
 
 struct PolicyTrainer::Impl {
   PolicySet set;
   RefinementParams refinement;
   ReinforceParams params;
+  const ProcessGroup* group = nullptr;
   std::vector<TorchPolicy> nets;
   std::unique_ptr<torch::optim::Adam> optimizer;
+
+  std::vector<torch::Tensor> parameters() const {
+    std::vector<torch::Tensor> all;
+    for (const TorchPolicy& net : nets)
+      for (const torch::Tensor& t : net->parameters()) all.push_back(t);
+    return all;
+  }
+  // The networks' parameters, or their gradients, as one buffer for one collective operation.
+  // Gradients come with a flag per parameter, 1 where it has one: a network no run of a batch
+  // used may have none (on this rank or on all, whom Adam then leaves alone).
+  std::vector<float> flatten(bool gradients) const {
+    std::vector<float> flat, defined;
+    for (const torch::Tensor& p : parameters()) {
+      const torch::Tensor t = gradients ? p.grad() : p.detach();
+      defined.push_back(t.defined() ? 1.0f : 0.0f);
+      if (!t.defined()) {
+        flat.resize(flat.size() + p.numel(), 0.0f);
+        continue;
+      }
+      const torch::Tensor c = t.contiguous();
+      flat.insert(flat.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    }
+    if (gradients) flat.insert(flat.end(), defined.begin(), defined.end());
+    return flat;
+  }
+  void unflatten(const std::vector<float>& flat, bool gradients) {
+    torch::NoGradGuard no_grad;
+    const std::vector<torch::Tensor> params = parameters();
+    size_t offset = 0;
+    for (size_t k = 0; k < params.size(); ++k) {
+      torch::Tensor p = params[k];
+      const torch::Tensor v =
+          torch::from_blob(const_cast<float*>(flat.data()) + offset, p.sizes(), torch::kFloat);
+      offset += p.numel();
+      if (!gradients) p.copy_(v);
+      else if (flat[flat.size() - params.size() + k] == 0) continue;  // no rank's
+      else if (p.grad().defined()) p.mutable_grad().copy_(v);
+      else p.mutable_grad() = v.clone();
+    }
+  }
+  // Every rank starts from rank 0's weights, as DistributedDataParallel does.
+  void take_rank0_weights() {
+    if (group->size() == 1) return;
+    std::vector<float> flat = flatten(false);
+    group->broadcast(flat.data(), flat.size(), "taking rank 0's initial weights");
+    unflatten(flat, false);
+    for (size_t j = 0; j < nets.size(); ++j) set.networks[j] = copy_out(nets[j], set.networks[j]);
+  }
+  // The group's gradient: the sum of the ranks', each a part of the whole batch's loss.
+  void sum_gradients() {
+    if (group->size() == 1) return;
+    std::vector<float> flat = flatten(true);
+    group->sum(flat.data(), flat.size(), "summing the gradients");
+    unflatten(flat, true);
+  }
 };
 
 PolicyTrainer::PolicyTrainer(const PolicySet& initial, const RefinementParams& refinement,
-                             const ReinforceParams& params)
+                             const ReinforceParams& params, const ProcessGroup* group)
     : impl_(std::make_unique<Impl>()) {
   if (initial.networks.size() != initial.sp_fps.size() || initial.networks.empty())
     throw std::invalid_argument("policy training: one network per SP is needed");
@@ -300,15 +382,15 @@ PolicyTrainer::PolicyTrainer(const PolicySet& initial, const RefinementParams& r
   impl_->set = initial;
   impl_->refinement = refinement;
   impl_->params = params;
+  impl_->group = group ? group : &alone();
   torch::set_num_threads(params.threads);
-  std::vector<torch::Tensor> all;
   for (const PolicyNetworkWeights& w : initial.networks) {
     impl_->nets.emplace_back(w.arch);
     copy_into(impl_->nets.back(), w);
-    for (const torch::Tensor& t : impl_->nets.back()->parameters()) all.push_back(t);
   }
+  impl_->take_rank0_weights();
   impl_->optimizer = std::make_unique<torch::optim::Adam>(
-      all, torch::optim::AdamOptions(params.learning_rate));
+      impl_->parameters(), torch::optim::AdamOptions(params.learning_rate));
 }
 
 PolicyTrainer::~PolicyTrainer() = default;
@@ -321,18 +403,21 @@ BatchReport PolicyTrainer::train_batch(const std::vector<RegistrationInput>& epi
     if (m.params.lookahead > 0) return std::make_unique<LookaheadPolicy>(set, m.refinement.sp_fps);
     return std::make_unique<NetworkPolicy>(set, m.refinement.sp_fps, NetworkPolicy::Mode::Sample);
   };
-  const Rollout episodes_run = rollout(sampling, episodes, m.refinement, seed, m.params.threads);
-  BatchReport report = summarise(episodes_run.traces);
-  report.greedy_agreement = greedy_agreement(episodes_run);
+  const Rollout episodes_run =
+      rollout(sampling, episodes, m.refinement, seed, m.params.threads, *m.group);
+  BatchReport report = summarise(episodes_run, *m.group);
   if (report.episodes == 0) return report;
 
   m.optimizer->zero_grad();
   torch::Tensor loss = torch::zeros({});
   for (size_t j = 0; j < m.nets.size(); ++j) {
     const int input = m.set.networks[j].arch.input;
-    RunBatch b =
-        gather_runs(episodes_run, static_cast<int>(j), m.refinement.steps, input, m.params);
+    RunBatch b = gather_runs(episodes_run, static_cast<int>(j), m.refinement.steps, input,
+                             m.params, *m.group);
     if (b.runs == 0) continue;
+    // Means over the whole batch's moves, of which this rank has some: the ranks' losses sum
+    // to the batch's.
+    const double moves = b.steps * b.group_runs;
     // Cloned: backward() reads them after `b` is gone.
     const torch::Tensor states =
         torch::from_blob(b.states.data(), {b.steps, b.runs, input}, torch::kFloat).clone();
@@ -342,23 +427,26 @@ BatchReport PolicyTrainer::train_batch(const std::vector<RegistrationInput>& epi
         torch::from_blob(b.advantages.data(), {b.steps, b.runs}, torch::kFloat).clone();
     const torch::Tensor logp = torch::log_softmax(m.nets[j]->forward(states), 2);
     const torch::Tensor chosen = logp.gather(2, actions).squeeze(2);
-    torch::Tensor l = -(chosen * adv).mean();
-    if (m.params.entropy > 0) l = l + m.params.entropy * (logp.exp() * logp).sum(2).mean();
+    torch::Tensor l = -(chosen * adv).sum() / moves;
+    if (m.params.entropy > 0) l = l + m.params.entropy * (logp.exp() * logp).sum() / moves;
     if (m.params.lookahead > 0) {
       const torch::Tensor look =
           torch::from_blob(b.lookahead.data(), {b.steps, b.runs, kNumActions}, torch::kFloat)
               .clone();
-      l = l - m.params.lookahead * (logp.exp() * look).sum(2).mean();
+      l = l - m.params.lookahead * (logp.exp() * look).sum() / moves;
     }
     loss = loss + l;
   }
-  loss.backward();
+  if (loss.requires_grad()) loss.backward();  // not on a rank that had no run this batch
+  m.sum_gradients();
   for (TorchPolicy& net : m.nets)
     torch::nn::utils::clip_grad_norm_(net->parameters(), m.params.clip_norm);
   m.optimizer->step();
   for (size_t j = 0; j < m.nets.size(); ++j)
     m.set.networks[j] = copy_out(m.nets[j], m.set.networks[j]);
-  report.loss = loss.item<double>();
+  std::vector<double> total_loss{loss.item<double>()};
+  m.group->sum(total_loss, "summing the loss");
+  report.loss = total_loss[0];
   return report;
 }
 
@@ -426,6 +514,14 @@ void PolicyTrainer::load_checkpoint(const std::string& dir) {
     throw std::runtime_error(opt + ": cannot read the optimiser state (" + e.what_without_backtrace() +
                              ")");
   }
+  // Ranks that read different checkpoints would train different networks.
+  float first = static_cast<float>(epochs);
+  impl_->group->broadcast(&first, 1, "comparing the ranks' checkpoints");
+  if (first != static_cast<float>(epochs))
+    throw std::runtime_error(impl_->group->describe() + ": " + dir + " is after epoch " +
+                             std::to_string(epochs) + ", rank 0's after epoch " +
+                             std::to_string(static_cast<int>(first)) +
+                             ": every rank must see the same output folder (a shared file system)");
   epochs_done_ = epochs;
 }
 
@@ -449,8 +545,10 @@ std::vector<std::array<float, kNumActions>> torch_policy_probabilities(
 
 BatchReport evaluate_policy(const PolicyFactory& make_policy,
                             const std::vector<RegistrationInput>& episodes,
-                            const RefinementParams& refinement, uint64_t seed, int threads) {
-  return summarise(rollout(make_policy, episodes, refinement, seed, threads).traces);
+                            const RefinementParams& refinement, uint64_t seed, int threads,
+                            const ProcessGroup* group) {
+  const ProcessGroup& g = group ? *group : alone();
+  return summarise(rollout(make_policy, episodes, refinement, seed, threads, g), g);
 }
 
 }  // namespace shr

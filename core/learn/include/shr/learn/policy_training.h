@@ -22,6 +22,13 @@
 // Rollouts run through the dependency-free networks (policy_network.h), on `threads` threads;
 // the update replays the recorded states through the libtorch copies in one batched pass per
 // SP. Same seed, data and thread count → same weights.
+//
+// Data parallel over a ProcessGroup (process_group.h), as PyTorch's DistributedDataParallel:
+// `batch` is the whole group's. Every rank is given the same episodes; of each batch it rolls
+// out the episodes it owns (the k-th goes to rank k mod N), each with the seed one process
+// gives it. The baselines and the advantages' deviation are taken over the whole batch, the
+// loss is the whole batch's mean, and the gradients are summed over the ranks: each rank makes
+// the update one process makes on the same batch, up to the order of float additions.
 #pragma once
 
 #include <functional>
@@ -29,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "shr/learn/process_group.h"
 #include "shr/registration/policy_network.h"
 #include "shr/registration/refinement.h"
 
@@ -75,12 +83,14 @@ struct EpochReport {
 
 class PolicyTrainer {
  public:
-  // `initial` gives the SPs and the starting weights; `refinement` the protocol of an episode.
+  // `initial` gives the SPs and the starting weights (rank 0's, in a group); `refinement` the
+  // protocol of an episode. `group` (null: this process alone) outlives the trainer.
   PolicyTrainer(const PolicySet& initial, const RefinementParams& refinement,
-                const ReinforceParams& params);
+                const ReinforceParams& params, const ProcessGroup* group = nullptr);
   ~PolicyTrainer();
 
-  // Rollouts of the sampling policy on `episodes`, then one REINFORCE step per network.
+  // Rollouts of the sampling policy on `episodes` (this rank's of them), then one REINFORCE
+  // step per network. The report is the whole group's.
   BatchReport train_batch(const std::vector<RegistrationInput>& episodes, uint64_t seed);
   // One pass over `episodes` in an order shuffled by (seed, epoch), `batch` at a time.
   EpochReport train_epoch(const std::vector<RegistrationInput>& episodes,
@@ -92,7 +102,8 @@ class PolicyTrainer {
 
   // Writes DIR/policy.json (+ .npy), DIR/optimizer.pt and DIR/state.json.
   void save_checkpoint(const std::string& dir) const;
-  // Restores a checkpoint written by save_checkpoint; throws std::runtime_error naming the file.
+  // Restores a checkpoint written by save_checkpoint; throws std::runtime_error naming the file,
+  // or, in a group, when the ranks' checkpoints are of different epochs.
   void load_checkpoint(const std::string& dir);
 
  private:
@@ -105,15 +116,19 @@ class PolicyTrainer {
 using PolicyFactory = std::function<std::unique_ptr<Policy>()>;
 
 // What training reports, without training: registrations of `episodes` with a policy, on
-// `threads` threads.
+// `threads` threads; in a group, each rank registers the episodes it owns and the report is
+// the whole group's.
 BatchReport evaluate_policy(const PolicyFactory& make_policy,
                             const std::vector<RegistrationInput>& episodes,
-                            const RefinementParams& refinement, uint64_t seed, int threads);
+                            const RefinementParams& refinement, uint64_t seed, int threads,
+                            const ProcessGroup* group = nullptr);
 
 // The advantage of each move of a batch of runs of one SP, from each run's rewards
-// r^{j,t} (runs x T1): the credit assignment described at the top, [t * runs + run].
-std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards,
-                                         const ReinforceParams& params);
+// r^{j,t} (runs x `steps`): the credit assignment described at the top, [t * runs + run]. In
+// a group, `rewards` are this rank's runs and the baseline and deviation the whole batch's.
+std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards, int steps,
+                                         const ReinforceParams& params,
+                                         const ProcessGroup* group = nullptr);
 
 // The libtorch network's action probabilities over one run of states (from a fresh LSTM
 // state): what training differentiates, for checking the dependency-free path against.

@@ -9,7 +9,7 @@ if(SHR_WITH_TORCH)
   # The torch plugin, libshr_torch.so beside the executables: libtorch, the runtime the networks
   # run on, and the commands that train (learning.h). Only its entry points are exported.
   add_library(shr_torch MODULE torch_plugin.cpp train_detector_run.cpp train_policy_run.cpp
-                               choose_feature_layer_run.cpp)
+                               choose_feature_layer_run.cpp distributed_settings.cpp)
   target_link_libraries(shr_torch PRIVATE shr_app shr_learn shr_core nlohmann_json::nlohmann_json)
   target_compile_options(shr_torch PRIVATE -Wall -Wextra)
   target_link_options(shr_torch PRIVATE -Wl,--exclude-libs,ALL)
@@ -41,11 +41,13 @@ add_executable(shr
   build_reference_command.cpp
   dataset_command.cpp
   dataset_tables.cpp
+  distributed_options.cpp
   maps_command.cpp
   measure_boxes_command.cpp
   merge_command.cpp
   occlude_command.cpp
   reconstruct_command.cpp
+  launch_command.cpp
   learning.cpp
   model_info_command.cpp
   readme_section.cpp

@@ -23,5 +23,6 @@ void add_reconstruct_command(CLI::App& cli);
 void add_train_detector_command(CLI::App& cli);
 void add_measure_boxes_command(CLI::App& cli);
 void add_annotations_command(CLI::App& cli);
+void add_launch_command(CLI::App& cli);
 
 }  // namespace shr::app

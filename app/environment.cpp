@@ -29,6 +29,10 @@ const std::vector<Variable>& variables() {
       {"SHR_DLIB_PREDICTOR", "dlib's 68-point shape predictor", default_dlib_predictor},
       {kAllowOutsidePaths, "1: a dataset entry may name files outside its folder", nullptr},
       {"OMP_WAIT_POLICY", "libtorch's idle OpenMP threads (passive unless set)", nullptr},
+      {"RANK, WORLD_SIZE", "a training's rank and processes (else SLURM_PROCID, SLURM_NTASKS)", nullptr},
+      {"MASTER_ADDR, MASTER_PORT", "where rank 0 meets the others (127.0.0.1, 29500)", nullptr},
+      {"GLOO_SOCKET_IFNAME", "the network interface the ranks' connections use", nullptr},
+      {"SHR_DIST_TIMEOUT", "seconds a rank waits for the others (600)", nullptr},
   };
   return list;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "distributed_options.h"
 #include "registration_options.h"
 #include "shr/learn/detector_training.h"
 #include "shr/learn/policy_training.h"
@@ -20,6 +21,7 @@ struct TrainDetectorOptions {
   int limit = 0;
   bool resume = false;
   DetectorTrainingSettings settings;
+  DistributedOptions distributed;
 };
 
 struct TrainPolicyOptions {
@@ -35,6 +37,7 @@ struct TrainPolicyOptions {
   bool resume = false;
   std::string reward = "paper", baseline = "previous";
   ReinforceParams reinforce;
+  DistributedOptions distributed;
 };
 
 class Learning {

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   shr::app::add_train_detector_command(cli);
   shr::app::add_measure_boxes_command(cli);
   shr::app::add_annotations_command(cli);
+  shr::app::add_launch_command(cli);
   cli.footer(shr::app::environment_help());
   shr::app::set_command_line(argc, argv);
   if (const std::string unknown = shr::app::unknown_command(cli, argc, argv); !unknown.empty()) {

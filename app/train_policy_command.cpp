@@ -66,6 +66,7 @@ void add_train_policy_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--init", o->init, "Start from these networks (a policy.json) instead of random");
   c->add_flag("--resume", o->resume, "Continue from OUT/checkpoint");
+  add_distributed_options(*c, o->distributed);
   add_registration_options(*c, o->registration);
   c->remove_option(c->get_option("--policy"));
   c->remove_option(c->get_option("--policy-file"));

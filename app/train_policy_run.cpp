@@ -8,6 +8,7 @@
 
 #include "command_line.h"
 #include "dataset_loading.h"
+#include "distributed_options.h"
 #include "learning_runs.h"
 #include "progress.h"
 #include "training_log.h"
@@ -62,7 +63,8 @@ Episodes make_episodes(const RegistrationSetup& setup, std::vector<Sample> sampl
   return e;
 }
 
-std::string provenance(const TrainPolicyOptions& o, const RegistrationSetup& setup, int epochs) {
+std::string provenance(const TrainPolicyOptions& o, const RegistrationSetup& setup, int epochs,
+                       int processes) {
   const RefinementParams& p = setup.settings().params;
   nlohmann::json doc = {
       {"trained_by", "shr train-policy"},
@@ -71,6 +73,7 @@ std::string provenance(const TrainPolicyOptions& o, const RegistrationSetup& set
       {"synthetic", {{"count", o.synthetic}, {"occlusion", o.occlusion}, {"seed", o.synth_seed},
                      {"model", o.synth_model}}},
       {"epochs", epochs},
+      {"processes", processes},
       {"reinforce",
        {{"batch", o.reinforce.batch}, {"learning_rate", o.reinforce.learning_rate},
         {"clip_norm", o.reinforce.clip_norm}, {"discount", o.reinforce.discount},
@@ -94,6 +97,9 @@ void report_line(const char* what, const BatchReport& r) {
 void run_train_policy(TrainPolicyOptions o) {
   if (o.data.empty() && o.synthetic == 0)
     throw std::runtime_error("no training data: give --data DIR and/or --synthetic N");
+  // Joined first: a rank that cannot meet the others fails before it loads anything.
+  const ProcessGroup group(process_group_settings(o.distributed));
+  quiet_unless_rank_0(group);
   const int threads = o.reinforce.threads;
   o.reinforce.seed = o.registration.settings.params.seed;
   o.reinforce.reward =
@@ -136,24 +142,27 @@ void run_train_policy(TrainPolicyOptions o) {
     for (size_t j = 0; j < initial.sp_fps.size(); ++j)
       initial.networks.push_back(PolicyNetworkWeights::initial({}, o.reinforce.seed + j));
   }
-  PolicyTrainer trainer(initial, protocol, o.reinforce);
+  PolicyTrainer trainer(initial, protocol, o.reinforce, &group);
   const fs::path out(o.out), checkpoint = out / "checkpoint";
-  fs::create_directories(out);
+  if (group.writes()) fs::create_directories(out);
   if (o.resume) {
     trainer.load_checkpoint(checkpoint.string());
     std::printf("resumed from %s after epoch %d\n", checkpoint.c_str(), trainer.epochs_done());
   }
-  std::printf("training %zu policy networks on %zu episodes (%d moves each), %d threads\n",
+  std::printf("training %zu policy networks on %zu episodes (%d moves each), %d threads",
               initial.sp_fps.size(), train_set.inputs.size(),
               protocol.iterations * protocol.steps * static_cast<int>(protocol.sp_fps.size()),
               threads);
+  if (group.size() > 1) std::printf(" in each of %d processes", group.size());
+  std::printf("\n");
   if (validation) {
     const auto greedy = [] { return std::make_unique<GreedyPolicy>(); };
     report_line("validation, greedy",
-                evaluate_policy(greedy, validation->inputs, protocol, 0, threads));
+                evaluate_policy(greedy, validation->inputs, protocol, 0, threads, &group));
     std::printf("\n");
   }
-  TrainingLog log((out / "training.csv").string(), trainer.epochs_done(), o.resume);
+  std::optional<TrainingLog> log;  // rank 0's
+  if (group.writes()) log.emplace((out / "training.csv").string(), trainer.epochs_done(), o.resume);
   while (trainer.epochs_done() < o.epochs) {
     Progress progress("epoch " + std::to_string(trainer.epochs_done() + 1),
                       static_cast<int>(train_set.inputs.size()));
@@ -176,7 +185,8 @@ void run_train_policy(TrainPolicyOptions o) {
       const auto network = [&] {
         return std::make_unique<NetworkPolicy>(now, protocol.sp_fps);
       };
-      const BatchReport v = evaluate_policy(network, validation->inputs, protocol, 0, threads);
+      const BatchReport v =
+          evaluate_policy(network, validation->inputs, protocol, 0, threads, &group);
       std::printf("; ");
       report_line("validation", v);
       row << ',' << v.mean_reward << ',' << v.mean_gain << ',' << v.mean_best;
@@ -187,11 +197,14 @@ void run_train_policy(TrainPolicyOptions o) {
     std::fflush(stdout);  // a line per epoch in logs too
     // The log before the checkpoint: a run killed between the two repeats the epoch on
     // --resume, and TrainingLog drops the row of the epoch it repeats.
-    log.add(e.epoch, row.str());
+    if (!group.writes()) continue;
+    log->add(e.epoch, row.str());
     trainer.save_checkpoint(checkpoint.string());
   }
+  if (!group.writes()) return;
   const std::string policy_path = (out / "policy.json").string();
-  save_policy_set(policy_path, trainer.policies(provenance(o, setup, trainer.epochs_done())));
+  save_policy_set(policy_path,
+                  trainer.policies(provenance(o, setup, trainer.epochs_done(), group.size())));
   std::printf("wrote %s\n", policy_path.c_str());
 }
 

@@ -472,6 +472,18 @@ endif()
 add_test(NAME cli.train_policy.needs_data COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-none)
 set_tests_properties(cli.train_policy.needs_data PROPERTIES
                      PASS_REGULAR_EXPRESSION "shr: no training data: give --data DIR and/or --synthetic N")
+# Data-parallel training: ranks on 127.0.0.1, through shr launch or the environment.
+foreach(case matches_one_process killed_rank failed_rank_stops_the_launch)
+  add_test(NAME cli.launch.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_training.sh $<TARGET_FILE:shr>
+                   ${Python_EXECUTABLE} ${SHR_TEST_OUTPUT_DIR}/cli_launch_${case} ${case})
+endforeach()
+set_tests_properties(cli.launch.matches_one_process PROPERTIES
+                     PASS_REGULAR_EXPRESSION "2 ranks = 1 process within 1e-5")
+set_tests_properties(cli.launch.killed_rank PROPERTIES
+                     PASS_REGULAR_EXPRESSION "rank 0 stopped [0-9]+ s after rank 1 was killed.*resumed from run/checkpoint after epoch [1-9].*wrote run/policy.json")
+set_tests_properties(cli.launch.failed_rank_stops_the_launch PROPERTIES
+                     PASS_REGULAR_EXPRESSION "shr: no training data[^\n]*\n.*shr launch: rank [01] of 2 exited with status 1; stopping the others\nexit=1\n$")
 add_test(NAME cli.register.with_trained_policy
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --policy-file ${cli_policy}/policy.json)
 set_tests_properties(cli.register.with_trained_policy PROPERTIES

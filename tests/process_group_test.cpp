@@ -67,7 +67,7 @@ TEST(ProcessGroup, ARankThatStopsStopsTheOthersWithAnError) {
 TEST(ProcessGroup, ARankAloneGivesUpAfterTheTimeout) {
   const auto start = std::chrono::steady_clock::now();
   const std::string error =
-      test::error_message([&] { ProcessGroup(test::loopback(0, 2, test::free_port(), 2)); });
+      test::error_message([&] { ProcessGroup(test::loopback(0, 2, free_loopback_port(), 2)); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(error.find("rank 0 of 2: cannot join the run at 127.0.0.1:"), std::string::npos) << error;

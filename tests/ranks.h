@@ -1,30 +1,14 @@
 // The ranks of a process group as threads of one test process, on the loopback address.
 #pragma once
 
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <functional>
 #include <thread>
 #include <vector>
 
+#include "shr/common/free_port.h"
 #include "shr/learn/process_group.h"
 
 namespace shr::test {
-
-// A port no one listens on now (the kernel's choice for port 0).
-inline int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t size = sizeof a;
-  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size);
-  close(fd);
-  return ntohs(a.sin_port);
-}
 
 inline ProcessGroupSettings loopback(int rank, int size, int port, double timeout = 20) {
   ProcessGroupSettings s;
@@ -34,7 +18,7 @@ inline ProcessGroupSettings loopback(int rank, int size, int port, double timeou
 
 // Runs `rank` once per rank of a group of `size`, each on a thread with its own group.
 inline void run_ranks(int size, const std::function<void(const ProcessGroup&)>& rank) {
-  const int port = free_port();
+  const int port = free_loopback_port();
   std::vector<std::thread> threads;
   for (int r = 0; r < size; ++r)
     threads.emplace_back([&, r] {

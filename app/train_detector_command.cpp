@@ -60,6 +60,7 @@ void add_train_detector_command(CLI::App& cli) {
   c->add_option("--seed", s.seed, "Seed of the weights, the order and the augmentation")->capture_default_str();
   c->add_option("--threads", s.threads, "Threads")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+  add_distributed_options(*c, o->distributed);
   c->callback([o] { learning().train_detector(*o); });
 }
 

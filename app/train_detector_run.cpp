@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "dataset_loading.h"
+#include "distributed_options.h"
 #include "learning_runs.h"
 #include "progress.h"
 #include "shr/learn/detector_training.h"
@@ -32,10 +33,15 @@ void read_faces(const TrainDetectorOptions& o, std::vector<Sample>& train,
 
 void run_train_detector(TrainDetectorOptions o) {
   o.settings.fp = o.net == "fp";
+  // Joined first: a rank that cannot meet the others fails before it reads the faces.
+  const ProcessGroup group(process_group_settings(o.distributed));
+  quiet_unless_rank_0(group);
   std::vector<Sample> train, validation;
   read_faces(o, train, validation);
-  std::printf("%s-net: %zu training faces, %zu validation faces\n", o.net.c_str(), train.size(),
+  std::printf("%s-net: %zu training faces, %zu validation faces", o.net.c_str(), train.size(),
               validation.size());
+  if (group.size() > 1) std::printf(", on %d processes", group.size());
+  std::printf("\n");
   std::fflush(stdout);
   std::unique_ptr<Progress> bar;
   DetectorTrainingProgress progress;
@@ -52,7 +58,7 @@ void run_train_detector(TrainDetectorOptions o) {
                 e.epoch, e.train_loss, e.validation_loss, e.validation_nme, e.seconds);
     std::fflush(stdout);
   };
-  train_detector(train, validation, o.settings, o.out, o.resume, progress);
+  train_detector(train, validation, o.settings, o.out, o.resume, progress, &group);
   std::printf("wrote %s/%s.json\n", o.out.c_str(), detector_stem(o.settings.fp).c_str());
 }
 

@@ -78,12 +78,14 @@ add_dependencies(shr_core_tests shr_torch)
 add_executable(shr_learn_tests detector_input_test.cpp detector_training_test.cpp
                                feature_layer_test.cpp learn_json_formats_test.cpp
                                policy_training_test.cpp process_group_test.cpp
-                               torchscript_detector_test.cpp
+                               data_parallel_test.cpp torchscript_detector_test.cpp
                                training_log_test.cpp)
 target_compile_definitions(shr_learn_tests PRIVATE ${shr_test_definitions})
-target_include_directories(shr_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# data_parallel_test.cpp tests a header of learn/src, on libtorch's tensors.
+target_include_directories(shr_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/app
+                           ${PROJECT_SOURCE_DIR}/core/learn/src)
 target_link_libraries(shr_learn_tests PRIVATE shr_app shr_learn shr_core GTest::gtest_main
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # The dlib baseline (dlib is linked by shr_dlib alone).
@@ -579,6 +581,12 @@ foreach(net fp nfp)
                        FIXTURES_REQUIRED cli_dataset FIXTURES_SETUP cli_detectors
                        PASS_REGULAR_EXPRESSION "epoch 1: train loss .*wrote .*${net}_net.json")
 endforeach()
+add_test(NAME cli.launch.train_detector
+         COMMAND $<TARGET_FILE:shr> launch --nproc 2 -- train-detector --net fp --data ${cli_dataset}
+                 --epochs 2 --width 4 --threads 1 --validation-fraction 0.3
+                 --out ${SHR_TEST_OUTPUT_DIR}/cli_launch_detector)
+set_tests_properties(cli.launch.train_detector PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "fp-net: [0-9]+ training faces, [0-9]+ validation faces, on 2 processes.*epoch 2: train loss [0-9.]+, validation loss [0-9.]+, validation NME [0-9.]+ .*wrote .*fp_net.json")
 add_test(NAME cli.maps.a_dataset
          COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --fp-net ${cli_detectors}/fp/fp_net.json
                  --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps)

@@ -6,10 +6,13 @@
 
 #include "shr/detection/torchscript_detector.h"
 #include "dot_faces.h"
+#include "ranks.h"
 #include "test_support.h"
 
 namespace shr {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::vector<Sample> dot_faces(int n) {
   std::vector<Sample> out;
@@ -91,6 +94,37 @@ TEST(DetectorTraining, SameSeedSameNetworkAndResumingContinuesTheSameRun) {
   EXPECT_NE(test::error_message([&] { train_detector(faces, {}, tiny(false, 2), (root / "none").string(), true); })
                 .find("no checkpoint to resume from"),
             std::string::npos);
+}
+
+// 2 ranks, 2 faces each of every batch of 4: the same figures on both, rank 0's folder alone
+// written, and a run like one process's on the same batches. Batch normalisation sees each
+// rank's 2 faces, so not the same: measured within 2e-7 (training loss) and 4e-4 (validation
+// loss, in which the running statistics count) of one process's on these faces without
+// augmentation. (With augmentation, whose faces differ more, 5% and, in the first epochs
+// while the running statistics are far behind, up to 70% on the validation loss.)
+TEST(DetectorTraining, TwoRanksTrainAsOneProcessDoesAndRank0AloneWrites) {
+  const auto root = test::scratch_dir();
+  const std::vector<Sample> faces = dot_faces(8);
+  DetectorTrainingSettings settings = tiny(true, 4);
+  const std::vector<DetectorEpoch> one = train_detector(faces, faces, settings, (root / "one").string(), false);
+  settings.threads = 1;
+  std::vector<std::vector<DetectorEpoch>> ranks(2);
+  test::run_ranks(2, [&](const ProcessGroup& group) {
+    const std::string dir = (root / ("rank" + std::to_string(group.rank()))).string();
+    ranks[group.rank()] = train_detector(faces, faces, settings, dir, false, {}, &group);
+  });
+  ASSERT_EQ(ranks[0].size(), one.size());
+  ASSERT_EQ(ranks[1].size(), one.size());
+  for (size_t e = 0; e < one.size(); ++e) {
+    EXPECT_EQ(ranks[0][e].train_loss, ranks[1][e].train_loss) << e;
+    EXPECT_EQ(ranks[0][e].validation_nme, ranks[1][e].validation_nme) << e;
+    EXPECT_NEAR(ranks[0][e].train_loss, one[e].train_loss, 1e-5 * one[e].train_loss) << e;
+    EXPECT_NEAR(ranks[0][e].validation_loss, one[e].validation_loss, 2e-3 * one[e].validation_loss) << e;
+  }
+  EXPECT_LT(ranks[0].back().train_loss, 0.9 * ranks[0].front().train_loss);  // it learns
+  EXPECT_TRUE(fs::exists(root / "rank0" / "fp_net.json"));
+  EXPECT_TRUE(fs::exists(root / "rank0" / "checkpoint" / "state.json"));
+  EXPECT_FALSE(fs::exists(root / "rank1"));
 }
 
 TEST(DetectorTraining, RefusesFacesWithoutLandmarks) {

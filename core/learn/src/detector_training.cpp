@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "data_parallel.h"
 #include "detector_network.h"
 #include "network_input.h"
 #include "shr/common/atomic_file.h"
@@ -180,11 +181,12 @@ std::vector<DetectorEpoch> history_from(const JsonValue& h) {
 class Trainer {
  public:
   Trainer(const std::vector<Sample>& train, const std::vector<Sample>& validation,
-          const DetectorTrainingSettings& s, const fs::path& out)
-      : train_(train), s_(s), out_(out) {
-    for (const Sample& v : validation) {
-      validation_views_.push_back(face_view(v, detail::kNetworkInput, s.context));
-      validation_samples_.push_back(&v);
+          const DetectorTrainingSettings& s, const fs::path& out, const ProcessGroup& group)
+      : train_(train), validation_faces_(validation.size()), s_(s), out_(out), group_(group) {
+    for (size_t k = 0; k < validation.size(); ++k) {  // this rank's share
+      if (!group.owns(k)) continue;
+      validation_views_.push_back(face_view(validation[k], detail::kNetworkInput, s.context));
+      validation_samples_.push_back(&validation[k]);
     }
   }
 
@@ -196,6 +198,7 @@ class Trainer {
     int first_epoch = 1;
     if (resume) first_epoch = load_checkpoint();
     else start();
+    same_start_on_every_rank(first_epoch);
     for (int epoch = first_epoch; epoch <= s_.epochs; ++epoch) {
       const auto t0 = std::chrono::steady_clock::now();
       DetectorEpoch e;
@@ -204,11 +207,13 @@ class Trainer {
       validate(e);
       e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       history_.push_back(e);
-      if (is_best(e)) export_network();
-      save_checkpoint(epoch);
+      if (group_.writes()) {
+        if (is_best(e)) export_network();
+        save_checkpoint(epoch);
+      }
       if (progress.epoch) progress.epoch(e);
     }
-    if (!fs::exists(out_ / (detector_stem(s_.fp) + ".json"))) export_network();
+    if (group_.writes() && !fs::exists(out_ / (detector_stem(s_.fp) + ".json"))) export_network();
     return history_;
   }
 
@@ -225,6 +230,32 @@ class Trainer {
                                     "-net of shr train-detector");
     }
     make_optimizer();
+  }
+
+  std::vector<torch::Tensor> parameters() const {
+    std::vector<torch::Tensor> p;
+    for (const torch::Tensor& t : net_.parameters()) p.push_back(t);
+    return p;
+  }
+  std::vector<torch::Tensor> buffers() const {
+    std::vector<torch::Tensor> b;
+    for (const torch::Tensor& t : net_.buffers()) b.push_back(t);
+    return b;
+  }
+
+  // Every rank from rank 0's network and epoch: ranks that read different checkpoints would
+  // train different networks.
+  void same_start_on_every_rank(int first_epoch) {
+    if (group_.size() == 1) return;
+    float first = static_cast<float>(first_epoch);
+    group_.broadcast(&first, 1, "comparing the ranks' checkpoints");
+    if (first != static_cast<float>(first_epoch))
+      throw std::runtime_error(group_.describe() + ": its checkpoint in " + out_.string() +
+                               " continues at epoch " + std::to_string(first_epoch) +
+                               ", rank 0's at epoch " + std::to_string(static_cast<int>(first)) +
+                               ": every rank must see the same output folder (a shared file system)");
+    detail::take_rank0_values(group_, parameters(), "taking rank 0's weights");
+    detail::take_rank0_values(group_, buffers(), "taking rank 0's normalisation statistics");
   }
 
   static torch::jit::Module load_network(const std::string& path) {
@@ -248,7 +279,11 @@ class Trainer {
     return static_cast<float>(floor + (s_.learning_rate - floor) * 0.5 * (1 + std::cos(M_PI * t)));
   }
 
-  // One pass over the training set in this epoch's order; the mean loss per face.
+  // One pass over the training set in this epoch's order; the mean loss per face. In a group,
+  // each rank takes its share of every batch (its k-th face for k mod N = rank), and the
+  // gradients of the batch's loss are summed over the ranks; batch normalisation sees the
+  // rank's share (as DistributedDataParallel's does without SyncBatchNorm) and its running
+  // statistics are averaged over the ranks after each step.
   double train_epoch(int epoch, const DetectorTrainingProgress& progress) {
     net_.train(true);
     for (auto& group : optimizer_->param_groups())
@@ -261,31 +296,45 @@ class Trainer {
     double sum = 0;
     for (int start = 0; start < n; start += s_.batch) {
       const int count = std::min(s_.batch, n - start);
-      std::vector<FaceView> views(count);
-      parallel_for(count, s_.threads, [&](int i) {
+      std::vector<int> mine;  // positions in the batch
+      for (int i = 0; i < count; ++i)
+        if (group_.owns(i)) mine.push_back(i);
+      std::vector<FaceView> views(mine.size());
+      parallel_for(static_cast<int>(mine.size()), s_.threads, [&](int v) {
+        const int i = mine[v];
         const int k = order[start + i];
         const uint64_t seed = seed_mix(seed_mix(s_.seed, epoch), k);
         const Sample& texture = train_[(k + 1 + seed % (n > 1 ? n - 1 : 1)) % n];
-        views[i] = augmented_face_view(train_[k], detail::kNetworkInput, s_.context,
+        views[v] = augmented_face_view(train_[k], detail::kNetworkInput, s_.context,
                                        s_.augmentation, seed, texture.image);
       });
       optimizer_->zero_grad();
-      const torch::Tensor out = net_.run_method("raw", input_tensor(views)).toTensor();
-      const torch::Tensor loss = heatmap_loss(out, target_tensor(views, s_)) / count;
-      loss.backward();
+      std::vector<double> loss{0.0};  // the batch's, per face
+      if (!views.empty()) {
+        const torch::Tensor out = net_.run_method("raw", input_tensor(views)).toTensor();
+        const torch::Tensor l = heatmap_loss(out, target_tensor(views, s_)) / count;
+        l.backward();
+        loss[0] = l.item<double>();
+      }
+      detail::sum_gradients(group_, parameters());
       optimizer_->step();
-      sum += loss.item<double>() * count;
+      detail::average(group_, buffers(), "averaging the normalisation statistics");
+      group_.sum(loss, "summing the loss");
+      sum += loss[0] * count;
       if (progress.batch) progress.batch(start + count, n, sum / (start + count));
     }
     return sum / n;
   }
 
+  // On each rank's share of the validation faces, summed over the ranks.
   void validate(DetectorEpoch& e) {
     e.validation_loss = e.validation_nme = std::nan("");
-    if (validation_views_.empty()) return;
+    if (validation_faces_ == 0) return;
     net_.train(false);
     torch::NoGradGuard no_grad;
-    double loss = 0, nme = 0;
+    std::vector<double> sums{0.0, 0.0};  // loss, NME
+    double& loss = sums[0];
+    double& nme = sums[1];
     const int n = static_cast<int>(validation_views_.size());
     for (int start = 0; start < n; start += s_.batch) {
       const int count = std::min(s_.batch, n - start);
@@ -297,8 +346,9 @@ class Trainer {
                       {validation_samples_.begin() + start, validation_samples_.begin() + start + count},
                       s_.fp);
     }
-    e.validation_loss = loss / n;
-    e.validation_nme = nme / n;
+    group_.sum(sums, "summing the validation figures");
+    e.validation_loss = loss / validation_faces_;
+    e.validation_nme = nme / validation_faces_;
   }
 
   bool is_best(const DetectorEpoch& e) const {
@@ -312,7 +362,8 @@ class Trainer {
     return {{"made_by", "shr train-detector"},
             {"settings", settings_json(s_)},
             {"training_faces", train_.size()},
-            {"validation_faces", validation_views_.size()},
+            {"validation_faces", validation_faces_},
+            {"processes", group_.size()},
             {"epoch", history_.back().epoch},
             {"validation_nme", nullable(history_.back().validation_nme)}};
   }
@@ -373,10 +424,12 @@ class Trainer {
   }
 
   const std::vector<Sample>& train_;
+  size_t validation_faces_;  // the group's; the views and samples are this rank's
   std::vector<FaceView> validation_views_;
   std::vector<const Sample*> validation_samples_;
   DetectorTrainingSettings s_;
   fs::path out_;
+  const ProcessGroup& group_;
   torch::jit::Module net_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
   std::vector<DetectorEpoch> history_;
@@ -390,13 +443,16 @@ std::vector<DetectorEpoch> train_detector(const std::vector<Sample>& train,
                                           const std::vector<Sample>& validation,
                                           const DetectorTrainingSettings& settings,
                                           const std::string& out_dir, bool resume,
-                                          const DetectorTrainingProgress& progress) {
+                                          const DetectorTrainingProgress& progress,
+                                          const ProcessGroup* group) {
   if (train.empty()) throw std::invalid_argument("no training faces");
   if (settings.epochs < 1 || settings.batch < 1 || settings.width < 1 || !(settings.sigma > 0))
     throw std::invalid_argument("epochs, batch, width and sigma must be positive");
   for (const Sample& s : train) face_view(s, detail::kNetworkInput, settings.context);  // checks
-  fs::create_directories(out_dir);
-  Trainer trainer(train, validation, settings, out_dir);
+  static const ProcessGroup alone;
+  const ProcessGroup& g = group ? *group : alone;
+  if (g.writes()) fs::create_directories(out_dir);
+  Trainer trainer(train, validation, settings, out_dir, g);
   return trainer.run(resume, progress);
 }
 

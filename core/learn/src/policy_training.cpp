@@ -15,6 +15,7 @@
 
 #include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
+#include "data_parallel.h"
 #include "shr/common/parallel.h"
 
 namespace shr {
@@ -318,53 +319,11 @@ struct PolicyTrainer::Impl {
       for (const torch::Tensor& t : net->parameters()) all.push_back(t);
     return all;
   }
-  // The networks' parameters, or their gradients, as one buffer for one collective operation.
-  // Gradients come with a flag per parameter, 1 where it has one: a network no run of a batch
-  // used may have none (on this rank or on all, whom Adam then leaves alone).
-  std::vector<float> flatten(bool gradients) const {
-    std::vector<float> flat, defined;
-    for (const torch::Tensor& p : parameters()) {
-      const torch::Tensor t = gradients ? p.grad() : p.detach();
-      defined.push_back(t.defined() ? 1.0f : 0.0f);
-      if (!t.defined()) {
-        flat.resize(flat.size() + p.numel(), 0.0f);
-        continue;
-      }
-      const torch::Tensor c = t.contiguous();
-      flat.insert(flat.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-    }
-    if (gradients) flat.insert(flat.end(), defined.begin(), defined.end());
-    return flat;
-  }
-  void unflatten(const std::vector<float>& flat, bool gradients) {
-    torch::NoGradGuard no_grad;
-    const std::vector<torch::Tensor> params = parameters();
-    size_t offset = 0;
-    for (size_t k = 0; k < params.size(); ++k) {
-      torch::Tensor p = params[k];
-      const torch::Tensor v =
-          torch::from_blob(const_cast<float*>(flat.data()) + offset, p.sizes(), torch::kFloat);
-      offset += p.numel();
-      if (!gradients) p.copy_(v);
-      else if (flat[flat.size() - params.size() + k] == 0) continue;  // no rank's
-      else if (p.grad().defined()) p.mutable_grad().copy_(v);
-      else p.mutable_grad() = v.clone();
-    }
-  }
   // Every rank starts from rank 0's weights, as DistributedDataParallel does.
   void take_rank0_weights() {
     if (group->size() == 1) return;
-    std::vector<float> flat = flatten(false);
-    group->broadcast(flat.data(), flat.size(), "taking rank 0's initial weights");
-    unflatten(flat, false);
+    detail::take_rank0_values(*group, parameters(), "taking rank 0's initial weights");
     for (size_t j = 0; j < nets.size(); ++j) set.networks[j] = copy_out(nets[j], set.networks[j]);
-  }
-  // The group's gradient: the sum of the ranks', each a part of the whole batch's loss.
-  void sum_gradients() {
-    if (group->size() == 1) return;
-    std::vector<float> flat = flatten(true);
-    group->sum(flat.data(), flat.size(), "summing the gradients");
-    unflatten(flat, true);
   }
 };
 
@@ -438,7 +397,7 @@ BatchReport PolicyTrainer::train_batch(const std::vector<RegistrationInput>& epi
     loss = loss + l;
   }
   if (loss.requires_grad()) loss.backward();  // not on a rank that had no run this batch
-  m.sum_gradients();
+  detail::sum_gradients(*m.group, m.parameters());
   for (TorchPolicy& net : m.nets)
     torch::nn::utils::clip_grad_norm_(net->parameters(), m.params.clip_norm);
   m.optimizer->step();

@@ -21,6 +21,7 @@
 #include "shr/data/face_view.h"
 #include "shr/data/sample.h"
 #include "shr/data/validation_split.h"
+#include "shr/learn/process_group.h"
 
 namespace shr {
 
@@ -61,11 +62,18 @@ struct DetectorTrainingProgress {
 // Trains into `out_dir`, from its checkpoint when `resume`. Throws std::invalid_argument for
 // no training samples, a sample without an image or landmarks, or a checkpoint made with other
 // settings; std::runtime_error when a file cannot be written or read.
+//
+// Data parallel over `group` (null: this process alone), every rank given the same faces:
+// `batch` is the group's, each rank takes its share of each batch and of the validation
+// faces, the gradients are summed over the ranks, and rank 0 alone writes. Batch
+// normalisation sees each rank's share, so the result is close to, not the same as, one
+// process's on the same batches.
 std::vector<DetectorEpoch> train_detector(const std::vector<Sample>& train,
                                           const std::vector<Sample>& validation,
                                           const DetectorTrainingSettings& settings,
                                           const std::string& out_dir, bool resume,
-                                          const DetectorTrainingProgress& progress = {});
+                                          const DetectorTrainingProgress& progress = {},
+                                          const ProcessGroup* group = nullptr);
 
 // The file stem of a run's network ("fp_net" or "nfp_net").
 std::string detector_stem(bool fp);

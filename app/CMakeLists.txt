@@ -57,6 +57,7 @@ add_executable(shr
   report_command.cpp
   result_files.cpp
   run_metadata.cpp
+  shard_option.cpp
   synth_command.cpp
   train_detector_command.cpp
   train_policy_command.cpp

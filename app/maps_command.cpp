@@ -3,13 +3,18 @@
 // trained to see it, and written as the crop with its maps; an entry of a dataset with
 // ground truth (300-W .pts, or samples from shr occlude) keeps its image and truth and gets
 // the maps of the crop of the detected face that matches its annotation (--crop, as
-// detector_input.h says). `shr register` and `shr-studio` open the result.
+// detector_input.h says). `shr register` and `shr-studio` open the result. With --shard I/N
+// it does the entries of shard I alone: N jobs writing into one folder write what one does.
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
+#include "shard_option.h"
+#include "shr/common/json_file.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 
@@ -22,7 +27,24 @@ struct MapsOptions {
   SplitOptions split;
   std::vector<std::string> inputs;
   std::string out;
+  std::optional<Shard> shard;
 };
+
+// OUT/dataset.json, before any sample: the folder is a dataset from the start, so that the
+// jobs of a sharded run that start later write into it too (check_dataset_output_folder). The
+// same document from every shard: nothing in it is a shard's.
+void write_dataset_document(const MapsOptions& o) {
+  const nlohmann::json doc = {{"format", "shr-dataset"},
+                              {"version", kSampleFormatVersion},
+                              {"generator", "shr maps"},
+                              {"tool", tool_provenance()},
+                              {"from", o.inputs},
+                              {"split", o.split.split},
+                              {"fp_net", o.detectors.fp_net},
+                              {"nfp_net", o.detectors.nfp_net},
+                              {"crop", crop_rule(o.detectors.crop)}};
+  write_json_file((std::filesystem::path(o.out) / "dataset.json").string(), doc, 1);
+}
 
 }  // namespace
 
@@ -37,13 +59,23 @@ void add_maps_command(CLI::App& cli) {
   c->add_option("--out", o->out, "Dataset folder to write the samples to")->required();
   add_split_options(*c, o->split);
   add_detector_options(*c, o->detectors);
+  add_shard_option(*c, o->shard,
+                   "Only the entries of shard I of N (0 <= I < N; an entry is in the shard its "
+                   "sample id's FNV-1a hash modulo N says, a photo by its file name): N jobs "
+                   "with one --out write what one job writes");
   c->callback([o] {
     o->detectors.replace_maps = true;
     DetectorContext detectors(o->detectors);
     detectors.fp();  // the networks load (or fail) once, before any photo
-    const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
+    const std::vector<std::string> all = entries_in_split(o->inputs, o->split);
+    std::vector<std::string> entries;
+    for (int place : entries_of(all, o->shard, 1)) entries.push_back(all[place]);
+    if (o->shard)
+      std::printf("shard %s: %zu of the inputs' %zu entries\n", shard_text(*o->shard).c_str(),
+                  entries.size(), all.size());
     check_dataset_output_folder("--out", o->out);
     std::filesystem::create_directories(o->out);
+    write_dataset_document(*o);
     Progress progress("maps", static_cast<int>(entries.size()));
     int written = 0, failed = 0;
     for (const std::string& e : entries) {

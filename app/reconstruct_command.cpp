@@ -3,6 +3,8 @@
 // model's pose, identity and expression are fitted to the 19 FPs and 21 NFPs
 // (shape_fitting.h) and written as the sample's truth, so that `shr register` registers the
 // photo in its reconstructed shape and scores it by NRME, which needs a 3D truth.
+// With --shard I/N a job reconstructs shard I's entries and writes OUT/shards/I-of-N.json; the
+// job that completes the set writes OUT/dataset.json, the one a single run writes.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
+#include "shard_option.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
 #include "shr/common/tool_provenance.h"
@@ -38,6 +41,15 @@ struct Options {
   ShapeFitSettings fit;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   SplitOptions split;
+  std::optional<Shard> shard;
+};
+
+// What a run reconstructed: each sample's place in the listing, id and reprojection error.
+struct Reconstructed {
+  std::vector<int> places;
+  std::vector<std::string> ids;
+  std::vector<float> errors;
+  int skipped = 0;  // entries without landmarks
 };
 
 // Every FP and NFP, the chin and nose tip once (NFPs 8 and 20 are FPs too), as NRME counts them.
@@ -114,32 +126,118 @@ void check_unique_ids(const std::vector<std::string>& entries) {
   }
 }
 
+void print_summary(const Reconstructed& r, const std::string& out) {
+  std::printf("reconstructed %zu samples into %s", r.errors.size(), out.c_str());
+  if (r.skipped) std::printf(" (%d entries without landmarks skipped)", r.skipped);
+  std::printf("\n");
+  if (r.errors.empty()) return;
+  const nlohmann::json d = distribution(r.errors, r.ids);
+  std::printf("reprojection error over omega (38 landmarks): mean %.4f  median %.4f  90th %.4f  "
+              "max %.4f (%s)\n",
+              d["mean"].get<double>(), d["median"].get<double>(), d["p90"].get<double>(),
+              d["max"].get<double>(), d["max_sample"].get<std::string>().c_str());
+}
+
+// OUT/dataset.json but its command (or, of a sharded run, commands).
+nlohmann::json dataset_document(const Reconstructed& r, const nlohmann::json& settings) {
+  return {{"format", "shr-dataset"},
+          {"version", kSampleFormatVersion},
+          {"generator", "shr reconstruct"},
+          {"tool", tool_provenance()},
+          {"from", settings["from"]},
+          {"count", r.errors.size()},
+          {"skipped", r.skipped},
+          {"model", settings["model"]},
+          {"model_name", settings["model_name"]},
+          {"fit", settings["fit"]},
+          {"reprojection_error", distribution(r.errors, r.ids)}};
+}
+
+fs::path shard_path(const std::string& out, const Shard& shard) {
+  return fs::path(out) / "shards" /
+         (std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".json");
+}
+
+void write_shard(const Options& o, const Reconstructed& r, const nlohmann::json& settings) {
+  nlohmann::json samples = nlohmann::json::array();
+  for (size_t k = 0; k < r.errors.size(); ++k) samples.push_back({r.places[k], r.ids[k], r.errors[k]});
+  const nlohmann::json doc = {{"format", "shr-reconstruct-shard"}, {"version", 1},
+                              {"shard", shard_text(*o.shard)},     {"settings", settings},
+                              {"tool", tool_provenance()},         {"samples", samples},
+                              {"skipped", r.skipped},              {"command", command_line()}};
+  fs::create_directories(shard_path(o.out, *o.shard).parent_path());
+  write_json_file(shard_path(o.out, *o.shard).string(), doc, 1);
+}
+
+// Once every shard's file is there (the last job to finish sees them all), OUT/dataset.json
+// from them: the samples in the listing's order, as one run orders them, and the shards'
+// commands. Jobs that finish at once write the same bytes.
+void gather_shards(const Options& o, const nlohmann::json& settings) {
+  std::vector<std::pair<int, std::pair<std::string, float>>> samples;  // place, (id, error)
+  Reconstructed all;
+  nlohmann::json commands = nlohmann::json::array();
+  for (int i = 0; i < o.shard->count; ++i) {
+    const fs::path path = shard_path(o.out, {i, o.shard->count});
+    if (!fs::exists(path)) {
+      std::printf("shard %s written; OUT/dataset.json waits for the other shards\n",
+                  shard_text(*o.shard).c_str());
+      return;
+    }
+    const JsonDocument doc = read_json_file(path.string(), "a shard of shr reconstruct");
+    const JsonValue root = doc.root();
+    check_format(root, "shr-reconstruct-shard", 1);
+    if (root.at("settings").raw() != settings || root.at("tool").raw() != tool_provenance())
+      root.fail("is not a shard of this run (other datasets, model, fit or build); give each "
+                "run its own --out");
+    for (const JsonValue& sample : root.at("samples").elements()) {
+      const std::vector<JsonValue> v = sample.elements(3);
+      samples.push_back({v[0].integer(), {v[1].text(), v[2].real()}});
+    }
+    all.skipped += root.at("skipped").integer();
+    commands.push_back(root.at("command").text());
+  }
+  std::sort(samples.begin(), samples.end());
+  for (const auto& [place, sample] : samples)
+    all.places.push_back(place), all.ids.push_back(sample.first), all.errors.push_back(sample.second);
+  std::printf("all %d shards: ", o.shard->count);
+  print_summary(all, o.out);
+  if (all.errors.empty()) return;
+  nlohmann::json doc = dataset_document(all, settings);
+  doc["commands"] = commands;
+  write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
+}
+
 void run(const Options& o) {
   const std::string model_ref = model_reference(o.model);
   const FaceModel model = load_face_model(model_ref);
-  const std::vector<std::string> entries = entries_in_split(o.datasets, o.split);
-  check_unique_ids(entries);
+  const std::vector<std::string> all = entries_in_split(o.datasets, o.split);
+  check_unique_ids(all);
+  const std::vector<int> places = entries_of(all, o.shard, o.threads);
+  if (o.shard)
+    std::printf("shard %s: %zu of the datasets' %zu entries\n", shard_text(*o.shard).c_str(),
+                places.size(), all.size());
   check_dataset_output_folder("--out", o.out);
   fs::create_directories(o.out);
 
-  const int n = static_cast<int>(entries.size());
+  const int n = static_cast<int>(places.size());
   std::vector<float> errors(n, -1.0f);
   std::vector<std::string> ids(n);
   std::atomic<int> skipped{0};
   Progress progress("reconstruct", n);
   parallel_for(n, o.threads, [&](int i) {
-    Sample s = read_dataset_entry(entries[i]);
+    const std::string& entry = all[places[i]];
+    Sample s = read_dataset_entry(entry);
     if (!s.truth) {
       ++skipped;
     } else {
       try {
         errors[i] = reconstruct(s, model, model_ref, o.fit);
       } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(entries[i] + ": " + e.what());
+        throw std::runtime_error(entry + ": " + e.what());
       }
       ids[i] = s.id;
       s.provenance = nlohmann::json{{"made_by", "shr reconstruct"},
-                                    {"from", entries[i]},
+                                    {"from", entry},
                                     {"model", model_ref},
                                     {"fit", settings_json(o.fit)},
                                     {"reprojection_error", errors[i]},
@@ -151,33 +249,23 @@ void run(const Options& o) {
   });
   progress.finish();
 
-  std::vector<float> done;
-  std::vector<std::string> done_ids;
-  for (int i = 0; i < n; ++i) {
-    if (errors[i] >= 0) done.push_back(errors[i]), done_ids.push_back(ids[i]);
+  Reconstructed done;
+  for (int k = 0; k < n; ++k)
+    if (errors[k] >= 0)
+      done.places.push_back(places[k]), done.ids.push_back(ids[k]), done.errors.push_back(errors[k]);
+  done.skipped = skipped.load();
+  print_summary(done, o.out);
+  nlohmann::json settings = {{"from", o.datasets}, {"model", model_ref}, {"model_name", model.name},
+                             {"fit", settings_json(o.fit)}};
+  if (!o.shard) {
+    if (done.errors.empty()) return;
+    nlohmann::json doc = dataset_document(done, settings);
+    doc["command"] = command_line();
+    write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
+    return;
   }
-  std::printf("reconstructed %zu samples into %s", done.size(), o.out.c_str());
-  if (skipped) std::printf(" (%d entries without landmarks skipped)", skipped.load());
-  std::printf("\n");
-  if (done.empty()) return;
-  const nlohmann::json d = distribution(done, done_ids);
-  std::printf("reprojection error over omega (38 landmarks): mean %.4f  median %.4f  90th %.4f  "
-              "max %.4f (%s)\n",
-              d["mean"].get<double>(), d["median"].get<double>(), d["p90"].get<double>(),
-              d["max"].get<double>(), d["max_sample"].get<std::string>().c_str());
-  const nlohmann::json doc = {{"format", "shr-dataset"},
-                              {"version", kSampleFormatVersion},
-                              {"generator", "shr reconstruct"},
-                              {"tool", tool_provenance()},
-                              {"from", o.datasets},
-                              {"count", done.size()},
-                              {"skipped", skipped.load()},
-                              {"model", model_ref},
-                              {"model_name", model.name},
-                              {"fit", settings_json(o.fit)},
-                              {"reprojection_error", d},
-                              {"command", command_line()}};
-  write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
+  write_shard(o, done, settings);
+  gather_shards(o, settings);
 }
 
 }  // namespace
@@ -218,6 +306,10 @@ void add_reconstruct_command(CLI::App& cli) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   add_split_options(*c, o->split);
+  add_shard_option(*c, o->shard,
+                   "Only the entries of shard I of N (0 <= I < N; by the FNV-1a hash of the "
+                   "sample id) and OUT/shards/I-of-N.json; the job that completes the set writes "
+                   "OUT/dataset.json, as one run does (its 'commands' the shards')");
   c->callback([o] { run(*o); });
 }
 

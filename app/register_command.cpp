@@ -15,11 +15,11 @@
 #include "registration_runs.h"
 #include "registration_options.h"
 #include "result_files.h"
+#include "shard_option.h"
 #include "run_metadata.h"
 #include "shr/baselines/dlib_baseline.h"
 #include "shr/baselines/dlib_face_detector.h"
 #include "shr/common/parallel.h"
-#include "shr/common/shard.h"
 #include "shr/data/sample_io.h"
 #include "shr/evaluation/evaluation.h"
 #include "shr/evaluation/metrics.h"
@@ -32,18 +32,6 @@ namespace shr::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// --shard's values: "I/N" with 0 <= I < N (shard.h).
-const CLI::Validator kShardValue(
-    [](std::string& text) -> std::string {
-      try {
-        parse_shard(text);
-        return {};
-      } catch (const std::invalid_argument& e) {
-        return e.what();
-      }
-    },
-    "I/N");
 
 LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   const std::string from = box_from(s);
@@ -137,26 +125,6 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
                 s.truth->pose->pitch, s.truth->pose->roll);
   }
   return rows;
-}
-
-// The id a dataset entry is assigned to a shard by; an entry whose id does not read goes by
-// its file name, and the shard it falls in reports why it cannot be registered.
-std::string sharding_id(const std::string& entry) {
-  try {
-    return entry_id(entry);
-  } catch (const std::exception&) {
-    return fs::path(entry).filename().string();
-  }
-}
-
-// The places in the listing of the entries `shard` takes (every entry without one).
-std::vector<int> entries_of(const std::vector<std::string>& entries, const std::optional<Shard>& shard, int threads) {
-  std::vector<char> taken(entries.size(), 1);
-  if (shard) parallel_for(static_cast<int>(entries.size()), threads, [&](int i) { taken[i] = in_shard(sharding_id(entries[i]), *shard); });
-  std::vector<int> places;
-  for (size_t i = 0; i < entries.size(); ++i)
-    if (taken[i]) places.push_back(static_cast<int>(i));
-  return places;
 }
 
 // Registers a dataset's entries (one shard's, when given) and prints their tables (unless
@@ -261,12 +229,10 @@ void add_register_command(CLI::App& cli) {
   add_result_file_options(*c, *files);
   add_export_options(*c, *exports);
   auto shard = std::make_shared<std::optional<Shard>>();
-  c->add_option_function<std::string>("--shard", [shard](const std::string& text) { *shard = parse_shard(text); },
-                                      "Register only the dataset's shard I of N (0 <= I < N; a sample is in the "
-                                      "shard its id's FNV-1a hash modulo N says) and write the shard's result, "
-                                      "which shr merge reads, as --json")
-      ->type_name("I/N")
-      ->check(kShardValue)
+  add_shard_option(*c, *shard,
+                   "Register only the dataset's shard I of N (0 <= I < N; a sample is in the shard its "
+                   "id's FNV-1a hash modulo N says) and write the shard's result, which shr merge "
+                   "reads, as --json")
       ->needs(c->get_option("--json"));
   c->callback([options, target, trace_dir, threads, detector_options, with_dlib, per_fp, files, exports, shard] {
     const bool dataset = fs::is_directory(*target);

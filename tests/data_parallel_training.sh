@@ -8,7 +8,7 @@
 #     with an error saying so, and --resume on 2 ranks finishes the run;
 #   failed_rank_stops_the_launch: a rank that fails ends the launch with its status.
 set -euo pipefail
-shr=$1 python=$2 out=$3 case=$4
+shr=$(realpath "$1") python=$2 out=$3 case=$4
 rm -rf "$out" && mkdir -p "$out" && cd "$out"
 small=(--synthetic 8 --batch 4 --iterations 1 --validation-count 2)
 

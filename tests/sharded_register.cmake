@@ -1,5 +1,6 @@
-# shr register --shard I/N and shr merge, on cli_dataset (6 samples; the FNV-1a of their ids
-# puts 3 in each of 2 shards, 2 in each of 3, none in shard 0 of 1000).
+# shr register --shard I/N and shr merge, shr maps and reconstruct --shard, on cli_dataset (6
+# samples; the FNV-1a of their ids puts 3 in each of 2 shards, 2 in each of 3, none in shard 0
+# of 1000).
 set(cli_shards ${SHR_TEST_OUTPUT_DIR}/cli_shards)
 add_test(NAME cli.shard.registers_the_shards
          COMMAND sh -c "rm -rf ${cli_shards} && mkdir -p ${cli_shards} && cd ${cli_shards} && ${shr} register ${cli_dataset} --threads 1 --csv one.csv --json one.json > one.txt && ${shr} register ${cli_dataset} --threads 1 --shard 0/2 --csv s0.csv --json s0.json && ${shr} register ${cli_dataset} --threads 2 --shard 1/2 --csv s1.csv --json s1.json && ${shr} register ${cli_dataset} --quiet --shard 1/2 --seed 5 --json seed5.json && ${shr} register ${cli_dataset} --quiet --shard 0/3 --json s0of3.json")
@@ -45,6 +46,11 @@ foreach(bad "3_of_2;3/2;the shards of 2 are 0/2 to 1/2" "0_of_0;0/0;has no shard
   set_tests_properties(cli.shard.refuses_${name} PROPERTIES FIXTURES_REQUIRED cli_dataset
                        PASS_REGULAR_EXPRESSION "--shard: [^\n]*${expected}[^\n]*\n.*exit=2\n$")
 endforeach()
+add_test(NAME cli.shard.maps_and_reconstruct_write_what_one_run_writes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_datasets.sh ${shr} ${Python_EXECUTABLE}
+                 ${cli_dataset} ${SHR_TEST_OUTPUT_DIR}/cli_sharded_datasets)
+set_tests_properties(cli.shard.maps_and_reconstruct_write_what_one_run_writes PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\n$")
 add_test(NAME cli.shard.needs_json COMMAND sh -c "${shr} register ${cli_dataset} --shard 0/2 2>&1; echo exit=$?")
 set_tests_properties(cli.shard.needs_json PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "--shard requires --json.*exit=2\n$")

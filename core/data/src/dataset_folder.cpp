@@ -101,6 +101,11 @@ bool is_fresh_output_folder(const std::string& flag, const std::string& dir) {
 
 void check_dataset_output_folder(const std::string& flag, const std::string& dir) {
   if (is_fresh_output_folder(flag, dir)) return;
+  // Files being written (another job's, of a sharded run) and nothing else: as good as empty.
+  bool only_temporaries = true;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    only_temporaries = only_temporaries && is_temporary_file_name(e.path().filename().string());
+  if (only_temporaries) return;
   if (sample_entries(dir).empty() && !fs::exists(fs::path(dir) / "dataset.json"))
     throw std::runtime_error(flag + " " + dir +
                              ": holds files that are not a dataset in the sample format; choose an empty folder");

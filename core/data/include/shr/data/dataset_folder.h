@@ -35,6 +35,7 @@ bool is_fresh_output_folder(const std::string& flag, const std::string& dir);
 // A command that writes samples (occlude, maps, reconstruct) writes into a missing or empty
 // folder or a dataset in the sample format, never over a folder of a user's other files (a
 // 000000.png of theirs): throws "FLAG DIR: holds files that are not a dataset ..." otherwise.
+// A folder of files being written (NAME.tmp-PID-N) alone counts as empty.
 void check_dataset_output_folder(const std::string& flag, const std::string& dir);
 
 }  // namespace shr

@@ -62,6 +62,7 @@ add_executable(shr
   train_detector_command.cpp
   train_policy_command.cpp
   train_visibility_command.cpp
+  visibility_observations.cpp
   tune_lambda_command.cpp
 )
 target_link_libraries(shr PRIVATE shr_app shr_dlib shr_core shr_report shr_json CLI11::CLI11 nlohmann_json::nlohmann_json

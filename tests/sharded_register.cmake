@@ -51,6 +51,27 @@ add_test(NAME cli.shard.maps_and_reconstruct_write_what_one_run_writes
                  ${cli_dataset} ${SHR_TEST_OUTPUT_DIR}/cli_sharded_datasets)
 set_tests_properties(cli.shard.maps_and_reconstruct_write_what_one_run_writes PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\n$")
+# shr train-visibility: 2 shards' observations merged fit the model of one run, byte for byte,
+# and report the same.
+set(cli_vis_shards ${SHR_TEST_OUTPUT_DIR}/cli_visibility_shards)
+add_test(NAME cli.shard.train_visibility_merged_fits_one_runs_model
+         COMMAND sh -c "rm -rf ${cli_vis_shards} && mkdir -p ${cli_vis_shards} && cd ${cli_vis_shards} && ${shr} train-visibility ${cli_dataset} --out one.json > one.txt && ${shr} train-visibility ${cli_dataset} --shard 1/2 --observations o1.json && ${shr} train-visibility ${cli_dataset} --shard 0/2 --observations o0.json && ${shr} train-visibility --merge o1.json o0.json --out merged.json > merged.txt && cmp one.json merged.json && grep -v '^wrote' one.txt > one.report && grep -v '^wrote' merged.txt | diff one.report - && echo same model and report")
+set_tests_properties(cli.shard.train_visibility_merged_fits_one_runs_model PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "shard 1/2: 3 of the 6 entries observed; wrote o1.json\nshard 0/2: 3 of the 6 entries observed; wrote o0.json\nsame model and report\n$")
+foreach(refused
+        "a_missing_shard;--merge o0.json --out x.json;shard 1/2 is missing \\(1 of the 2 shards of o0.json's run given\\)"
+        "a_shard_twice;--merge o0.json o1.json o0.json --out x.json;o0.json: shard 0/2 again \\(o0.json is it too\\)"
+        "merge_with_a_dataset;${cli_dataset} --merge o0.json --out x.json;--merge: takes the shards' observations in place of DATASET and --shard"
+        "shard_without_observations;${cli_dataset} --shard 0/2;--shard: and --observations go together")
+  list(GET refused 0 name)
+  list(GET refused 1 arguments)
+  list(GET refused 2 expected)
+  add_test(NAME cli.shard.train_visibility_refuses_${name}
+           COMMAND sh -c "cd ${cli_vis_shards} && ${shr} train-visibility ${arguments} 2>&1; echo exit=$?")
+  set_tests_properties(cli.shard.train_visibility_refuses_${name} PROPERTIES
+                       DEPENDS cli.shard.train_visibility_merged_fits_one_runs_model
+                       PASS_REGULAR_EXPRESSION "${expected}.*exit=[12]\n$")
+endforeach()
 add_test(NAME cli.shard.needs_json COMMAND sh -c "${shr} register ${cli_dataset} --shard 0/2 2>&1; echo exit=$?")
 set_tests_properties(cli.shard.needs_json PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "--shard requires --json.*exit=2\n$")

@@ -33,16 +33,8 @@ Gaussian2 fit_gaussian(const std::vector<Eigen::Vector2f>& x) {
 
 // One training observation: a map's features at every t2 of the search, its label, FP-net's
 // error on it, and the replacement's (for ζ).
-struct Observation {
-  int fp = 0;
-  bool occluded = false;
-  float nme = 0;       // FP-net's prediction (the map's maximum), over ω
-  float replaced = 0;  // the model's projection fitted to the other visible detections
-  float f1 = 0;
-  std::vector<float> f2;  // per t2 candidate
-};
-
-constexpr int kT2Steps = 19;  // 0.05, 0.10, ..., 0.95
+using Observation = VisibilityObservation;
+constexpr int kT2Steps = kVisibilityT2Steps;
 float t2_candidate(int i) { return 0.05f * (i + 1); }
 
 float ratio(const VisibilityModel& m, const VisibilityFeatures& f) {
@@ -77,31 +69,6 @@ Eigen::Vector2f replacement(const Eigen::Matrix2Xf& detected, const Eigen::Matri
   use.fill(true);
   if (const auto p = leave_one_out(detected, model_fps, use, k)) return *p;
   return detected.col(k);
-}
-
-std::vector<Observation> observe(const std::vector<Sample>& samples, size_t begin, size_t end,
-                                 const VisibilityTraining& settings) {
-  std::vector<Observation> out;
-  for (size_t i = begin; i < end; ++i) {
-    const Sample& s = samples[i];
-    const Eigen::Matrix2Xf predicted = detected_fps(*s.fp_maps);
-    const Eigen::Matrix3Xf model_fps = settings.model_fps(s);
-    const Visibility<kNumFPs>& truth = *s.truth->fp_visibility;
-    const float omega = std::max(1e-6f, s.omega());
-    for (int k = 0; k < kNumFPs; ++k) {
-      Observation o;
-      o.fp = k;
-      o.occluded = !truth.visible(k);
-      o.nme = (predicted.col(k) - s.truth->fps.col(k)).norm() / omega;
-      o.replaced = (replacement(predicted, model_fps, truth, k) - s.truth->fps.col(k)).norm() / omega;
-      const cv::Mat& map = s.fp_maps->maps[k];
-      o.f1 = visibility_features(map, 1.0f).f1;
-      for (int t = 0; t < kT2Steps; ++t)
-        o.f2.push_back(visibility_features(map, t2_candidate(t)).f2);
-      out.push_back(std::move(o));
-    }
-  }
-  return out;
 }
 
 bool judged_occluded(const VisibilityModel& m, const Observation& o, int t, bool use_zeta) {
@@ -146,6 +113,9 @@ void check(const VisibilityTraining& s) {
     throw std::invalid_argument("visibility training: the test fraction must be in [0, 1)");
   if (!(s.zeta_min > 0 && s.zeta_min <= s.zeta_max && std::isfinite(s.zeta_max)))
     throw std::invalid_argument("visibility training: zeta's bounds must satisfy 0 < min <= max");
+}
+
+void check_model_fps(const VisibilityTraining& s) {
   if (!s.model_fps)
     throw std::invalid_argument("visibility training: the registration model's FPs are needed");
 }
@@ -241,13 +211,35 @@ float OcclusionDecisions::accuracy() const {
   return n ? static_cast<float>(true_positive + true_negative) / static_cast<float>(n) : 0.0f;
 }
 
-VisibilityModel train_visibility(const std::vector<Sample>& samples,
-                                 const VisibilityTraining& settings, VisibilityReport* report) {
-  check(settings);
-  std::vector<Sample> usable;
-  for (const Sample& s : samples) {
-    if (s.fp_maps && s.truth && s.truth->fp_visibility) usable.push_back(s);
+std::vector<VisibilityObservation> observe_visibility(const Sample& s,
+                                                      const VisibilityTraining& settings) {
+  check_model_fps(settings);
+  if (!s.fp_maps || !s.truth || !s.truth->fp_visibility) return {};
+  const Eigen::Matrix2Xf predicted = detected_fps(*s.fp_maps);
+  const Eigen::Matrix3Xf model_fps = settings.model_fps(s);
+  const Visibility<kNumFPs>& truth = *s.truth->fp_visibility;
+  const float omega = std::max(1e-6f, s.omega());
+  std::vector<Observation> out;
+  for (int k = 0; k < kNumFPs; ++k) {
+    Observation o;
+    o.fp = k;
+    o.occluded = !truth.visible(k);
+    o.nme = (predicted.col(k) - s.truth->fps.col(k)).norm() / omega;
+    o.replaced = (replacement(predicted, model_fps, truth, k) - s.truth->fps.col(k)).norm() / omega;
+    const cv::Mat& map = s.fp_maps->maps[k];
+    o.f1 = visibility_features(map, 1.0f).f1;
+    for (int t = 0; t < kT2Steps; ++t) o.f2[t] = visibility_features(map, t2_candidate(t)).f2;
+    out.push_back(o);
   }
+  return out;
+}
+
+VisibilityModel fit_visibility(const std::vector<std::vector<VisibilityObservation>>& samples,
+                               const VisibilityTraining& settings, VisibilityReport* report) {
+  check(settings);
+  std::vector<const std::vector<Observation>*> usable;
+  for (const auto& s : samples)
+    if (!s.empty()) usable.push_back(&s);
   if (usable.size() < 2) {
     throw std::invalid_argument(
         "visibility training needs samples with H_a and visibility ground truth");
@@ -255,8 +247,9 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples,
   const size_t split = std::clamp<size_t>(
       static_cast<size_t>(std::lround((1.0f - settings.test_fraction) * usable.size())), 1,
       usable.size());
-  const std::vector<Observation> train = observe(usable, 0, split, settings),
-                                 test = observe(usable, split, usable.size(), settings);
+  std::vector<Observation> train, test;
+  for (size_t i = 0; i < usable.size(); ++i)
+    (i < split ? train : test).insert((i < split ? train : test).end(), usable[i]->begin(), usable[i]->end());
   const auto occluded =
       std::count_if(train.begin(), train.end(), [](const Observation& o) { return o.occluded; });
   if (occluded == 0 || occluded == static_cast<long>(train.size())) {
@@ -276,6 +269,15 @@ VisibilityModel train_visibility(const std::vector<Sample>& samples,
     best.zeta[k] = line_search_zeta(best, train, k, best_t, settings);
   if (report) fill_report(best, train, test, best_t, *report);
   return best;
+}
+
+VisibilityModel train_visibility(const std::vector<Sample>& samples,
+                                 const VisibilityTraining& settings, VisibilityReport* report) {
+  check_model_fps(settings);
+  check(settings);
+  std::vector<std::vector<VisibilityObservation>> observed;
+  for (const Sample& s : samples) observed.push_back(observe_visibility(s, settings));
+  return fit_visibility(observed, settings, report);
 }
 
 void save_visibility_model(const VisibilityModel& m, const std::string& path) {

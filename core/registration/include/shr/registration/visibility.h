@@ -89,10 +89,36 @@ struct VisibilityReport {
 };
 
 // Trains on samples with maps and visibility ground truth. Throws std::invalid_argument when
-// there are no such samples, one class never occurs, or the settings are invalid.
+// there are no such samples, one class never occurs, or the settings are invalid. The same as
+// fit_visibility on each sample's observe_visibility.
 VisibilityModel train_visibility(const std::vector<Sample>& samples,
                                  const VisibilityTraining& settings,
                                  VisibilityReport* report = nullptr);
+
+// t2's candidates: 0.05, 0.10, ..., 0.95.
+inline constexpr int kVisibilityT2Steps = 19;
+
+// What training needs of one FP's map of one sample; computed from the sample alone, so that a
+// dataset's samples can be observed one at a time (not held at once) and in shards.
+struct VisibilityObservation {
+  int fp = 0;
+  bool occluded = false;
+  float nme = 0;       // FP-net's prediction (the map's maximum), over ω
+  float replaced = 0;  // the model's projection fitted to the other visible detections
+  float f1 = 0;
+  std::array<float, kVisibilityT2Steps> f2{};  // per t2 candidate
+};
+
+// The 19 observations of a sample with H_a and visibility ground truth, in FP order; none for
+// another sample. Throws std::invalid_argument when settings.model_fps is missing.
+std::vector<VisibilityObservation> observe_visibility(const Sample& sample,
+                                                      const VisibilityTraining& settings);
+
+// train_visibility on the samples' observations, in the samples' order (the first
+// 1 - test_fraction of them train; those without observations are not counted).
+VisibilityModel fit_visibility(const std::vector<std::vector<VisibilityObservation>>& samples,
+                               const VisibilityTraining& settings,
+                               VisibilityReport* report = nullptr);
 
 void save_visibility_model(const VisibilityModel& model, const std::string& path);
 // Throws std::runtime_error naming the file and the field.

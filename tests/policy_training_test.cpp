@@ -168,6 +168,29 @@ TEST_F(PolicyTraining, TwoRanksMakeTheUpdatesOfOneProcessTo1e5) {
   }
 }
 
+// Ranks that resume from different checkpoints (no shared file system) would train different
+// networks: the rank whose checkpoint is not rank 0's says so.
+TEST_F(PolicyTraining, RanksWithDifferentCheckpointsAreRefused) {
+  const auto root = test::scratch_dir();
+  PolicyTrainer t(initial(), protocol_, params_);
+  t.train_epoch(episodes_);
+  t.save_checkpoint((root / "after1").string());
+  t.train_epoch(episodes_);
+  t.save_checkpoint((root / "after2").string());
+  std::string error;
+  test::run_ranks(2, [&](const ProcessGroup& group) {
+    PolicyTrainer trainer(initial(), protocol_, params_, &group);
+    const std::string dir = (root / (group.rank() == 0 ? "after1" : "after2")).string();
+    if (group.rank() == 0) trainer.load_checkpoint(dir);
+    else error = test::error_message([&] { trainer.load_checkpoint(dir); });
+  });
+  EXPECT_NE(error.find("rank 1 of 2: " + (root / "after2").string() +
+                       " is after epoch 2, rank 0's after epoch 1: every rank must see the same "
+                       "output folder"),
+            std::string::npos)
+      << error;
+}
+
 TEST_F(PolicyTraining, BadCheckpointsAndParametersAreRefused) {
   PolicyTrainer t(initial(), protocol_, params_);
   const auto dir = test::scratch_dir();

@@ -28,3 +28,5 @@ PY
 grep -h "^all 2 shards" rec.0.log rec.1.log
 echo "reconstruct: 2 shards wrote the samples and dataset.json of one run"
 "$shr" register rec.two --quiet --csv rec.two.csv && wc -l < rec.two.csv
+# A job of other settings into the same folder: its shard is written, the other's refused.
+"$shr" reconstruct "$dataset" --model default --out rec.two --threads 1 --shard 1/2 --iterations 1 2>&1 | tail -1

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -103,7 +104,7 @@ void add_launch_command(CLI::App& cli) {
   auto o = std::make_shared<LaunchOptions>();
   CLI::App* c = cli.add_subcommand(
       "launch",
-      "Run a training command as N data-parallel processes on this machine (shr launch --nproc 2 "
+      "Run train-policy or train-detector as N data-parallel processes on this machine (shr launch --nproc 2 "
       "-- train-policy ...), as torchrun does: each rank is `shr COMMAND...` with RANK, "
       "LOCAL_RANK, WORLD_SIZE, LOCAL_WORLD_SIZE, MASTER_ADDR=127.0.0.1 and MASTER_PORT set; "
       "rank 0 alone prints and writes. When a rank fails the others are stopped and the launch "
@@ -115,6 +116,12 @@ void add_launch_command(CLI::App& cli) {
       ->check(CLI::Range(1, 65535));
   c->add_option("COMMAND", o->command, "The shr command and its arguments, after --")->required();
   c->callback([o] {
+    // Other commands would run N times over, each writing the same files.
+    static const char* const ranked[] = {"train-policy", "train-detector"};
+    if (std::find(std::begin(ranked), std::end(ranked), o->command.front()) == std::end(ranked))
+      throw CLI::ValidationError("COMMAND", "'" + o->command.front() +
+                                                "' does not run as the ranks of one run (train-policy "
+                                                "and train-detector do); split a dataset with --shard I/N");
     const int status = launch(*o);
     if (status != 0) throw CLI::RuntimeError(status);
   });

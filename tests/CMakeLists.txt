@@ -480,6 +480,10 @@ foreach(case matches_one_process killed_rank failed_rank_stops_the_launch)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_training.sh $<TARGET_FILE:shr>
                    ${Python_EXECUTABLE} ${SHR_TEST_OUTPUT_DIR}/cli_launch_${case} ${case})
 endforeach()
+add_test(NAME cli.launch.refuses_a_command_that_does_not_run_as_ranks
+         COMMAND sh -c "$<TARGET_FILE:shr> launch --nproc 2 -- register x.json 2>&1; echo exit=$?")
+set_tests_properties(cli.launch.refuses_a_command_that_does_not_run_as_ranks PROPERTIES
+                     PASS_REGULAR_EXPRESSION "COMMAND: 'register' does not run as the ranks of one run \\(train-policy and train-detector do\\); split a dataset with --shard I/N.*exit=2\n$")
 set_tests_properties(cli.launch.matches_one_process PROPERTIES
                      PASS_REGULAR_EXPRESSION "2 ranks = 1 process within 1e-5")
 set_tests_properties(cli.launch.killed_rank PROPERTIES

@@ -3,6 +3,13 @@ include(GoogleTest)
 
 set(SHR_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 file(MAKE_DIRECTORY ${SHR_TEST_OUTPUT_DIR})
+# The interpreter of the test scripts that read .npy with NumPy (Debian's python3-numpy, for
+# /usr/bin/python3): the Python module's where it is built, else found (sanitized builds).
+if(Python_EXECUTABLE)
+  set(shr_test_python ${Python_EXECUTABLE})
+else()
+  find_program(shr_test_python python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+endif()
 set(shr_test_definitions
   SHR_TEST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SHR_TEST_OUTPUT_DIR="${SHR_TEST_OUTPUT_DIR}"
@@ -478,7 +485,7 @@ set_tests_properties(cli.train_policy.needs_data PROPERTIES
 foreach(case matches_one_process killed_rank failed_rank_stops_the_launch)
   add_test(NAME cli.launch.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_training.sh $<TARGET_FILE:shr>
-                   ${Python_EXECUTABLE} ${SHR_TEST_OUTPUT_DIR}/cli_launch_${case} ${case})
+                   ${shr_test_python} ${SHR_TEST_OUTPUT_DIR}/cli_launch_${case} ${case})
 endforeach()
 add_test(NAME cli.launch.refuses_a_command_that_does_not_run_as_ranks
          COMMAND sh -c "$<TARGET_FILE:shr> launch --nproc 2 -- register x.json 2>&1; echo exit=$?")
@@ -489,7 +496,7 @@ set_tests_properties(cli.launch.matches_one_process PROPERTIES
 set_tests_properties(cli.launch.killed_rank PROPERTIES
                      PASS_REGULAR_EXPRESSION "rank 0 stopped [0-9]+ s after rank 1 was killed.*resumed from run/checkpoint after epoch [1-9].*wrote run/policy.json")
 set_tests_properties(cli.launch.failed_rank_stops_the_launch PROPERTIES
-                     PASS_REGULAR_EXPRESSION "shr: no training data[^\n]*\n.*shr launch: rank [01] of 2 exited with status 1; stopping the others\nexit=1\n$")
+                     PASS_REGULAR_EXPRESSION "shr: no training data[^\n]*\n.*shr launch: rank [01] of 2 exited with status 1. stopping the others\nexit=1\n$")
 add_test(NAME cli.register.with_trained_policy
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset}/000001.json --policy-file ${cli_policy}/policy.json)
 set_tests_properties(cli.register.with_trained_policy PROPERTIES

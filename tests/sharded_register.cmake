@@ -56,10 +56,10 @@ foreach(bad "3_of_2;3/2;the shards of 2 are 0/2 to 1/2" "0_of_0;0/0;has no shard
                        PASS_REGULAR_EXPRESSION "--shard: [^\n]*${expected}[^\n]*\n.*exit=2\n$")
 endforeach()
 add_test(NAME cli.shard.maps_and_reconstruct_write_what_one_run_writes
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_datasets.sh ${shr} ${Python_EXECUTABLE}
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_datasets.sh ${shr} ${shr_test_python}
                  ${cli_dataset} ${SHR_TEST_OUTPUT_DIR}/cli_sharded_datasets)
 set_tests_properties(cli.shard.maps_and_reconstruct_write_what_one_run_writes PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: [^\n]*/rec.two/shards/0-of-2.json: is not a shard of this run \\(other datasets, model, fit or build\\); give each run its own --out\n$")
+                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: [^\n]*/rec.two/shards/0-of-2.json: is not a shard of this run \\(other datasets, model, fit or build\\). give each run its own --out\n$")
 # shr train-visibility: 2 shards' observations merged fit the model of one run, byte for byte,
 # and report the same.
 set(cli_vis_shards ${SHR_TEST_OUTPUT_DIR}/cli_visibility_shards)

@@ -1,6 +1,7 @@
 #include "detector_network.h"
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -72,6 +73,10 @@ class ScriptWriter {
   int count_ = 0;
 };
 
+// The weights are drawn from libtorch's one global generator, seeded here: networks made at
+// once on two threads (the ranks of a test) would draw from it in turn.
+std::mutex generator;
+
 torch::jit::Module new_module(const std::string& name, uint64_t seed) {
   torch::manual_seed(seed);
   torch::jit::Module m(name);
@@ -86,6 +91,7 @@ std::string pooled(const std::string& x) {
 }  // namespace
 
 torch::jit::Module make_fp_net(int w, uint64_t seed) {
+  const std::lock_guard<std::mutex> lock(generator);
   torch::jit::Module m = new_module("FPNet", seed);
   m.register_attribute("feature_layer", c10::IntType::get(), 1);
   ScriptWriter s(m);
@@ -119,6 +125,7 @@ torch::jit::Module make_fp_net(int w, uint64_t seed) {
 }
 
 torch::jit::Module make_nfp_net(int w, uint64_t seed) {
+  const std::lock_guard<std::mutex> lock(generator);
   torch::jit::Module m = new_module("NFPNet", seed);
   ScriptWriter s(m);
   s.conv("x80", "x", 3, w, 2);

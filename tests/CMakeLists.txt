@@ -201,7 +201,7 @@ set_tests_properties(cli.synth.validates PROPERTIES FIXTURES_REQUIRED cli_datase
 add_test(NAME cli.synth.refuses_to_overwrite
          COMMAND $<TARGET_FILE:shr> synth --count 2 --out ${cli_dataset})
 set_tests_properties(cli.synth.refuses_to_overwrite PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "holds samples already; pass --overwrite")
+                     PASS_REGULAR_EXPRESSION "holds samples already. pass --overwrite")
 add_test(NAME cli.studio.opens_the_dataset
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio> ${cli_dataset}
                  --sample 5 --map nfp-sum --render-to ${SHR_TEST_OUTPUT_DIR}/cli_dataset.png)
@@ -490,7 +490,7 @@ endforeach()
 add_test(NAME cli.launch.refuses_a_command_that_does_not_run_as_ranks
          COMMAND sh -c "$<TARGET_FILE:shr> launch --nproc 2 -- register x.json 2>&1; echo exit=$?")
 set_tests_properties(cli.launch.refuses_a_command_that_does_not_run_as_ranks PROPERTIES
-                     PASS_REGULAR_EXPRESSION "COMMAND: 'register' does not run as the ranks of one run \\(train-policy and train-detector do\\); split a dataset with --shard I/N.*exit=2\n$")
+                     PASS_REGULAR_EXPRESSION "COMMAND: 'register' does not run as the ranks of one run \\(train-policy and train-detector do\\). split a dataset with --shard I/N.*exit=2\n$")
 set_tests_properties(cli.launch.matches_one_process PROPERTIES
                      PASS_REGULAR_EXPRESSION "2 ranks = 1 process within 1e-5")
 set_tests_properties(cli.launch.killed_rank PROPERTIES

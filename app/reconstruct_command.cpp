@@ -138,19 +138,21 @@ void print_summary(const Reconstructed& r, const std::string& out) {
               d["max"].get<double>(), d["max_sample"].get<std::string>().c_str());
 }
 
+// What OUT/dataset.json says before the run's figures: the same from every shard.
+nlohmann::json dataset_header(const nlohmann::json& settings) {
+  return {{"format", "shr-dataset"},        {"version", kSampleFormatVersion},
+          {"generator", "shr reconstruct"}, {"tool", tool_provenance()},
+          {"from", settings["from"]},       {"model", settings["model"]},
+          {"model_name", settings["model_name"]}, {"fit", settings["fit"]}};
+}
+
 // OUT/dataset.json but its command (or, of a sharded run, commands).
 nlohmann::json dataset_document(const Reconstructed& r, const nlohmann::json& settings) {
-  return {{"format", "shr-dataset"},
-          {"version", kSampleFormatVersion},
-          {"generator", "shr reconstruct"},
-          {"tool", tool_provenance()},
-          {"from", settings["from"]},
-          {"count", r.errors.size()},
-          {"skipped", r.skipped},
-          {"model", settings["model"]},
-          {"model_name", settings["model_name"]},
-          {"fit", settings["fit"]},
-          {"reprojection_error", distribution(r.errors, r.ids)}};
+  nlohmann::json doc = dataset_header(settings);
+  doc["count"] = r.errors.size();
+  doc["skipped"] = r.skipped;
+  doc["reprojection_error"] = distribution(r.errors, r.ids);
+  return doc;
 }
 
 fs::path shard_path(const std::string& out, const Shard& shard) {
@@ -218,6 +220,12 @@ void run(const Options& o) {
                 places.size(), all.size());
   check_dataset_output_folder("--out", o.out);
   fs::create_directories(o.out);
+  const nlohmann::json settings = {{"from", o.datasets}, {"model", model_ref}, {"model_name", model.name},
+                                   {"fit", settings_json(o.fit)}};
+  // The folder is a dataset from the start, so that the jobs of a sharded run that start later
+  // write into it too (check_dataset_output_folder); the run's end writes the whole document.
+  const fs::path document = fs::path(o.out) / "dataset.json";
+  if (!fs::exists(document)) write_json_file(document.string(), dataset_header(settings), 1);
 
   const int n = static_cast<int>(places.size());
   std::vector<float> errors(n, -1.0f);
@@ -255,8 +263,6 @@ void run(const Options& o) {
       done.places.push_back(places[k]), done.ids.push_back(ids[k]), done.errors.push_back(errors[k]);
   done.skipped = skipped.load();
   print_summary(done, o.out);
-  nlohmann::json settings = {{"from", o.datasets}, {"model", model_ref}, {"model_name", model.name},
-                             {"fit", settings_json(o.fit)}};
   if (!o.shard) {
     if (done.errors.empty()) return;
     nlohmann::json doc = dataset_document(done, settings);

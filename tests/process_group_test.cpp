@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "ranks.h"
 #include "test_support.h"
@@ -62,6 +63,32 @@ TEST(ProcessGroup, ARankThatStopsStopsTheOthersWithAnError) {
   });
   EXPECT_NE(error.find("rank 0 of 2: summing the gradients failed ("), std::string::npos) << error;
   EXPECT_NE(error.find("another process of the run stopped"), std::string::npos) << error;
+}
+
+// A rank that stops answering (a stopped process, a hung node) is not waited for past the
+// timeout: the others fail their next operation then, not when it exits.
+TEST(ProcessGroup, ARankThatStopsAnsweringIsWaitedForOnlyUntilTheTimeout) {
+  const int port = free_loopback_port();
+  std::string error;
+  double waited = 0;
+  std::vector<std::thread> ranks;
+  for (int r = 0; r < 2; ++r)
+    ranks.emplace_back([&, r] {
+      const ProcessGroup group(test::loopback(r, 2, port, 2));
+      std::vector<double> v{1.0};
+      group.sum(v, "the first sum");
+      if (r == 1) {
+        std::this_thread::sleep_for(std::chrono::seconds(6));
+        return;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      error = test::error_message([&] { group.sum(v, "summing the gradients"); });
+      waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+  for (std::thread& t : ranks) t.join();
+  EXPECT_NE(error.find("rank 0 of 2: summing the gradients failed ("), std::string::npos) << error;
+  EXPECT_GE(waited, 1.5);
+  EXPECT_LT(waited, 5.0) << "waited for the rank, not for the timeout";
 }
 
 TEST(ProcessGroup, ARankAloneGivesUpAfterTheTimeout) {

@@ -13,9 +13,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "data_parallel.h"
 #include "shr/common/atomic_file.h"
 #include "shr/common/json_file.h"
-#include "data_parallel.h"
 #include "shr/common/parallel.h"
 
 namespace shr {

@@ -449,8 +449,7 @@ std::vector<DetectorEpoch> train_detector(const std::vector<Sample>& train,
   if (settings.epochs < 1 || settings.batch < 1 || settings.width < 1 || !(settings.sigma > 0))
     throw std::invalid_argument("epochs, batch, width and sigma must be positive");
   for (const Sample& s : train) face_view(s, detail::kNetworkInput, settings.context);  // checks
-  static const ProcessGroup alone;
-  const ProcessGroup& g = group ? *group : alone;
+  const ProcessGroup& g = ProcessGroup::or_alone(group);
   if (g.writes()) fs::create_directories(out_dir);
   Trainer trainer(train, validation, settings, out_dir, g);
   return trainer.run(resume, progress);

@@ -103,11 +103,6 @@ struct Rollout {
   std::vector<std::unique_ptr<Policy>> policies;  // as they ended each episode
 };
 
-const ProcessGroup& alone() {
-  static const ProcessGroup group;
-  return group;
-}
-
 // One registration per episode this rank owns; an episode that cannot be registered at all,
 // or that another rank owns, has no trace.
 Rollout rollout(const PolicyFactory& make_policy, const std::vector<RegistrationInput>& episodes,
@@ -261,7 +256,7 @@ RunBatch gather_runs(const Rollout& rollout, int sp, int steps, int input,
 
 std::vector<double> reinforce_advantages(const std::vector<std::vector<float>>& rewards, int steps,
                                          const ReinforceParams& p, const ProcessGroup* in) {
-  const ProcessGroup& group = in ? *in : alone();
+  const ProcessGroup& group = ProcessGroup::or_alone(in);
   const int runs = static_cast<int>(rewards.size());
   std::vector<double> adv(static_cast<size_t>(steps) * runs);
   for (int r = 0; r < runs; ++r) {
@@ -341,7 +336,7 @@ PolicyTrainer::PolicyTrainer(const PolicySet& initial, const RefinementParams& r
   impl_->set = initial;
   impl_->refinement = refinement;
   impl_->params = params;
-  impl_->group = group ? group : &alone();
+  impl_->group = &ProcessGroup::or_alone(group);
   torch::set_num_threads(params.threads);
   for (const PolicyNetworkWeights& w : initial.networks) {
     impl_->nets.emplace_back(w.arch);
@@ -506,7 +501,7 @@ BatchReport evaluate_policy(const PolicyFactory& make_policy,
                             const std::vector<RegistrationInput>& episodes,
                             const RefinementParams& refinement, uint64_t seed, int threads,
                             const ProcessGroup* group) {
-  const ProcessGroup& g = group ? *group : alone();
+  const ProcessGroup& g = ProcessGroup::or_alone(group);
   return summarise(rollout(make_policy, episodes, refinement, seed, threads, g), g);
 }
 

@@ -72,6 +72,11 @@ struct ProcessGroup::Impl {
 
 ProcessGroup::ProcessGroup() = default;
 
+const ProcessGroup& ProcessGroup::or_alone(const ProcessGroup* group) {
+  static const ProcessGroup alone;
+  return group ? *group : alone;
+}
+
 ProcessGroup::ProcessGroup(const ProcessGroupSettings& s) : rank_(s.rank), size_(s.world_size) {
   validate(s);
   if (size_ == 1) return;

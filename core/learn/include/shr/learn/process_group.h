@@ -39,6 +39,8 @@ class ProcessGroup {
  public:
   // A group of one.
   ProcessGroup();
+  // `group`, or this process alone where it is null (what the trainers take).
+  static const ProcessGroup& or_alone(const ProcessGroup* group);
   // Joins the run: blocks until every rank has (the timeout at most).
   explicit ProcessGroup(const ProcessGroupSettings& settings);
   ~ProcessGroup();

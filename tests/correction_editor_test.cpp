@@ -6,7 +6,9 @@
 
 #include "shr/data/sample_io.h"
 #include "shr/ui/commands.h"
+#include "shr/ui/headless.h"
 #include "shr/ui/review.h"
+#include "shr/ui/studio.h"
 #include "shr/ui/window.h"
 #include "ui_test_support.h"
 
@@ -124,6 +126,46 @@ TEST_F(CorrectionEditing, AFileThatCannotBeWrittenDropsTheEditAndSaysSo) {
   EXPECT_NE(view_.messages.error.find("the edit is dropped"), std::string::npos);
   EXPECT_EQ(editor_.corrections()->applied(), 0);
   EXPECT_TRUE(std::filesystem::is_directory(entry_));
+}
+
+// The annotators' flow as the window runs it: frames of the real Studio, whose requests (the
+// editor's press, drag and release, undo, the next sample) are served at the next frame, with
+// the residual arrows of the hypothesis on. A correction used to end the viewer here
+// (std::length_error in the renderer's residuals once the corrected sample reloaded).
+TEST_F(CorrectionEditing, TheViewerServesACorrectionAndGoesOn) {
+  ui::ViewState view;
+  view.layers.residuals = true;
+  std::optional<ui::HeadlessStudio> viewer;
+  try {
+    viewer.emplace(*source_, view, 640, 480);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "no headless OpenGL here: " << e.what();
+  }
+  ui::Studio& studio = viewer->studio();
+  const auto frame = [&] { ASSERT_NO_THROW(viewer->frame()); };
+  frame();
+  ASSERT_NE(studio.hypothesis(), nullptr);
+  const Eigen::Vector2f moved_to = studio.scene().sample.truth->fps.col(4) + Eigen::Vector2f(3, -2);
+
+  studio.corrections().press({true, 4});
+  studio.corrections().drag_to(moved_to);
+  frame();
+  studio.corrections().release();
+  frame();  // saved, and the corrected sample registered again
+  frame();  // and drawn
+  EXPECT_EQ(studio.view().messages.error, "");
+  EXPECT_TRUE(read_sample(entry_).truth->fps.col(4).isApprox(moved_to));
+  EXPECT_TRUE(studio.scene().sample.truth->fps.col(4).isApprox(moved_to));
+  ASSERT_NE(studio.hypothesis(), nullptr);
+
+  ui::apply(ui::Command::UndoCorrection, studio.view(), studio.scene());
+  frame();
+  frame();
+  EXPECT_EQ(studio.view().messages.error, "");
+  EXPECT_FALSE(read_sample(entry_).truth->fps.col(4).isApprox(moved_to));
+  ui::apply(ui::Command::NextMove, studio.view(), studio.scene());
+  frame();
+  EXPECT_NE(studio.hypothesis(), nullptr);
 }
 
 TEST(Corrections, GeneratedSamplesSayWhyTheyCannotBeCorrected) {

@@ -243,7 +243,7 @@ void OverlayRenderer::upload(const Scene& scene) {
     hypothesis_mesh_.set_shape(m.vertices, m.model->triangles);
     compared_mesh_.set_shape(m.vertices, m.model->triangles);  // another policy: the same shape
   }
-  residual_lines_.clear();
+  for (std::vector<float>& lines : residual_lines_) lines.clear();
   upload_truth(s);
   upload_hypothesis(nullptr);
   upload_compared(nullptr);
@@ -350,19 +350,18 @@ void OverlayRenderer::upload_compared(const HypothesisOverlay* c) {
 }
 
 void OverlayRenderer::set_residuals(const HypothesisOverlay* h, bool compared) {
-  // The shown hypothesis's arrows come first in the buffer, the compared one's after them.
-  std::vector<float> shown(residual_lines_.begin(), residual_lines_.begin() + 2 * residuals_.count);
-  std::vector<float> other(residual_lines_.begin() + 2 * residuals_.count, residual_lines_.end());
-  std::vector<float>& mine = compared ? other : shown;
+  std::vector<float>& mine = residual_lines_[compared ? 1 : 0];
   mine.clear();
   if (h && h->valid && true_fps_.cols() == h->projected.fps.cols()) {
     for (Eigen::Index k = 0; k < true_fps_.cols(); ++k) add_arrow(mine, h->projected.fps.col(k), true_fps_.col(k));
   }
+  const std::vector<float>& shown = residual_lines_[0];
+  const std::vector<float>& other = residual_lines_[1];
   residuals_ = {0, static_cast<GLsizei>(shown.size() / 2)};
   compared_residuals_ = {residuals_.count, static_cast<GLsizei>(other.size() / 2)};
-  residual_lines_ = shown;
-  residual_lines_.insert(residual_lines_.end(), other.begin(), other.end());
-  upload_buffer(residual_vbo_, residual_lines_.data(), residual_lines_.size() * sizeof(float));
+  std::vector<float> both = shown;
+  both.insert(both.end(), other.begin(), other.end());
+  upload_buffer(residual_vbo_, both.data(), both.size() * sizeof(float));
 }
 
 void OverlayRenderer::upload_map(const MapView& map) {

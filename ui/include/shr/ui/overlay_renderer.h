@@ -101,7 +101,9 @@ class OverlayRenderer {
   Eigen::Matrix2Xf true_fps_;  // where the residuals point (empty: no truth)
   GLuint compared_vao_ = 0, compared_vbo_ = 0, residual_vao_ = 0, residual_vbo_ = 0;
   Range compared_markers_, residuals_, compared_residuals_;  // residuals: shown, then compared
-  std::vector<float> residual_lines_;  // the shown hypothesis's, then the compared one's
+  // The shown hypothesis's arrows and the compared one's, kept apart so that either is
+  // replaced alone; the buffer holds the first, then the second.
+  std::array<std::vector<float>, 2> residual_lines_;
   GLuint occluder_vao_ = 0, occluder_vbo_ = 0;
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
   GLuint hypothesis_vao_ = 0, hypothesis_vbo_ = 0, path_vao_ = 0, path_vbo_ = 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
 
 #include "shr/data/ibug_pts.h"
 #include "shr/data/sample_io.h"
@@ -149,6 +150,42 @@ TEST(Corrections, A300wEntryIsWrittenInItsFormatAndItsOriginalKept) {
   EXPECT_EQ(contents(dir / "face.orig.pts"), original_text);
   EXPECT_TRUE(read_pts(pts.string()).col(0).isApprox(Eigen::Vector2f(1, 2), 1e-4f));
   EXPECT_NEAR(read_dataset_entry(pts.string()).roi.x, 1.0f, 1e-3f) << "the ROI follows the landmarks";
+}
+
+// The annotators' attack: links at a .pts correction's temporary names (NAME.tmp-PID-N, as
+// the writer used to name them) and at its kept original's name, to a victim outside. The
+// original landmarks are kept in a file of their own, or the correction is refused; the
+// victim is never written.
+TEST(Corrections, ACorrectionNeitherFollowsNorKeepsLinks) {
+  const auto dir = test::scratch_dir();
+  const fs::path victim = dir / "victim.txt";
+  test::write_text(victim, "the victim's");
+  fs::create_directory(dir / "ds");
+  const fs::path pts = write_300w_entry(dir / "ds", some_ibug68());
+  const std::string original = contents(pts);
+  for (const std::string name : {"face.pts", "face.orig.pts"})
+    for (int n = 0; n < 64; ++n)
+      fs::create_symlink(victim, (dir / "ds" / name).string() + ".tmp-" + std::to_string(::getpid()) +
+                                     "-" + std::to_string(n));
+  GroundTruth truth = read_dataset_entry(pts.string()).truth.value();
+  truth.fps.col(kEyeCentre) += Eigen::Vector2f(3, 4);
+  save_correction(pts.string(), truth);
+  EXPECT_EQ(contents(victim), "the victim's");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(pts)));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "ds" / "face.orig.pts")));
+  EXPECT_EQ(contents(dir / "ds" / "face.orig.pts"), original);
+
+  // A link where the original is to be kept: refused, and nothing is written.
+  fs::remove(dir / "ds" / "face.orig.pts");
+  fs::create_symlink(victim, dir / "ds" / "face.orig.pts");
+  const std::string before = contents(pts);
+  const std::string error = test::error_message([&] { save_correction(pts.string(), truth); });
+  EXPECT_NE(error.find("face.orig.pts: is not a file of the original landmarks (a symbolic link)"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(contents(pts), before);
+  EXPECT_EQ(contents(victim), "the victim's");
+  EXPECT_FALSE(is_corrected(pts.string())) << "a link is no kept original";
 }
 
 TEST(Corrections, A300wEntryRefusesOcclusionFlagsAndOtherFilesAreNoEntries) {

@@ -1,17 +1,24 @@
 #include "shr/common/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
-#include <cstdio>  // renameat2 (glibc, _GNU_SOURCE)
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
+#include <csignal>
 #include <cstdint>
+#include <cstdio>  // renameat2 (glibc, _GNU_SOURCE)
+#include <cstdlib>
+#include <cstring>
+#include <ext/stdio_filebuf.h>  // an ostream over the temporary's descriptor
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
+#include <random>
 #include <regex>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "shr/common/fnv1a.h"
 
@@ -21,10 +28,70 @@ namespace {
 
 constexpr char kTemporaryMark[] = ".tmp-";
 
-// A name beside `path` that no other writer (thread or process) picks at the same time.
-std::string temporary_beside(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + kTemporaryMark + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+// A name beside `path` that no other writer picks, and no one can plant beforehand:
+// NAME.tmp-PID-R, R a random number (the PID tells a dead writer's leftovers from a live one's).
+std::string temporary_name_beside(const std::string& path) {
+  static std::mutex mutex;
+  static std::mt19937_64 random{std::random_device{}()};
+  const std::lock_guard<std::mutex> lock(mutex);
+  return path + kTemporaryMark + std::to_string(::getpid()) + "-" + std::to_string(random() >> 1);
+}
+
+// The mode (and, where this process may give it, the owner) the replacement of `path` takes:
+// those of the file it replaces. A file this user could not write in place is refused, so
+// that a rewrite never does what an edit in place could not (replace a 0444 file, or another
+// user's). A symbolic link at `path` is replaced, never followed: its target is left alone.
+struct Replaced {
+  bool existed = false;
+  struct stat st {};
+};
+Replaced replaced_file(const std::string& path) {
+  Replaced r;
+  if (::lstat(path.c_str(), &r.st) != 0) return r;
+  if (S_ISLNK(r.st.st_mode)) return r;
+  if (!S_ISREG(r.st.st_mode))
+    throw std::runtime_error(path + ": cannot write (it is not a regular file)");
+  if (::faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0)
+    throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) +
+                             "; the file is not writable by this user, so it is not replaced)");
+  r.existed = true;
+  return r;
+}
+
+// Creates a temporary file for `path` exclusively (O_EXCL | O_NOFOLLOW: never a file or link
+// someone put there); returns its name and descriptor.
+std::pair<std::string, int> create_exclusively_beside(const std::string& path) {
+  for (int attempt = 0;; ++attempt) {
+    std::string name = temporary_name_beside(path);
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) return {std::move(name), fd};
+    if (errno != EEXIST || attempt == 16)
+      throw std::runtime_error(path + ": cannot write (cannot create " + name + ": " +
+                               std::strerror(errno) + ")");
+  }
+}
+
+// The temporary file that is to replace `path`, with the replaced file's mode and owner.
+std::pair<std::string, int> create_temporary_beside(const std::string& path) {
+  const Replaced replaced = replaced_file(path);
+  auto created = create_exclusively_beside(path);
+  if (replaced.existed) {
+    const struct stat& st = replaced.st;
+    // A different owner is kept where this process may give it (root); elsewhere the new file
+    // is this user's, as this user's edit in place of a file of the same group would leave it.
+    if (st.st_uid != ::geteuid() || st.st_gid != ::getegid())
+      (void)!::fchown(created.second, st.st_uid, st.st_gid);
+    (void)!::fchmod(created.second, st.st_mode & 07777);
+  }
+  return created;
+}
+
+// Whether `name` is a temporary (NAME.tmp-PID-R) of a process that is gone.
+bool is_dead_writers_temporary(const std::string& name) {
+  if (!is_temporary_file_name(name)) return false;
+  const size_t mark = name.rfind(kTemporaryMark);
+  const long pid = std::strtol(name.c_str() + mark + sizeof kTemporaryMark - 1, nullptr, 10);
+  return pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 std::string folder_of(const std::string& path) {
@@ -39,7 +106,8 @@ void remove_abandoned_staging(const std::filesystem::path& dir) {
   std::error_code error;
   for (const fs::directory_entry& e : fs::directory_iterator(parent, error)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind(dir.filename().string() + kTemporaryMark, 0) == 0 && is_temporary_file_name(name))
+    if (name.rfind(dir.filename().string() + kTemporaryMark, 0) == 0 &&
+        is_dead_writers_temporary(name))
       fs::remove_all(e.path(), error);
   }
 }
@@ -57,13 +125,30 @@ std::string content_hash(const std::string& path) {
 }
 
 // STEM + EXTENSION or STEM.<16 hex> + EXTENSION: a data file `write_described_file` wrote.
-bool is_data_file_of(const std::string& name, const std::string& stem, const std::string& extension) {
+bool is_data_file_of(const std::string& name, const std::string& stem,
+                     const std::string& extension) {
   static const std::regex hash_part("\\.[0-9a-f]{16}");
   if (name.size() < stem.size() + extension.size() || name.rfind(stem, 0) != 0 ||
       name.compare(name.size() - extension.size(), extension.size(), extension) != 0)
     return false;
   const std::string middle = name.substr(stem.size(), name.size() - stem.size() - extension.size());
   return middle.empty() || std::regex_match(middle, hash_part);
+}
+
+// Runs `write` (which fills `temporary`), flushes it and renames it onto `path`; on any
+// failure the temporary is removed and `path` left as it was.
+void commit_temporary(const std::string& path, const std::string& temporary,
+                      const std::function<void()>& write) {
+  try {
+    write();
+    sync_to_disk(temporary);
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+      throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  sync_to_disk(folder_of(path));
 }
 
 }  // namespace
@@ -77,6 +162,18 @@ void sync_to_disk(const std::string& path) {
   if (!ok) throw std::runtime_error(path + ": cannot write (" + std::strerror(error) + ")");
 }
 
+int remove_dead_writers_temporaries(const std::string& folder) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code error;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, error)) {
+    if (!is_dead_writers_temporary(e.path().filename().string())) continue;
+    std::error_code ignored;
+    removed += fs::remove_all(e.path(), ignored) > 0;  // a link itself, never what it names
+  }
+  return removed;
+}
+
 bool is_temporary_file_name(const std::string& name) {
   static const std::regex pattern(".+\\.tmp-[0-9]+-[0-9]+");
   return std::regex_match(name, pattern);
@@ -84,17 +181,9 @@ bool is_temporary_file_name(const std::string& name) {
 
 void write_via_temporary_path(const std::string& path,
                               const std::function<void(const std::string&)>& write) {
-  const std::string temporary = temporary_beside(path);
-  try {
-    write(temporary);
-    sync_to_disk(temporary);
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-      throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
-  } catch (...) {
-    std::remove(temporary.c_str());
-    throw;
-  }
-  sync_to_disk(folder_of(path));
+  const auto [temporary, fd] = create_temporary_beside(path);
+  ::close(fd);  // the writer opens it by name; it exists, so O_TRUNC opens this file
+  commit_temporary(path, temporary, [&] { write(temporary); });
 }
 
 void write_folder_atomically(const std::string& dir,
@@ -103,9 +192,11 @@ void write_folder_atomically(const std::string& dir,
   fs::path target = fs::path(dir).lexically_normal();
   if (!target.has_filename()) target = target.parent_path();  // "out/checkpoint/"
   remove_abandoned_staging(target);
-  const std::string staging = temporary_beside(target.string());
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const std::string staging = temporary_name_beside(target.string());
   try {
-    fs::create_directories(staging);
+    if (!fs::create_directory(staging))  // never a folder or link someone put there
+      throw std::runtime_error(dir + ": cannot write (" + staging + " exists)");
     write(staging);
     for (const fs::directory_entry& e : fs::directory_iterator(staging))
       if (e.is_regular_file()) sync_to_disk(e.path().string());
@@ -126,12 +217,14 @@ void write_folder_atomically(const std::string& dir,
 
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
-  write_via_temporary_path(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error(path + ": cannot write (cannot create " + temporary + ")");
+  const auto [temporary, fd] = create_temporary_beside(path);
+  commit_temporary(path, temporary, [&, fd = fd] {
+    __gnu_cxx::stdio_filebuf<char> buffer(fd, std::ios::out | std::ios::binary);  // closes fd
+    std::ostream out(&buffer);
     write(out);
-    out.close();
-    if (!out) throw std::runtime_error(path + ": cannot write (the disk may be full)");
+    out.flush();
+    if (!out || buffer.close() == nullptr)
+      throw std::runtime_error(path + ": cannot write (the disk may be full)");
   });
 }
 
@@ -141,7 +234,8 @@ std::string write_described_file(const std::string& description_path, const std:
   namespace fs = std::filesystem;
   const fs::path folder = folder_of(description_path);
   const std::string stem = fs::path(description_path).stem().string();
-  const std::string temporary = temporary_beside((folder / (stem + extension)).string());
+  const auto [temporary, fd] = create_exclusively_beside((folder / (stem + extension)).string());
+  ::close(fd);  // the writer opens it by name
   std::string name;
   bool existed = false;
   try {
@@ -150,7 +244,8 @@ std::string write_described_file(const std::string& description_path, const std:
     existed = fs::exists(folder / name);  // the same bytes: the file stays as it is
     sync_to_disk(temporary);
     if (std::rename(temporary.c_str(), (folder / name).c_str()) != 0)
-      throw std::runtime_error((folder / name).string() + ": cannot write (" + std::strerror(errno) + ")");
+      throw std::runtime_error((folder / name).string() + ": cannot write (" +
+                               std::strerror(errno) + ")");
     sync_to_disk(folder.string());
     write_description(name);
   } catch (...) {
@@ -161,13 +256,15 @@ std::string write_described_file(const std::string& description_path, const std:
   // Older data, and what writers of this pair killed before their rename left.
   const std::string description_name = fs::path(description_path).filename().string();
   const auto left_by_a_killed_writer = [&](const std::string& other) {
-    return is_temporary_file_name(other) && (other.rfind(stem + extension + kTemporaryMark, 0) == 0 ||
-                                             other.rfind(description_name + kTemporaryMark, 0) == 0);
+    return is_dead_writers_temporary(other) &&
+           (other.rfind(stem + extension + kTemporaryMark, 0) == 0 ||
+            other.rfind(description_name + kTemporaryMark, 0) == 0);
   };
   std::error_code error;
   for (const fs::directory_entry& e : fs::directory_iterator(folder, error)) {
     const std::string other = e.path().filename().string();
-    if (other != name && (is_data_file_of(other, stem, extension) || left_by_a_killed_writer(other)))
+    if (other != name &&
+        (is_data_file_of(other, stem, extension) || left_by_a_killed_writer(other)))
       fs::remove(e.path(), error);
   }
   return name;

@@ -140,7 +140,9 @@ bool is_kept_original(const std::string& path) {
   return fs::path(path).stem().extension() == ".orig";
 }
 
-bool is_corrected(const std::string& entry) { return fs::exists(kept_original_path(entry)); }
+bool is_corrected(const std::string& entry) {
+  return fs::is_regular_file(fs::symlink_status(kept_original_path(entry)));
+}
 
 bool keeps_occlusion_flags(const std::string& entry) {
   return fs::path(entry).extension() == ".json";
@@ -153,7 +155,12 @@ void save_correction(const std::string& entry, const GroundTruth& truth) {
   if (extension == ".pts" && (truth.fp_visibility || truth.nfp_visibility))
     throw std::invalid_argument(entry + ": a 300-W .pts file keeps no occlusion flags");
   const std::string original = kept_original_path(entry);
-  if (!fs::exists(original)) {
+  const fs::file_status kept = fs::symlink_status(original);
+  if (fs::exists(kept) && !fs::is_regular_file(kept))  // never follow a link planted there
+    throw std::runtime_error(original + ": is not a file of the original landmarks (" +
+                             (fs::is_symlink(kept) ? "a symbolic link" : "not a regular file") +
+                             "): remove it to correct " + entry);
+  if (!fs::exists(kept)) {
     const std::string bytes = file_bytes(entry);
     write_file_atomically(original, [&](std::ostream& out) { out << bytes; });
   }

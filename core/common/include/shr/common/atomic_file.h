@@ -1,6 +1,10 @@
 // Writing a file so that readers see either the old contents or the new, never a part: the
 // contents go to a temporary file beside it, which is flushed to the disk (fsync) and then
 // replaces it by a rename (atomic on one file system), after which the folder is flushed too.
+// The temporary file is created exclusively (O_EXCL | O_NOFOLLOW) under a name no one can
+// plant beforehand, NAME.tmp-PID-R with R random, and takes the mode (and, for root, the
+// owner) of the file it replaces; a file this user could not write in place is refused. A
+// symbolic link at the path is replaced, never written through.
 // An annotator's correction or a session must not leave half a file behind when the disk
 // fills, the writer throws or is killed, or the machine loses power (without the fsync, ext4
 // may commit the rename before the data: an empty file after a crash).
@@ -48,7 +52,11 @@ std::string write_described_file(const std::string& description_path, const std:
 void sync_to_disk(const std::string& path);
 
 // Whether `name` is one of the temporary files these writers leave when they are killed
-// before the rename (NAME.tmp-PID-N): never data, safe to remove.
+// before the rename (NAME.tmp-PID-R): never data, safe to remove once process PID is gone.
 bool is_temporary_file_name(const std::string& name);
+
+// Removes the temporary files and staging folders in `folder` whose writing process is gone
+// (killed before its rename); returns how many. Another live process's are left alone.
+int remove_dead_writers_temporaries(const std::string& folder);
 
 }  // namespace shr

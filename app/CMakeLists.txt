@@ -46,6 +46,7 @@ add_executable(shr
   measure_boxes_command.cpp
   merge_command.cpp
   occlude_command.cpp
+  output_folder.cpp
   reconstruct_command.cpp
   launch_command.cpp
   learning.cpp

@@ -64,6 +64,8 @@ void export_annotations(const ExportOptions& o) {
     });
   }
   if (o.format == "cvat") {
+    // A missing folder is created, as for labelme's folder of files.
+    if (const fs::path folder = fs::path(o.out).parent_path(); !folder.empty()) fs::create_directories(folder);
     write_file_atomically(o.out, [&](std::ostream& out) { out << cvat_xml(images); });
   } else {
     fs::create_directories(o.out);

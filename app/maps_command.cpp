@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "detector_input.h"
+#include "output_folder.h"
 #include "progress.h"
 #include "shard_option.h"
 #include "shr/common/json_file.h"
@@ -33,7 +34,7 @@ struct MapsOptions {
 // OUT/dataset.json, before any sample: the folder is a dataset from the start, so that the
 // jobs of a sharded run that start later write into it too (check_dataset_output_folder). The
 // same document from every shard: nothing in it is a shard's.
-void write_dataset_document(const MapsOptions& o) {
+void write_dataset_document(const MapsOptions& o, const CLI::App& command) {
   const nlohmann::json doc = {{"format", "shr-dataset"},
                               {"version", kSampleFormatVersion},
                               {"generator", "shr maps"},
@@ -42,7 +43,8 @@ void write_dataset_document(const MapsOptions& o) {
                               {"split", o.split.split},
                               {"fp_net", o.detectors.fp_net},
                               {"nfp_net", o.detectors.nfp_net},
-                              {"crop", crop_rule(o.detectors.crop)}};
+                              {"crop", crop_rule(o.detectors.crop)},
+                              {"options", recorded_options(command)}};
   write_json_file((std::filesystem::path(o.out) / "dataset.json").string(), doc, 1);
 }
 
@@ -63,7 +65,7 @@ void add_maps_command(CLI::App& cli) {
                    "Only the entries of shard I of N (0 <= I < N; an entry is in the shard its "
                    "sample id's FNV-1a hash modulo N says, a photo by its file name): N jobs "
                    "with one --out write what one job writes");
-  c->callback([o] {
+  c->callback([o, c] {
     o->detectors.replace_maps = true;
     DetectorContext detectors(o->detectors);
     detectors.fp();  // the networks load (or fail) once, before any photo
@@ -73,9 +75,10 @@ void add_maps_command(CLI::App& cli) {
     if (o->shard)
       std::printf("shard %s: %zu of the inputs' %zu entries\n", shard_text(*o->shard).c_str(),
                   entries.size(), all.size());
+    const bool fresh = is_fresh_output_folder("--out", o->out);
+    auto lock = lock_output_folder("--out", o->out, *c);
     check_dataset_output_folder("--out", o->out);
-    std::filesystem::create_directories(o->out);
-    write_dataset_document(*o);
+    write_dataset_document(*o, *c);
     Progress progress("maps", static_cast<int>(entries.size()));
     int written = 0, failed = 0;
     for (const std::string& e : entries) {
@@ -89,6 +92,8 @@ void add_maps_command(CLI::App& cli) {
       progress.advance();
     }
     progress.finish();
+    lock.reset();
+    if (written == 0 && fresh) remove_if_nothing_written(o->out);
     std::printf("wrote %d samples to %s%s\n", written, o->out.c_str(),
                 failed ? (", " + std::to_string(failed) + " inputs failed").c_str() : "");
     if (failed) throw CLI::RuntimeError(1);

@@ -9,7 +9,10 @@
 #include "command_line.h"
 #include "commands.h"
 #include "detector_input.h"
+#include "output_folder.h"
 #include "progress.h"
+#include "shr/common/json_file.h"
+#include "shr/common/tool_provenance.h"
 #include "shr/data/occluders.h"
 #include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
@@ -44,10 +47,19 @@ void add_occlude_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--seed", o->seed, "Seed of the patches")->capture_default_str();
   add_split_options(*c, o->split);
-  c->callback([o] {
+  c->callback([o, c] {
     const std::vector<std::string> entries = entries_in_split({o->dataset}, o->split);
+    const bool fresh = is_fresh_output_folder("--out", o->out);
+    auto lock = lock_output_folder("--out", o->out, *c);
     check_dataset_output_folder("--out", o->out);
-    std::filesystem::create_directories(o->out);
+    write_json_file((std::filesystem::path(o->out) / "dataset.json").string(),
+                    {{"format", "shr-dataset"},
+                     {"version", kSampleFormatVersion},
+                     {"generator", "shr occlude"},
+                     {"tool", tool_provenance()},
+                     {"from", o->dataset},
+                     {"options", recorded_options(*c)}},
+                    1);
     Progress progress("occlude", static_cast<int>(entries.size()));
     BatchErrors errors;
     int written = 0;
@@ -66,6 +78,8 @@ void add_occlude_command(CLI::App& cli) {
       progress.advance();
     }
     progress.finish();
+    lock.reset();
+    if (written == 0 && fresh) remove_if_nothing_written(o->out);
     std::printf("wrote %d occluded samples (%.0f%% of each face ROI) to %s\n", written,
                 100.0 * o->level, o->out.c_str());
     errors.check(entries.size(), "entries");

@@ -17,6 +17,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "detector_input.h"
+#include "output_folder.h"
 #include "progress.h"
 #include "shard_option.h"
 #include "shr/common/json_file.h"
@@ -143,7 +144,8 @@ nlohmann::json dataset_header(const nlohmann::json& settings) {
   return {{"format", "shr-dataset"},        {"version", kSampleFormatVersion},
           {"generator", "shr reconstruct"}, {"tool", tool_provenance()},
           {"from", settings["from"]},       {"model", settings["model"]},
-          {"model_name", settings["model_name"]}, {"fit", settings["fit"]}};
+          {"model_name", settings["model_name"]}, {"fit", settings["fit"]},
+          {"options", settings["options"]}};
 }
 
 // OUT/dataset.json but its command (or, of a sharded run, commands).
@@ -209,7 +211,7 @@ void gather_shards(const Options& o, const nlohmann::json& settings) {
   write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
 }
 
-void run(const Options& o) {
+void run(const Options& o, const CLI::App& command) {
   const std::string model_ref = model_reference(o.model);
   const FaceModel model = load_face_model(model_ref);
   const std::vector<std::string> all = entries_in_split(o.datasets, o.split);
@@ -218,10 +220,10 @@ void run(const Options& o) {
   if (o.shard)
     std::printf("shard %s: %zu of the datasets' %zu entries\n", shard_text(*o.shard).c_str(),
                 places.size(), all.size());
+  auto lock = lock_output_folder("--out", o.out, command);
   check_dataset_output_folder("--out", o.out);
-  fs::create_directories(o.out);
   const nlohmann::json settings = {{"from", o.datasets}, {"model", model_ref}, {"model_name", model.name},
-                                   {"fit", settings_json(o.fit)}};
+                                   {"fit", settings_json(o.fit)}, {"options", recorded_options(command)}};
   // The folder is a dataset from the start, so that the jobs of a sharded run that start later
   // write into it too (check_dataset_output_folder); the run's end writes the whole document.
   const fs::path document = fs::path(o.out) / "dataset.json";
@@ -316,7 +318,7 @@ void add_reconstruct_command(CLI::App& cli) {
                    "Only the entries of shard I of N (0 <= I < N; by the FNV-1a hash of the "
                    "sample id) and OUT/shards/I-of-N.json; the job that completes the set writes "
                    "OUT/dataset.json, as one run does (its 'commands' the shards')");
-  c->callback([o] { run(*o); });
+  c->callback([o, c] { run(*o, *c); });
 }
 
 }  // namespace shr::app

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "model_options.h"
+#include "output_folder.h"
 #include "progress.h"
 #include "shr/common/json_file.h"
 #include "shr/common/parallel.h"
@@ -38,7 +39,7 @@ struct SynthOptions {
   SynthConfig config;
 };
 
-void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
+void write_dataset_document(const SynthOptions& o, const FaceModel& model, const CLI::App& command) {
   const nlohmann::json doc = {{"format", "shr-dataset"},
                               {"version", kSampleFormatVersion},
                               {"generator", "shr synth"},
@@ -48,7 +49,8 @@ void write_dataset_document(const SynthOptions& o, const FaceModel& model) {
                               {"seed", o.seed},
                               {"model", o.model.model},
                               {"model_name", model.name},
-                              {"config", nlohmann::json::parse(config_json(o.config))}};
+                              {"config", nlohmann::json::parse(config_json(o.config))},
+                              {"options", recorded_options(command)}};
   write_json_file((fs::path(o.out) / "dataset.json").string(), doc, 1);
 }
 
@@ -72,7 +74,7 @@ void check_output_folder(const std::string& out, bool overwrite) {
     throw std::runtime_error("--out " + out + ": holds samples already; pass --overwrite to replace them");
 }
 
-void synth(SynthOptions o) {
+void synth(SynthOptions o, const CLI::App& command) {
   o.config.image = {o.image, o.image};
   o.config.maps = {o.maps, o.maps};
   o.config.pose.kind =
@@ -88,12 +90,13 @@ void synth(SynthOptions o) {
   if (o.first > std::numeric_limits<int>::max() - (o.count - 1))  // the last index must not wrap
     throw CLI::ValidationError("--first", std::to_string(o.first) + " with --count " + std::to_string(o.count) +
                                               ": the last sample's index would pass 2147483647");
+  // Its own check below refuses any samples without --overwrite, whoever's run made them.
+  const auto lock = lock_output_folder("--out", o.out, command, /*replacing=*/true);
   check_output_folder(o.out, o.overwrite);
-  fs::create_directories(o.out);
   const FaceModel model = load_face_model(o.model.model, o.model.landmarks);
   o.config = for_model(o.config, model);
   if (!o.config.pose.fixed) std::printf("yaw drawn in +-%.0f degrees\n", *o.config.pose.yaw_max);
-  write_dataset_document(o, model);
+  write_dataset_document(o, model, command);
 
   Progress progress("synth", o.count);
   std::vector<std::string> written(static_cast<size_t>(o.count));
@@ -178,7 +181,7 @@ void add_synth_command(CLI::App& cli) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   s->add_flag("--overwrite", o->overwrite, "Replace the samples of an existing dataset");
-  s->callback([o] { synth(*o); });
+  s->callback([o, s] { synth(*o, *s); });
 }
 
 }  // namespace shr::app

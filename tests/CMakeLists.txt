@@ -45,6 +45,7 @@ add_executable(shr_core_tests
   move_alternatives_test.cpp
   npy_test.cpp
   occluders_test.cpp
+  output_lock_test.cpp
   paper_figures_test.cpp
   plot_test.cpp
   plugin_test.cpp
@@ -273,6 +274,35 @@ add_test(NAME cli.dataset.validate_reports_a_torn_write
          COMMAND sh -c "rm -rf ${cli_torn}; ${shr} synth --count 2 --out ${cli_torn} --image-size 64 --map-size 16 >/dev/null && rm ${cli_torn}/000001.json && ${shr} dataset validate ${cli_torn}; echo exit=$?")
 set_tests_properties(cli.dataset.validate_reports_a_torn_write PROPERTIES PASS_REGULAR_EXPRESSION
                      "error: [^\n]*000001.fp.npy: left by an interrupted write \\(no entry names it\\)[^\n]*\n.*000001.png: left by.*1 samples, 0 bad, 0 with warnings, 3 files left by interrupted writes\n.*exit=1")
+# One run at a time writes into an output folder (output_lock.h), and a folder keeps one run's
+# samples: a live run's lock (a process of this host, here a sleep) keeps a run with other
+# options out, naming it; once that process is gone its lock is removed and the run goes on;
+# a later run with other options is refused, naming them (the dataset.json records every
+# option); two runs started at once never both write.
+set(cli_locked ${SHR_TEST_OUTPUT_DIR}/cli_locked)
+add_test(NAME cli.occlude.a_live_runs_lock_keeps_another_run_out
+         COMMAND sh -c "rm -rf ${cli_locked}; mkdir -p ${cli_locked}; sleep 60 & p=$!; h=$(hostname); printf '{\"format\": \"shr-lock\", \"version\": 1, \"settings\": \"{}\", \"command\": \"shr occlude x --seed 1\", \"host\": \"%s\", \"pid\": %s, \"started\": \"2026-01-01T00:00:00Z\"}' $h $p > ${cli_locked}/.shr-lock.$h.$p && ${shr} occlude ${cli_dataset} --seed 2 --out ${cli_locked}; echo exit=$?; kill $p; wait $p; ${shr} occlude ${cli_dataset} --seed 2 --out ${cli_locked} && ls -A ${cli_locked} | grep -c shr-lock")
+set_tests_properties(cli.occlude.a_live_runs_lock_keeps_another_run_out PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "shr: --out [^\n]*cli_locked: another run is writing into this folder \\(shr occlude x --seed 1, process [0-9]+ on [^,]+, since 2026-01-01T00:00:00Z\\)[^\n]*\nexit=1\n.*wrote 6 occluded samples[^\n]*\n0\n$")
+set(cli_other_run ${SHR_TEST_OUTPUT_DIR}/cli_other_run)
+add_test(NAME cli.occlude.refuses_a_folder_of_another_runs_samples
+         COMMAND sh -c "rm -rf ${cli_other_run} && ${shr} occlude ${cli_dataset} --seed 1 --out ${cli_other_run} >/dev/null 2>&1 && ${shr} occlude ${cli_dataset} --seed 1 --out ${cli_other_run} >/dev/null 2>&1 && ${shr} occlude ${cli_dataset} --seed 2 --level 0.2 --out ${cli_other_run}; echo exit=$?; grep -c '\"--level\"' ${cli_other_run}/dataset.json")
+set_tests_properties(cli.occlude.refuses_a_folder_of_another_runs_samples PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "^shr: --out [^\n]*cli_other_run: holds the samples of another run of shr occlude \\(--level 0.2 here, 0.09 there. --seed 2 here, 1 there\\). choose another folder, or remove that one\nexit=1\n1\n$")
+set(cli_racing ${SHR_TEST_OUTPUT_DIR}/cli_racing)
+add_test(NAME cli.occlude.two_runs_at_once_never_both_write
+         COMMAND sh -c "for i in 1 2 3 4 5; do rm -rf ${cli_racing}; ${shr} occlude ${cli_dataset} --seed 1 --out ${cli_racing} >/dev/null 2>&1 & a=$!; ${shr} occlude ${cli_dataset} --seed 2 --level 0.2 --out ${cli_racing} >/dev/null 2>&1; b=$?; wait $a; a=$?; echo runs=$a,$b; done")
+set_tests_properties(cli.occlude.two_runs_at_once_never_both_write PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "runs=[01],[01]\nruns=[01],[01]\nruns=[01],[01]\nruns=[01],[01]\nruns=[01],[01]\n"
+                     FAIL_REGULAR_EXPRESSION "runs=0,0")
+# What a run leaves: maps whose every input fails leaves no folder; CVAT's export creates its
+# folder as labelme's does.
+set(cli_no_maps ${SHR_TEST_OUTPUT_DIR}/cli_no_maps)
+add_test(NAME cli.maps.every_input_failing_leaves_no_folder
+         COMMAND sh -c "rm -rf ${cli_no_maps} && ${shr} maps ${CMAKE_CURRENT_SOURCE_DIR}/golden/help_overlay.png --out ${cli_no_maps}; echo exit=$?; ls -A ${cli_no_maps}")
+set_tests_properties(cli.maps.every_input_failing_leaves_no_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "no face found.*wrote 0 samples[^\n]*1 inputs failed\nexit=1\nls: cannot access[^\n]*cli_no_maps[^\n]*No such file or directory\n")
+
 # shr annotations: a dataset to CVAT and back leaves it unchanged; a point edited in the file
 # comes back as that landmark moved, the original kept; an image not in the dataset is refused
 # before anything changes; labelme gets one file per image; --flagged takes a review's flags.
@@ -289,6 +319,10 @@ add_test(NAME cli.annotations.labelme_one_file_per_image
          COMMAND sh -c "${shr} annotations export ${cli_annot}/data --format labelme --all --out ${cli_annot}/labelme && ls ${cli_annot}/labelme && ${shr} annotations import ${cli_annot}/labelme ${cli_annot}/data")
 set_tests_properties(cli.annotations.labelme_one_file_per_image PROPERTIES FIXTURES_REQUIRED cli_annotations
                      PASS_REGULAR_EXPRESSION "wrote 2 images [^\n]*\n000000.json\n000001.json\n2 images read, 0 entries corrected, 2 unchanged\n$")
+add_test(NAME cli.annotations.cvat_export_creates_its_folder
+         COMMAND sh -c "rm -rf ${cli_annot}/new && ${shr} annotations export ${cli_annot}/data --format cvat --all --out ${cli_annot}/new/folder/a.xml && test -f ${cli_annot}/new/folder/a.xml && echo made")
+set_tests_properties(cli.annotations.cvat_export_creates_its_folder PROPERTIES FIXTURES_REQUIRED cli_annotations
+                     PASS_REGULAR_EXPRESSION "wrote 2 images [^\n]*a.xml\nmade\n$")
 add_test(NAME cli.annotations.exports_the_flagged_samples
          COMMAND sh -c "printf 'id,flagged,note\\n000001,1,\"the chin\"\\n000000,0,\\n' > ${cli_annot}/review.csv && ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/review.csv --out ${cli_annot}/flagged.xml && grep -c '<image ' ${cli_annot}/flagged.xml && printf 'id,flagged,note\\n000009,1,\\n' > ${cli_annot}/other.csv; ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/other.csv --out ${cli_annot}/other.xml; echo exit=$?")
 set_tests_properties(cli.annotations.exports_the_flagged_samples PROPERTIES FIXTURES_REQUIRED cli_annotations

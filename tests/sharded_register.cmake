@@ -59,7 +59,7 @@ add_test(NAME cli.shard.maps_and_reconstruct_write_what_one_run_writes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_datasets.sh ${shr} ${shr_test_python}
                  ${cli_dataset} ${SHR_TEST_OUTPUT_DIR}/cli_sharded_datasets)
 set_tests_properties(cli.shard.maps_and_reconstruct_write_what_one_run_writes PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: [^\n]*rec.two/shards/0-of-2.json: is not a shard of this run \\(other datasets, model, fit or build\\). give each run its own --out\n$")
+                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: --out rec.two: holds the samples of another run of shr reconstruct \\(--iterations 1 here, 5 there\\). choose another folder, or remove that one\n$")
 # shr train-visibility: 2 shards' observations merged fit the model of one run, byte for byte,
 # and report the same.
 set(cli_vis_shards ${SHR_TEST_OUTPUT_DIR}/cli_visibility_shards)

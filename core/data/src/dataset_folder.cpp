@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shr/common/atomic_file.h"
+#include "shr/data/output_lock.h"
 #include "shr/data/sample_io.h"
 
 namespace shr {
@@ -93,19 +94,28 @@ int remove_entries_except(const std::string& dir, const std::set<std::string>& k
   return removed;
 }
 
+namespace {
+
+// Files being written (another job's, of a sharded run) and runs' lock files (output_lock.h):
+// as good as nothing in an output folder.
+bool holds_only_runs_files(const std::string& dir) {
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (!is_temporary_file_name(name) && !is_output_lock_name(name)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool is_fresh_output_folder(const std::string& flag, const std::string& dir) {
-  if (!fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir))) return true;
+  if (!fs::exists(dir)) return true;
   if (!fs::is_directory(dir)) throw std::runtime_error(flag + " " + dir + ": is a file, not a folder");
-  return false;
+  return holds_only_runs_files(dir);
 }
 
 void check_dataset_output_folder(const std::string& flag, const std::string& dir) {
   if (is_fresh_output_folder(flag, dir)) return;
-  // Files being written (another job's, of a sharded run) and nothing else: as good as empty.
-  bool only_temporaries = true;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir))
-    only_temporaries = only_temporaries && is_temporary_file_name(e.path().filename().string());
-  if (only_temporaries) return;
   if (sample_entries(dir).empty() && !fs::exists(fs::path(dir) / "dataset.json"))
     throw std::runtime_error(flag + " " + dir +
                              ": holds files that are not a dataset in the sample format; choose an empty folder");

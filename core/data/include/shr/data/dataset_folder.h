@@ -19,7 +19,7 @@ std::vector<std::string> sample_entries(const std::string& dir);
 // the JSON when it does not parse.
 std::vector<std::string> entry_files(const std::string& json_path);
 
-// Files a killed writer left in a sample-format dataset folder: temporaries (NAME.tmp-PID-N)
+// Files a killed writer left in a sample-format dataset folder: temporaries (NAME.tmp-PID-R)
 // and an entry's image or maps (ID.png, ID.jpg, ID.fp.npy, ID.nfp.npy) with no ID.json, which no
 // entry names (the maps even when no entry is left). Empty for a folder of 300-W files.
 std::vector<std::string> torn_write_leftovers(const std::string& dir);
@@ -28,14 +28,15 @@ std::vector<std::string> torn_write_leftovers(const std::string& dir);
 // first; returns how many it removed. Never touches a file no removed entry names.
 int remove_entries_except(const std::string& dir, const std::set<std::string>& kept);
 
-// Whether an output folder `dir` is missing or empty, so that a command may write into it
+// Whether an output folder `dir` is missing or empty (but for files being written,
+// NAME.tmp-PID-R, and runs' lock files, output_lock.h), so that a command may write into it
 // freely; throws "FLAG DIR: is a file, not a folder" when it is a file.
 bool is_fresh_output_folder(const std::string& flag, const std::string& dir);
 
 // A command that writes samples (occlude, maps, reconstruct) writes into a missing or empty
 // folder or a dataset in the sample format, never over a folder of a user's other files (a
 // 000000.png of theirs): throws "FLAG DIR: holds files that are not a dataset ..." otherwise.
-// A folder of files being written (NAME.tmp-PID-N) alone counts as empty.
+// A folder of files being written and lock files alone counts as empty.
 void check_dataset_output_folder(const std::string& flag, const std::string& dir);
 
 }  // namespace shr

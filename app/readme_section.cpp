@@ -1,6 +1,7 @@
 #include "readme_section.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +32,9 @@ void rewrite_readme_section(const ReadmeSection& readme, const std::string& cont
     throw std::runtime_error(readme.path + ": " + e.what());
   }
   write_file_atomically(readme.path, [&](std::ostream& out) { out << updated; });
+  // What rewrites that were killed left beside it (NAME.tmp-PID-R of a process that is gone).
+  const std::string folder = std::filesystem::path(readme.path).parent_path().string();
+  remove_dead_writers_temporaries(folder.empty() ? "." : folder);
   if (!quiet) std::printf("rewrote the section '%s' of %s\n", readme.name.c_str(), readme.path.c_str());
 }
 

@@ -476,6 +476,12 @@ add_test(NAME cli.report.makes_the_figures_asked
                  --figures fig7 --policy greedy)
 set_tests_properties(cli.report.makes_the_figures_asked PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "report \\[#+\\] 6/6.*wrote .*cli_report_fig7/index.md \\(1 section, 6 samples\\)")
+# --readme: the rewritten README keeps its mode, and what killed rewrites left beside it goes.
+set(cli_readme ${SHR_TEST_OUTPUT_DIR}/cli_readme)
+add_test(NAME cli.report.readme_keeps_its_mode_and_loses_dead_temporaries
+         COMMAND sh -c "rm -rf ${cli_readme} && mkdir -p ${cli_readme} && printf 'a\\n<!-- report: t -->\\nold\\n<!-- end of report: t -->\\n' > ${cli_readme}/R.md && chmod 600 ${cli_readme}/R.md && true & wait $! && echo torn > ${cli_readme}/R.md.tmp-$!-7 && ${shr} report ${cli_dataset} --out ${cli_readme}/report --figures fig7 --policy greedy --quiet --readme ${cli_readme}/R.md --readme-section t && stat -c %a ${cli_readme}/R.md && ls ${cli_readme} && grep -c 'old' ${cli_readme}/R.md")
+set_tests_properties(cli.report.readme_keeps_its_mode_and_loses_dead_temporaries PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     PASS_REGULAR_EXPRESSION "^600\nR.md\nreport\n0\n$")
 add_test(NAME cli.report.missing_training_log_is_named
          COMMAND $<TARGET_FILE:shr> report ${cli_dataset} --out ${SHR_TEST_OUTPUT_DIR}/cli_report_bad
                  --quiet --training /nonexistent/training.csv)

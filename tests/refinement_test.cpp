@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "shr/evaluation/evaluation.h"
+#include "shr/evaluation/summary.h"
 #include "shr/registration/trace_io.h"
 #include "synthetic_faces.h"
 
@@ -188,6 +192,72 @@ TEST_F(Refinement, FallsBackToFpAllWhenTooFewFPsAreJudgedVisible) {
   const Trace usual = refine({s, m, visibility_}, greedy);
   EXPECT_FALSE(usual.best.fallback || usual.fp_vis.fallback);
   EXPECT_EQ(usual.moves.size(), 360u);
+}
+
+// The visible FPs and the SPs nearly on one line in the model: FP(Vis), the head pose of the
+// visible FPs and every SP hypothesis are degenerate. Each is skipped and says so, FP(All)
+// answers, the registration returns and the face is counted as a fallback. Before, the
+// registration aborted with the fit's error, naming no sample.
+TEST_F(Refinement, SkipsDegenerateHypothesesAndFallsBackToFpAll) {
+  const Sample s = sample(5, 0, 0.25f);
+  RegistrationModel m = registration_model(s);
+  const std::array<int, 5> on_line{6, 11, 18, 13, 16};  // the SPs' FPs, then two more
+  const Eigen::Vector3f from = m.fps.col(6), along = m.fps.col(18) - m.fps.col(6);
+  for (size_t i = 0; i < on_line.size(); ++i) {
+    const float off = 1e-5f * static_cast<float>(i % 2);  // nearly: 10 nm off the line
+    m.fps.col(on_line[i]) = from + (0.25f * static_cast<float>(i)) * along + Eigen::Vector3f(off, 0, 0);
+  }
+  VisibilityModel only_on_line = visibility_;
+  only_on_line.zeta.fill(0.0f);  // any likelihood ratio is above it: occluded
+  for (int k : on_line) only_on_line.zeta[k] = 1e30f;  // above any ratio: visible
+  GreedyPolicy greedy;
+  const Trace t = refine({s, m, only_on_line}, greedy);
+  EXPECT_EQ(std::count(t.visible.begin(), t.visible.end(), true), 5);
+  ASSERT_TRUE(t.fp_all.valid);
+  EXPECT_FALSE(t.fp_all.fallback || t.fp_all.degenerate);
+  for (const ScoredPose* p : {&t.fp_vis, &t.initial, &t.best}) {
+    EXPECT_TRUE(p->valid && p->fallback && p->degenerate);
+    EXPECT_EQ(p->score.s, t.fp_all.score.s);
+  }
+  EXPECT_EQ(t.init.method, "reprojection of all detections");
+  EXPECT_TRUE(t.moves.empty());
+  EXPECT_EQ(summarise({evaluate(s, m, t)}).fallbacks, 1);
+  const auto path = test::scratch_dir() / "degenerate.trace.json";
+  write_trace(path.string(), t);
+  const Trace r = read_trace(path.string());
+  EXPECT_TRUE(r.fp_vis.degenerate && r.best.degenerate && !r.fp_all.degenerate);
+}
+
+// A move whose hypothesis could not be fitted is recorded as skipped: no pose, s and reward
+// -inf, which JSON cannot hold; the trace says so and reads back the same, and its NRME is
+// unknown rather than the NRME of a pose never fitted.
+TEST_F(Refinement, ASkippedMoveSurvivesTheTracesRoundTrip) {
+  const Sample s = sample(3, 1);
+  const RegistrationModel m = registration_model(s);
+  GreedyPolicy greedy;
+  RefinementParams p;
+  p.iterations = 1;
+  p.steps = 2;
+  Trace t = refine({s, m, visibility_}, greedy, p);
+  ASSERT_EQ(t.moves.size(), 6u);
+  Move& skipped = t.moves[4];
+  skipped.skipped = true;
+  skipped.pose = {};
+  skipped.score.s = skipped.reward = -std::numeric_limits<float>::infinity();
+  const auto path = test::scratch_dir() / "skipped.trace.json";
+  write_trace(path.string(), t);
+  const Trace r = read_trace(path.string());
+  ASSERT_EQ(r.moves.size(), 6u);
+  EXPECT_TRUE(r.moves[4].skipped);
+  EXPECT_EQ(r.moves[4].score.s, -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(r.moves[4].reward, -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(r.moves[4].sp_positions, t.moves[4].sp_positions);
+  EXPECT_FALSE(r.moves[3].skipped);
+  EXPECT_NEAR(r.moves[3].score.s, t.moves[3].score.s, 1e-6f);
+  const Evaluation e = evaluate(s, m, r);
+  ASSERT_EQ(e.move_nrme.size(), 6u);
+  EXPECT_TRUE(std::isnan(e.move_nrme[4]));
+  EXPECT_TRUE(std::isfinite(e.move_nrme[3]));
 }
 
 }  // namespace

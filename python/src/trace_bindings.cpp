@@ -29,8 +29,11 @@ void bind_scores(py::module_& m) {
   py::class_<ScoredPose>(m, "ScoredPose", "A hypothesis's pose and score")
       .def_readonly("pose", &ScoredPose::pose)
       .def_readonly("score", &ScoredPose::score)
-      .def_readonly("valid", &ScoredPose::valid, "False: too few points were left to fit a pose")
-      .def_readonly("fallback", &ScoredPose::fallback, "FP(All) stands in: fewer than 4 FPs judged visible");
+      .def_readonly("valid", &ScoredPose::valid, "False: too few points, or degenerate ones, to fit a pose")
+      .def_readonly("fallback", &ScoredPose::fallback,
+                    "FP(All) stands in: fewer than 4 FPs judged visible, or degenerate ones")
+      .def_readonly("degenerate", &ScoredPose::degenerate,
+                    "True: its points were nearly coplanar or collinear, and it was skipped");
   py::class_<SpInitialisation>(m, "SpInitialisation")
       .def_readonly("method", &SpInitialisation::method, "reprojection, retrieval or detections")
       .def_property_readonly("positions", [](const SpInitialisation& i) { return points_out(i.positions); })
@@ -62,7 +65,8 @@ void bind_move(py::module_& m) {
                              "all SPs after the move, N x 2")
       .def_readonly("pose", &Move::pose)
       .def_readonly("score", &Move::score)
-      .def_readonly("reward", &Move::reward);
+      .def_readonly("reward", &Move::reward)
+      .def_readonly("skipped", &Move::skipped, "True: its points were degenerate, no pose (s -inf)");
 }
 
 // A per-move value over all moves, as one array of `shape` (after the move count) with

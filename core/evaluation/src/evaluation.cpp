@@ -1,6 +1,7 @@
 #include "shr/evaluation/evaluation.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "shr/evaluation/metrics.h"
 #include "shr/evaluation/registration_result.h"
@@ -40,7 +41,8 @@ Evaluation evaluate(const Sample& s, const RegistrationModel& model, const Trace
   const GroundTruth& truth = *s.truth;
   if (truth.pose) {
     e.move_nrme.reserve(t.moves.size());
-    for (const Move& m : t.moves) e.move_nrme.push_back(nrme(model, m.pose, truth, s.omega()));
+    for (const Move& m : t.moves)  // a skipped move has no pose
+      e.move_nrme.push_back(m.skipped ? std::numeric_limits<float>::quiet_NaN() : nrme(model, m.pose, truth, s.omega()));
   }
   if (truth.fp_visibility) {
     OcclusionDecisions& d = e.visibility_decisions.emplace();

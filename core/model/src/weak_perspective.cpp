@@ -76,7 +76,7 @@ WeakPerspective fit_weak_perspective(const Eigen::Matrix2Xf& image, const Eigen:
   const Eigen::JacobiSVD<Eigen::Matrix3f> conditioning(yy);
   const Eigen::Vector3f sv = conditioning.singularValues();
   if (!(sv[2] > 1e-6f * sv[0])) {
-    throw std::invalid_argument(
+    throw DegenerateFit(
         "weak-perspective fit: degenerate configuration (the model "
         "points are nearly coplanar or collinear)");
   }
@@ -86,7 +86,7 @@ WeakPerspective fit_weak_perspective(const Eigen::Matrix2Xf& image, const Eigen:
                                                          Eigen::ComputeFullU | Eigen::ComputeFullV);
   const float scale = 0.5f * (svd.singularValues()[0] + svd.singularValues()[1]);
   if (!(scale > 0) || !std::isfinite(scale)) {
-    throw std::invalid_argument(
+    throw DegenerateFit(
         "weak-perspective fit: degenerate configuration (all image "
         "points coincide)");
   }

@@ -70,11 +70,13 @@ void check(const RefinementParams& p) {
   }
 }
 
-// A hypothesis with too few visible points to fit is answered by FP(All), and says so.
+// A hypothesis with too few visible points to fit, or degenerate ones, is answered by
+// FP(All), and says so and why.
 ScoredPose or_fp_all(const ScoredPose& p, const ScoredPose& fp_all) {
   if (p.valid) return p;
   ScoredPose f = fp_all;
   f.fallback = true;
+  f.degenerate = p.degenerate;
   return f;
 }
 
@@ -121,6 +123,7 @@ void run_moves(const RegistrationInput& in, Policy& policy, const RefinementPara
         m.pose = current.pose;
         m.score = current.score;
         m.reward = current.score.s - s0;
+        m.skipped = !current.valid;
         if (current.valid && current.score.s > trace.best.score.s) {
           trace.best = current;
           trace.best_move = static_cast<int>(trace.moves.size());
@@ -149,7 +152,8 @@ ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& map
   ScoredPose r;
   try {
     r.pose = fit_hypothesis(model, q.sp_fps, q.sp_positions, q.detected, q.fit_with);
-  } catch (const std::invalid_argument&) {
+  } catch (const std::invalid_argument& e) {
+    r.degenerate = dynamic_cast<const DegenerateFit*>(&e) != nullptr;
     r.score.s = -std::numeric_limits<float>::infinity();
     return r;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "shr/common/json_file.h"
@@ -38,6 +39,21 @@ void add_window(Eigen::VectorXf& f, int& at, const cv::Mat& map, const Eigen::Ve
       f[at++] = 0.25f * sum;
     }
   }
+}
+
+// The head pose of x_v; none when the visible FPs are degenerate (weak_perspective.h).
+std::optional<WeakPerspective> visible_head_pose(const SpInitInput& in) {
+  try {
+    return fit_hypothesis(in.model, {}, Eigen::Matrix2Xf(2, 0), in.detected, in.visible);
+  } catch (const DegenerateFit&) {
+    return std::nullopt;
+  }
+}
+
+WeakPerspective all_detections_head_pose(const SpInitInput& in) {
+  std::array<bool, kNumFPs> all;
+  all.fill(true);
+  return fit_hypothesis(in.model, {}, Eigen::Matrix2Xf(2, 0), in.detected, all);
 }
 
 }  // namespace
@@ -157,19 +173,18 @@ Eigen::Matrix2Xf align_similarity(const Eigen::Matrix2Xf& from, const Eigen::Mat
 
 SpInitialisation initialise_sps(const SpInitInput& in) {
   const int n_visible = static_cast<int>(std::count(in.visible.begin(), in.visible.end(), true));
-  std::array<bool, kNumFPs> all;
-  all.fill(true);
-  const std::array<bool, kNumFPs>& pose_fps = n_visible >= 4 ? in.visible : all;
-  const WeakPerspective head =
-      fit_hypothesis(in.model, {}, Eigen::Matrix2Xf(2, 0), in.detected, pose_fps);
+  std::optional<WeakPerspective> head;
+  if (n_visible >= 4) head = visible_head_pose(in);
+  const bool of_visible = head.has_value();
+  if (!head) head = all_detections_head_pose(in);
   SpInitialisation init;
-  init.yaw = head.angles()[0];
+  init.yaw = head->angles()[0];
   init.positions.resize(2, static_cast<Eigen::Index>(in.sp_fps.size()));
   const bool retrieve = in.references && in.references->size() > 0 &&
                         std::abs(init.yaw) > in.retrieval_yaw && n_visible >= 2;
   if (!retrieve) {
-    init.method = n_visible >= 4 ? "reprojection" : "reprojection of all detections";
-    const Eigen::Matrix2Xf projected = head.project(in.model.fps);
+    init.method = of_visible ? "reprojection" : "reprojection of all detections";
+    const Eigen::Matrix2Xf projected = head->project(in.model.fps);
     for (size_t j = 0; j < in.sp_fps.size(); ++j)
       init.positions.col(static_cast<Eigen::Index>(j)) = projected.col(in.sp_fps[j]);
     return init;

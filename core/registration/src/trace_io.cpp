@@ -1,7 +1,9 @@
 #include "shr/registration/trace_io.h"
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
 
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
@@ -43,10 +45,14 @@ AlignmentScore score(const JsonValue& j) {
   return {j.at("s1").real(), j.at("s2").real(), j.at("s3").real(), j.at("s").real()};
 }
 
+// Flags written only when true: older traces read the same.
+bool flag(const JsonValue& j, std::string_view key) { return j.has(key) && j.at(key).boolean(); }
+
 json scored(const ScoredPose& p) {
-  if (!p.valid) return {{"valid", false}};
-  json j = {{"valid", true}, {"pose", pose(p.pose)}, {"score", score(p.score)}};
-  if (p.fallback) j["fallback"] = true;  // written only when true: older traces read the same
+  json j = {{"valid", p.valid}};
+  if (p.valid) j["pose"] = pose(p.pose), j["score"] = score(p.score);
+  if (p.fallback) j["fallback"] = true;
+  if (p.degenerate) j["degenerate"] = true;
   return j;
 }
 
@@ -54,8 +60,27 @@ ScoredPose scored(const JsonValue& j) {
   ScoredPose p;
   p.valid = j.at("valid").boolean();
   if (p.valid) p.pose = pose(j.at("pose")), p.score = score(j.at("score"));
-  p.fallback = j.has("fallback") && j.at("fallback").boolean();
+  p.fallback = flag(j, "fallback");
+  p.degenerate = flag(j, "degenerate");
   return p;
+}
+
+// A skipped move has no pose and its s and reward are -inf, which JSON cannot hold: it is
+// written without them.
+json move_entry(const Move& m) {
+  json j = {{"iteration", m.iteration},
+            {"sp", m.sp},
+            {"step", m.step},
+            {"state", std::vector<float>(m.state.data(), m.state.data() + m.state.size())},
+            {"probabilities", m.probabilities},
+            {"action", action_name(m.action)},
+            {"sp_positions", points(m.sp_positions)}};
+  if (m.skipped) {
+    j["skipped"] = true;
+  } else {
+    j["pose"] = pose(m.pose), j["score"] = score(m.score), j["reward"] = m.reward;
+  }
+  return j;
 }
 
 Action action(const JsonValue& j) {
@@ -70,18 +95,7 @@ Action action(const JsonValue& j) {
 
 void write_trace(const std::string& path, const Trace& t) {
   json moves = json::array();
-  for (const Move& m : t.moves) {
-    moves.push_back({{"iteration", m.iteration},
-                     {"sp", m.sp},
-                     {"step", m.step},
-                     {"state", std::vector<float>(m.state.data(), m.state.data() + m.state.size())},
-                     {"probabilities", m.probabilities},
-                     {"action", action_name(m.action)},
-                     {"sp_positions", points(m.sp_positions)},
-                     {"pose", pose(m.pose)},
-                     {"score", score(m.score)},
-                     {"reward", m.reward}});
-  }
+  for (const Move& m : t.moves) moves.push_back(move_entry(m));
   json retrieved = json::array();
   for (const auto& r : t.init.retrieved) retrieved.push_back(points(r));
   json doc = {{"format", "shr-trace"},
@@ -147,9 +161,14 @@ Trace read_trace(const std::string& path) {
     m.probabilities = j.at("probabilities").reals<kNumActions>();
     m.action = action(j.at("action"));
     m.sp_positions = j.at("sp_positions").points();
-    m.pose = pose(j.at("pose"));
-    m.score = score(j.at("score"));
-    m.reward = j.at("reward").real();
+    m.skipped = flag(j, "skipped");
+    if (m.skipped) {
+      m.score.s = m.reward = -std::numeric_limits<float>::infinity();
+    } else {
+      m.pose = pose(j.at("pose"));
+      m.score = score(j.at("score"));
+      m.reward = j.at("reward").real();
+    }
     t.moves.push_back(std::move(m));
   }
   t.best_move = root.at("best_move").integer(-1, static_cast<int>(t.moves.size()) - 1);  // indexes moves

@@ -27,7 +27,7 @@ struct Evaluation {
   float occlusion = 0;  // the truth's occluders' share of the face ROI
   // The paper's baselines, SHR's initial hypothesis and its answer.
   HypothesisFigures fp_all, fp_vis, initial, best;
-  std::vector<float> move_nrme;  // NRME after each move, with a true pose (else empty)
+  std::vector<float> move_nrme;  // NRME after each move (NaN: skipped), with a true pose (else empty)
   std::optional<int> visibility_errors;  // decisions that disagree with the truth's visibility
   std::optional<OcclusionDecisions> visibility_decisions;  // the same, by kind
   // The paper's Table 2, with true FPs: each FP's error over ω of FP-net's detection and of

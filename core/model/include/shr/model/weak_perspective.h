@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <stdexcept>
 
 namespace shr {
 
@@ -34,12 +35,18 @@ struct WeakPerspective {
   Eigen::Vector3f angles() const;
 };
 
+// Enough points, but in a configuration that determines no camera: a caller may skip such a
+// fit where too few points would be an error.
+struct DegenerateFit : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 // The weak-perspective camera that best maps 3D points `model` (3 x N) onto image points
 // `image` (2 x N): the affine least-squares fit of P, then the nearest scaled rotation (by
 // SVD, determinant fixed to +1), optionally weighted per point (weights >= 0).
 // Throws std::invalid_argument for fewer than 4 points (of positive weight), mismatched
-// sizes, non-finite input, or a degenerate configuration (points nearly coplanar or
-// collinear in 3D, or all at one image point).
+// sizes or non-finite input, and DegenerateFit for a degenerate configuration (points nearly
+// coplanar or collinear in 3D, or all at one image point).
 WeakPerspective fit_weak_perspective(const Eigen::Matrix2Xf& image, const Eigen::Matrix3Xf& model,
                                      const Eigen::VectorXf& weights = {});
 

@@ -46,7 +46,8 @@ struct RegistrationInput {
 
 // One hypothesis as the refinement scores it: P fitted to the SPs `sp_positions` standing in
 // for FPs `sp_fps` and to the `fit_with` FPs at their detections, scored with the `visible`
-// split of s1 / s2. Invalid (s = -inf) when fewer than 4 points remain. The refinement's
+// split of s1 / s2. Invalid (s = -inf) when fewer than 4 points remain, or when they are
+// degenerate (`degenerate` says so; a move to such a hypothesis is skipped). The refinement's
 // baselines fit with all or the visible FPs and no SPs; a what-if moves SPs or flips
 // visibility decisions.
 struct HypothesisQuery {

@@ -89,10 +89,11 @@ struct SpInitInput {
   RetrievalFeature feature = map_window_feature;  // the one the references were built with
 };
 
-// The head pose comes from x_v (all of x_a when fewer than 4 FPs are visible). Near frontal,
-// or without references, the SPs are the pose's reprojection of their FPs; otherwise the 5
-// nearest reference shapes, each similarity-aligned to the visible FPs, give a median shape
-// whose SP FPs are the SPs. Throws std::invalid_argument when not even x_a fits a pose.
+// The head pose comes from x_v (all of x_a when fewer than 4 FPs are visible, or when they are
+// degenerate: nearly coplanar or collinear in the model). Near frontal, or without
+// references, the SPs are the pose's reprojection of their FPs; otherwise the 5 nearest
+// reference shapes, each similarity-aligned to the visible FPs, give a median shape whose SP
+// FPs are the SPs. Throws std::invalid_argument when not even x_a fits a pose.
 SpInitialisation initialise_sps(const SpInitInput& in);
 
 // The similarity transform (rotation, uniform scale, translation) taking `from` onto `to`

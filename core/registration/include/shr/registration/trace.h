@@ -23,15 +23,27 @@ struct Move {
   WeakPerspective pose;           // P_h after the move
   AlignmentScore score;
   float reward = 0;  // s - s^{j,0}, the score at the start of this SP's run
+  // Its hypothesis's points were degenerate (weak_perspective.h): no pose, s and reward -inf.
+  bool skipped = false;
 };
 
 struct ScoredPose {
   WeakPerspective pose;
   AlignmentScore score;
-  bool valid = false;  // false when too few points were left to fit a pose
-  // FP(All)'s pose and score stand in: fewer than 4 points were judged visible for this one.
+  bool valid = false;  // false when too few points, or degenerate ones, were left to fit a pose
+  // FP(All)'s pose and score stand in: fewer than 4 points were judged visible for this one,
+  // or they were degenerate.
   bool fallback = false;
+  // Its points were enough but nearly coplanar or collinear: it was skipped (not valid, or
+  // FP(All)'s where it fell back).
+  bool degenerate = false;
 };
+
+// Why a hypothesis has no pose of its own, as the command line and the viewer say it.
+inline const char* unfitted_reason(const ScoredPose& p) {
+  return p.degenerate ? "its points are degenerate (nearly coplanar or collinear)"
+                      : "fewer than 4 FPs judged visible";
+}
 
 struct SpInitialisation {
   std::string method;                       // "reprojection", "retrieval" or "detections"

@@ -430,21 +430,25 @@ void registration_section(const PanelInput& in, ViewState& view) {
     const ScoredPose& ref = reference_hypothesis(t, view.nav.move);
     const std::optional<float>& e = reference_figures(r.figures, view.nav.move).nrme;
     if (!ref.valid) {
-      ImGui::Text("%s: too few points to fit a pose (the initial hypothesis is shown)",
-                  reference_name(view.nav.move));
+      ImGui::TextWrapped("%s: no pose, %s (the initial hypothesis is shown)",
+                         reference_name(view.nav.move), unfitted_reason(ref));
     } else if (e) {
       ImGui::Text("%s: s %.4f  NRME %.4f", reference_name(view.nav.move), ref.score.s, *e);
     } else {
       ImGui::Text("%s: s %.4f", reference_name(view.nav.move), ref.score.s);
     }
-    if (ref.fallback) ImGui::TextDisabled("FP(All)'s pose: fewer than 4 FPs judged visible");
+    if (ref.fallback) ImGui::TextDisabled("FP(All)'s pose: %s", unfitted_reason(ref));
     return;
   }
   const Move& m = t.moves[static_cast<size_t>(view.nav.move)];
   ImGui::Text("iteration %d, SP %d (FP %d), step %d: %s", m.iteration + 1, m.sp + 1,
               t.sp_fps[static_cast<size_t>(m.sp)], m.step, action_name(m.action));
-  ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2, m.score.s3,
-              m.reward);
+  if (m.skipped) {
+    ImGui::TextDisabled("skipped: its points are degenerate (nearly coplanar or collinear), no pose");
+  } else {
+    ImGui::Text("s %.4f (%.3f %.3f %.3f) reward %+.4f", m.score.s, m.score.s1, m.score.s2,
+                m.score.s3, m.reward);
+  }
   if (in.hypothesis && in.hypothesis->move && !view.nav.what_if) move_explanation(*in.hypothesis, m);
   if (!nrme.empty()) ImGui::Text("NRME %.4f", nrme[static_cast<size_t>(view.nav.move)]);
   state_grid(m.state);

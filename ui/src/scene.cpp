@@ -125,8 +125,6 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
     return h;
   }
   const Move& m = t.moves[static_cast<size_t>(move)];
-  h.pose = m.pose;
-  h.projected = project_model(*r.registered->model, r.registered->vertices, m.pose);
   h.sps = m.sp_positions;
   h.initial_sps = t.init.positions;
   h.score = m.score;
@@ -134,6 +132,10 @@ HypothesisOverlay hypothesis_at(const Registration& r, int move) {
   h.sp_path.resize(2, move - first + 1);
   for (int i = first; i <= move; ++i)
     h.sp_path.col(i - first) = t.moves[static_cast<size_t>(i)].sp_positions.col(m.sp);
+  h.valid = !m.skipped;
+  if (m.skipped) return h;  // no pose to project: the panel says why
+  h.pose = m.pose;
+  h.projected = project_model(*r.registered->model, r.registered->vertices, m.pose);
   add_samples(h, r, m.pose, t.visible);
   const Eigen::Matrix2Xf before = positions_before(m, r.step);
   const HypothesisQuery query{t.sp_fps, before, t.detected_fps, t.visible, t.visible};

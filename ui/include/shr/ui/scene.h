@@ -94,7 +94,7 @@ struct HypothesisOverlay {
   Eigen::Matrix2Xf sp_path;  // the moved SP's positions after each move of its run so far
   Eigen::Matrix2Xf initial_sps;  // where the SPs started (x_c^0); empty for the baselines
   AlignmentScore score;
-  bool valid = true;         // false: a what-if with too few points to fit a pose
+  bool valid = true;         // false: a what-if with too few points to fit a pose, or a skipped move
   std::optional<float> nrme;  // a what-if's, with a true pose (a move's is Registration's)
   // What the hypothesis's τ and s3 sample (core's), with the visibility decisions used.
   StateSamples state;

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "batch_errors.h"
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
@@ -94,7 +95,7 @@ std::string tables(const std::vector<Arm>& arms, const std::vector<Summaries>& r
 }
 
 void print_fallbacks(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
-  std::printf("\nfallbacks to FP(All) (fewer than 4 FPs judged visible), per arm:");
+  std::printf("\nfallbacks to FP(All) (fewer than 4 FPs judged visible, or degenerate ones), per arm:");
   for (size_t a = 0; a < arms.size(); ++a) {
     int n = 0;
     for (const auto& [level, s] : results[a]) n += s.fallbacks;
@@ -140,10 +141,10 @@ void add_ablation_command(CLI::App& cli) {
     const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
     std::vector<ByLevel> results(arms.size());
     std::mutex mutex;
-    int failed = 0;
+    BatchErrors errors;
     Progress progress("ablation", static_cast<int>(entries.size()));
     parallel_for(static_cast<int>(entries.size()), o->threads, [&](int i) {
-      try {
+      errors.attempt(entries[i], [&] {
         const Sample s = detectors.read(entries[i]);
         std::vector<Evaluation> e;
         for (size_t a = 0; a < arms.size(); ++a) {
@@ -153,11 +154,7 @@ void add_ablation_command(CLI::App& cli) {
         const std::lock_guard<std::mutex> lock(mutex);
         for (size_t a = 0; a < arms.size(); ++a)
           results[a][static_cast<int>(std::lround(100 * e[a].occlusion))].push_back(std::move(e[a]));
-      } catch (const std::exception& ex) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        std::fprintf(stderr, "error: %s\n", ex.what());
-        ++failed;
-      }
+      });
       progress.advance();
     });
     progress.finish();
@@ -169,7 +166,7 @@ void add_ablation_command(CLI::App& cli) {
     std::printf("\n%s", md.c_str());
     print_fallbacks(arms, summaries);
     if (o->readme.asked()) rewrite_readme_section(o->readme, md);
-    if (failed) throw std::runtime_error(std::to_string(failed) + " faces could not be registered");
+    if (errors.count()) throw std::runtime_error(std::to_string(errors.count()) + " faces could not be registered");
   });
 }
 

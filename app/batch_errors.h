@@ -11,6 +11,11 @@
 
 namespace shr::app {
 
+// "ENTRY: WHY", or WHY alone when it names the entry already.
+inline std::string entry_error(const std::string& entry, const std::string& why) {
+  return why.find(entry) == std::string::npos ? entry + ": " + why : why;
+}
+
 class BatchErrors {
  public:
   // Runs `work` on `entry`; when it throws, prints "error: ENTRY: WHY" (the message alone when
@@ -20,11 +25,9 @@ class BatchErrors {
       work();
       return true;
     } catch (const std::exception& e) {
-      const std::string why = e.what();
       const std::lock_guard<std::mutex> lock(mutex_);
       std::fflush(stdout);
-      std::fprintf(stderr, "error: %s\n",
-                   why.find(entry) == std::string::npos ? (entry + ": " + why).c_str() : why.c_str());
+      std::fprintf(stderr, "error: %s\n", entry_error(entry, e.what()).c_str());
       ++count_;
       return false;
     }

@@ -134,8 +134,8 @@ void print_table(const std::map<int, std::vector<SampleFigures>>& by_level,
       std::printf("  %9s %6s", percent(visibility->precision()).c_str(), percent(visibility->recall()).c_str());
     std::printf("\n");
   }
-  std::printf("(fallback: faces with fewer than 4 FPs judged visible, where FP(Vis) and +SHR are "
-              "FP(All))\n");
+  std::printf("(fallback: faces with fewer than 4 FPs judged visible, or degenerate ones, where FP(Vis) "
+              "and +SHR are FP(All))\n");
 }
 
 // Each FP's precision and recall of "occluded" at each occlusion level.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "batch_errors.h"
 #include "commands.h"
 #include "dataset_tables.h"
 #include "detector_input.h"
@@ -57,7 +58,7 @@ void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& 
   std::printf("%-14s yaw %6.1f pitch %6.1f roll %6.1f  s %.4f (s1 %.3f s2 %.3f s3 %.3f)", what,
               a[0], a[1], a[2], p.score.s, p.score.s1, p.score.s2, p.score.s3);
   if (f.nrme) std::printf("  NRME %.4f  NME(19 FPs) %.4f", *f.nrme, *f.nme);
-  if (p.fallback) std::printf("  (FP(All)'s: fewer than 4 FPs judged visible)");
+  if (p.fallback) std::printf("  (FP(All)'s: %s)", unfitted_reason(p));
   std::printf("\n");
 }
 
@@ -177,8 +178,8 @@ ShardResult register_dataset(const RegistrationOptions& options, const Registrat
       sample.figures = std::move(row);
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(stderr_mutex);
-      std::fprintf(stderr, "error: %s\n", e.what());
-      sample.error = e.what();
+      sample.error = entry_error(entries[sample.entry], e.what());
+      std::fprintf(stderr, "error: %s\n", sample.error.c_str());
     }
     progress.advance();
   });

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <thread>
 
+#include "batch_errors.h"
 #include "commands.h"
 #include "detector_input.h"
 #include "progress.h"
@@ -72,17 +72,12 @@ std::vector<SampleResults> register_all(const ReportOptions& o, const std::vecto
   std::unique_ptr<DlibShapePredictor> dlib;
   if (o.dlib) dlib = std::make_unique<DlibShapePredictor>();
   std::vector<std::optional<SampleResults>> results(entries.size());
-  std::mutex mutex;
-  int failed = 0;
+  BatchErrors errors;
   Progress progress("report", static_cast<int>(entries.size()));
   parallel_for(static_cast<int>(entries.size()), o.threads, [&](int i) {
-    try {
+    errors.attempt(entries[i], [&] {
       results[static_cast<size_t>(i)] = register_for_report(o, setup, detectors.read(entries[i]), dlib.get());
-    } catch (const std::exception& e) {
-      const std::lock_guard<std::mutex> lock(mutex);
-      std::fprintf(stderr, "error: %s\n", e.what());
-      ++failed;
-    }
+    });
     progress.advance();
   });
   progress.finish();
@@ -90,7 +85,8 @@ std::vector<SampleResults> register_all(const ReportOptions& o, const std::vecto
   for (auto& r : results)
     if (r) done.push_back(std::move(*r));
   if (done.empty()) throw std::runtime_error("no sample could be registered");
-  if (failed) std::fprintf(stderr, "%d of %zu samples could not be registered and are left out\n", failed, entries.size());
+  if (errors.count())
+    std::fprintf(stderr, "%d of %zu samples could not be registered and are left out\n", errors.count(), entries.size());
   return done;
 }
 

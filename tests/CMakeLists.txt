@@ -379,6 +379,25 @@ set_tests_properties(cli.register.unwritable_export_folder PROPERTIES FIXTURES_R
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "25%        6")
+# A copy of the dataset where one sample's visible FPs are degenerate in the model: the eyes'
+# outer corners and centres, two symmetric pairs, are coplanar. FP(Vis) and the head pose of
+# the visible FPs cannot be fitted: the face falls back to FP(All), is counted, and the others
+# register as usual (before, the sample was an error naming no sample).
+set(cli_degenerate ${SHR_TEST_OUTPUT_DIR}/cli_dataset_degenerate)
+add_test(NAME cli.register.degenerate_dataset
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/degenerate_dataset.sh ${cli_dataset} ${cli_degenerate} 000002 "6 7 10 11")
+set_tests_properties(cli.register.degenerate_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
+                     FIXTURES_SETUP cli_degenerate)
+add_test(NAME cli.register.degenerate_sample_falls_back_and_is_counted
+         COMMAND sh -c "${shr} register ${cli_degenerate} --policy greedy 2>&1; echo exit=$?")
+set_tests_properties(cli.register.degenerate_sample_falls_back_and_is_counted PROPERTIES FIXTURES_REQUIRED cli_degenerate
+                     FAIL_REGULAR_EXPRESSION "error:"
+                     PASS_REGULAR_EXPRESSION "25%        6  ( +[0-9]\\.[0-9][0-9][0-9][0-9])+ +[1-9][0-9]*  .*read and registered 6 samples[^\n]*\nexit=0\n$")
+add_test(NAME cli.ablation.degenerate_sample_falls_back_and_is_counted
+         COMMAND sh -c "${shr} ablation ${cli_degenerate} --arm 'greedy: --policy greedy' 2>&1; echo exit=$?")
+set_tests_properties(cli.ablation.degenerate_sample_falls_back_and_is_counted PROPERTIES FIXTURES_REQUIRED cli_degenerate
+                     FAIL_REGULAR_EXPRESSION "error:"
+                     PASS_REGULAR_EXPRESSION "per arm: greedy [1-9][0-9]*[^0-9\n]\nexit=0\n$")
 add_test(NAME cli.register.visibility_per_fp
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy greedy --per-fp)
 set_tests_properties(cli.register.visibility_per_fp PROPERTIES FIXTURES_REQUIRED cli_dataset

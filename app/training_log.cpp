@@ -1,11 +1,12 @@
 #include "training_log.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "shr/common/atomic_file.h"
 #include "shr/common/csv.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 
 namespace shr::app {
 
@@ -17,10 +18,8 @@ constexpr char kHeader[] =
 constexpr size_t kColumns = 8;
 
 std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::optional<std::string> text = read_input_file(path, limits::kMaxCsvFileBytes, "a CSV file");
+  return text ? std::move(*text) : std::string();
 }
 
 // The rows of an earlier log that the checkpoint covers: whole rows of epochs 1..epochs_done.

@@ -251,7 +251,7 @@ TEST(CvatXml, AFileOverTheCapIsRefusedBeforeItIsRead) {
   std::ofstream(big).put('<');
   fs::resize_file(big, limits::kMaxAnnotationFileBytes + 1);  // sparse: no disk used
   EXPECT_EQ(test::error_message([&] { read_cvat_xml(big.string()); }),
-            big.string() + ": 268435457 bytes; annotation files of at most 268435456 bytes are read");
+            big.string() + ": 256.1 MiB, more than the 256 MiB an annotation file may hold");
   EXPECT_EQ(test::error_message([&] { read_cvat_xml((big.parent_path() / "none.xml").string()); }),
             (big.parent_path() / "none.xml").string() + ": cannot read the file");
 }

@@ -1,12 +1,12 @@
 #include "shr/ui/session.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 #include "shr/common/json_file.h"
 #include "shr/ui/layers.h"
 #include "shr/ui/review.h"
@@ -165,11 +165,9 @@ void save_session(const std::string& path, const Session& session) {
 }
 
 Session load_session(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open session file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_session(text.str(), path);
+  const std::optional<std::string> text = read_input_file(path, limits::kMaxJsonFileBytes, "a JSON file");
+  if (!text) throw std::runtime_error(path + ": cannot open session file");
+  return parse_session(*text, path);
 }
 
 }  // namespace shr::ui

@@ -3,12 +3,11 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/input_file.h"
 #include "shr/common/limits.h"
 
 namespace shr {
@@ -249,11 +248,9 @@ JsonDocument parse_json(const std::string& text, const std::string& file) {
 }
 
 JsonDocument read_json_file(const std::string& file, const std::string& what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file + ": cannot open " + what);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_json(text.str(), file);
+  const std::optional<std::string> text = read_input_file(file, limits::kMaxJsonFileBytes, "a JSON file");
+  if (!text) throw std::runtime_error(file + ": cannot open " + what);
+  return parse_json(*text, file);
 }
 
 void write_json_file(const std::string& file, const json& doc, int indent) {

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -91,11 +93,9 @@ CsvTable parse_csv(const std::string& text, const std::string& what) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_csv(text.str(), path);
+  const std::optional<std::string> text = read_input_file(path, limits::kMaxCsvFileBytes, "a CSV file");
+  if (!text) throw std::runtime_error(path + ": cannot read the file");
+  return parse_csv(*text, path);
 }
 
 }  // namespace shr

@@ -1,11 +1,11 @@
 #include "shr/data/corrections.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/sample_io.h"
 
@@ -31,10 +31,9 @@ void toggle(std::optional<Visibility<N>>& flags, int i, bool occluded) {
 }
 
 std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  // A folder opens as a stream on Linux, and reading it throws a message naming no file.
-  if (!fs::is_regular_file(path) || !in) throw std::runtime_error(path + ": cannot read the entry");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::optional<std::string> bytes = read_input_file(path, limits::kMaxJsonFileBytes, "a dataset entry");
+  if (!bytes) throw std::runtime_error(path + ": cannot read the entry");
+  return std::move(*bytes);
 }
 
 }  // namespace

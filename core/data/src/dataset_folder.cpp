@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 #include "shr/data/sample_io.h"
 
 namespace shr {
@@ -26,8 +27,12 @@ std::string owner_id(const std::string& name) {
 }
 
 nlohmann::json parsed(const std::string& json_path) {
-  std::ifstream in(json_path);
-  return nlohmann::json::parse(in, nullptr, false);
+  try {
+    if (const auto text = read_input_file(json_path, limits::kMaxJsonFileBytes, "a JSON file"))
+      return nlohmann::json::parse(*text, nullptr, false);
+  } catch (const std::runtime_error&) {  // not a regular file, or too large: not a document
+  }
+  return nlohmann::json::value_t::discarded;
 }
 
 }  // namespace

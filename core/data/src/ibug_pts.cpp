@@ -2,13 +2,14 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "shr/common/atomic_file.h"
 #include "shr/common/excerpt.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 #include "shr/data/image_file.h"
 
 namespace shr {
@@ -24,8 +25,9 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 Eigen::Matrix2Xf read_pts(const std::string& path, int expected) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  const std::optional<std::string> text = read_input_file(path, limits::kMaxPtsFileBytes, "a .pts file");
+  if (!text) throw std::runtime_error(path + ": cannot open");
+  std::istringstream in(*text);
   std::vector<Eigen::Vector2f> points;
   int declared = -1;
   std::string line;

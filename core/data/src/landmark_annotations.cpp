@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <set>
 #include <stdexcept>
 
+#include "shr/common/input_file.h"
 #include "shr/common/limits.h"
 #include "shr/data/sample_io.h"
 
@@ -42,17 +42,9 @@ std::string size_text(const cv::Size& s) {
 }  // namespace
 
 std::string read_annotation_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const bool file = fs::is_regular_file(path, error);
-  const auto bytes = file ? fs::file_size(path, error) : 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!file || error || !in) throw std::runtime_error(path + ": cannot read the file");
-  if (bytes > limits::kMaxAnnotationFileBytes) {
-    throw std::runtime_error(path + ": " + std::to_string(bytes) + " bytes; annotation files of at most " +
-                             std::to_string(limits::kMaxAnnotationFileBytes) + " bytes are read");
-  }
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::optional<std::string> text = read_input_file(path, limits::kMaxAnnotationFileBytes, "an annotation file");
+  if (!text) throw std::runtime_error(path + ": cannot read the file");
+  return std::move(*text);
 }
 
 double tool_coordinate(float ours) { return std::round((ours + kToolOffset) * 1000.0) / 1000.0; }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "shr/common/excerpt.h"
+#include "shr/common/input_file.h"
 #include "shr/common/limits.h"
 
 namespace shr {
@@ -114,6 +115,7 @@ void write_npy(const std::string& path, const NpyArray& array) {
 }
 
 NpyArray read_npy(const std::string& path) {
+  if (!check_input_file(path, limits::kMaxNpyFileBytes, "a .npy file")) throw std::runtime_error(path + ": cannot open");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   char magic[kMagicSize + 2] = {};

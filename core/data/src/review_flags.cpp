@@ -1,12 +1,13 @@
 #include "shr/data/review_flags.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "shr/common/csv.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -31,13 +32,9 @@ std::map<std::string, Flag> parse_review_flags(const std::string& csv, const std
 }
 
 std::map<std::string, Flag> read_review_flags(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  // A folder opens as a stream on Linux; reading it gives nothing to name.
-  if (!std::filesystem::is_regular_file(path) || !in)
-    throw std::runtime_error(path + ": cannot read the review CSV");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_review_flags(text.str(), path);
+  const std::optional<std::string> text = read_input_file(path, limits::kMaxCsvFileBytes, "a CSV file");
+  if (!text) throw std::runtime_error(path + ": cannot read the review CSV");
+  return parse_review_flags(*text, path);
 }
 
 }  // namespace shr

@@ -7,6 +7,8 @@
 
 #include "loader_common.h"
 #include "shr/common/child_process.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 #include "shr/model/landmark_sidecar.h"
 #include "shr/model/mediapipe_face.h"
 
@@ -58,7 +60,8 @@ std::string lowercase_extension(const std::string& path) {
 
 FaceModel load_face_model(const std::string& path, const std::string& landmarks) {
   if (path.empty() || path == "default") return load_default_face();
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
+  if (!check_input_file(path, limits::kMaxModelFileBytes, "a face model file"))
+    throw std::runtime_error(path + ": no such file");
   const std::string ext = detail::lowercase_extension(path);
   if (ext == ".h5" || ext == ".hdf5") return load_bfm2017(path, landmarks);
   if (ext == ".mat") return load_bfm2009(path, landmarks);

@@ -3,13 +3,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
 
 #include "loader_common.h"
 #include "shr/common/asset_dir.h"
+#include "shr/common/input_file.h"
+#include "shr/common/limits.h"
 
 namespace shr {
 
@@ -23,11 +23,9 @@ constexpr const char* kMeshFile = "geometry_pipeline_metadata_landmarks.binarypb
 constexpr int kFloatsPerVertex = 5;  // VERTEX_PT: x y z u v
 
 std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::optional<std::string> bytes = read_input_file(path.string(), limits::kMaxModelFileBytes, "a face model file");
+  if (!bytes) throw std::runtime_error(path.string() + ": cannot open");
+  return std::move(*bytes);
 }
 
 // The byte range of the mesh inside the packed data, from the loader script's metadata:

@@ -57,4 +57,21 @@ constexpr size_t kMaxTraceMoves = 1'000'000;
 // 300-W's ~4000 faces, 38 landmarks each, is ~20 MB.
 constexpr size_t kMaxAnnotationFileBytes = size_t{1} << 28;
 
+// Files read whole, by kind (input_file.h); a file larger than its cap is refused before it is
+// read. A JSON document: 64 MiB, 50 times the largest the tool writes (the shipped reference
+// database, 1.3 MB); parsed, one takes several times its size in memory.
+constexpr size_t kMaxJsonFileBytes = size_t{64} << 20;
+// A .pts file: 1 MiB; 300-W's hold 68 points in under 1 KB.
+constexpr size_t kMaxPtsFileBytes = size_t{1} << 20;
+// A CSV table: 256 MiB, as an annotation file; a row per sample and method of a dataset of
+// 10^6 samples.
+constexpr size_t kMaxCsvFileBytes = size_t{1} << 28;
+// An image file: 1 GiB. Uncompressed, the 2^27 pixels read take 768 MiB as 16-bit RGB.
+constexpr size_t kMaxImageFileBytes = size_t{1} << 30;
+// A .npy file: the largest array read, as float64, and its header.
+constexpr size_t kMaxNpyFileBytes = kMaxArrayElements * sizeof(double) + (size_t{1} << 16);
+// A face model or mesh (.h5, .mat, OBJ, PLY, a MediaPipe package): 4 GiB; the BFM files are
+// under 1 GB.
+constexpr size_t kMaxModelFileBytes = size_t{1} << 32;
+
 }  // namespace shr::limits

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "shr/common/input_file.h"
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
 #include "shr/common/tool_provenance.h"
@@ -259,14 +259,15 @@ Sample read_sample(const std::string& json_path, ImagePixels pixels) {
   const fs::path image_path = file_in_dataset(image.at("file"), dir);
   const int width = image.at("width").integer(), height = image.at("height").integer();
   try {
-    check_image_size(image_path.string());  // what validate checks, register needs
+    // Validate checks what register will need: the checks read_rgb_image makes first.
+    if (pixels == ImagePixels::Skipped) check_image_size(image_path.string());
+    else s.image = read_rgb_image(image_path.string());
   } catch (const std::runtime_error& e) {
     image.at("file").fail(std::string("names ") + e.what());
   }
   if (pixels == ImagePixels::Skipped) {
     if (!fs::is_regular_file(image_path)) image.at("file").fail("names " + image_path.string() + ", which does not exist");
   } else {
-    s.image = read_rgb_image(image_path.string());
     if (s.image.empty())
       image.at("file").fail("names " + image_path.string() + ", which is not a readable image");
     if (width != s.image.cols || height != s.image.rows) {
@@ -296,9 +297,14 @@ std::vector<std::string> list_dataset(const std::string& dir) {
     if (p.extension() == ".pts") pts.push_back(p.string());
     if (p.extension() != ".json") continue;
     // Sample documents say so; other JSON documents (dataset.json, notes) are not entries.
-    // A file that is not JSON at all is listed, so that reading it reports the problem.
-    std::ifstream in(p);
-    const json doc = json::parse(in, nullptr, false);
+    // A file that is not JSON at all, or too large to read, is listed, so that reading it
+    // reports the problem.
+    json doc = json::value_t::discarded;
+    try {
+      if (const auto text = read_input_file(p.string(), limits::kMaxJsonFileBytes, "a JSON file"))
+        doc = json::parse(*text, nullptr, false);
+    } catch (const std::runtime_error&) {  // not a regular file, or too large: listed
+    }
     if (doc.is_discarded() || (doc.is_object() && doc.value("format", "") == kFormat)) {
       samples.push_back(p.string());
     }

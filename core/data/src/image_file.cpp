@@ -1,96 +1,75 @@
 #include "shr/data/image_file.h"
 
-#include <algorithm>
-#include <array>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "shr/common/atomic_file.h"
+#include "shr/common/input_file.h"
 #include "shr/common/limits.h"
+#include "shr/data/image_header.h"
 
 namespace shr {
 
 namespace {
 
-uint32_t big_endian(const unsigned char* b, int bytes) {
-  uint32_t v = 0;
-  for (int i = 0; i < bytes; ++i) v = (v << 8) | b[i];
-  return v;
+constexpr char kReadFormats[] =
+    "PNG, JPEG, TIFF, WebP, BMP, PNM, PAM, PFM, Sun raster and Radiance HDR";
+
+void refuse(const std::string& path, const std::string& why) {
+  throw std::runtime_error(path + ": " + why);
 }
 
-// PNG: the 8-byte signature, then the IHDR chunk (length, "IHDR", width, height).
-std::optional<cv::Size> png_size(std::ifstream& in) {
-  std::array<unsigned char, 24> b{};
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(b.data()), b.size())) return std::nullopt;
-  if (std::string(reinterpret_cast<const char*>(b.data()) + 12, 4) != "IHDR") return std::nullopt;
-  const uint32_t w = big_endian(&b[16], 4), h = big_endian(&b[20], 4);
-  // PNG's own limit is 2^31 - 1 a side; larger values are a corrupt header: keep them refused.
-  const auto side = [](uint32_t v) { return static_cast<int>(std::min<uint32_t>(v, INT32_MAX)); };
-  return cv::Size(side(w), side(h));
-}
-
-// JPEG: walk the segments after SOI to the first start-of-frame (SOF0-SOF15 but DHT, JPG
-// and DAC), whose payload holds precision, height, width.
-std::optional<cv::Size> jpeg_size(std::ifstream& in) {
-  in.seekg(2);
-  unsigned char m[4];
-  while (in.read(reinterpret_cast<char*>(m), 2)) {
-    if (m[0] != 0xFF) return std::nullopt;
-    if (m[1] == 0xFF) {  // fill byte: the marker follows
-      in.seekg(-1, std::ios::cur);
-      continue;
-    }
-    if (m[1] == 0xD8 || m[1] == 0x01 || (m[1] >= 0xD0 && m[1] <= 0xD7)) continue;  // no payload
-    if (!in.read(reinterpret_cast<char*>(m + 2), 2)) return std::nullopt;
-    const uint32_t length = big_endian(m + 2, 2);
-    if (length < 2) return std::nullopt;
-    const bool sof = m[1] >= 0xC0 && m[1] <= 0xCF && m[1] != 0xC4 && m[1] != 0xC8 && m[1] != 0xCC;
-    if (sof) {
-      unsigned char f[5];
-      if (!in.read(reinterpret_cast<char*>(f), 5)) return std::nullopt;
-      return cv::Size(static_cast<int>(big_endian(f + 3, 2)), static_cast<int>(big_endian(f + 1, 2)));
-    }
-    in.seekg(length - 2, std::ios::cur);
+// The file's bytes once its header says a size within the caps (and a JPEG is whole); nullopt
+// when it cannot be opened or starts with no image signature.
+std::optional<std::string> checked_image_bytes(const std::string& path) {
+  std::optional<std::string> bytes =
+      read_input_file(path, limits::kMaxImageFileBytes, "an image file");
+  if (!bytes) return std::nullopt;
+  const ImageHeader header = read_image_header(*bytes);
+  if (header.format.empty()) return std::nullopt;
+  if (!header.read)
+    refuse(path, "the image is " + header.format +
+                     ", whose size is not read before decoding: this build reads " + kReadFormats +
+                     " (convert it to PNG)");
+  if (!header.size)
+    refuse(path,
+           "the " + header.format + " header does not say the image's size (cut short or corrupt)");
+  const cv::Size size = *header.size;
+  if (size.width > limits::kMaxImageSide || size.height > limits::kMaxImageSide ||
+      static_cast<long long>(size.width) * size.height > limits::kMaxImagePixels) {
+    refuse(path, "the image is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                     " pixels; at most " + std::to_string(limits::kMaxImageSide) + " a side and " +
+                     std::to_string(limits::kMaxImagePixels) + " in all are read");
   }
-  return std::nullopt;
+  // Refused, not decoded with a warning: libjpeg fills the missing part with grey and says so
+  // only on stderr, and registering such a photo would give landmarks on grey.
+  if (header.format == "JPEG" && !jpeg_is_complete(*bytes))
+    refuse(path, "the JPEG is cut short (it ends before its end-of-image marker)");
+  return bytes;
 }
 
 }  // namespace
 
 std::optional<cv::Size> image_header_size(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[8] = {};
-  if (!in.read(reinterpret_cast<char*>(magic), sizeof magic)) return std::nullopt;
-  if (std::string(reinterpret_cast<const char*>(magic), 8) == "\x89PNG\r\n\x1a\n") return png_size(in);
-  if (magic[0] == 0xFF && magic[1] == 0xD8) return jpeg_size(in);
-  return std::nullopt;
+  const std::optional<std::string> bytes =
+      read_input_file(path, limits::kMaxImageFileBytes, "an image file");
+  return bytes ? read_image_header(*bytes).size : std::nullopt;
 }
 
-void check_image_size(const std::string& path) {
-  if (const auto size = image_header_size(path)) {
-    const long long pixels = static_cast<long long>(size->width) * size->height;
-    if (size->width > limits::kMaxImageSide || size->height > limits::kMaxImageSide ||
-        pixels > limits::kMaxImagePixels) {
-      throw std::runtime_error(path + ": the image is " + std::to_string(size->width) + "x" +
-                               std::to_string(size->height) + " pixels; at most " +
-                               std::to_string(limits::kMaxImageSide) + " a side and " +
-                               std::to_string(limits::kMaxImagePixels) + " in all are read");
-    }
-  }
-}
+void check_image_size(const std::string& path) { checked_image_bytes(path); }
 
 cv::Mat read_rgb_image(const std::string& path) {
-  check_image_size(path);
+  const std::optional<std::string> bytes = checked_image_bytes(path);
+  if (!bytes) return {};
   cv::Mat bgr;
   try {
-    bgr = cv::imread(path, cv::IMREAD_COLOR);
+    const cv::Mat buffer(1, static_cast<int>(bytes->size()), CV_8U,
+                         const_cast<char*>(bytes->data()));
+    bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
-    return {};  // a format whose header we do not read, past OpenCV's own limit
+    return {};  // a corrupt file past its header
   }
   cv::Mat rgb;
   if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
@@ -99,8 +78,10 @@ cv::Mat read_rgb_image(const std::string& path) {
 
 void write_image_atomically(const std::string& path, const cv::Mat& rgb) {
   cv::Mat bgr;  // a new buffer: converting into a copy of `rgb`'s header would swap its pixels
-  if (rgb.channels() == 3) cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  else bgr = rgb;
+  if (rgb.channels() == 3)
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  else
+    bgr = rgb;
   std::vector<uchar> bytes;
   bool encoded = false;
   try {
@@ -111,7 +92,8 @@ void write_image_atomically(const std::string& path, const cv::Mat& rgb) {
   if (!encoded)
     throw std::runtime_error(path + ": cannot write the image (check the .png extension)");
   write_file_atomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   });
 }
 

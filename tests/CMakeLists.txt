@@ -455,6 +455,22 @@ add_test(NAME cli.register.missing_policy_file
          COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy-file /nonexistent/p.json)
 set_tests_properties(cli.register.missing_policy_file PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "shr: /nonexistent/p.json: cannot open policy file")
+# Inputs that are not regular files, each named with the exit status: a symbolic link to
+# /dev/zero (4.26 GB were read, then std::bad_alloc named no file), a FIFO named as a photo
+# (open() blocked for ever) and a JPEG cut short (decoded with a warning on stderr only).
+set(cli_special ${SHR_TEST_OUTPUT_DIR}/cli_special_files)
+add_test(NAME cli.register.refuses_dev_zero_behind_a_symlink
+         COMMAND sh -c "mkdir -p ${cli_special} && ln -sf /dev/zero ${cli_special}/z.json && ${shr} register ${cli_special}/z.json || echo exit $?")
+set_tests_properties(cli.register.refuses_dev_zero_behind_a_symlink PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "^shr: [^\n]*/z.json: not a regular file \\(a character device\\)\nexit 1\n$")
+add_test(NAME cli.register.refuses_a_fifo_named_as_a_photo
+         COMMAND sh -c "mkdir -p ${cli_special} && rm -f ${cli_special}/photo.jpg && mkfifo ${cli_special}/photo.jpg && ${shr} register ${cli_special}/photo.jpg || echo exit $?")
+set_tests_properties(cli.register.refuses_a_fifo_named_as_a_photo PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "^shr: [^\n]*/photo.jpg: not a regular file \\(a FIFO\\)\nexit 1\n$")
+add_test(NAME cli.register.refuses_a_jpeg_cut_short
+         COMMAND sh -c "${shr} register ${CMAKE_CURRENT_SOURCE_DIR}/data/cut_short.jpg || echo exit $?")
+set_tests_properties(cli.register.refuses_a_jpeg_cut_short PROPERTIES TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "^shr: [^\n]*/cut_short.jpg: the JPEG is cut short \\(it ends before its end-of-image marker\\)\nexit 1\n$")
 set(cli_policy ${SHR_TEST_OUTPUT_DIR}/cli_policy)
 add_test(NAME cli.train_policy.writes
          COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy} --synthetic 4 --epochs 2

@@ -5,17 +5,26 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
+#include <utility>
+#include <vector>
 
 #include "shr/common/excerpt.h"
+#include "shr/common/json_file.h"
 #include "shr/data/confidence_maps.h"
 #include "shr/data/face_detection.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/data/image_file.h"
 #include "shr/data/npy.h"
 #include "shr/data/sample_io.h"
+#include "shr/evaluation/shard_result.h"
 #include "shr/model/face_model_io.h"
 #include "shr/registration/registration_setup.h"
 #include "test_support.h"
@@ -110,6 +119,126 @@ TEST(ImageLimits, TheHeaderSizeIsReadBeforeDecoding) {
   EXPECT_FALSE(image_header_size((dir / "garbage.png").string()));
   EXPECT_TRUE(read_rgb_image((dir / "garbage.png").string()).empty());
   EXPECT_TRUE(read_rgb_image((dir / "missing.png").string()).empty());
+}
+
+// A little-endian TIFF whose one directory claims `w` x `h` (ImageWidth, ImageLength) and
+// nothing else: libtiff would allocate for it before finding no strips.
+std::string tiff_header(uint32_t w, uint32_t h) {
+  const auto le = [](uint32_t v, int n) {
+    std::string b;
+    for (int i = 0; i < n; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+    return b;
+  };
+  std::string b = std::string("II*\0", 4) + le(8, 4) + le(2, 2);
+  for (const auto& [tag, value] : {std::pair{256u, w}, std::pair{257u, h}}) b += le(tag, 2) + le(4, 2) + le(1, 4) + le(value, 4);
+  return b + le(0, 4);
+}
+
+// The peak resident memory so far, in MiB.
+long peak_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024;
+}
+
+TEST(ImageLimits, EveryFormatsSizeIsReadFromItsSignatureAndHeaderNotItsExtension) {
+  const auto dir = test::scratch_dir();
+  const cv::Mat image(21, 37, CV_8UC3, cv::Scalar(10, 20, 30));
+  cv::Mat real, grey;  // PFM and Radiance HDR hold floats, PGM grey levels
+  image.convertTo(real, CV_32FC3, 1 / 255.0);
+  cv::extractChannel(image, grey, 0);
+  for (const std::string ext : {".tif", ".webp", ".bmp", ".ppm", ".pgm", ".pam", ".pfm", ".ras", ".hdr"}) {
+    const std::string path = (dir / ("small" + ext)).string();
+    ASSERT_TRUE(cv::imwrite(path, ext == ".pfm" || ext == ".hdr" ? real : ext == ".pgm" ? grey : image)) << ext;
+    EXPECT_EQ(image_header_size(path), cv::Size(37, 21)) << ext;
+    EXPECT_EQ(read_rgb_image(path).size(), cv::Size(37, 21)) << ext;
+  }
+  // A lossless WebP (VP8L) as well as the lossy one above.
+  std::vector<uchar> lossless;
+  ASSERT_TRUE(cv::imencode(".webp", image, lossless, {cv::IMWRITE_WEBP_QUALITY, 101}));
+  write_bytes(dir / "lossless.webp", std::string(lossless.begin(), lossless.end()));
+  EXPECT_EQ(image_header_size((dir / "lossless.webp").string()), cv::Size(37, 21));
+  // A TIFF named .jpg claiming 30000x30000: decoded, it took 5.35 GB and 23.6 s.
+  write_bytes(dir / "huge_tiff.jpg", tiff_header(30000, 30000));
+  const long before = peak_mib();
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(test::error_message([&] { read_rgb_image((dir / "huge_tiff.jpg").string()); }),
+            (dir / "huge_tiff.jpg").string() + ": the image is 30000x30000 pixels; at most 16384 a side and 134217728 in all are read");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+  EXPECT_LT(peak_mib() - before, 100);
+  // A WebP whose extended header (VP8X) claims 12000x12000: 144 million pixels.
+  std::string webp = std::string("RIFF\x1a\0\0\0WEBPVP8X\x0a\0\0\0\0\0\0\0", 24);
+  webp += std::string("\xdf\x2e\x00\xdf\x2e\x00", 6);
+  write_bytes(dir / "huge.webp", webp);
+  EXPECT_EQ(image_header_size((dir / "huge.webp").string()), cv::Size(12000, 12000));
+  EXPECT_NE(test::error_message([&] { read_rgb_image((dir / "huge.webp").string()); }).find("the image is 12000x12000 pixels"),
+            std::string::npos);
+  // A PGM claiming 20000x20000, behind a comment.
+  write_bytes(dir / "huge.pgm", "P5\n# a comment\n20000 20000\n255\n");
+  EXPECT_EQ(image_header_size((dir / "huge.pgm").string()), cv::Size(20000, 20000));
+  // Formats whose size is not read are refused, not decoded.
+  write_bytes(dir / "a.exr", std::string("\x76\x2f\x31\x01\x02\0\0\0", 8));
+  EXPECT_EQ(test::error_message([&] { read_rgb_image((dir / "a.exr").string()); }),
+            (dir / "a.exr").string() + ": the image is OpenEXR, whose size is not read before decoding: this build "
+            "reads PNG, JPEG, TIFF, WebP, BMP, PNM, PAM, PFM, Sun raster and Radiance HDR (convert it to PNG)");
+  write_bytes(dir / "short.tif", std::string("II*\0\x08\0\0\0", 8));
+  EXPECT_EQ(test::error_message([&] { read_rgb_image((dir / "short.tif").string()); }),
+            (dir / "short.tif").string() + ": the TIFF header does not say the image's size (cut short or corrupt)");
+}
+
+// Item: a photo cut short decoded with a grey lower part and a warning on stderr only.
+TEST(ImageLimits, AJpegCutShortIsRefused) {
+  const auto dir = test::scratch_dir();
+  cv::Mat image(64, 64, CV_8UC3);
+  cv::randu(image, 0, 255);
+  std::vector<uchar> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", image, jpeg));
+  const std::string whole(jpeg.begin(), jpeg.end());
+  write_bytes(dir / "whole.jpg", whole);
+  write_bytes(dir / "trailing.jpg", whole + "camera data after the end-of-image marker");
+  write_bytes(dir / "cut.jpg", whole.substr(0, whole.size() / 2));
+  EXPECT_EQ(read_rgb_image((dir / "whole.jpg").string()).size(), cv::Size(64, 64));
+  EXPECT_EQ(read_rgb_image((dir / "trailing.jpg").string()).size(), cv::Size(64, 64));
+  EXPECT_EQ(test::error_message([&] { read_rgb_image((dir / "cut.jpg").string()); }),
+            (dir / "cut.jpg").string() + ": the JPEG is cut short (it ends before its end-of-image marker)");
+  // What validate checks, too.
+  EXPECT_EQ(test::error_message([&] { check_image_size((dir / "cut.jpg").string()); }),
+            (dir / "cut.jpg").string() + ": the JPEG is cut short (it ends before its end-of-image marker)");
+}
+
+// Each reader is given a FIFO, /dev/zero through a symbolic link, and a file past its kind's
+// cap: the FIFO blocked open() for ever, /dev/zero was read to std::bad_alloc.
+TEST(InputFiles, OnlyRegularFilesWithinTheirKindsCapAreRead) {
+  const auto dir = test::scratch_dir();
+  const auto readers = std::vector<std::pair<std::string, std::function<void(const std::string&)>>>{
+      {".json", [](const std::string& f) { read_json_file(f, "the sample"); }},
+      {".pts", [](const std::string& f) { read_pts(f); }},
+      {".jpg", [](const std::string& f) { read_rgb_image(f); }},
+      {".npy", [](const std::string& f) { read_npy(f); }},
+  };
+  for (const auto& [ext, read] : readers) {
+    const std::string fifo = (dir / ("fifo" + ext)).string(), zero = (dir / ("zero" + ext)).string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    fs::create_symlink("/dev/zero", zero);
+    EXPECT_EQ(test::error_message([&] { read(fifo); }), fifo + ": not a regular file (a FIFO)");
+    EXPECT_EQ(test::error_message([&] { read(zero); }), zero + ": not a regular file (a character device)");
+    EXPECT_EQ(test::error_message([&] { read(dir.string()); }), dir.string() + ": not a regular file (a folder)");
+  }
+  EXPECT_EQ(test::error_message([&] { read_shard_result((dir / "zero.json").string()); }),
+            (dir / "zero.json").string() + ": not a regular file (a character device)");
+  // Sparse files: 4.3 GiB and 2 MiB on paper, nothing on the disk.
+  std::ofstream(dir / "big.json").close();
+  fs::resize_file(dir / "big.json", 4617089843);
+  EXPECT_EQ(test::error_message([&] { read_json_file((dir / "big.json").string(), "the sample"); }),
+            (dir / "big.json").string() + ": 4.3 GiB, more than the 64 MiB a JSON file may hold");
+  std::ofstream(dir / "big.pts").close();
+  fs::resize_file(dir / "big.pts", size_t{2} << 20);
+  EXPECT_EQ(test::error_message([&] { read_pts((dir / "big.pts").string()); }),
+            (dir / "big.pts").string() + ": 2 MiB, more than the 1 MiB a .pts file may hold");
+  // A symbolic link to a regular file is that file.
+  write_bytes(dir / "doc.json", "{\"a\": 1}");
+  fs::create_symlink(dir / "doc.json", dir / "link.json");
+  EXPECT_EQ(read_json_file((dir / "link.json").string(), "the sample").root().at("a").integer(), 1);
 }
 
 TEST(ImageLimits, APtsEntryWithAHugeImageNamesTheImage) {

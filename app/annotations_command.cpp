@@ -108,10 +108,14 @@ void import_annotations(const std::string& path, const std::string& dataset) {
   const std::map<std::string, std::string> entries = entries_by_image(dataset);
   // Every image is checked against its entry before any entry changes.
   std::vector<std::pair<std::string, AnnotationCorrection>> corrections;
+  std::map<std::string, std::string> file_of_image;  // two edits of one image: neither is applied
   for (const auto& [file, a] : read_annotations(path)) {
     const auto entry = entries.find(a.image);
     if (entry == entries.end())
       throw std::runtime_error(file + ": " + a.where + ": the image " + a.image + " is not in " + dataset);
+    if (const auto [first, added] = file_of_image.emplace(a.image, file); !added)
+      throw std::runtime_error(file + ": " + a.where + ": the image " + a.image + " is given twice (" + first->second +
+                               " gives it too)");
     corrections.emplace_back(entry->second, annotation_correction(entry->second, a, file));
   }
   int changed = 0;

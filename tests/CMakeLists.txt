@@ -293,6 +293,10 @@ add_test(NAME cli.annotations.exports_the_flagged_samples
          COMMAND sh -c "printf 'id,flagged,note\\n000001,1,\"the chin\"\\n000000,0,\\n' > ${cli_annot}/review.csv && ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/review.csv --out ${cli_annot}/flagged.xml && grep -c '<image ' ${cli_annot}/flagged.xml && printf 'id,flagged,note\\n000009,1,\\n' > ${cli_annot}/other.csv; ${shr} annotations export ${cli_annot}/data --format cvat --flagged ${cli_annot}/other.csv --out ${cli_annot}/other.xml; echo exit=$?")
 set_tests_properties(cli.annotations.exports_the_flagged_samples PROPERTIES FIXTURES_REQUIRED cli_annotations
                      PASS_REGULAR_EXPRESSION "wrote 1 images [^\n]*\n1\nshr: [^\n]*other.csv: flags sample '000009', which [^\n]*data does not hold\nexit=1\n$")
+add_test(NAME cli.annotations.refuses_two_files_for_one_image
+         COMMAND sh -c "rm -rf ${cli_annot}/twice && ${shr} annotations export ${cli_annot}/data --format labelme --all --out ${cli_annot}/twice >/dev/null && cp ${cli_annot}/twice/000000.json ${cli_annot}/twice/000000-copy.json && ${shr} annotations import ${cli_annot}/twice ${cli_annot}/data; echo exit=$?")
+set_tests_properties(cli.annotations.refuses_two_files_for_one_image PROPERTIES FIXTURES_REQUIRED cli_annotations
+                     PASS_REGULAR_EXPRESSION "^shr: [^\n]*twice/000000.json: imagePath '[^\n]*000000.png': the image 000000.png is given twice \\([^\n]*twice/000000-copy.json gives it too\\)\nexit=1\n$")
 foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-such-flag"
               "missing_required;synth" "unknown_command;frobnicate"
               "train_detector_lr;train-detector --data x --out y --lr 5"

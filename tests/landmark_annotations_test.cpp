@@ -337,5 +337,13 @@ TEST(LabelmeJson, MalformedDocumentsNameTheFileTheFieldAndTheProblem) {
             std::string::npos);
 }
 
+// nlohmann keeps the last of a key given twice: the points would go to the second image.
+TEST(LabelmeJson, RefusesAKeyGivenTwice) {
+  std::string twice = labelme_document();
+  twice.insert(twice.find("\"imagePath\""), "\"imagePath\": \"other.jpg\", ");
+  EXPECT_EQ(test::error_message([&] { parse_labelme_json(twice, "f.json"); }),
+            "f.json: the key 'imagePath' is given twice in one object");
+}
+
 }  // namespace
 }  // namespace shr

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -241,8 +242,18 @@ JsonDocument::JsonDocument(json doc, std::string file)
     : doc_(std::move(doc)), file_(std::move(file)) {}
 
 JsonDocument parse_json(const std::string& text, const std::string& file) {
+  // nlohmann keeps the last of a key given twice, silently: a second "imagePath" would send
+  // one image's points to another.
+  std::vector<std::set<std::string>> keys;  // of each object being read, innermost last
+  const auto refuse_duplicate_keys = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
+      throw std::runtime_error(file + ": the key '" + parsed.get<std::string>() + "' is given twice in one object");
+    return true;
+  };
   try {
-    return JsonDocument(json::parse(text), file);
+    return JsonDocument(json::parse(text, refuse_duplicate_keys), file);
   } catch (const json::exception& e) {
     throw std::runtime_error(file + ": not valid JSON (" + e.what() + ")");
   }

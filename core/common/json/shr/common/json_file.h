@@ -99,7 +99,8 @@ class JsonDocument {
   std::string file_;
 };
 
-// Parses `text` (from `file`, for messages); throws naming the file when it is no JSON.
+// Parses `text` (from `file`, for messages); throws naming the file when it is no JSON, and
+// naming the key when an object gives one twice.
 JsonDocument parse_json(const std::string& text, const std::string& file);
 // Reads and parses `file`; `what` names the kind of file in the error when it cannot be
 // opened ("FILE: cannot open WHAT").

@@ -1,6 +1,7 @@
 // shr merge SHARD...: the shards of a dataset run (`shr register --shard I/N --json FILE`)
 // as one run: its tables, its CSV and JSON, rows in the dataset's order.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -11,6 +12,18 @@
 #include "shr/evaluation/shard_result.h"
 
 namespace shr::app {
+
+namespace {
+
+// The same file by identity (another spelling, a link): writing it would replace a shard.
+void check_not_a_shard(const std::string& option, const std::string& out, const std::vector<std::string>& shards) {
+  std::error_code error;
+  for (const std::string& shard : shards)
+    if (!out.empty() && std::filesystem::equivalent(out, shard, error))
+      throw std::runtime_error(option + " " + out + ": is the shard " + shard + ", an input of the merge");
+}
+
+}  // namespace
 
 void add_merge_command(CLI::App& cli) {
   auto shard_files = std::make_shared<std::vector<std::string>>();
@@ -26,6 +39,8 @@ void add_merge_command(CLI::App& cli) {
   c->add_flag("--per-fp", *per_fp, "Also each FP's precision and recall of 'occluded', by occlusion level");
   add_result_file_options(*c, *files);
   c->callback([shard_files, per_fp, files] {
+    check_not_a_shard("--csv", files->csv, *shard_files);
+    check_not_a_shard("--json", files->json, *shard_files);
     std::vector<ShardResult> shards;
     for (const std::string& f : *shard_files) shards.push_back(read_shard_result(f));
     MergedShards merged = merge_shards(shards, *shard_files);

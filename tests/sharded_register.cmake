@@ -44,7 +44,8 @@ shr_refusal_tests(merge merge ${cli_shards} cli_shards 1
   "a_missing_shard;s0.json;^shr: shard 1/2 is missing \\(1 of the 2 shards of s0.json's run given\\)"
   "a_duplicate_shard;s0.json s1.json s0.json;^shr: s0.json: shard 0/2 again \\(s0.json is it too\\)"
   "shards_of_other_settings;s0.json seed5.json;^shr: seed5.json: not a shard of the run of s0.json: its setting 'seed' is '5', not '[0-9]+'"
-  "shards_of_another_count;s0.json s0of3.json;^shr: s0of3.json: not a shard of the run of s0.json: shard 0/3, of 2 shards there")
+  "shards_of_another_count;s0.json s0of3.json;^shr: s0of3.json: not a shard of the run of s0.json: shard 0/3, of 2 shards there"
+  "an_output_that_is_a_shard;s0.json s1.json --json ./s1.json;^shr: --json ./s1.json: is the shard s1.json, an input of the merge")
 foreach(bad "3_of_2;3/2;the shards of 2 are 0/2 to 1/2" "0_of_0;0/0;has no shards" "a_of_b;a/b;is not a shard I/N"
             "minus_1_of_2;-1/2;is not a shard I/N")
   list(GET bad 0 name)

@@ -1,5 +1,6 @@
 #include "shr/evaluation/shard_result.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -59,34 +60,60 @@ json figures_json(const SampleFigures& f) {
 
 bool is_null(const JsonValue& v) { return v.raw().is_null(); }
 
+// The ranges of a run's figures: a value outside them (an NME of -5, an occlusion of 7) comes
+// from no run, and would pass into the merged tables unnoticed.
+float non_negative(const JsonValue& v) {
+  const float x = v.real();
+  if (x < 0) v.fail("is " + v.raw().dump() + "; it must be 0 or more");
+  return x;
+}
+
+float fraction(const JsonValue& v) {
+  const float x = v.real();
+  if (x < 0 || x > 1) v.fail("is " + v.raw().dump() + "; it must be 0 to 1");
+  return x;
+}
+
 std::optional<float> optional_real(const JsonValue& v) { return is_null(v) ? std::nullopt : std::optional(v.real()); }
 
-std::optional<int> optional_integer(const JsonValue& v) {
-  return is_null(v) ? std::nullopt : std::optional(v.integer());
+std::optional<float> optional_non_negative(const JsonValue& v) {
+  return is_null(v) ? std::nullopt : std::optional(non_negative(v));
+}
+
+std::optional<int> optional_integer(const JsonValue& v, int lo, int hi) {
+  return is_null(v) ? std::nullopt : std::optional(v.integer(lo, hi));
+}
+
+// 19 FPs' errors, each 0 or more.
+Eigen::VectorXf fp_errors(const JsonValue& v) {
+  const Eigen::VectorXf e = v.vector(kNumFPs);
+  for (int k = 0; k < kNumFPs; ++k)
+    if (e[k] < 0) non_negative(v.elements()[static_cast<size_t>(k)]);
+  return e;
 }
 
 ResultRow parse_row(const JsonValue& v) {
   ResultRow r;
-  r.id = v.at("id").text(), r.occlusion = v.at("occlusion").real(), r.method = v.at("method").text();
+  r.id = v.at("id").text(), r.occlusion = fraction(v.at("occlusion")), r.method = v.at("method").text();
   r.s = optional_real(v.at("s")), r.s1 = optional_real(v.at("s1"));
   r.s2 = optional_real(v.at("s2")), r.s3 = optional_real(v.at("s3"));
-  r.nrme = optional_real(v.at("nrme")), r.nme = optional_real(v.at("nme"));
-  r.occluded_nme = optional_real(v.at("occluded_nme"));
+  r.nrme = optional_non_negative(v.at("nrme")), r.nme = optional_non_negative(v.at("nme"));
+  r.occluded_nme = optional_non_negative(v.at("occluded_nme"));
   r.occluded_fps = v.at("occluded_fps").integer(0, kNumFPs);
   if (!is_null(v.at("failure"))) r.failure = v.at("failure").boolean();
   r.yaw = optional_real(v.at("yaw")), r.pitch = optional_real(v.at("pitch")), r.roll = optional_real(v.at("roll"));
-  r.visibility_errors = optional_integer(v.at("visibility_errors"));
-  r.time_ms = optional_real(v.at("time_ms"));
+  r.visibility_errors = optional_integer(v.at("visibility_errors"), 0, kNumFPs);
+  r.time_ms = optional_non_negative(v.at("time_ms"));
   r.fallback = v.at("fallback").boolean();
   return r;
 }
 
 LandmarkErrors parse_landmarks(const JsonValue& v, size_t policies) {
   LandmarkErrors l;
-  l.fp_net = v.at("fp_net").vector(kNumFPs);
+  l.fp_net = fp_errors(v.at("fp_net"));
   const JsonValue dlib = v.at("dlib");
-  if (!dlib.elements().empty()) l.dlib = dlib.vector(kNumFPs);
-  for (const JsonValue& e : v.at("shr").elements(static_cast<int>(policies))) l.shr.push_back(e.vector(kNumFPs));
+  if (!dlib.elements().empty()) l.dlib = fp_errors(dlib);
+  for (const JsonValue& e : v.at("shr").elements(static_cast<int>(policies))) l.shr.push_back(fp_errors(e));
   l.occluded = v.at("occluded").booleans<kNumFPs>();
   l.box_from = v.at("box_from").text();
   l.crop_from_truth = v.at("crop_from_truth").boolean();
@@ -94,25 +121,74 @@ LandmarkErrors parse_landmarks(const JsonValue& v, size_t policies) {
   return l;
 }
 
-SampleFigures parse_figures(const JsonValue& v, size_t policies) {
+// One FP's decision of a sample: one of the four counts is 1.
+OcclusionDecisions parse_decision(const JsonValue& v) {
+  const std::vector<JsonValue> counts = v.elements(4);
+  int n[4];
+  for (int i = 0; i < 4; ++i) n[i] = counts[static_cast<size_t>(i)].integer(0, 1);
+  if (n[0] + n[1] + n[2] + n[3] != 1) v.fail("is not one decision (one count 1, the others 0)");
+  return {n[0], n[1], n[2], n[3]};
+}
+
+// The methods of a registered sample's rows (results.h's result_rows for each policy, the
+// baselines with the first; dlib's row where it ran), sorted.
+std::vector<std::string> row_methods(const std::vector<std::string>& policies, const std::optional<LandmarkErrors>& l) {
+  std::vector<std::string> methods{kFpAllMethod, kFpVisMethod};
+  for (const std::string& p : policies) methods.push_back(shr_method(p));
+  if (l) {
+    methods.push_back(kFpNetMethod);
+    for (const std::string& p : policies) methods.push_back(fp_net_shr_method(p));
+    if (l->dlib.size()) methods.push_back(kDlibMethod);
+  }
+  std::sort(methods.begin(), methods.end());
+  return methods;
+}
+
+std::string joined(const std::vector<std::string>& texts) {
+  std::string out;
+  for (const std::string& t : texts) out += (out.empty() ? "" : ", ") + t;
+  return out;
+}
+
+// A sample's rows: one per method of the run, each of one id, and that id in `shard`.
+std::vector<ResultRow> parse_rows(const JsonValue& v, const std::vector<std::string>& methods, const Shard& shard) {
+  const std::vector<JsonValue> elements = v.elements_at_most(limits::kMaxArrayElements);
+  if (elements.size() != methods.size())
+    v.fail("has " + std::to_string(elements.size()) + " rows, not one per method of the run (" + joined(methods) + ")");
+  std::vector<ResultRow> rows;
+  std::vector<std::string> seen;
+  for (const JsonValue& e : elements) {
+    rows.push_back(parse_row(e));
+    const ResultRow& r = rows.back();
+    if (!std::binary_search(methods.begin(), methods.end(), r.method))
+      e.at("method").fail("is '" + r.method + "', not a method of the run (" + joined(methods) + ")");
+    if (std::find(seen.begin(), seen.end(), r.method) != seen.end()) e.at("method").fail("is '" + r.method + "' again");
+    seen.push_back(r.method);
+    if (r.id != rows.front().id) e.at("id").fail("is '" + r.id + "', not the sample's '" + rows.front().id + "'");
+  }
+  if (!in_shard(rows.front().id, shard))
+    elements.front().at("id").fail("is '" + rows.front().id + "', a sample of another shard than " + shard_text(shard) +
+                                   " (shard.h: by its id's FNV-1a)");
+  return rows;
+}
+
+SampleFigures parse_figures(const JsonValue& v, const std::vector<std::string>& policies, const Shard& shard) {
   SampleFigures f;
-  const int columns = static_cast<int>(2 + policies);  // FP(All), FP(Vis), +SHR each
-  f.occlusion = v.at("occlusion").real();
+  const int columns = static_cast<int>(2 + policies.size());  // FP(All), FP(Vis), +SHR each
+  f.occlusion = fraction(v.at("occlusion"));
   const std::vector<float> score = v.at("score").reals(columns);
   f.score.assign(score.begin(), score.end());
-  for (const JsonValue& e : v.at("error").elements(columns)) f.error.push_back(optional_real(e));
+  for (const JsonValue& e : v.at("error").elements(columns))
+    f.error.push_back(optional_non_negative(e));
   f.fallback = v.at("fallback").boolean();
   if (const JsonValue visibility = v.at("visibility"); !is_null(visibility)) {
     auto& per_fp = f.visibility.emplace();
     const std::vector<JsonValue> fps = visibility.elements(kNumFPs);
-    for (int k = 0; k < kNumFPs; ++k) {
-      const std::vector<int> n = fps[k].integers(4);
-      per_fp[k] = {n[0], n[1], n[2], n[3]};
-    }
+    for (int k = 0; k < kNumFPs; ++k) per_fp[k] = parse_decision(fps[k]);
   }
   if (const JsonValue landmarks = v.at("landmarks"); !is_null(landmarks))
-    f.landmarks = parse_landmarks(landmarks, policies);
-  for (const JsonValue& r : v.at("rows").elements_at_most(limits::kMaxArrayElements)) f.results.push_back(parse_row(r));
+    f.landmarks = parse_landmarks(landmarks, policies.size());
+  f.results = parse_rows(v.at("rows"), row_methods(policies, f.landmarks), shard);
   return f;
 }
 
@@ -155,6 +231,22 @@ void check_same_run(const ShardResult& s, const std::string& file, const ShardRe
             s.listing_hash + "; there " + std::to_string(first.entries) + ", " + first.listing_hash + ")");
 }
 
+// dlib ran on every face of a run or on none (the tables take its column from the first face).
+void check_dlib_everywhere_or_nowhere(const std::vector<ShardSample>& samples, const std::vector<int>& file_of_entry,
+                                      const std::vector<std::string>& files) {
+  const ShardSample* first = nullptr;
+  for (const ShardSample& s : samples) {
+    if (!s.figures || !s.figures->landmarks) continue;
+    if (!first) first = &s;
+    const bool dlib = s.figures->landmarks->dlib.size() > 0;
+    if (dlib == (first->figures->landmarks->dlib.size() > 0)) continue;
+    const auto has = [](bool d) { return d ? " has dlib's errors" : " has no dlib errors"; };
+    throw std::runtime_error(files[file_of_entry[s.entry]] + ": entry " + std::to_string(s.entry) + has(dlib) +
+                             ", entry " + std::to_string(first->entry) + " (" + files[file_of_entry[first->entry]] +
+                             ")" + has(!dlib) + ": not one run's faces");
+  }
+}
+
 // A document's fields; throws naming the file and the field.
 ShardResult parse_root(const JsonValue& root) {
   check_format(root, kFormat, kVersion);
@@ -175,7 +267,7 @@ ShardResult parse_root(const JsonValue& root) {
     if (r.entries == 0) samples.fail("lists samples of a listing of no entries");
     ShardSample sample;
     sample.entry = s.at("entry").integer(0, r.entries - 1);
-    if (s.has("figures")) sample.figures = parse_figures(s.at("figures"), r.policies.size());
+    if (s.has("figures")) sample.figures = parse_figures(s.at("figures"), r.policies, r.shard);
     else sample.error = s.at("error").text();
     r.samples.push_back(std::move(sample));
   }
@@ -257,6 +349,7 @@ MergedShards merge_shards(const std::vector<ShardResult>& shards, const std::vec
                                files[0] + "'s run)");
     merged.samples.push_back(*by_entry[e]);
   }
+  check_dlib_everywhere_or_nowhere(merged.samples, file_of_entry, files);
   return merged;
 }
 

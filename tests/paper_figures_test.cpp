@@ -195,5 +195,26 @@ TEST(Markdown, TablesAndMarkedSections) {
   EXPECT_THROW(replace_marked_section("<!-- report: x -->\n", "x", ""), std::invalid_argument);
 }
 
+TEST(Markdown, RefusesAmbiguousMarkersNamingTheirLines) {
+  const auto error = [](const std::string& doc) {
+    return test::error_message([&] { replace_marked_section(doc, "t", "new"); });
+  };
+  const std::string start = "<!-- report: t -->\n", end = "<!-- end of report: t -->\n";
+  EXPECT_EQ(error(start + "a\n" + end + "b\n" + start + "c\n" + end),
+            "the section 't' is marked twice: '<!-- report: t -->' on lines 1 and 5");
+  EXPECT_EQ(error(start + "a\n<!-- report: u -->\nb\n" + end),
+            "line 3, '<!-- report: u -->', is a marker inside the section 't' (lines 1 to 5)");
+  EXPECT_EQ(error(start + "a\n" + end + "b\n" + end),
+            "a stray '<!-- end of report: t -->' on line 5, outside the section 't' (lines 1 to 3)");
+  EXPECT_EQ(error(end + start + "a\n" + end),
+            "a stray '<!-- end of report: t -->' on line 1, outside the section 't' (lines 2 to 4)");
+}
+
+TEST(Markdown, RewritesACrlfDocumentsSectionKeepingItsLineEndings) {
+  const std::string doc = "intro\r\n<!-- report: t -->\r\nold\r\n<!-- end of report: t -->\r\nrest\r\n";
+  EXPECT_EQ(replace_marked_section(doc, "t", "| a |\n| 1 |"),
+            "intro\r\n<!-- report: t -->\r\n| a |\r\n| 1 |\r\n<!-- end of report: t -->\r\nrest\r\n");
+}
+
 }  // namespace
 }  // namespace shr

@@ -17,8 +17,10 @@ struct MarkdownTable {
 std::string markdown_table(const MarkdownTable& table);
 
 // `document` with what lies between the lines "<!-- report: NAME -->" and
-// "<!-- end of report: NAME -->" replaced by `content` (the markers stay). Throws
-// std::invalid_argument naming the marker when either is missing or they are out of order.
+// "<!-- end of report: NAME -->" replaced by `content` (the markers stay; a CRLF document's
+// section CRLF too). Throws std::invalid_argument naming the marker when either is missing or
+// they are out of order, and naming the lines when they are ambiguous: the section marked
+// twice, an end marker of NAME outside it, another marker inside it.
 std::string replace_marked_section(const std::string& document, const std::string& name,
                                    const std::string& content);
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct RegistrationOptions {
 
   std::vector<PolicyKind> policy_kinds() const;
   PolicyKind policy() const { return policy_kinds().front(); }
+  // The settings with the weights and the policy mode as typed.
+  RegistrationSettings typed_settings() const;
   // The set-up these options ask for (loads what they name; throws naming a file that does not load).
   RegistrationSetup setup() const;
 };
@@ -45,25 +48,32 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
                "How the networks act: argmax (the most likely action) or sample (as in training)")
       ->check(CLI::IsMember({"argmax", "sample"}))
       ->capture_default_str();
-  c.add_option("--iterations", s.params.iterations, "T2")
-      ->check(CLI::Range(1, 100))
+  // The ranges are refinement.h's, checked once parsing is done (a usage error, exit 2).
+  c.add_option("--iterations", s.params.iterations, "T2, 1 to " + std::to_string(kMaxIterations))
       ->capture_default_str();
-  c.add_option("--steps", s.params.steps, "T1")->check(CLI::Range(1, 1000))->capture_default_str();
-  c.add_option("--step", s.params.step_fraction, "epsilon2: a move is this times omega")
-      ->check(CLI::Range(1e-4f, 0.5f))
+  c.add_option("--steps", s.params.steps, "T1, 1 to " + std::to_string(kMaxSteps))
       ->capture_default_str();
-  c.add_option("--lambda", o.lambda, "lambda1 lambda2 lambda3 (default 0.21 0.60 0.19)")
+  c.add_option("--step", s.params.step_fraction,
+               "epsilon2: a move is this times omega (1e-4 to 0.5)")
+      ->capture_default_str();
+  c.add_option("--lambda", o.lambda,
+               "lambda1 lambda2 lambda3, each 0 to 1 (default 0.21 0.60 0.19)")
       ->expected(3);
-  c.add_option("--blur", s.params.blur, "Score blur, map pixels")
-      ->check(CLI::Range(0.0f, 20.0f))
-      ->capture_default_str();
-  c.add_option("--sps", s.params.sp_fps, "FP indices of the SensiblePoints (default 6 11 18)")
-      ->check(CLI::Range(0, 18));
+  c.add_option("--blur", s.params.blur, "Score blur, 0 to 20 map pixels")->capture_default_str();
+  c.add_option("--sps", s.params.sp_fps,
+               "FP indices of the SensiblePoints, each once (default 6 11 18)");
   c.add_option("--seed", s.params.seed, "Seed for the random policy")->capture_default_str();
   c.add_flag("--fit-shape", s.params.fit_shape,
              "Beyond the paper: fit the model's identity to the visible FPs and "
              "the SPs of the registered hypothesis, so that FPs judged occluded get the "
              "personalised shape's projection (needs a model with bases, e.g. BFM or ICT)");
+  c.parse_complete_callback([&o] {
+    try {
+      validate(o.typed_settings().params);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError(e.what());
+    }
+  });
 }
 
 inline std::vector<PolicyKind> RegistrationOptions::policy_kinds() const {
@@ -72,11 +82,15 @@ inline std::vector<PolicyKind> RegistrationOptions::policy_kinds() const {
   return kinds;
 }
 
-inline RegistrationSetup RegistrationOptions::setup() const {
+inline RegistrationSettings RegistrationOptions::typed_settings() const {
   RegistrationSettings s = settings;
   if (!lambda.empty()) s.params.weights = {lambda[0], lambda[1], lambda[2]};
   s.policy_mode = policy_mode == "sample" ? NetworkPolicy::Mode::Sample : NetworkPolicy::Mode::Argmax;
-  return RegistrationSetup(std::move(s), policy_kinds());
+  return s;
+}
+
+inline RegistrationSetup RegistrationOptions::setup() const {
+  return RegistrationSetup(typed_settings(), policy_kinds());
 }
 
 }  // namespace shr::app

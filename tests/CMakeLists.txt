@@ -304,6 +304,11 @@ foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-s
   add_test(NAME cli.usage_error_exits_2.${name} COMMAND sh -c "${shr} ${arguments}; echo exit=$?")
   set_tests_properties(cli.usage_error_exits_2.${name} PROPERTIES PASS_REGULAR_EXPRESSION "\nexit=2\n$")
 endforeach()
+# The engine's ranges (refinement.h's validate, which the Python module's settings meet too):
+# a usage error naming the setting and its range, NaN included (CLI11 takes "nan" for a float).
+add_test(NAME cli.register.refuses_a_nan_lambda COMMAND sh -c "${shr} register x --lambda nan 0.6 0.19; echo exit=$?")
+set_tests_properties(cli.register.refuses_a_nan_lambda PROPERTIES PASS_REGULAR_EXPRESSION
+                     "lambda1 \\(weights\\) is nan. it must be 0 to 1\n.*exit=2\n$")
 add_test(NAME cli.usage_error_exits_2.studio COMMAND sh -c "$<TARGET_FILE:shr-studio> --no-such-flag; echo exit=$?")
 set_tests_properties(cli.usage_error_exits_2.studio PROPERTIES PASS_REGULAR_EXPRESSION "\nexit=2\n$")
 add_test(NAME cli.help_exits_0 COMMAND sh -c "${shr} synth --help >/dev/null; echo exit=$?; $<TARGET_FILE:shr-studio> --help > /dev/null; echo exit=$?")

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "shr/registration/trace_io.h"
 #include "synthetic_faces.h"
+#include "test_support.h"
 
 namespace shr {
 namespace {
@@ -158,6 +162,41 @@ TEST_F(Refinement, RejectsBadInput) {
   Sample nan_maps = s;
   nan_maps.fp_maps->maps[3].at<float>(2, 2) = std::nanf("");
   EXPECT_THROW(refine({nan_maps, m, visibility_}, greedy), std::invalid_argument);
+}
+
+// The command line's and the Python module's one check: each parameter outside its range is
+// named with the range, NaN and infinity included, before anything is allocated.
+TEST(RefinementParams, EachParameterOutsideItsRangeIsNamedWithTheRange) {
+  const auto error = [](const std::function<void(RefinementParams&)>& edit) {
+    RefinementParams p;
+    edit(p);
+    return test::error_message([&] { validate(p); });
+  };
+  EXPECT_EQ(error([](RefinementParams&) {}), "(no error)");
+  EXPECT_EQ(error([](RefinementParams& p) { p.iterations = 10000; }),
+            "iterations (T2) is 10000; it must be 1 to 100");
+  EXPECT_EQ(error([](RefinementParams& p) { p.iterations = 1000000000; }),
+            "iterations (T2) is 1000000000; it must be 1 to 100");
+  EXPECT_EQ(error([](RefinementParams& p) { p.steps = 1001; }),
+            "steps (T1) is 1001; it must be 1 to 1000");
+  EXPECT_EQ(error([](RefinementParams& p) { p.step_fraction = INFINITY; }),
+            "step (epsilon2) is inf; it must be 0.0001 to 0.5");
+  EXPECT_EQ(error([](RefinementParams& p) { p.blur = -1; }), "blur is -1; it must be 0 to 20");
+  EXPECT_EQ(error([](RefinementParams& p) { p.blur = 1e9f; }), "blur is 1e+09; it must be 0 to 20");
+  EXPECT_EQ(error([](RefinementParams& p) { p.weights.lambda2 = NAN; }),
+            "lambda2 (weights) is nan; it must be 0 to 1");
+  EXPECT_EQ(error([](RefinementParams& p) {
+              p.sp_fps = {6, 19};
+            }),
+            "sps: 19 is not an FP (0 to 18)");
+  EXPECT_EQ(error([](RefinementParams& p) { p.sp_fps = {6, 6}; }), "sps: FP 6 is named twice");
+  EXPECT_EQ(error([](RefinementParams& p) { p.sp_fps.clear(); }),
+            "sps: there must be at least one SP");
+  EXPECT_EQ(error([](RefinementParams& p) {
+              p.sp_fps = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+              p.steps = 1000, p.iterations = 100;
+            }),
+            "sps x steps x iterations make 1200000 moves; at most 1000000 are recorded");
 }
 
 // Too few FPs judged visible to fit FP(Vis) or any SP hypothesis: FP(All) answers for both,

@@ -60,16 +60,6 @@ class Scorer {
   const RefinementParams& params_;
 };
 
-void check(const RefinementParams& p) {
-  if (p.iterations < 1 || p.steps < 1 || !(p.step_fraction > 0) || p.sp_fps.empty()) {
-    throw std::invalid_argument("refinement: T1, T2, ε2 must be positive and there must be SPs");
-  }
-  for (int k : p.sp_fps) {
-    if (k < 0 || k >= kNumFPs)
-      throw std::invalid_argument("refinement: SP FP " + std::to_string(k) + " is not an FP");
-  }
-}
-
 // A hypothesis with too few visible points to fit is answered by FP(All), and says so.
 ScoredPose or_fp_all(const ScoredPose& p, const ScoredPose& fp_all) {
   if (p.valid) return p;
@@ -166,7 +156,7 @@ ScoredPose score_hypothesis(const RegistrationModel& model, const ScoreMaps& map
 }
 
 Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams& params) {
-  check(params);
+  validate(params);
   std::optional<ScoreMaps> own;
   const ScoreMaps& maps = in.maps ? checked_maps(*in.maps, params)
                                   : own.emplace(ScoreMaps::from(in.sample, params.blur));

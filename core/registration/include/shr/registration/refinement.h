@@ -33,6 +33,20 @@ struct RefinementParams {
   ShapeFitSettings shape = registered_shape_settings();
 };
 
+// The parameters' ranges, one for every caller (the command line's flags, the Python module's
+// settings, refine): far beyond the paper's values, and short of a registration that runs for
+// hours or exhausts memory (each move keeps its state: N·T1·T2 moves, at most
+// limits::kMaxTraceMoves).
+inline constexpr int kMaxIterations = 100;                                 // T2 (the paper's: 4)
+inline constexpr int kMaxSteps = 1000;                                     // T1 (the paper's: 30)
+inline constexpr float kMinStepFraction = 1e-4f, kMaxStepFraction = 0.5f;  // ε2 (the paper's: 0.01)
+inline constexpr float kMaxScoreBlur = 20.0f;   // map pixels: a quarter of the paper's 80-pixel map
+inline constexpr float kMaxScoreWeight = 1.0f;  // each λ (tune-lambda searches [0, 1])
+
+// Throws std::invalid_argument naming the first parameter outside its range (as the command
+// line and the Python module name it: iterations, steps, step, lambda, blur, sps) and the range.
+void validate(const RefinementParams& params);
+
 struct RegistrationInput {
   const Sample& sample;  // needs H_a and H_b
   const RegistrationModel& model;

@@ -65,6 +65,32 @@ TEST(DatasetFolder, RemovesOnlyTheEntriesNotKeptAndNothingElse) {
                                          "mine.png", "broken.json"}));
 }
 
+TEST(DatasetFolder, ASampleReplacesOnlyItsOwnFiles) {
+  if (small_sample(0).image.empty()) GTEST_SKIP() << "the default model is not installed";
+  const fs::path dir = test::scratch_dir() / "data", users = dir.parent_path() / "users";
+  fs::create_directories(dir);
+  const auto error = [&](const std::string& id) {
+    return test::error_message([&] { check_sample_destination("folder", dir.string(), id); });
+  };
+  EXPECT_EQ(error("000000"), "(no error)") << "an empty folder";
+  write_sample(dir.string(), small_sample(0));
+  EXPECT_EQ(error("000000"), "(no error)") << "its own files";
+  test::write_text(dir / "000001.png", "the user's");
+  EXPECT_EQ(error("000001"),
+            (dir / "000001.png").string() +
+                ": is no file of sample 000001's entry; a sample replaces only its own files");
+  test::write_text(dir / "000002.json", "{\"notes\": 1}");
+  EXPECT_EQ(error("000002"),
+            (dir / "000002.json").string() +
+                ": is no file of sample 000002's entry; a sample replaces only its own files");
+  fs::create_directories(users);
+  test::write_text(users / "notes.txt", "the user's");
+  EXPECT_EQ(
+      test::error_message([&] { check_sample_destination("folder", users.string(), "000000"); }),
+      "folder " + users.string() +
+          ": holds files that are not a dataset in the sample format; choose an empty folder");
+}
+
 TEST(DatasetFolder, AnEntryNamingAFileOutsideItsFolderIsRefused) {
   if (small_sample(0).image.empty()) GTEST_SKIP() << "the default model is not installed";
   const fs::path dir = test::scratch_dir() / "data";

@@ -337,5 +337,19 @@ TEST(LabelmeJson, MalformedDocumentsNameTheFileTheFieldAndTheProblem) {
             std::string::npos);
 }
 
+// A NUL byte would cut the name where it is opened and the error line where it is printed.
+TEST(LabelmeJson, NamesWithANulByteAreRefusedAndPrintedEscaped) {
+  const auto error = [](const std::string& text) {
+    return test::error_message([&] { parse_labelme_json(text, "f.json"); });
+  };
+  std::string path = labelme_document();
+  path.replace(path.find("face.jpg"), 8, "face.jpg\\u0000.png");
+  EXPECT_EQ(error(path),
+            "f.json: field 'imagePath' holds a NUL byte: '../images/face.jpg\\x00.png'");
+  std::string label = labelme_document();
+  label.replace(label.find("\"chin\""), 6, "\"chin\\u0000x\"");
+  EXPECT_EQ(error(label), "f.json: field 'shapes[18].label' holds a NUL byte: 'chin\\x00x'");
+}
+
 }  // namespace
 }  // namespace shr

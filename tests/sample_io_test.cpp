@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "json_edit.h"
@@ -142,6 +145,8 @@ TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
          d["truth"]["pose"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}};  // a mirror
        },
        "field 'truth.pose.rotation' is a reflection (determinant -1), not a rotation"},
+      {[](json& d) { d["truth"]["pose"]["scale"] = 0; },
+       "000003.json: truth.pose.scale must be positive and finite"},
       {[](json& d) { d["truth"]["fp_visibility"]["self_occluded"][0] = 1; },
        "field 'truth.fp_visibility.self_occluded[0]' is a number, not a boolean"},
       {[](json& d) { d["truth"]["occluders"][0].erase("width"); },
@@ -154,15 +159,55 @@ TEST(SampleIo, MalformedEntriesNameTheFileAndTheField) {
   }
 }
 
+// A truth made otherwise than by the reader (the Python module's) is checked as the reader
+// checks a file's.
+TEST(SampleTruth, ATruthThatIsNoFacesNamesTheField) {
+  GroundTruth t;
+  t.fps = Eigen::Matrix2Xf::Zero(2, kNumFPs);
+  t.nfps = Eigen::Matrix2Xf::Zero(2, kNumNFPs);
+  const auto error = [&](const std::function<void(GroundTruth&)>& edit) {
+    GroundTruth bad = t;
+    edit(bad);
+    return test::error_message([&] { validate(bad); });
+  };
+  EXPECT_EQ(error([](GroundTruth&) {}), "(no error)");
+  EXPECT_EQ(error([](GroundTruth& b) { b.fps(1, 3) = NAN; }),
+            "truth.fps point 3 is not finite or lies outside +-1000000 pixels");
+  EXPECT_EQ(error([](GroundTruth& b) { b.nfps(0, 20) = 2e6f; }),
+            "truth.nfps point 20 is not finite or lies outside +-1000000 pixels");
+  EXPECT_EQ(error([](GroundTruth& b) { b.identity = Eigen::VectorXf::Constant(3, INFINITY); }),
+            "truth.identity holds NaN or Inf");
+  PoseTruth mirror;
+  mirror.camera.rotation = Eigen::Vector3f(1, 1, -1).asDiagonal();
+  EXPECT_EQ(error([&](GroundTruth& b) { b.pose = mirror; }),
+            "truth.pose.rotation is a reflection (determinant -1), not a rotation");
+  PoseTruth flat;
+  flat.camera.scale = 0;
+  EXPECT_EQ(error([&](GroundTruth& b) { b.pose = flat; }),
+            "truth.pose.scale must be positive and finite");
+}
+
+// A NUL byte would cut the file names where the OS reads them.
+TEST(SampleIo, AnIdWithANulByteNamesNoFile) {
+  const auto dir = test::scratch_dir();
+  Sample s;
+  s.id = std::string("a\0b", 3);
+  EXPECT_EQ(test::error_message([&] { write_sample(dir.string(), s); }),
+            "sample id 'a\\x00b' cannot name a file");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
 TEST(SampleIo, MapsPastTheMapSideCapAreRefused) {
   const Sample s = small_sample();
   if (s.image.empty()) GTEST_SKIP() << "the default model (npm package) is not available here";
   const auto dir = test::scratch_dir();
   const std::string path = write_sample(dir.string(), s);
   write_npy((dir / "wide.fp.npy").string(), {{19, 1, 600}, std::vector<float>(19 * 600, 0.0f)});
-  EXPECT_EQ(test::error_after_edit(path, [](json& d) { d["maps"]["fp"]["file"] = "wide.fp.npy"; },
-                                   [](const std::string& p) { read_sample(p); }),
-            path + ": field 'maps.fp.file' holds maps of 600x1 pixels; at most 512 a side are read");
+  EXPECT_EQ(test::error_after_edit(
+                path, [](json& d) { d["maps"]["fp"]["file"] = "wide.fp.npy"; },
+                [](const std::string& p) { read_sample(p); }),
+            path + ": field 'maps.fp' " + (dir / "wide.fp.npy").string() +
+                ": maps of 600x1 pixels; at most 512 a side are read");
 }
 
 TEST(SampleIo, NotJsonAndEmptyFolders) {

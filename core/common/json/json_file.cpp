@@ -209,11 +209,17 @@ Eigen::MatrixXf JsonValue::matrix(int rows, int cols) const {
   return m;
 }
 
+std::string rotation_problem(const Eigen::Matrix3f& r) {
+  const float err = (r * r.transpose() - Eigen::Matrix3f::Identity()).norm();
+  if (!(err <= 1e-3f))
+    return "is not a rotation (R R^T differs from I by " + std::to_string(err) + ")";
+  if (!(r.determinant() > 0)) return "is a reflection (determinant -1), not a rotation";
+  return {};
+}
+
 Eigen::Matrix3f JsonValue::rotation() const {
   const Eigen::Matrix3f r = matrix(3, 3);
-  const float err = (r * r.transpose() - Eigen::Matrix3f::Identity()).norm();
-  if (!(err <= 1e-3f)) fail("is not a rotation (R R^T differs from I by " + std::to_string(err) + ")");
-  if (!(r.determinant() > 0)) fail("is a reflection (determinant -1), not a rotation");
+  if (const std::string problem = rotation_problem(r); !problem.empty()) fail(problem);
   return r;
 }
 

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "shr/common/limits.h"
+
 namespace shr {
 
 Eigen::Vector2f ConfidenceMaps::to_image(const Eigen::Vector2f& map_point) const {
@@ -34,6 +36,12 @@ void ConfidenceMaps::validate(const std::string& what, int expected_count) const
   if (count() != expected_count) {
     throw std::invalid_argument(what + ": " + std::to_string(count()) + " maps, expected " +
                                 std::to_string(expected_count));
+  }
+  const cv::Size side = size();
+  if (side.width > limits::kMaxMapSide || side.height > limits::kMaxMapSide) {
+    throw std::invalid_argument(what + ": maps of " + std::to_string(side.width) + "x" +
+                                std::to_string(side.height) + " pixels; at most " +
+                                std::to_string(limits::kMaxMapSide) + " a side are read");
   }
   for (int k = 0; k < count(); ++k) {
     const cv::Mat& m = maps[k];

@@ -111,4 +111,20 @@ void check_dataset_output_folder(const std::string& flag, const std::string& dir
                              ": holds files that are not a dataset in the sample format; choose an empty folder");
 }
 
+void check_sample_destination(const std::string& flag, const std::string& dir,
+                              const std::string& id) {
+  check_dataset_output_folder(flag, dir);
+  std::set<std::string> own;  // by name: "out/" and "out" name one folder
+  const auto add = [&](const std::string& path) { own.insert(fs::path(path).filename().string()); };
+  for (const std::string& entry : sample_entries(dir))
+    if (fs::path(entry).filename() == id + ".json")
+      for (const std::string& f : entry_files(entry)) add(f);
+  for (const char* suffix : {".json", ".png", ".fp.npy", ".nfp.npy"}) {
+    const fs::path path = fs::path(dir) / (id + suffix);
+    if (fs::exists(path) && !own.count(id + suffix))
+      throw std::runtime_error(path.string() + ": is no file of sample " + id +
+                               "'s entry; a sample replaces only its own files");
+  }
+}
+
 }  // namespace shr

@@ -7,6 +7,7 @@
 #include "shr/common/excerpt.h"
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
+#include "shr/common/nul_free.h"
 
 namespace shr {
 
@@ -19,11 +20,19 @@ constexpr size_t kMaxShapes = 1000;
 
 std::string field_name(const JsonValue& v) { return "field '" + v.field() + "'"; }
 
+// A name the file gives (imagePath, a label): one with a NUL byte would be cut where it is
+// printed or opened.
+std::string name_at(const JsonValue& v) {
+  const std::string name = v.text();
+  if (const std::string problem = nul_problem(name); !problem.empty()) v.fail(problem);
+  return name;
+}
+
 AnnotatedPoint shape_point(const JsonValue& shape) {
   if (const std::string type = shape.at("shape_type").text(); type != "point")
     shape.at("shape_type").fail("is '" + type + "'; only point shapes are landmarks");
   AnnotatedPoint p;
-  p.label = shape.at("label").text();
+  p.label = name_at(shape.at("label"));
   p.where = field_name(shape);
   const JsonValue points = shape.at("points");
   const std::vector<JsonValue> pair = points.elements(1)[0].elements(2);
@@ -60,10 +69,11 @@ ImageAnnotation parse_labelme_json(const std::string& text, const std::string& f
   const JsonValue root = doc.root();
   root.at("version").text();
   ImageAnnotation a;
-  a.image = std::filesystem::path(root.at("imagePath").text()).filename().string();
+  const std::string image_path = name_at(root.at("imagePath"));
+  a.image = std::filesystem::path(image_path).filename().string();
   a.size = {root.at("imageWidth").integer(1, limits::kMaxImageSide),
             root.at("imageHeight").integer(1, limits::kMaxImageSide)};
-  a.where = "imagePath '" + excerpt(root.at("imagePath").text()) + "'";
+  a.where = "imagePath '" + excerpt(image_path) + "'";
   for (const JsonValue& shape : root.at("shapes").elements_at_most(kMaxShapes))
     a.points.push_back(shape_point(shape));
   check_annotation(a, file);

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "shr/common/excerpt.h"
 #include "shr/common/limits.h"
 #include "shr/data/sample_io.h"
 
@@ -80,7 +81,8 @@ void check_annotation(const ImageAnnotation& a, const std::string& file) {
   std::set<std::string> seen;
   for (const AnnotatedPoint& p : a.points) {
     if (!annotated_landmark(p.label))
-      fail(file, p.where, "label '" + p.label + "' is no landmark of the FP-19 and NFP-21 layouts");
+      fail(file, p.where,
+           "label '" + excerpt(p.label) + "' is no landmark of the FP-19 and NFP-21 layouts");
     if (!seen.insert(p.label).second) fail(file, p.where, "landmark '" + p.label + "' is given twice");
     if (!on_image(p.at, a.size)) {
       fail(file, p.where, "landmark '" + p.label + "' lies outside the " + size_text(a.size) +

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "shr/common/excerpt.h"
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
 #include "shr/common/tool_provenance.h"
@@ -137,21 +138,18 @@ ConfidenceMaps read_maps(const JsonValue& m, int count, const fs::path& dir) {
     file.fail("holds an array of shape [" + shape + "], expected [" + std::to_string(count) +
               ", H, W]");
   }
+  // Views of the array, validated before each map gets its own buffer.
   ConfidenceMaps maps;
   const int h = static_cast<int>(a.shape[1]), w = static_cast<int>(a.shape[2]);
-  if (h > limits::kMaxMapSide || w > limits::kMaxMapSide)
-    file.fail("holds maps of " + std::to_string(w) + "x" + std::to_string(h) + " pixels; at most " +
-              std::to_string(limits::kMaxMapSide) + " a side are read");
-  for (int k = 0; k < count; ++k) {
-    maps.maps.push_back(
-        cv::Mat(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w).clone());
-  }
+  for (int k = 0; k < count; ++k)
+    maps.maps.emplace_back(h, w, CV_32F, a.data.data() + static_cast<size_t>(k) * h * w);
   maps.map_to_image = m.at("map_to_image").matrix(2, 3);
   try {
     maps.validate(npy_path.string(), count);
   } catch (const std::invalid_argument& e) {
     m.fail(e.what());
   }
+  for (cv::Mat& map : maps.maps) map = map.clone();
   return maps;
 }
 
@@ -185,7 +183,6 @@ PoseTruth read_pose(const JsonValue& pose) {
   p.camera.scale = pose.at("scale").real();
   p.camera.rotation = pose.at("rotation").rotation();
   p.camera.translation = pose.at("translation").vector(2);
-  if (!(p.camera.scale > 0)) pose.at("scale").fail("must be positive");
   return p;
 }
 
@@ -206,8 +203,8 @@ GroundTruth read_truth(const JsonValue& truth) {
 }  // namespace
 
 std::string write_sample(const std::string& dir, const Sample& sample) {
-  if (sample.id.empty() || sample.id.find('/') != std::string::npos) {
-    throw std::invalid_argument("sample id '" + sample.id + "' cannot name a file");
+  if (sample.id.empty() || sample.id.find_first_of(std::string("/\0", 2)) != std::string::npos) {
+    throw std::invalid_argument("sample id '" + excerpt(sample.id) + "' cannot name a file");
   }
   const fs::path base = fs::path(dir) / sample.id;
   json doc = {{"format", kFormat}, {"version", kSampleFormatVersion}, {"id", sample.id}};
@@ -282,7 +279,15 @@ Sample read_sample(const std::string& json_path, ImagePixels pixels) {
     if (const auto nfp = maps->find("nfp")) s.nfp_maps = read_maps(*nfp, kNumNFPs, dir);
     s.fp_feature = optional_vector(*maps, "fp_feature");
   }
-  if (const auto truth = r.find("truth")) s.truth = read_truth(*truth);
+  if (const auto truth = r.find("truth")) {
+    s.truth = read_truth(*truth);
+    try {
+      validate(
+          *s.truth);  // what the fields' own checks leave (a truth made in Python meets it too)
+    } catch (const std::invalid_argument& e) {
+      r.fail(e.what());
+    }
+  }
   if (const auto p = r.find("provenance")) s.provenance = p->raw().dump();
   return s;
 }

@@ -15,6 +15,11 @@
 
 namespace shr {
 
+// Why `r` is no rotation: "is not a rotation (R R^T differs from I by E)" (orthonormal within
+// 1e-3) or "is a reflection (determinant -1), not a rotation"; empty for a rotation. For
+// rotations read from files and for those given otherwise (the Python module's).
+std::string rotation_problem(const Eigen::Matrix3f& r);
+
 // One value of a document and where it is: the file and the field's path ("a.b[3]").
 class JsonValue {
  public:
@@ -55,7 +60,7 @@ class JsonValue {
   Eigen::VectorXf vector(int count = -1) const;
   Eigen::Matrix2Xf points(int count = -1) const;
   Eigen::MatrixXf matrix(int rows, int cols) const;
-  // A 3x3 rotation: orthonormal (R R^T = I within 1e-3) with determinant +1, not a reflection.
+  // A 3x3 rotation: rotation_problem's rule.
   Eigen::Matrix3f rotation() const;
   // A member with a default when absent.
   float real_or(std::string_view key, float fallback) const;

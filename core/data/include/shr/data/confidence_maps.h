@@ -42,7 +42,8 @@ struct ConfidenceMaps {
   ConfidenceMaps blurred(float sigma) const;
 
   // Throws std::invalid_argument naming `what` when the count is not `expected_count`, the
-  // maps differ in size or type, hold NaN/Inf, or the transform is singular.
+  // maps are larger than limits::kMaxMapSide a side, differ in size or type, hold NaN/Inf, or
+  // the transform is singular.
   void validate(const std::string& what, int expected_count) const;
 };
 

@@ -38,4 +38,11 @@ bool is_fresh_output_folder(const std::string& flag, const std::string& dir);
 // A folder of files being written (NAME.tmp-PID-N) alone counts as empty.
 void check_dataset_output_folder(const std::string& flag, const std::string& dir);
 
+// Writing sample `id` into `dir` (check_dataset_output_folder's folders, `flag` naming it)
+// replaces only that entry's own files: its JSON and the files it names. Throws
+// "DIR/ID.png: is no file of sample ID's entry; ..." for any other file in its way (a user's
+// photo named 000003.png, or what an interrupted write left: `shr dataset validate` names it).
+void check_sample_destination(const std::string& flag, const std::string& dir,
+                              const std::string& id);
+
 }  // namespace shr

@@ -47,6 +47,12 @@ struct GroundTruth {
   std::string model;  // the model the sample was made with: "default" or a file path
 };
 
+// Throws std::invalid_argument naming the field ("truth.fps point 3 ...") when the truth is no
+// face's: landmarks or a translation not finite or past limits::kMaxCoordinate, coefficients
+// not finite or more than limits::kMaxBasisComponents, a pose scale not positive, a rotation
+// that is none (a reflection). What the sample reader checks, for a truth made otherwise.
+void validate(const GroundTruth& truth);
+
 struct Sample {
   std::string id;
   cv::Mat image;                           // CV_8UC3, RGB

@@ -21,7 +21,7 @@ const ConfidenceMaps& fp_maps_of(const PySample& s);
 
 // What a registration is set up with, from keyword arguments (model=, policy_file=, seed=,
 // iterations=, ...: registration_bindings.cpp names them all); throws TypeError naming an
-// unknown one or a value of the wrong type.
+// unknown one or a value of the wrong type, ValueError naming one outside its range.
 RegistrationSettings settings_from(const py::kwargs& settings);
 
 void bind_pose(py::module_& m);          // Pose (WeakPerspective)

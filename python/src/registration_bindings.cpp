@@ -7,6 +7,7 @@
 #include <map>
 
 #include "bindings.h"
+#include "shr/common/nul_free.h"
 #include "shr/registration/visibility.h"
 
 namespace shr::python {
@@ -25,16 +26,21 @@ T setting(py::handle value, const std::string& key) {
   }
 }
 
+// A file's path: the OS would read it only up to a NUL byte.
+std::string path_setting(py::handle value, const std::string& key) {
+  return nul_free("setting '" + key + "'", setting<std::string>(value, key));
+}
+
 using Setter = std::function<void(RegistrationSettings&, py::handle, const std::string&)>;
 
 // The settings by keyword: RegistrationSettings and RefinementParams, as `shr register` names them.
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table{
-      {"model", [](auto& s, py::handle v, const auto& k) { s.model = setting<std::string>(v, k); }},
+      {"model", [](auto& s, py::handle v, const auto& k) { s.model = path_setting(v, k); }},
       {"generic", [](auto& s, py::handle v, const auto& k) { s.generic = setting<bool>(v, k); }},
-      {"visibility", [](auto& s, py::handle v, const auto& k) { s.visibility = setting<std::string>(v, k); }},
-      {"references", [](auto& s, py::handle v, const auto& k) { s.references = setting<std::string>(v, k); }},
-      {"policy_file", [](auto& s, py::handle v, const auto& k) { s.policy_file = setting<std::string>(v, k); }},
+      {"visibility", [](auto& s, py::handle v, const auto& k) { s.visibility = path_setting(v, k); }},
+      {"references", [](auto& s, py::handle v, const auto& k) { s.references = path_setting(v, k); }},
+      {"policy_file", [](auto& s, py::handle v, const auto& k) { s.policy_file = path_setting(v, k); }},
       {"policy_mode",
        [](auto& s, py::handle v, const auto& k) {
          const std::string mode = setting<std::string>(v, k);
@@ -96,6 +102,7 @@ RegistrationSettings settings_from(const py::kwargs& settings) {
       throw py::type_error("unknown setting '" + name + "'; the settings are " + setting_names());
     setter->second(s, value, name);
   }
+  validate(s.params);  // the command line's ranges (refinement.h)
   return s;
 }
 

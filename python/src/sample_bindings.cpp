@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "bindings.h"
+#include "shr/common/nul_free.h"
+#include "shr/data/dataset_folder.h"
 #include "shr/data/sample_io.h"
 #include "shr/model/landmark_layout.h"
 
@@ -167,6 +169,7 @@ void bind_truth(py::module_& m) {
           t.fps = points_in(fps, "fps", kNumFPs);
           t.nfps = points_in(nfps, "nfps", kNumNFPs);
           if (pose) t.pose = pose_truth(*pose);
+          validate(t);
           return t;
         }),
         "fps"_a, "nfps"_a, "pose"_a = py::none())
@@ -210,7 +213,7 @@ PySample make_sample(py::handle image, py::handle fp_maps, py::handle nfp_maps, 
                      py::handle face_box, py::handle fp_map_to_image, py::handle nfp_map_to_image,
                      py::handle roi, std::optional<GroundTruth> truth) {
   PySample s;
-  s.sample.id = id;
+  s.sample.id = nul_free("id", id);
   set_image(s, image);
   const std::optional<cv::Rect2f> box = box_in(face_box, "face_box");
   set_maps(s, &Sample::fp_maps, &PySample::fp_base, fp_maps, "fp_maps", kNumFPs,
@@ -226,6 +229,7 @@ PySample make_sample(py::handle image, py::handle fp_maps, py::handle nfp_maps, 
   } else {
     throw py::value_error("roi: give roi, face_box or image (the face ROI sets omega, the step of a move)");
   }
+  if (truth) validate(*truth);  // the reader's checks (a reflection, a NaN)
   s.sample.truth = std::move(truth);
   return s;
 }
@@ -261,7 +265,7 @@ void bind_sample_class(py::module_& m) {
         "nfp_map_to_image"_a = py::none(), "roi"_a = py::none(), "truth"_a = py::none())
       .def_property(
           "id", [](const PySample& s) { return s.sample.id; },
-          [](PySample& s, const std::string& id) { s.sample.id = id; })
+          [](PySample& s, const std::string& id) { s.sample.id = nul_free("id", id); })
       .def_property(
           "image",
           [](const PySample& s) -> py::object {
@@ -288,7 +292,10 @@ void bind_sample_class(py::module_& m) {
           })
       .def_property(
           "truth", [](const PySample& s) { return s.sample.truth; },
-          [](PySample& s, std::optional<GroundTruth> t) { s.sample.truth = std::move(t); })
+          [](PySample& s, std::optional<GroundTruth> t) {
+            if (t) validate(*t);
+            s.sample.truth = std::move(t);
+          })
       .def_property(
           "provenance", [](const PySample& s) { return s.sample.provenance; },
           [](PySample& s, const std::string& p) { s.sample.provenance = p; }, "JSON text")
@@ -312,14 +319,22 @@ void bind_sample(py::module_& m) {
   m.def(
       "read_sample",
       [](const std::string& path, bool decode_image) {
-        return PySample{read_sample(path, decode_image ? ImagePixels::Decoded : ImagePixels::Skipped), {}, {}, {}};
+        const ImagePixels pixels = decode_image ? ImagePixels::Decoded : ImagePixels::Skipped;
+        return PySample{read_sample(nul_free("path", path), pixels), {}, {}, {}};
       },
       "path"_a, "decode_image"_a = true, "Reads a sample's ID.json (and the files it names)");
   m.def(
       "write_sample",
-      [](const std::string& folder, const PySample& s) { return write_sample(folder, s.sample); },
-      "folder"_a, "sample"_a, "Writes the sample into an existing folder; returns its JSON's path");
-  m.def("list_dataset", &list_dataset, "folder"_a, "The entries of a dataset folder, sorted");
+      [](const std::string& folder, const PySample& s) {
+        check_sample_destination("folder", nul_free("folder", folder), s.sample.id);
+        return write_sample(folder, s.sample);
+      },
+      "folder"_a, "sample"_a,
+      "Writes the sample into an existing folder (empty, or a dataset: it replaces no file that is not "
+      "the sample's own); returns its JSON's path");
+  m.def(
+      "list_dataset", [](const std::string& folder) { return list_dataset(nul_free("folder", folder)); },
+      "folder"_a, "The entries of a dataset folder, sorted");
 }
 
 }  // namespace shr::python

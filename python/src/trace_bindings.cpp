@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bindings.h"
+#include "shr/common/nul_free.h"
 #include "shr/registration/state_descriptor.h"
 #include "shr/registration/trace_io.h"
 
@@ -148,8 +149,12 @@ void bind_trace(py::module_& m) {
   bind_scores(m);
   bind_move(m);
   bind_trace_class(m);
-  m.def("read_trace", &read_trace, "path"_a, "Reads a trace written by shr register --trace");
-  m.def("write_trace", &write_trace, "path"_a, "trace"_a);
+  m.def(
+      "read_trace", [](const std::string& path) { return read_trace(nul_free("path", path)); }, "path"_a,
+      "Reads a trace written by shr register --trace");
+  m.def(
+      "write_trace", [](const std::string& path, const Trace& t) { write_trace(nul_free("path", path), t); },
+      "path"_a, "trace"_a);
 }
 
 }  // namespace shr::python

@@ -181,8 +181,9 @@ bool is_temporary_file_name(const std::string& name) {
 
 void write_via_temporary_path(const std::string& path,
                               const std::function<void(const std::string&)>& write) {
-  const auto [temporary, fd] = create_temporary_beside(path);
-  ::close(fd);  // the writer opens it by name; it exists, so O_TRUNC opens this file
+  const auto created = create_temporary_beside(path);
+  const std::string& temporary = created.first;
+  ::close(created.second);  // the writer opens it by name; it exists, so O_TRUNC opens this file
   commit_temporary(path, temporary, [&] { write(temporary); });
 }
 
@@ -218,7 +219,7 @@ void write_folder_atomically(const std::string& dir,
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
   const auto [temporary, fd] = create_temporary_beside(path);
-  commit_temporary(path, temporary, [&, fd = fd] {
+  commit_temporary(path, temporary, [&path, &write, fd = fd] {
     __gnu_cxx::stdio_filebuf<char> buffer(fd, std::ios::out | std::ios::binary);  // closes fd
     std::ostream out(&buffer);
     write(out);

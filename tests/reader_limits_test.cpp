@@ -216,7 +216,9 @@ TEST(InputFiles, OnlyRegularFilesWithinTheirKindsCapAreRead) {
       {".jpg", [](const std::string& f) { read_rgb_image(f); }},
       {".npy", [](const std::string& f) { read_npy(f); }},
   };
-  for (const auto& [ext, read] : readers) {
+  for (const auto& kind : readers) {
+    const std::string& ext = kind.first;
+    const auto& read = kind.second;
     const std::string fifo = (dir / ("fifo" + ext)).string(), zero = (dir / ("zero" + ext)).string();
     ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
     fs::create_symlink("/dev/zero", zero);

@@ -2,7 +2,7 @@
 # What the executables and the torch plugin share of the command line: its record, progress
 # bars, the detector input and the training log.
 add_library(shr_app STATIC command_line.cpp detector_input.cpp progress.cpp training_log.cpp)
-target_link_libraries(shr_app PUBLIC shr_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(shr_app PUBLIC shr_core shr_dlib CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(shr_app PRIVATE -Wall -Wextra)
 
 if(SHR_WITH_TORCH)

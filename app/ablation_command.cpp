@@ -2,6 +2,7 @@
 // configurations (arms), each given as `shr register` options, and one table of what each
 // changes: the 19 FPs' NME, the occluded FPs' NME and the failures of FP-net and FP-net+SHR,
 // and NRME where the truth has a pose, by occlusion level. The maps are made once a face.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -15,6 +16,7 @@
 #include "readme_section.h"
 #include "registration_options.h"
 #include "shr/common/parallel.h"
+#include "shr/evaluation/results.h"
 #include "shr/evaluation/summary.h"
 
 namespace shr::app {
@@ -42,11 +44,22 @@ Arm parse_arm(const std::string& text) {
   return arm;
 }
 
-std::string cell(const LandmarkSummary& s) {
-  char occluded[16] = "–", text[64];
+// NME / occluded FPs' NME / failures of the faces found, and where the face detector missed
+// some, the failures over all the level's faces (a face not found being one).
+std::string cell(const LandmarkSummary& s, int found, int not_found) {
+  char occluded[16] = "–", text[96];
+  if (!found) {
+    std::snprintf(text, sizeof text, "– (all faces: %.1f %%)", 100 * failures_over_all_faces(0, 0, not_found));
+    return text;
+  }
   if (s.occluded_nme) std::snprintf(occluded, sizeof occluded, "%.4f", *s.occluded_nme);
   std::snprintf(text, sizeof text, "%.4f / %s / %.1f %%", s.nme, occluded, 100 * s.failures);
-  return text;
+  std::string c = text;
+  if (not_found) {
+    std::snprintf(text, sizeof text, " (all faces: %.1f %%)", 100 * failures_over_all_faces(s.failures, found, not_found));
+    c += text;
+  }
+  return c;
 }
 
 std::string nrme_cell(const Summary& s) {
@@ -68,21 +81,27 @@ void append(std::string& text, const char* format, Args... args) {
 }
 
 // The Markdown tables. Row 0 of the landmark table is FP-net's, the same in every arm: the
-// first arm's.
-std::string tables(const std::vector<Arm>& arms, const std::vector<Summaries>& results) {
+// first arm's. `not_found`: the faces of each level the face detector did not find.
+std::string tables(const std::vector<Arm>& arms, const std::vector<Summaries>& results,
+                   std::map<int, int> not_found, int oracle_crops) {
   const Summaries& first = results.front();
   std::string md = "| 19 FPs: NME / occluded FPs' NME / failures |";
-  for (const auto& [level, s] : first) append(md, " %d %% (%d faces) |", level, s.faces);
+  for (const auto& [level, s] : first) {
+    if (not_found[level]) append(md, " %d %% (%d of %d faces found) |", level, s.faces, s.faces + not_found[level]);
+    else append(md, " %d %% (%d faces) |", level, s.faces);
+  }
   md += "\n|---|";
   for (size_t i = 0; i < first.size(); ++i) md += "---|";
-  md += "\n| FP-net |";
-  for (const auto& [level, s] : first) md += " " + cell(s.fp_net) + " |";
+  md += oracle_crops ? "\n| FP-net (ORACLE: " + std::to_string(oracle_crops) + " faces cropped around their true landmarks) |"
+                     : "\n| FP-net |";
+  for (const auto& [level, s] : first) md += " " + cell(s.fp_net, s.faces, not_found[level]) + " |";
   for (size_t a = 0; a < arms.size(); ++a) {
     md += "\n| FP-net+SHR, " + arms[a].name + " |";
-    for (const auto& [level, s] : results[a]) md += " " + cell(s.shr) + " |";
+    for (const auto& [level, s] : results[a]) md += " " + cell(s.shr, s.faces, not_found[level]) + " |";
   }
   md += "\n";
-  if (!first.begin()->second.nrme_best) return md;
+  if (std::none_of(first.begin(), first.end(), [](const auto& level) { return level.second.nrme_best.has_value(); }))
+    return md;
   md += "\n| NRME: FP(All) / FP(Vis) / +SHR |";
   for (const auto& [level, s] : first) append(md, " %d %% |", level);
   md += "\n|---|";
@@ -140,29 +159,46 @@ void add_ablation_command(CLI::App& cli) {
     DetectorContext detectors(o->detectors);
     const std::vector<std::string> entries = entries_in_split(o->inputs, o->split);
     std::vector<ByLevel> results(arms.size());
+    std::map<int, int> not_found;  // by level
+    int oracle_crops = 0;          // faces whose maps were made around their true landmarks
     std::mutex mutex;
     BatchErrors errors;
     Progress progress("ablation", static_cast<int>(entries.size()));
     parallel_for(static_cast<int>(entries.size()), o->threads, [&](int i) {
       errors.attempt(entries[i], [&] {
-        const Sample s = detectors.read(entries[i]);
+        Sample s;
+        try {
+          s = detectors.read(entries[i]);
+        } catch (const NoFaceFound& e) {
+          if (!e.occlusion) throw;
+          const std::lock_guard<std::mutex> lock(mutex);
+          ++not_found[occlusion_percent(*e.occlusion)];
+          return;
+        }
         std::vector<Evaluation> e;
         for (size_t a = 0; a < arms.size(); ++a) {
           const RegistrationModel model = setups[a].model_for(s);
           e.push_back(evaluate(s, model, setups[a].register_sample(s, model, arms[a].options.policy())));
         }
         const std::lock_guard<std::mutex> lock(mutex);
+        oracle_crops += box_from(s) == "truth";
         for (size_t a = 0; a < arms.size(); ++a)
-          results[a][static_cast<int>(std::lround(100 * e[a].occlusion))].push_back(std::move(e[a]));
+          results[a][occlusion_percent(e[a].occlusion)].push_back(std::move(e[a]));
       });
       progress.advance();
     });
     progress.finish();
-    if (results.front().empty()) throw std::runtime_error("no face could be registered");
+    if (results.front().empty() && not_found.empty()) throw std::runtime_error("no face could be registered");
     std::vector<Summaries> summaries(arms.size());
-    for (size_t a = 0; a < arms.size(); ++a)
+    for (size_t a = 0; a < arms.size(); ++a) {
       for (const auto& [level, e] : results[a]) summaries[a][level] = summarise(e);
-    const std::string md = tables(arms, summaries);
+      for (const auto& [level, n] : not_found) summaries[a].try_emplace(level);  // levels of misses only
+    }
+    int missed = 0;
+    for (const auto& [level, n] : not_found) missed += n;
+    if (missed) std::printf("\n%d of %zu faces not found by the face detector (%s)\n", missed, entries.size(),
+                            o->detectors.face_detector.c_str());
+    const std::string md = tables(arms, summaries, not_found, oracle_crops);
     std::printf("\n%s", md.c_str());
     print_fallbacks(arms, summaries);
     if (o->readme.asked()) rewrite_readme_section(o->readme, md);

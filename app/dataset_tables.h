@@ -13,7 +13,8 @@ namespace shr::app {
 // Throws std::runtime_error saying how many samples could not be registered, if any.
 void check_all_registered(const std::vector<ShardSample>& samples);
 
-// `crop`: the networks' crop rule (DetectorOptions::crop) the samples were registered with.
+// `crop`: the networks' crop rule the samples were registered with: "truth", or the face
+// detector's name (DetectorOptions::crop and face_detector).
 void print_dataset_tables(const std::vector<ShardSample>& samples, const std::vector<std::string>& policies,
                           const std::string& crop, bool per_fp);
 

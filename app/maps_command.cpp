@@ -3,7 +3,10 @@
 // trained to see it, and written as the crop with its maps; an entry of a dataset with
 // ground truth (300-W .pts, or samples from shr occlude) keeps its image and truth and gets
 // the maps of the crop of the detected face that matches its annotation (--crop, as
-// detector_input.h says). `shr register` and `shr-studio` open the result. With --shard I/N
+// detector_input.h says); where the face detector finds none, it is written without maps,
+// marked not found (its provenance's box_from), so that the tables of `shr register`, `shr
+// report` and `shr ablation` count it. A photo gives a sample per face (--face, --largest:
+// one). `shr register` and `shr-studio` open the result. With --shard I/N
 // it does the entries of shard I alone: N jobs writing into one folder write what one does.
 #include <cstdio>
 #include <filesystem>
@@ -43,9 +46,22 @@ void write_dataset_document(const MapsOptions& o, const CLI::App& command) {
                               {"split", o.split.split},
                               {"fp_net", o.detectors.fp_net},
                               {"nfp_net", o.detectors.nfp_net},
-                              {"crop", crop_rule(o.detectors.crop)},
+                              {"crop", crop_rule(o.detectors.crop, o.detectors.face_detector)},
                               {"options", recorded_options(command)}};
   write_json_file((std::filesystem::path(o.out) / "dataset.json").string(), doc, 1);
+}
+
+// An annotated entry whose face the detector did not find: as it is, without maps, marked so.
+Sample not_found_sample(const std::string& entry, const std::string& face_detector) {
+  const std::filesystem::path pts = std::filesystem::path(entry).replace_extension(".pts");
+  Sample s = read_dataset_entry(is_photo(entry) ? pts.string() : entry);
+  s.fp_maps.reset(), s.nfp_maps.reset(), s.fp_feature.resize(0);
+  nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
+  if (!p.is_object()) p = nlohmann::json::object();
+  p.erase("maps");
+  p.update({{"box_from", kNoDetection}, {"face_detector", face_detector}});
+  s.provenance = p.dump();
+  return s;
 }
 
 }  // namespace
@@ -80,11 +96,18 @@ void add_maps_command(CLI::App& cli) {
     check_dataset_output_folder("--out", o->out);
     write_dataset_document(*o, *c);
     Progress progress("maps", static_cast<int>(entries.size()));
-    int written = 0, failed = 0;
+    int written = 0, failed = 0, not_found = 0;
     for (const std::string& e : entries) {
       try {
-        write_sample(o->out, detectors.read(e));
-        ++written;
+        for (const Sample& s : detectors.read_every_face(e)) write_sample(o->out, s), ++written;
+      } catch (const NoFaceFound& missed) {
+        if (!missed.occlusion) {
+          std::fprintf(stderr, "\nshr: %s\n", missed.what());
+          ++failed;
+        } else {
+          write_sample(o->out, not_found_sample(e, detectors.face_detector().name()));
+          ++written, ++not_found;
+        }
       } catch (const std::exception& ex) {
         std::fprintf(stderr, "\nshr: %s\n", ex.what());
         ++failed;
@@ -94,7 +117,8 @@ void add_maps_command(CLI::App& cli) {
     progress.finish();
     lock.reset();
     if (written == 0 && fresh) remove_if_nothing_written(o->out);
-    std::printf("wrote %d samples to %s%s\n", written, o->out.c_str(),
+    std::printf("wrote %d samples to %s%s%s\n", written, o->out.c_str(),
+                not_found ? (" (" + std::to_string(not_found) + " without maps: no face found)").c_str() : "",
                 failed ? (", " + std::to_string(failed) + " inputs failed").c_str() : "");
     if (failed) throw CLI::RuntimeError(1);
   });

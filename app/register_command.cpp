@@ -36,13 +36,13 @@ namespace fs = std::filesystem;
 
 LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   const std::string from = box_from(s);
-  return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth" || from == kNoDetection, false};
+  return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth", false};
 }
 
 // dlib's errors; with --crop truth, on the true landmark box.
 void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle, LandmarkErrors& e) {
   const DlibErrors d = dlib_errors(s, dlib, oracle);
-  e.dlib = d.errors, e.dlib_from_truth = d.box_from_truth;
+  e.dlib = d.errors, e.dlib_missed = d.missed;
 }
 
 // The rows of one sample and policy (results.h), with dlib's after the baselines.
@@ -85,7 +85,8 @@ void print_registration(const Sample& s, const Trace& t, const Evaluation& r, co
     print_pose("FP(All)", t.fp_all, r.fp_all);
     print_pose("FP(Vis)", t.fp_vis, r.fp_vis);
     if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
-    if (dlib) print_landmarks(dlib->dlib_from_truth ? "dlib (true box)" : "dlib", dlib->dlib);
+    if (dlib && dlib->dlib_missed) std::printf("%-14s its face detector found no face\n", "dlib");
+    else if (dlib) print_landmarks("dlib", dlib->dlib);
   }
   print_pose(("+SHR " + policy).c_str(), t.best, r.best);
   if (s.truth) print_landmarks(("FP-net+SHR " + policy).c_str(), r.shr_errors);
@@ -95,11 +96,10 @@ void print_registration(const Sample& s, const Trace& t, const Evaluation& r, co
 }
 
 // Prints what a registration of one sample found (unless quiet) and returns its rows.
-std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
-                                    DetectorContext& detectors, const DlibShapePredictor* dlib,
-                                    const std::string& path, const std::string& trace_dir, bool quiet,
-                                    const ExportOptions& exports) {
-  const Sample s = detectors.read(path);
+std::vector<ResultRow> register_sample(const RegistrationOptions& options, const RegistrationSetup& setup,
+                                       DetectorContext& detectors, const DlibShapePredictor* dlib,
+                                       const Sample& s, const std::string& trace_dir, bool quiet,
+                                       const ExportOptions& exports) {
   const RegistrationModel model = setup.model_for(s);
   const std::vector<std::string>& policies = options.policies;
   std::vector<ResultRow> rows;
@@ -128,6 +128,57 @@ std::vector<ResultRow> register_one(const RegistrationOptions& options, const Re
   return rows;
 }
 
+// Registers each face of a photo (or the one chosen), or one sample, and returns their rows.
+std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
+                                    DetectorContext& detectors, const DlibShapePredictor* dlib,
+                                    const std::string& path, const std::string& trace_dir, bool quiet,
+                                    const ExportOptions& exports) {
+  const std::vector<Sample> faces = detectors.read_every_face(path);
+  std::vector<ResultRow> rows;
+  for (size_t k = 0; k < faces.size(); ++k) {
+    if (!quiet && faces.size() > 1) {
+      const cv::Rect2f b = face_box(faces[k]);
+      std::printf("%sface %zu of %zu: %s, landmark box %.0f %.0f %.0f %.0f\n", k ? "\n" : "", k + 1, faces.size(),
+                  faces[k].id.c_str(), b.x, b.y, b.width, b.height);
+    }
+    for (ResultRow& r : register_sample(options, setup, detectors, dlib, faces[k], trace_dir, quiet, exports))
+      rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+// A dataset entry's figures, registered with each policy (its traces and exports written).
+SampleFigures dataset_figures(const RegistrationOptions& options, const RegistrationSetup& setup,
+                              DetectorContext& detectors, const DlibShapePredictor* dlib, const std::string& entry,
+                              const std::string& trace_dir, const ExportOptions& exports) {
+  const std::vector<std::string>& policies = options.policies;
+  const std::vector<PolicyKind> kinds = options.policy_kinds();
+  const Sample s = detectors.read(entry, std::nullopt, dlib ? ImagePixels::Decoded : ImagePixels::Skipped);
+  const RegistrationModel model = setup.model_for(s);
+  SampleFigures row;
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
+    const Evaluation r = evaluate(s, model, t);
+    if (row.score.empty()) {
+      row.occlusion = r.occlusion;
+      row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
+      row.fallback = r.fp_vis.fallback || r.best.fallback;
+      if (r.visibility_decisions) {
+        auto& per_fp = row.visibility.emplace();
+        for (int f = 0; f < kNumFPs; ++f) per_fp[f].add(!t.visible[f], r.occluded[f]);
+      }
+      if (s.truth) row.landmarks = landmark_errors(s, r);
+      if (s.truth && dlib) add_dlib_errors(s, *dlib, detectors.options().crop == "truth", *row.landmarks);
+    }
+    add_result_rows(s, t, r, policies[k], k == 0, ms, row.landmarks ? &*row.landmarks : nullptr, row.results);
+    row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
+    if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
+    if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
+    export_registration(exports, s, model, t, policies, policies[k]);
+  }
+  return row;
+}
+
 // Registers a dataset's entries (one shard's, when given) and prints their tables (unless
 // quiet); the result has no metadata yet.
 ShardResult register_dataset(const RegistrationOptions& options, const RegistrationSetup& setup,
@@ -136,8 +187,9 @@ ShardResult register_dataset(const RegistrationOptions& options, const Registrat
                              const ExportOptions& exports, const std::optional<Shard>& shard) {
   const std::vector<std::string> entries = list_dataset(dir);
   const std::vector<std::string>& policies = options.policies;
-  const std::vector<PolicyKind> kinds = options.policy_kinds();
-  ShardResult result{shard.value_or(Shard{}), {}, policies, detectors.options().crop, static_cast<int>(entries.size()),
+  const DetectorOptions& d = detectors.options();
+  ShardResult result{shard.value_or(Shard{}), {}, policies, d.crop == "truth" ? "truth" : d.face_detector,
+                     static_cast<int>(entries.size()),
                      listing_hash(entries), {}};
   const std::vector<int> places = entries_of(entries, shard, threads);
   if (shard && !quiet)
@@ -152,34 +204,17 @@ ShardResult register_dataset(const RegistrationOptions& options, const Registrat
     ShardSample& sample = result.samples[i];
     sample.entry = places[i];
     try {
-      const Sample s = detectors.read(entries[sample.entry], std::nullopt, dlib ? ImagePixels::Decoded : ImagePixels::Skipped);
-      const RegistrationModel model = setup.model_for(s);
-      SampleFigures row;
-      for (size_t k = 0; k < kinds.size(); ++k) {
-        const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
-        const Evaluation r = evaluate(s, model, t);
-        if (row.score.empty()) {
-          row.occlusion = r.occlusion;
-          row.score = {r.fp_all.s, r.fp_vis.s}, row.error = {r.fp_all.nrme, r.fp_vis.nrme};
-          row.fallback = r.fp_vis.fallback || r.best.fallback;
-          if (r.visibility_decisions) {
-            auto& per_fp = row.visibility.emplace();
-            for (int f = 0; f < kNumFPs; ++f) per_fp[f].add(!t.visible[f], r.occluded[f]);
-          }
-          if (s.truth) row.landmarks = landmark_errors(s, r);
-          if (s.truth && dlib) add_dlib_errors(s, *dlib, detectors.options().crop == "truth", *row.landmarks);
-        }
-        add_result_rows(s, t, r, policies[k], k == 0, ms, row.landmarks ? &*row.landmarks : nullptr, row.results);
-        row.score.push_back(r.best.s), row.error.push_back(r.best.nrme);
-        if (row.landmarks) row.landmarks->shr.push_back(r.shr_errors);
-        if (!trace_dir.empty()) write_trace(trace_path(trace_dir, s.id, policies, policies[k]), t);
-        export_registration(exports, s, model, t, policies, policies[k]);
-      }
-      sample.figures = std::move(row);
+      sample.figures = dataset_figures(options, setup, detectors, dlib, entries[sample.entry], trace_dir, exports);
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(stderr_mutex);
-      sample.error = entry_error(entries[sample.entry], e.what());
-      std::fprintf(stderr, "error: %s\n", sample.error.c_str());
+      const auto* missed = dynamic_cast<const NoFaceFound*>(&e);
+      if (missed && missed->occlusion) {  // counted by the tables, not an error
+        sample.not_found = *missed->occlusion;
+        std::fprintf(stderr, "not found: %s\n", e.what());
+      } else {
+        sample.error = entry_error(entries[sample.entry], e.what());
+        std::fprintf(stderr, "error: %s\n", sample.error.c_str());
+      }
     }
     progress.advance();
   });

@@ -15,7 +15,8 @@ TimedTrace timed_registration(const RegistrationSetup& setup, const Sample& s,
 
 DlibErrors dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle) {
   const DlibBaseline b = dlib_baseline(s, dlib, oracle);
-  return {point_errors(b.fps, s.truth->fps, s.omega()), b.box_from_truth};
+  if (!b.fps) return {{}, true};
+  return {point_errors(*b.fps, s.truth->fps, s.omega()), false};
 }
 
 }  // namespace shr::app

@@ -17,11 +17,11 @@ struct TimedTrace {
 TimedTrace timed_registration(const RegistrationSetup& setup, const Sample& sample,
                               const RegistrationModel& model, PolicyKind kind);
 
-// dlib's 19 FPs' errors over ω (dlib_baseline.h; with `oracle`, on the true landmark box),
-// and whether it was given the true box. The sample must have true landmarks.
+// dlib's 19 FPs' errors over ω (dlib_baseline.h; with `oracle`, on the true landmark box;
+// empty where dlib's detector missed the face). The sample must have true landmarks.
 struct DlibErrors {
   Eigen::VectorXf errors;
-  bool box_from_truth = false;
+  bool missed = false;
 };
 
 DlibErrors dlib_errors(const Sample& sample, const DlibShapePredictor& dlib, bool oracle);

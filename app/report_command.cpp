@@ -43,6 +43,9 @@ struct ReportOptions {
 struct SampleResults {
   std::vector<ResultRow> rows;
   std::optional<SpInitialisationRow> sp;
+  bool dlib_missed = false;
+  std::optional<float> not_found;  // the face detector found no face: its occluded share
+  bool oracle_crop = false;        // the maps were made around the true landmarks
 };
 
 SampleResults register_for_report(const ReportOptions& o, const RegistrationSetup& setup,
@@ -50,6 +53,7 @@ SampleResults register_for_report(const ReportOptions& o, const RegistrationSetu
   const RegistrationModel model = setup.model_for(s);
   const std::vector<PolicyKind> kinds = o.registration.policy_kinds();
   SampleResults out;
+  out.oracle_crop = box_from(s) == "truth";
   for (size_t k = 0; k < kinds.size(); ++k) {
     const auto [t, ms] = timed_registration(setup, s, model, kinds[k]);
     const Evaluation e = evaluate(s, model, t);
@@ -58,8 +62,9 @@ SampleResults register_for_report(const ReportOptions& o, const RegistrationSetu
     out.sp = {s.id, e.occlusion,
               sp_initialisation_errors(setup.input_for(s, model), t, setup.settings().params)};
     if (dlib) {
-      out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod,
-                                      dlib_errors(s, *dlib, o.detectors.crop == "truth").errors, e.occluded));
+      const DlibErrors d = dlib_errors(s, *dlib, o.detectors.crop == "truth");
+      if (d.missed) out.dlib_missed = true;
+      else out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod, d.errors, e.occluded));
     }
   }
   return out;
@@ -76,7 +81,12 @@ std::vector<SampleResults> register_all(const ReportOptions& o, const std::vecto
   Progress progress("report", static_cast<int>(entries.size()));
   parallel_for(static_cast<int>(entries.size()), o.threads, [&](int i) {
     errors.attempt(entries[i], [&] {
-      results[static_cast<size_t>(i)] = register_for_report(o, setup, detectors.read(entries[i]), dlib.get());
+      try {
+        results[static_cast<size_t>(i)] = register_for_report(o, setup, detectors.read(entries[i]), dlib.get());
+      } catch (const NoFaceFound& e) {
+        if (!e.occlusion) throw;
+        results[static_cast<size_t>(i)] = SampleResults{{}, std::nullopt, false, e.occlusion};
+      }
     });
     progress.advance();
   });
@@ -110,13 +120,20 @@ using TrainingLogs = std::vector<std::pair<std::string, CsvTable>>;
 
 std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<SampleResults>& results,
                                     const TrainingLogs& training) {
+  const std::string& main_policy = o.registration.policies.front();
   std::vector<ResultRow> rows;
   std::vector<SpInitialisationRow> sp;
+  NotFound not_found;
+  int oracle_crops = 0;
   for (const SampleResults& r : results) {
+    oracle_crops += r.oracle_crop;
     rows.insert(rows.end(), r.rows.begin(), r.rows.end());
     if (r.sp) sp.push_back(*r.sp);
+    if (r.not_found)
+      for (const std::string& m : {std::string(kFpNetMethod), fp_net_shr_method(main_policy)})
+        ++not_found[m][occlusion_percent(*r.not_found)];
+    if (r.dlib_missed) ++not_found[kDlibMethod][occlusion_percent(r.sp->occlusion)];
   }
-  const std::string& main_policy = o.registration.policies.front();
   const auto asked = [&](const char* figure) {
     return std::find(o.figures.begin(), o.figures.end(), figure) != o.figures.end();
   };
@@ -124,7 +141,13 @@ std::vector<ReportSection> sections(const ReportOptions& o, const std::vector<Sa
   if (asked("fig5")) all.push_back(fig5_section(sp));
   if (asked("fig6")) all.push_back(fig6_section(rows, o.registration.policies));
   if (asked("fig7")) all.push_back(fig7_section(rows, main_policy));
-  if (asked("table2")) all.push_back(table2_section(rows, main_policy));
+  if (asked("table2")) {
+    all.push_back(table2_section(rows, main_policy, not_found));
+    if (oracle_crops)
+      all.back().description = "ORACLE: the maps of " + std::to_string(oracle_crops) +
+                               " faces were made around their TRUE LANDMARKS (--crop truth), which no user has. " +
+                               all.back().description;
+  }
   for (const auto& [name, log] : training) all.push_back(learning_curve_section(log, name));
   std::vector<ReportSection> kept;
   for (ReportSection& s : all) {

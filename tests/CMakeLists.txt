@@ -97,9 +97,9 @@ target_link_libraries(shr_learn_tests PRIVATE shr_app shr_learn shr_core GTest::
 gtest_discover_tests(shr_learn_tests DISCOVERY_TIMEOUT 60)
 
 # The dlib baseline (dlib is linked by shr_dlib alone).
-add_executable(shr_baselines_tests dlib_baseline_test.cpp)
+add_executable(shr_baselines_tests dlib_baseline_test.cpp face_detector_test.cpp)
 target_compile_definitions(shr_baselines_tests PRIVATE ${shr_test_definitions})
-target_link_libraries(shr_baselines_tests PRIVATE shr_dlib GTest::gtest_main)
+target_link_libraries(shr_baselines_tests PRIVATE shr_dlib shr_core GTest::gtest_main)
 gtest_discover_tests(shr_baselines_tests DISCOVERY_TIMEOUT 60)
 
 # UI: headless EGL rendering and golden images.
@@ -556,6 +556,14 @@ add_test(NAME cli.train_policy.from_a_dataset
 set_tests_properties(cli.train_policy.from_a_dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "on [1-9][0-9]* episodes.*epoch 1/1 .*wrote .*policy.json")
 if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/300w/afw)  # photos with landmarks, no maps
+  # A face the detector misses is not found: counted at its level, a failure over all faces,
+  # never registered from its true box.
+  add_test(NAME cli.register.a_face_not_found_is_counted_not_registered
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/not_found_dataset.sh $<TARGET_FILE:shr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data/300w/afw ${CMAKE_CURRENT_SOURCE_DIR}/golden/help_overlay.png
+                   ${SHR_TEST_OUTPUT_DIR}/cli_not_found)
+  set_tests_properties(cli.register.a_face_not_found_is_counted_not_registered PROPERTIES PASS_REGULAR_EXPRESSION
+    "== register the photos\n.*not found: [^\n]*1130084326_2.pts: no face found \\(yunet found 0 faces, none the annotation's\\).*crops: face detector \\(yunet\\)[^\n]*\\(1 of 3 faces not found\\).* 0%  FP-net +2 of 3 [^\n]* 0.0% +33.3%\n.*== maps\n.*wrote 3 samples[^\n]*\\(1 without maps: no face found\\).*== register the maps\n.*not found: [^\n]*1130084326_2.json: no face found \\(when its maps were made.* 0%  FP-net +2 of 3 .*== ablation.*1 of 3 faces not found.*0 % \\(2 of 3 faces found\\).*0.0 % \\(all faces: 33.3 %\\)")
   add_test(NAME cli.train_policy.needs_maps
            COMMAND $<TARGET_FILE:shr> train-policy --out ${cli_policy}-pts
                    --data ${PROJECT_SOURCE_DIR}/../shared/data/300w/afw --epochs 1)
@@ -713,7 +721,7 @@ add_test(NAME cli.maps.no_face
                  --fp-net ${cli_detectors}/fp/fp_net.json --nfp-net ${cli_detectors}/nfp/nfp_net.json
                  --out ${SHR_TEST_OUTPUT_DIR}/no_face)
 set_tests_properties(cli.maps.no_face PROPERTIES FIXTURES_REQUIRED cli_detectors
-                     PASS_REGULAR_EXPRESSION "help_overlay.png: no face found \\(give its landmark box")
+                     PASS_REGULAR_EXPRESSION "help_overlay.png: no face found by yunet \\(give its landmark box")
 # A box from a flag is range-checked before any pixel arithmetic in int (was a signed
 # overflow in polyline_points, an abort under UBSan); a --first whose last index passes
 # INT_MAX is refused (was sample id "-2147483648").

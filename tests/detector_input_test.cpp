@@ -1,6 +1,7 @@
 // Dataset entries with ground truth through the shipped networks: cropped around the face
-// detector's face that matches the annotation (the provenance says so), around the true box
-// where it finds none, and with --crop truth exactly as before (the oracle crop).
+// detector's face that matches the annotation (the provenance says so), not found where it
+// finds none (no true box stands in), and with --crop truth exactly as before (the oracle
+// crop).
 #include "detector_input.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A grey photo (no face for the cascade) and its .pts: 68 points on an ellipse.
+// A grey photo (no face for any detector) and its .pts: 68 points on an ellipse.
 std::string faceless_entry() {
   const fs::path dir = test::scratch_dir();
   cv::imwrite((dir / "grey.png").string(), cv::Mat(200, 200, CV_8UC3, cv::Scalar(90, 90, 90)));
@@ -51,24 +52,37 @@ TEST(DetectorInput, CropTruthIsTheOldOracleCrop) {
   EXPECT_EQ(cv::norm(s.fp_maps->maps[3], old.fp_maps->maps[3], cv::NORM_INF), 0.0);
 }
 
-TEST(DetectorInput, NoFaceFoundFallsBackToTheTrueBoxAndSaysSo) {
+// The face detector finds no face: the entry is not found (named, with its occluded share for
+// the tables), and no map is made from the true box.
+TEST(DetectorInput, AFaceTheDetectorMissesIsNotFound) {
   const std::string entry = faceless_entry();
   app::DetectorContext context{app::DetectorOptions{}};
-  const Sample s = context.read(entry);
-  EXPECT_EQ(box_from(s), kNoDetection);
-  const cv::Rect crop = truth_crop(s);
-  EXPECT_EQ(provenance(s)["maps"]["crop"], nlohmann::json({crop.x, crop.y, crop.width, crop.height}));
-  EXPECT_NE(provenance(s)["crop_rule"].get<std::string>().find("face detector"), std::string::npos);
+  try {
+    context.read(entry);
+    FAIL() << "a grey photo has no face";
+  } catch (const NoFaceFound& e) {
+    EXPECT_NE(std::string(e.what()).find(entry + ": no face found (yunet found 0 faces"), std::string::npos) << e.what();
+    ASSERT_TRUE(e.occlusion);
+    EXPECT_EQ(*e.occlusion, 0.0f);
+    EXPECT_FALSE(e.image.empty()) << "the viewer shows it for a box by hand";
+  }
+  // A box by hand still gives it maps.
+  const Sample s = context.read(entry, cv::Rect2f(60, 50, 80, 100));
+  EXPECT_EQ(box_from(s), "given");
+  EXPECT_TRUE(s.fp_maps);
 }
 
-// A real 300-W photo: the cascade's face is used, near the truth but not the truth's box.
+// A real 300-W photo: YuNet's face is used, near the truth but not the truth's box; the
+// provenance names the detector and lists its faces.
 TEST(DetectorInput, ARealPhotoIsCroppedAroundTheDetectedFace) {
   const fs::path pts = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw/1051618982_1.pts";
   if (!fs::exists(pts)) GTEST_SKIP() << "../shared/data is not here";
-  if (!fs::exists(default_face_cascade())) GTEST_SKIP() << default_face_cascade() << " is not here";
   app::DetectorContext context{app::DetectorOptions{}};
   const Sample s = context.read(pts.string());
   ASSERT_EQ(box_from(s), "detected");
+  EXPECT_EQ(provenance(s)["face_detector"], "yunet");
+  ASSERT_GE(provenance(s)["faces"].size(), 1u);
+  EXPECT_EQ(provenance(s)["faces"][0]["points"].size(), 5u);
   const auto b = provenance(s)["landmark_box"].get<std::vector<float>>();
   const cv::Rect2f truth = landmark_roi(s.truth->fps, s.truth->nfps);
   EXPECT_GE(box_iou(cv::Rect2f(b[0], b[1], b[2], b[3]), truth), kMatchingIou);

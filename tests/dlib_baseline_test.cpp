@@ -23,18 +23,25 @@ cv::Rect2f box_of(const Eigen::Matrix2Xf& points) {
   return {lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y()};
 }
 
-TEST(DlibFaceDetector, AMissFallsBackToTheTrueBoxInDlibsConvention) {
+// A face dlib's detector misses is not found for dlib: no box, and no landmarks from a box it
+// would never have given (before, the true box stood in: an oracle).
+TEST(DlibFaceDetector, AMissIsNotFound) {
   const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
   EXPECT_TRUE(detect_dlib_faces(blank).empty());
-  const cv::Rect2f truth(100, 60, 80, 80);
-  const DlibFace face = dlib_face_of_annotation(blank, truth);
-  EXPECT_FALSE(face.detected);
-  const float side = 80 / kDlibLandmarkSide;  // centred on (140, 100), raised by the drop
-  EXPECT_NEAR(face.box.width, side, 1e-3f);
-  EXPECT_NEAR(face.box.height, side, 1e-3f);
-  EXPECT_NEAR(face.box.x, 140 - side / 2, 1e-3f);
-  EXPECT_NEAR(face.box.y, 100 - kDlibLandmarkDrop * side - side / 2, 1e-3f);
+  EXPECT_FALSE(dlib_face_of_annotation(blank, cv::Rect2f(100, 60, 80, 80)));
   EXPECT_THROW(detect_dlib_faces(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
+  Sample s;
+  s.id = "grey";
+  s.image = blank;
+  s.truth.emplace();
+  s.truth->fps = Eigen::Matrix2Xf::Constant(2, kNumFPs, 120);
+  s.truth->fps.row(0).setLinSpaced(100, 180);
+  s.truth->nfps = Eigen::Matrix2Xf::Constant(2, kNumNFPs, 140);
+  s.truth->nfps.row(1).setLinSpaced(60, 140);
+  if (!fs::exists(default_dlib_predictor())) GTEST_SKIP() << default_dlib_predictor() << " is not here";
+  const DlibShapePredictor dlib;
+  EXPECT_FALSE(dlib_baseline(s, dlib).fps) << "dlib finds no face in grey";
+  EXPECT_TRUE(dlib_baseline(s, dlib, true).fps) << "the oracle's box is given";
 }
 
 // A real 300-W photo: dlib finds the annotated face, its box mapped by kDlibOffsets lies on the
@@ -47,11 +54,11 @@ TEST(DlibFaceDetector, FindsTheAnnotatedFaceOfARealPhoto) {
   cv::cvtColor(cv::imread(photo.string()), rgb, cv::COLOR_BGR2RGB);
   const Eigen::Matrix2Xf truth = read_pts((dir / "1051618982_1.pts").string());
   const cv::Rect2f truth_box = box_of(truth);
-  const DlibFace face = dlib_face_of_annotation(rgb, truth_box);
-  ASSERT_TRUE(face.detected);
-  EXPECT_GT(box_iou(landmark_box_of_face(face.box, kDlibOffsets), truth_box), 0.6f);
+  const std::optional<cv::Rect2f> face = dlib_face_of_annotation(rgb, truth_box);
+  ASSERT_TRUE(face);
+  EXPECT_GT(box_iou(landmark_box_of_face(*face, kDlibOffsets), truth_box), 0.6f);
   if (!fs::exists(default_dlib_predictor())) GTEST_SKIP() << default_dlib_predictor() << " is not here";
-  const Eigen::Matrix2Xf points = DlibShapePredictor().predict(rgb, face.box);
+  const Eigen::Matrix2Xf points = DlibShapePredictor().predict(rgb, *face);
   const float nme = (points - truth).colwise().norm().mean() / std::sqrt(truth_box.area());
   EXPECT_LT(nme, 0.05f) << "its training data: dlib should be close";
 }
@@ -65,9 +72,10 @@ TEST(DlibBaseline, GivesNineteenFpsOfAnAnnotatedSample) {
   const DlibShapePredictor dlib;
   for (const bool oracle : {false, true}) {
     const DlibBaseline b = dlib_baseline(s, dlib, oracle);
-    ASSERT_EQ(b.fps.cols(), 19);
-    EXPECT_EQ(b.box_from_truth, oracle) << "dlib finds this face";
-    EXPECT_LT((b.fps - s.truth->fps).colwise().norm().mean() / s.omega(), 0.05f);
+    ASSERT_TRUE(b.fps) << "dlib finds this face";
+    ASSERT_EQ(b.fps->cols(), 19);
+    EXPECT_EQ(b.box_from_truth, oracle);
+    EXPECT_LT((*b.fps - s.truth->fps).colwise().norm().mean() / s.omega(), 0.05f);
   }
   s.truth.reset();
   EXPECT_THROW(dlib_baseline(s, dlib), std::invalid_argument);

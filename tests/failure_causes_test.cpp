@@ -89,7 +89,7 @@ TEST_F(FailureCauseTags, AFallbackOrAnInvalidPoseIsNoPoseFitted) {
   EXPECT_EQ(causes(), only(FailureCause::NoPoseFitted));
 }
 
-TEST_F(FailureCauseTags, TheTrueBoxStandingInForTheDetectorsIsNoFaceFound) {
+TEST_F(FailureCauseTags, AFaceMarkedNotFoundIsNoFaceFound) {
   sample_.provenance = R"({"box_from": "detected"})";
   EXPECT_TRUE(causes().none());
   sample_.provenance = std::string(R"({"box_from": ")") + kNoDetection + "\"}";

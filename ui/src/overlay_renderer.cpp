@@ -275,7 +275,12 @@ void OverlayRenderer::upload_truth(const Sample& s) {
   }
   true_fps_ = s.truth ? s.truth->fps : Eigen::Matrix2Xf(2, 0);  // where the residuals point
   occluder_lines_ = {0, static_cast<GLsizei>(lines.size() / 2)};
-  const std::vector<float> box = rectangle_lines(face_box(s));
+  // The face's box, and every other face the detector found (a click on one registers it).
+  std::vector<float> box = rectangle_lines(face_box(s));
+  for (const cv::Rect2f& other : detected_landmark_boxes(s)) {
+    const std::vector<float> more = rectangle_lines(other);
+    box.insert(box.end(), more.begin(), more.end());
+  }
   lines.insert(lines.end(), box.begin(), box.end());
   face_box_ = {occluder_lines_.count, static_cast<GLsizei>(box.size() / 2)};
   landmarks_ = {0, static_cast<GLsizei>(markers.size())};

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shr/data/face_detection.h"
 #include "shr/ui/commands.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
@@ -93,7 +94,8 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
 // face's landmark box (the sample is detected and registered again around it), one that
 // starts on an SP moves it (a what-if, refitted by core each frame), one that starts on a
 // shown true landmark corrects it (correction_editor.h), any other pans; hovering a landmark
-// of the hypothesis shows its samples, and a click on it pins them in the panel.
+// of the hypothesis shows its samples, and a click on it pins them in the panel; a click (no
+// drag) in the box of another face the detector found registers that face.
 class MouseHandler {
  public:
   void handle(Studio& studio, const cv::Size& image, int fb_w, int fb_h, float fb_scale) {
@@ -126,6 +128,7 @@ class MouseHandler {
       dragged_sp_ = h && r && view.nav.move >= kMoveInitial && !box_from_ ? nearest_sp(*h, under, radius) : -1;
       if (h) pressed_on_ = nearest_landmark(*h, under, radius);
       if (dragged_sp_ < 0 && !box_from_) press_on_truth(studio, under, radius);
+      clicked_ = dragged_sp_ < 0 && !box_from_ && !pressed_on_ && !corrections.dragging();
     }
     if (box_from_) {
       const cv::Rect2f box(cv::Point2f(box_from_->x(), box_from_->y()), cv::Point2f(under.x(), under.y()));
@@ -147,9 +150,13 @@ class MouseHandler {
         view.camera.pan += Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y) * fb_scale;
       }
       pressed_on_.reset();
+      clicked_ = false;
     }
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       if (pressed_on_) view.nav.inspect = pressed_on_;
+      if (clicked_ && view.layers.face_box)
+        if (const auto other = other_face_under(studio.scene().sample, under)) view.requests.face_box = *other;
+      clicked_ = false;
       dragged_sp_ = -1;
       pressed_on_.reset();
       corrections.release();
@@ -165,7 +172,17 @@ class MouseHandler {
     if (const auto l = nearest_landmark(truth.fps, truth.nfps, under, radius))
       studio.corrections().press(*l);
   }
+  // Another face the detector found, whose landmark box holds `at` (the smallest of them).
+  static std::optional<cv::Rect2f> other_face_under(const Sample& sample, const Eigen::Vector2f& at) {
+    const cv::Rect2f shown = face_box(sample);
+    std::optional<cv::Rect2f> best;
+    for (const cv::Rect2f& b : detected_landmark_boxes(sample))
+      if (b.contains(cv::Point2f(at.x(), at.y())) && box_iou(b, shown) < 0.5f && (!best || b.area() < best->area()))
+        best = b;
+    return best;
+  }
   int dragged_sp_ = -1;
+  bool clicked_ = false;  // a press that has not dragged
   std::optional<Eigen::Vector2f> box_from_;
   std::optional<LandmarkRef> pressed_on_;
 };

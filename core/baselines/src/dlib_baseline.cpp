@@ -13,9 +13,8 @@ std::string default_dlib_predictor() {
   return "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
 }
 
-DlibFace dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& truth) {
-  if (const auto face = matching_face(detect_dlib_faces(rgb), kDlibOffsets, truth)) return {*face, true};
-  return {face_box_of_landmarks(truth, kDlibOffsets), false};
+std::optional<cv::Rect2f> dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& truth) {
+  return matching_face(detect_dlib_faces(rgb), kDlibOffsets, truth);
 }
 
 DlibBaseline dlib_baseline(const Sample& s, const DlibShapePredictor& dlib, bool oracle) {
@@ -25,8 +24,9 @@ DlibBaseline dlib_baseline(const Sample& s, const DlibShapePredictor& dlib, bool
   cv::Rect2f box = truth;
   b.box_from_truth = true;
   if (!oracle) {
-    const DlibFace face = dlib_face_of_annotation(s.image, truth);
-    box = face.box, b.box_from_truth = !face.detected;
+    const std::optional<cv::Rect2f> face = dlib_face_of_annotation(s.image, truth);
+    if (!face) return {std::nullopt, false};
+    box = *face, b.box_from_truth = false;
   }
   b.fps = fps_from_ibug68(dlib.predict(s.image, box));
   return b;

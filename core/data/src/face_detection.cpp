@@ -100,6 +100,11 @@ float box_iou(const cv::Rect2f& a, const cv::Rect2f& b) {
   return either > 0 ? both / either : 0.0f;
 }
 
+bool box_finds_face(const cv::Rect2f& face, const cv::Rect2f& truth) {
+  const float ratio = face_side(face) / landmark_side(truth);
+  return truth.contains(centre(face)) && ratio >= 0.5f && ratio <= 2.5f;
+}
+
 std::optional<cv::Rect2f> matching_face(const std::vector<cv::Rect2f>& faces, FaceBoxOffsets o,
                                         const cv::Rect2f& truth) {
   std::optional<cv::Rect2f> best;

@@ -14,17 +14,36 @@ std::string maps_provenance(const Sample& sample, const std::string& key) {
   return v != p["maps"].end() && v->is_string() ? v->get<std::string>() : std::string();
 }
 
+namespace {
+
+// A box of the provenance; nullopt where it is not one. Through the JSON reader's checks: a
+// 1e39 is out of float's range, not an inf box.
+std::optional<cv::Rect2f> recorded_box(const nlohmann::json& box) {
+  try {
+    const std::vector<float> v = JsonValue(box, "provenance").reals(4);
+    if (v[2] > 0 && v[3] > 0) return cv::Rect2f(v[0], v[1], v[2], v[3]);
+  } catch (const std::runtime_error&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 cv::Rect2f face_box(const Sample& sample) {
   const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
   const auto box = p.is_object() ? p.find("landmark_box") : p.end();
   if (box == p.end()) return sample.roi;
-  try {
-    // Through the JSON reader's checks: a 1e39 is out of float's range, not an inf box.
-    const std::vector<float> v = JsonValue(*box, "provenance").reals(4);
-    if (v[2] > 0 && v[3] > 0) return {v[0], v[1], v[2], v[3]};
-  } catch (const std::runtime_error&) {
-  }
-  return sample.roi;  // a provenance is a record, not an input: a bad box falls back
+  return recorded_box(*box).value_or(sample.roi);  // a provenance is a record, not an input
+}
+
+std::vector<cv::Rect2f> detected_landmark_boxes(const Sample& sample) {
+  const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
+  std::vector<cv::Rect2f> boxes;
+  if (!p.is_object() || !p.contains("faces") || !p["faces"].is_array()) return boxes;
+  for (const nlohmann::json& f : p["faces"])
+    if (f.is_object() && f.contains("landmark_box"))
+      if (const auto box = recorded_box(f["landmark_box"])) boxes.push_back(*box);
+  return boxes;
 }
 
 std::string box_from(const Sample& sample) {

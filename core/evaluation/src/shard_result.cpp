@@ -36,7 +36,7 @@ json landmarks_json(const LandmarkErrors& l) {
           {"occluded", l.occluded},
           {"box_from", l.box_from},
           {"crop_from_truth", l.crop_from_truth},
-          {"dlib_from_truth", l.dlib_from_truth}};
+          {"dlib_missed", l.dlib_missed}};
 }
 
 json figures_json(const SampleFigures& f) {
@@ -117,7 +117,8 @@ LandmarkErrors parse_landmarks(const JsonValue& v, size_t policies) {
   l.occluded = v.at("occluded").booleans<kNumFPs>();
   l.box_from = v.at("box_from").text();
   l.crop_from_truth = v.at("crop_from_truth").boolean();
-  l.dlib_from_truth = v.at("dlib_from_truth").boolean();
+  l.dlib_missed = v.at("dlib_missed").boolean();
+  if (l.dlib_missed && l.dlib.size()) v.at("dlib").fail("has dlib's errors of a face dlib's detector missed");
   return l;
 }
 
@@ -138,7 +139,7 @@ std::vector<std::string> row_methods(const std::vector<std::string>& policies, c
   if (l) {
     methods.push_back(kFpNetMethod);
     for (const std::string& p : policies) methods.push_back(fp_net_shr_method(p));
-    if (l->dlib.size()) methods.push_back(kDlibMethod);
+    if (l->dlib.size()) methods.push_back(kDlibMethod);  // none where its detector missed
   }
   std::sort(methods.begin(), methods.end());
   return methods;
@@ -238,8 +239,8 @@ void check_dlib_everywhere_or_nowhere(const std::vector<ShardSample>& samples, c
   for (const ShardSample& s : samples) {
     if (!s.figures || !s.figures->landmarks) continue;
     if (!first) first = &s;
-    const bool dlib = s.figures->landmarks->dlib.size() > 0;
-    if (dlib == (first->figures->landmarks->dlib.size() > 0)) continue;
+    const bool dlib = s.figures->landmarks->dlib_ran();
+    if (dlib == first->figures->landmarks->dlib_ran()) continue;
     const auto has = [](bool d) { return d ? " has dlib's errors" : " has no dlib errors"; };
     throw std::runtime_error(files[file_of_entry[s.entry]] + ": entry " + std::to_string(s.entry) + has(dlib) +
                              ", entry " + std::to_string(first->entry) + " (" + files[file_of_entry[first->entry]] +
@@ -268,6 +269,7 @@ ShardResult parse_root(const JsonValue& root) {
     ShardSample sample;
     sample.entry = s.at("entry").integer(0, r.entries - 1);
     if (s.has("figures")) sample.figures = parse_figures(s.at("figures"), r.policies, r.shard);
+    else if (s.has("not_found")) sample.not_found = fraction(s.at("not_found"));
     else sample.error = s.at("error").text();
     r.samples.push_back(std::move(sample));
   }
@@ -296,6 +298,7 @@ std::string shard_result_json(const ShardResult& r) {
   for (const auto& [key, value] : r.metadata) meta.push_back({key, value});
   for (const ShardSample& s : r.samples) {
     if (s.figures) samples.push_back({{"entry", s.entry}, {"figures", figures_json(*s.figures)}});
+    else if (s.not_found) samples.push_back({{"entry", s.entry}, {"not_found", *s.not_found}});
     else samples.push_back({{"entry", s.entry}, {"error", s.error}});
   }
   return json{{"format", kFormat},

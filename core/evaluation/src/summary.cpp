@@ -65,4 +65,9 @@ Summary summarise(const std::vector<Evaluation>& evaluations) {
   return r;
 }
 
+float failures_over_all_faces(float failures, int found, int not_found) {
+  const int all = found + not_found;
+  return all ? (failures * static_cast<float>(found) + static_cast<float>(not_found)) / static_cast<float>(all) : 0.0f;
+}
+
 }  // namespace shr

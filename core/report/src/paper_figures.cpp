@@ -1,5 +1,7 @@
 #include "shr/report/paper_figures.h"
 
+#include "shr/evaluation/summary.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -223,6 +225,7 @@ namespace {
 struct LandmarkFigures {
   double nme = 0, occluded = 0;
   int faces = 0, occluded_fps = 0, failures = 0;
+  int not_found = 0;  // faces the method's face detector missed
   void add(const ResultRow& r) {
     nme += r.nme.value_or(0), ++faces;
     if (r.occluded_nme) occluded += *r.occluded_nme * r.occluded_fps, occluded_fps += r.occluded_fps;
@@ -234,23 +237,36 @@ struct LandmarkFigures {
     return static_cast<float>(100 * occluded / occluded_fps);
   }
   float failure_percent() const { return 100.0f * failures / faces; }
+  // NME / occluded FPs' NME / failures of the faces found; where some were not found, how
+  // many were, and the failures over all faces (a face not found being one).
   std::string cell() const {
-    if (!faces) return "–";
-    const auto o = occluded_percent();
-    return fixed(nme_percent(), 2) + " / " + (o ? fixed(*o, 2) : "–") + " / " + fixed(failure_percent(), 1);
+    if (!faces && !not_found) return "–";
+    std::string c = "–";
+    if (faces) {
+      const auto o = occluded_percent();
+      c = fixed(nme_percent(), 2) + " / " + (o ? fixed(*o, 2) : "–") + " / " + fixed(failure_percent(), 1);
+    }
+    if (not_found)
+      c += " (" + std::to_string(faces) + " of " + std::to_string(faces + not_found) + " found; all faces: " +
+           fixed(100 * failures_over_all_faces(faces ? failures / static_cast<float>(faces) : 0, faces, not_found), 1) +
+           ")";
+    return c;
   }
 };
 
 }  // namespace
 
-ReportSection table2_section(const std::vector<ResultRow>& rows, const std::string& policy) {
+ReportSection table2_section(const std::vector<ResultRow>& rows, const std::string& policy,
+                             const NotFound& not_found) {
   ReportSection s{"table2-landmarks", "Table 2: NME of the 19 FPs", "", "", {}, {}};
   s.description =
       "The 19 FPs' NME (over √(w·h) of the true landmark box), the mean error of the FPs the "
       "truth says are occluded, and the failure rate (a face's NME above 4 %), all in %, of "
       "FP-net, FP-net+SHR (" + policy + " policy: FP-net's detections where an FP is judged visible, "
       "the registered model's projection where occluded) and dlib's 68-point predictor where it "
-      "ran, by occluded share. Cells: NME / occluded FPs' NME / failures. The paper's values are "
+      "ran, by occluded share. Cells: NME / occluded FPs' NME / failures of the faces the method "
+      "found; where its face detector missed some, how many it found and its failures over all "
+      "faces, a face not found being one. The paper's values are "
       "on COFW (real occlusion, ω the bounding box size), drawn as reference lines.";
   std::vector<std::string> methods{kFpNetMethod, fp_net_shr_method(policy), kDlibMethod};
   const std::vector<ResultRow> used = only(rows, methods);
@@ -260,6 +276,8 @@ ReportSection table2_section(const std::vector<ResultRow>& rows, const std::stri
   std::map<std::string, std::map<int, LandmarkFigures>> by;
   std::map<std::string, LandmarkFigures> all;
   for (const ResultRow& r : used) by[r.method][occlusion_percent(r.occlusion)].add(r), all[r.method].add(r);
+  for (const auto& [method, levels_missed] : not_found)
+    for (const auto& [level, n] : levels_missed) by[method][level].not_found += n, all[method].not_found += n;
   s.table.header = {"method"};
   for (int l : levels) s.table.header.push_back(level_label(l));
   s.table.header.push_back("all");

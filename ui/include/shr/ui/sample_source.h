@@ -18,8 +18,9 @@ namespace shr::ui {
 class DatasetReview;
 
 // A landmark baseline the app supplies (ui links none; the app's is dlib): its 19 FPs (2 x 19)
-// of a sample with true landmarks. Called from the table's worker only.
-using LandmarkBaseline = std::function<Eigen::Matrix2Xf(const Sample&)>;
+// of a sample with true landmarks, none where its own face detector misses the face. Called
+// from the table's worker only.
+using LandmarkBaseline = std::function<std::optional<Eigen::Matrix2Xf>(const Sample&)>;
 
 class SampleSource {
  public:

@@ -1,7 +1,7 @@
 // dlib's 19 FPs of an annotated face, as the landmark comparison (`shr register --dlib`, the
 // dataset table) runs it: on the box dlib's predictor was trained from, its own detector's face
-// that matches the annotation (the same rule as the networks' crops), else the true landmark
-// box in that detector's convention; as an oracle, the true landmark box itself.
+// that matches the annotation (the same rule as the networks' crops; none: dlib does not find
+// the face, as its users would not); as an oracle, the true landmark box itself.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,8 +12,8 @@
 namespace shr {
 
 struct DlibBaseline {
-  Eigen::Matrix2Xf fps;         // 2 x 19, image pixels
-  bool box_from_truth = false;  // the detector found no matching face, or the oracle's box
+  std::optional<Eigen::Matrix2Xf> fps;  // 2 x 19, image pixels; none: dlib's detector missed the face
+  bool box_from_truth = false;          // the oracle's box
 };
 
 // Throws std::invalid_argument when the sample has no true landmarks.

@@ -27,12 +27,7 @@ inline constexpr float kDlibLandmarkSide = 0.995f, kDlibLandmarkDrop = 0.108f;
 inline constexpr FaceBoxOffsets kDlibOffsets{kDlibLandmarkSide, kDlibLandmarkDrop};
 
 // dlib's box for an annotated face, the box to give its predictor: its detector's face that
-// matches the true landmark box (matching_face), or where it finds none, the box it would
-// have given (face_box_of_landmarks by kDlibOffsets).
-struct DlibFace {
-  cv::Rect2f box;
-  bool detected = false;
-};
-DlibFace dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& true_landmark_box);
+// matches the true landmark box (matching_face), or nullopt where it finds none.
+std::optional<cv::Rect2f> dlib_face_of_annotation(const cv::Mat& rgb, const cv::Rect2f& true_landmark_box);
 
 }  // namespace shr

@@ -24,13 +24,16 @@ std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascad
 // The largest of them, or nullopt when there is none.
 std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
 
-// What a photo's reader throws when the face detector finds no face in it, with the photo, so
-// that the viewer can show it and let the user give the face's box.
+// What a photo's reader throws when the face detector finds no face in it (of an annotated
+// entry: none that matches the annotation), with the photo, so that the viewer can show it and
+// let the user give the face's box, and an annotated entry's occluded share, so that the
+// tables count the face at its level.
 class NoFaceFound : public std::runtime_error {
  public:
-  NoFaceFound(const std::string& what, cv::Mat rgb)
-      : std::runtime_error(what), image(std::move(rgb)) {}
-  cv::Mat image;  // RGB
+  NoFaceFound(const std::string& what, cv::Mat rgb, std::optional<float> occlusion = std::nullopt)
+      : std::runtime_error(what), image(std::move(rgb)), occlusion(occlusion) {}
+  cv::Mat image;  // RGB; may be empty
+  std::optional<float> occlusion;
 };
 
 // Where a face detector's box puts the landmark box (brows to chin, ear to ear: the box of the
@@ -58,6 +61,11 @@ cv::Rect2f face_box_of_landmarks(const cv::Rect2f& landmark_box, FaceBoxOffsets 
 FaceBoxOffsets measure_face_box_offsets(const std::vector<std::pair<cv::Rect2f, cv::Rect2f>>& face_and_landmarks);
 
 float box_iou(const cv::Rect2f& a, const cv::Rect2f& b);
+
+// Whether a detector's box finds an annotated face whatever the detector's box convention (the
+// rule of the detection report, shr measure-boxes): its centre lies inside the true landmark
+// box and its side (the larger) is 0.5 to 2.5 times the box's, sqrt(w h).
+bool box_finds_face(const cv::Rect2f& face_box, const cv::Rect2f& true_landmark_box);
 
 // The face of a ground-truth annotation among a detector's faces, as 300-W's evaluations choose
 // it: the face whose landmark box (by the detector's offsets) overlaps the true landmark box

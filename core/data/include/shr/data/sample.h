@@ -75,11 +75,17 @@ std::string maps_provenance(const Sample& sample, const std::string& key);
 // face detector's, or the one the user gave) where it records one, else the ROI.
 cv::Rect2f face_box(const Sample& sample);
 
-// Where a sample's landmark box came from (its provenance's box_from: "detected", "truth
-// (no detection)", "truth", "given"), or "" for a sample that came with its maps.
+// The landmark boxes of every face the face detector found in the sample's photo (its
+// provenance's "faces"), the one its maps were made of among them; empty where none is
+// recorded.
+std::vector<cv::Rect2f> detected_landmark_boxes(const Sample& sample);
+
+// Where a sample's landmark box came from (its provenance's box_from: "detected", "not found",
+// "truth", "given"), or "" for a sample that came with its maps.
 std::string box_from(const Sample& sample);
-// The detector found no face that matches the annotation: the true landmark box stood in.
-inline constexpr const char* kNoDetection = "truth (no detection)";
+// The face detector found no face that matches the annotation: the entry has no maps and is
+// not registered (shr maps writes it so, for the tables to count it).
+inline constexpr const char* kNoDetection = "not found";
 
 // The bounding box of a set of 2D points (2 x N).
 cv::Rect2f bounding_box(const Eigen::Matrix2Xf& points);

@@ -16,10 +16,16 @@ namespace shr {
 void check_detector_pair(const TorchScriptDetector& fp, const TorchScriptDetector& nfp);
 
 // Runs both networks on `crop` (image pixels; it may leave the image) of the sample's image
-// and gives the sample their maps, whose transforms map onto the sample's image. Throws as
-// photo_sample does.
+// and gives the sample their maps, whose transforms map onto the sample's image. With a
+// `roll` (radians, face_detector.h's face_roll), the square is turned by it about its centre,
+// so that a face rolled by that much is upright in the networks' view; the maps' transforms
+// carry the rotation (a full affine onto the image). Throws as photo_sample does.
 void detect_maps(Sample& sample, const cv::Rect& crop, const TorchScriptDetector& fp,
-                 const TorchScriptDetector& nfp);
+                 const TorchScriptDetector& nfp, float roll = 0);
+
+// The crop's pixel (u, v) to the image point it shows: the square `crop` turned by `roll`
+// about its centre (the identity's offset for roll 0).
+Eigen::Matrix<float, 2, 3> crop_to_image(const cv::Rect& crop, float roll);
 
 // The whole photo, FP-net's and NFP-net's maps of its `crop` (network_crop,
 // face_detection.h), and the landmark box (given, or predicted from a face box) as the ROI
@@ -29,6 +35,6 @@ void detect_maps(Sample& sample, const cv::Rect& crop, const TorchScriptDetector
 // network fails.
 Sample photo_sample(const cv::Mat& rgb, const std::string& id, const cv::Rect2f& landmark_box,
                     const cv::Rect& crop, const TorchScriptDetector& fp,
-                    const TorchScriptDetector& nfp);
+                    const TorchScriptDetector& nfp, float roll = 0);
 
 }  // namespace shr

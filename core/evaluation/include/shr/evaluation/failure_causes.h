@@ -12,9 +12,9 @@
 //                       `contour_error` ω (needs true landmarks);
 //   no pose fitted      FP(Vis) or the best hypothesis could not be fitted, or fell back to
 //                       FP(All) (fewer than 4 FPs judged visible);
-//   no face found       the face detector found no face: the entry's landmark box is the
-//                       truth's (box_from, sample.h), or a photo did not load for it
-//                       (NoFaceFound, face_detection.h).
+//   no face found       the face detector found no face: the entry is marked not found
+//                       (box_from, sample.h), or it did not load for that (NoFaceFound,
+//                       face_detection.h).
 #pragma once
 
 #include <bitset>

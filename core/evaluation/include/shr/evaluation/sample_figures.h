@@ -15,14 +15,16 @@ namespace shr {
 
 // The 19 FPs' errors over ω of one face (the paper's Table 2): FP-net's detections, FP-net+SHR
 // with each policy, dlib's when asked (else empty); and which FPs the truth says are occluded.
-// Where the networks' crop came from (Sample's box provenance), and whether it and dlib's box
-// were the true landmark box's (a fallback, or --crop truth).
+// Where the networks' crop came from (Sample's box provenance), whether it was the true
+// landmark box (--crop truth, an oracle), and whether dlib's own detector missed the face (then
+// dlib has no errors: the face is not found for dlib).
 struct LandmarkErrors {
   Eigen::VectorXf fp_net, dlib;
   std::vector<Eigen::VectorXf> shr;
   std::array<bool, kNumFPs> occluded{};
   std::string box_from;
-  bool crop_from_truth = false, dlib_from_truth = false;
+  bool crop_from_truth = false, dlib_missed = false;
+  bool dlib_ran() const { return dlib.size() > 0 || dlib_missed; }
 };
 
 // Column c: FP(All), FP(Vis), then +SHR with each policy.

@@ -6,16 +6,17 @@
 //  "shard": "I/N",
 //  "metadata": [["tool", "..."], ...],     what made it (results.h's Metadata), in order
 //  "policies": ["network", ...],           the +SHR columns
-//  "crop": "detector",                     the networks' crop rule (DetectorOptions::crop)
+//  "crop": "yunet",                        the networks' crop rule: "truth", or the face detector
 //  "listing": {"entries": E, "hash": H},   the dataset's entries (every shard's) and the
 //                                          FNV-1a of their file names, 16 hex digits
 //  "samples": [                            the shard's entries, in the listing's order
 //    {"entry": K, "error": "..."},         K: the entry's place in the listing; not registered
+//    {"entry": K, "not_found": OCCLUSION}, the face detector found no face (counted at its level)
 //    {"entry": K, "figures": {"occlusion", "score": [...], "error": [... or null],
 //     "fallback", "visibility": null or 19 x [tp, fp, fn, tn],
 //     "landmarks": null or {"fp_net": [19], "dlib": [] or [19], "shr": [[19], ...],
 //                           "occluded": [19 booleans], "box_from", "crop_from_truth",
-//                           "dlib_from_truth"},
+//                           "dlib_missed"},
 //     "rows": [results.h's rows, every field, numbers exact]}}]}
 #pragma once
 
@@ -34,6 +35,7 @@ struct ShardSample {
   int entry = 0;
   std::optional<SampleFigures> figures;
   std::string error;
+  std::optional<float> not_found;  // the face detector found no face: the face's occluded share
 };
 
 struct ShardResult {

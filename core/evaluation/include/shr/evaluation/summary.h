@@ -33,4 +33,8 @@ LandmarkSummary summarise_landmarks(const std::vector<Eigen::VectorXf>& errors,
 
 Summary summarise(const std::vector<Evaluation>& evaluations);
 
+// The failure rate over all the faces of a level, a face the face detector did not find being
+// a failure: `failures` is the share of the `found` faces that failed.
+float failures_over_all_faces(float failures, int found, int not_found);
+
 }  // namespace shr

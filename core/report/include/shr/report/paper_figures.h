@@ -13,6 +13,8 @@
 // A section is empty (no rows) when the results hold nothing it can show (has_content).
 #pragma once
 
+#include <map>
+
 #include <string>
 #include <vector>
 
@@ -42,7 +44,11 @@ ReportSection fig5_section(const std::vector<SpInitialisationRow>& rows);
 ReportSection fig6_section(const std::vector<ResultRow>& rows, const std::vector<std::string>& policies);
 // `policy`: whose FP(Vis)+SHR (and FP-net+SHR) the figure and table show.
 ReportSection fig7_section(const std::vector<ResultRow>& rows, const std::string& policy);
-ReportSection table2_section(const std::vector<ResultRow>& rows, const std::string& policy);
+// The faces a landmark method did not find (its face detector missed them), by method and
+// occlusion level in whole percent: Table 2 counts them and their failures over all faces.
+using NotFound = std::map<std::string, std::map<int, int>>;
+ReportSection table2_section(const std::vector<ResultRow>& rows, const std::string& policy,
+                             const NotFound& not_found = {});
 // A training log: `epoch` against each other column but `seconds`, train_X and validation_X
 // on one plot. Throws std::runtime_error naming `name` when it has no epoch column or a value
 // is not a number.

@@ -421,7 +421,7 @@ set_tests_properties(cli.register.unwritable_export_folder PROPERTIES FIXTURES_R
                      PASS_REGULAR_EXPRESSION "^shr: --export-pts [^\n]*000001.json/pts: cannot make the folder \\([^\n]*\\)\n$")
 add_test(NAME cli.register.dataset COMMAND $<TARGET_FILE:shr> register ${cli_dataset} --policy random)
 set_tests_properties(cli.register.dataset PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "25%        6")
+                     PASS_REGULAR_EXPRESSION "25%     6 of 6 ")
 # A copy of the dataset where one sample's visible FPs are degenerate in the model: the eyes'
 # outer corners and centres, two symmetric pairs, are coplanar. FP(Vis) and the head pose of
 # the visible FPs cannot be fitted: the face falls back to FP(All), is counted, and the others
@@ -435,7 +435,7 @@ add_test(NAME cli.register.degenerate_sample_falls_back_and_is_counted
          COMMAND sh -c "${shr} register ${cli_degenerate} --policy greedy 2>&1; echo exit=$?")
 set_tests_properties(cli.register.degenerate_sample_falls_back_and_is_counted PROPERTIES FIXTURES_REQUIRED cli_degenerate
                      FAIL_REGULAR_EXPRESSION "error:"
-                     PASS_REGULAR_EXPRESSION "25%        6  ( +[0-9]\\.[0-9][0-9][0-9][0-9])+ +[1-9][0-9]*  .*read and registered 6 samples[^\n]*\nexit=0\n$")
+                     PASS_REGULAR_EXPRESSION "25%     6 of 6  ( +[0-9]\\.[0-9][0-9][0-9][0-9])+ +[1-9][0-9]*  .*read and registered 6 samples[^\n]*\nexit=0\n$")
 add_test(NAME cli.ablation.degenerate_sample_falls_back_and_is_counted
          COMMAND sh -c "${shr} ablation ${cli_degenerate} --arm 'greedy: --policy greedy' 2>&1; echo exit=$?")
 set_tests_properties(cli.ablation.degenerate_sample_falls_back_and_is_counted PROPERTIES FIXTURES_REQUIRED cli_degenerate
@@ -698,7 +698,7 @@ set_tests_properties(cli.maps.a_dataset PROPERTIES FIXTURES_REQUIRED "cli_datase
 add_test(NAME cli.register.landmark_table
          COMMAND $<TARGET_FILE:shr> register ${SHR_TEST_OUTPUT_DIR}/cli_maps --policy greedy --dlib)
 set_tests_properties(cli.register.landmark_table PROPERTIES FIXTURES_REQUIRED cli_maps
-                     PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*crops: face detector.*\\([0-9]+ of [0-9]+ faces fell back to the true box\\).*dlib's box: its HOG face detector's.*faces missed.*FP-net\\+SHR .*dlib \\(68-point predictor\\)")
+                     PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*crops: face detector \\(yunet\\).*dlib's box: its HOG face detector's.*a face it misses is not found for dlib.*FP-net +[0-9]+ of [0-9]+ .*FP-net\\+SHR .*dlib \\(68-point predictor\\) +[0-9]+ of [0-9]+ ")
 # --crop truth: the old oracle protocol, and the table says so.
 add_test(NAME cli.maps.truth_crops
          COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --crop truth --fp-net ${cli_detectors}/fp/fp_net.json

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "shr/data/sample_io.h"
 #include "shr/detection/photo_sample.h"
@@ -88,6 +90,40 @@ TEST(DetectorInput, ARealPhotoIsCroppedAroundTheDetectedFace) {
   EXPECT_GE(box_iou(cv::Rect2f(b[0], b[1], b[2], b[3]), truth), kMatchingIou);
   EXPECT_NE(provenance(s)["maps"]["crop"], nlohmann::json::array({truth_crop(s).x, truth_crop(s).y,
                                                                   truth_crop(s).width, truth_crop(s).height}));
+}
+
+// Two 300-W photos side by side: a photo of two faces gives a sample each (ids STEM_face0,
+// STEM_face1), each with maps around its own face; --face picks one, and one it does not have
+// is named.
+TEST(DetectorInput, APhotoOfTwoFacesGivesASampleEach) {
+  const fs::path afw = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw";
+  if (!fs::exists(afw)) GTEST_SKIP() << "../shared/data is not here";
+  cv::Mat left = cv::imread((afw / "1051618982_1.jpg").string()), right = cv::imread((afw / "111076519_1.jpg").string());
+  cv::resize(right, right, cv::Size(right.cols * left.rows / right.rows, left.rows));
+  cv::Mat both;
+  cv::hconcat(left, right, both);
+  const std::string photo = (test::scratch_dir() / "two.png").string();
+  cv::imwrite(photo, both);
+  app::DetectorContext context{app::DetectorOptions{}};
+  const std::vector<Sample> faces = context.read_every_face(photo);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(faces[0].id, "two_face0");
+  EXPECT_EQ(faces[1].id, "two_face1");
+  std::vector<float> centres;
+  for (const Sample& s : faces) {
+    EXPECT_TRUE(s.fp_maps && s.nfp_maps);
+    EXPECT_EQ(provenance(s)["faces"].size(), 2u);
+    EXPECT_EQ(detected_landmark_boxes(s).size(), 2u) << "the viewer draws both";
+    centres.push_back(face_box(s).x + face_box(s).width / 2);
+  }
+  EXPECT_NE(centres[0] < left.cols, centres[1] < left.cols) << "one face on each side";
+  app::DetectorOptions second;
+  second.face = 1;
+  EXPECT_EQ(face_box(app::DetectorContext(second).read(photo)), face_box(faces[1]));
+  second.face = 2;
+  EXPECT_NE(test::error_message([&] { app::DetectorContext(second).read(photo); })
+                .find(photo + ": --face 2: yunet found 2 faces (0 to 1)"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -56,11 +56,13 @@ foreach(bad "3_of_2;3/2;the shards of 2 are 0/2 to 1/2" "0_of_0;0/0;has no shard
   set_tests_properties(cli.shard.refuses_${name} PROPERTIES FIXTURES_REQUIRED cli_dataset
                        PASS_REGULAR_EXPRESSION "--shard: [^\n]*${expected}[^\n]*\n.*exit=2\n$")
 endforeach()
+# 23 files: 6 samples and dataset.json, one sample without maps (its eyes under the patch,
+# YuNet finds no face: not found).
 add_test(NAME cli.shard.maps_and_reconstruct_write_what_one_run_writes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_datasets.sh ${shr} ${shr_test_python}
                  ${cli_dataset} ${SHR_TEST_OUTPUT_DIR}/cli_sharded_datasets)
 set_tests_properties(cli.shard.maps_and_reconstruct_write_what_one_run_writes PROPERTIES FIXTURES_REQUIRED cli_dataset
-                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(25 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: --out rec.two: holds the samples of another run of shr reconstruct \\(--iterations 1 here, 5 there\\). choose another folder, or remove that one\n$")
+                     PASS_REGULAR_EXPRESSION "maps: 2 shards wrote the files of one run, byte for byte \\(23 files\\)\nall 2 shards: reconstructed 6 samples.*reconstruct: 2 shards wrote the samples and dataset.json of one run\n31\nshr: --out rec.two: holds the samples of another run of shr reconstruct \\(--iterations 1 here, 5 there\\). choose another folder, or remove that one\n$")
 # shr train-visibility: 2 shards' observations merged fit the model of one run, byte for byte,
 # and report the same.
 set(cli_vis_shards ${SHR_TEST_OUTPUT_DIR}/cli_visibility_shards)

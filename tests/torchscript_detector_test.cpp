@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -208,6 +210,33 @@ TEST(PhotoSample, KeepsThePhotoAndGivesTheCropsMapsInPhotoPixels) {
   EXPECT_NEAR(corner.y(), 130.0f, 1.0f);
   EXPECT_EQ(test::error_message([&] { photo_sample(photo, "p", face, network_crop(face, 1.4f), nfp, fp); }),
             nfp.path() + ": describes an NFP-net, not an FP-net");
+}
+
+// A crop turned by a roll (--upright): the networks see the photo turned, and the maps'
+// transform, a full affine now, carries the turn back onto the photo.
+TEST(PhotoSample, ATurnedCropsMapsLandOnThePhotoTurnedBack) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "fp.pt").string(), kNumFPs, false);
+  save_module((dir / "nfp.pt").string(), kNumNFPs, false);
+  const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
+  const cv::Mat photo = half_red(400);
+  const cv::Rect face(150, 150, 100, 100), crop = network_crop(face, 1.4f);  // 130-269
+  const Sample s = photo_sample(photo, "p", face, crop, fp, nfp, static_cast<float>(M_PI / 2));
+  ASSERT_TRUE(s.fp_maps);
+  // Turned a quarter clockwise on the photo: the crop's column u runs down the photo, its row
+  // v leftwards from column 269, so the photo's red left half (x < 200) is the crop's lower half.
+  EXPECT_GT(s.fp_maps->maps[0].at<float>(50, 40), 0.0f);
+  EXPECT_LT(s.fp_maps->maps[0].at<float>(30, 40), 0.0f);
+  const Eigen::Vector2f corner = s.fp_maps->map_to_image * Eigen::Vector3f(-0.5f, -0.5f, 1.0f);
+  EXPECT_NEAR(corner.x(), 270.0f, 1.0f) << "the crop's corner is the square's top right";
+  EXPECT_NEAR(corner.y(), 130.0f, 1.0f);
+  // A map point and its image point agree with the crop's own transform, to a pixel.
+  const Eigen::Matrix<float, 2, 3> to_image = crop_to_image(crop, static_cast<float>(M_PI / 2));
+  const float cell = 140.0f / 80.0f;
+  const Eigen::Vector2f crop_point((20 + 0.5f) * cell - 0.5f, (60 + 0.5f) * cell - 0.5f);
+  const Eigen::Vector2f via_crop = to_image.leftCols<2>() * crop_point + to_image.col(2);
+  EXPECT_LT((s.fp_maps->map_to_image * Eigen::Vector3f(20, 60, 1) - via_crop).norm(), 1.0f);
+  EXPECT_EQ(nlohmann::json::parse(s.provenance)["maps"]["crop_roll"].get<float>(), static_cast<float>(M_PI / 2));
 }
 
 }  // namespace

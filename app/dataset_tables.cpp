@@ -61,7 +61,9 @@ void print_box_rules(const std::vector<const LandmarkErrors*>& faces, int not_fo
   if (crop == "truth") std::printf("dlib's box: TRUE LANDMARKS (oracle)\n");
   else
     std::printf("dlib's box: its HOG face detector's (image upsampled %dx), chosen by the same rule, on the faces "
-                "the networks' face detector found; a face it misses is not found for dlib\n", kDlibUpsample);
+                "the networks' face detector found; a face it misses is not found for dlib. dlib on the detector's "
+                "box: its predictor on the networks' face box, moved into dlib's convention (side %.3g, drop %.3g)\n",
+                kDlibUpsample, kDlibLandmarkSide, kDlibLandmarkDrop);
 }
 
 // By occlusion level, the faces registered and the faces the face detector did not find.
@@ -99,6 +101,10 @@ void print_landmark_table(const std::map<int, Level>& by_level, const std::vecto
     if (all.front()->dlib_ran())  // of the faces the networks' face detector found
       print_landmark_line(level, "dlib (68-point predictor)", faces,
                           [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib; },
+                          static_cast<int>(faces.size()));
+    if (std::any_of(faces.begin(), faces.end(), [](const LandmarkErrors* f) { return f->dlib_on_detector.size() > 0; }))
+      print_landmark_line(level, "dlib on the detector's box", faces,
+                          [](const LandmarkErrors& e) -> const Eigen::VectorXf& { return e.dlib_on_detector; },
                           static_cast<int>(faces.size()));
   }
 }

@@ -25,7 +25,7 @@ const std::vector<Variable>& variables() {
       {"SHR_PLUGIN_DIR", "searched first for the torch plugin libshr_torch.so", nullptr},
       {"SHR_MEDIAPIPE_DIR", "the default face model's package (@mediapipe/face_mesh)", nullptr},
       {"SHR_DEPS_DIR", "where scripts/setup.sh installs it (else XDG_CACHE_HOME or HOME/.cache, /shr-studio)", nullptr},
-      {"SHR_FACE_CASCADE", "OpenCV's face detector for photos", default_face_cascade},
+      {"SHR_FACE_CASCADE", "the Haar cascade of --face-detector haar", default_face_cascade},
       {"SHR_DLIB_PREDICTOR", "dlib's 68-point shape predictor", default_dlib_predictor},
       {kAllowOutsidePaths, "1: a dataset entry may name files outside its folder", nullptr},
       {"OMP_WAIT_POLICY", "libtorch's idle OpenMP threads (passive unless set)", nullptr},

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 
@@ -36,13 +37,16 @@ namespace fs = std::filesystem;
 
 LandmarkErrors landmark_errors(const Sample& s, const Evaluation& r) {
   const std::string from = box_from(s);
-  return {r.fp_net_errors, {}, {}, r.occluded, from, from == "truth", false};
+  LandmarkErrors e;
+  e.fp_net = r.fp_net_errors, e.occluded = r.occluded, e.box_from = from, e.crop_from_truth = from == "truth";
+  return e;
 }
 
 // dlib's errors; with --crop truth, on the true landmark box.
 void add_dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool oracle, LandmarkErrors& e) {
   const DlibErrors d = dlib_errors(s, dlib, oracle);
   e.dlib = d.errors, e.dlib_missed = d.missed;
+  if (!oracle) e.dlib_on_detector = dlib_on_detector_errors(s, dlib);
 }
 
 // The rows of one sample and policy (results.h), with dlib's after the baselines.
@@ -51,6 +55,8 @@ void add_result_rows(const Sample& s, const Trace& t, const Evaluation& r, const
   for (ResultRow& row : result_rows(s, t, r, policy, first, ms)) rows.push_back(std::move(row));
   if (first && dlib && dlib->dlib.size())
     rows.push_back(landmark_row(s.id, r.occlusion, kDlibMethod, dlib->dlib, r.occluded));
+  if (first && dlib && dlib->dlib_on_detector.size())
+    rows.push_back(landmark_row(s.id, r.occlusion, kDlibOnDetectorMethod, dlib->dlib_on_detector, r.occluded));
 }
 
 void print_pose(const char* what, const ScoredPose& p, const HypothesisFigures& f) {
@@ -87,6 +93,7 @@ void print_registration(const Sample& s, const Trace& t, const Evaluation& r, co
     if (s.truth) print_landmarks("FP-net", r.fp_net_errors);
     if (dlib && dlib->dlib_missed) std::printf("%-14s its face detector found no face\n", "dlib");
     else if (dlib) print_landmarks("dlib", dlib->dlib);
+    if (dlib && dlib->dlib_on_detector.size()) print_landmarks("dlib, our box", dlib->dlib_on_detector);
   }
   print_pose(("+SHR " + policy).c_str(), t.best, r.best);
   if (s.truth) print_landmarks(("FP-net+SHR " + policy).c_str(), r.shr_errors);
@@ -128,19 +135,39 @@ std::vector<ResultRow> register_sample(const RegistrationOptions& options, const
   return rows;
 }
 
-// Registers each face of a photo (or the one chosen), or one sample, and returns their rows.
+// What the face detector gave of a sample's face: "landmark box X Y W H; face box X Y W H,
+// score S" (the score and face box where the provenance records the detection).
+std::string face_record(const Sample& s) {
+  const cv::Rect2f b = face_box(s);
+  char text[200];
+  std::snprintf(text, sizeof text, "landmark box %.0f %.0f %.0f %.0f", b.x, b.y, b.width, b.height);
+  std::string record = text;
+  const nlohmann::json p = nlohmann::json::parse(s.provenance, nullptr, false);
+  if (p.is_object() && p.contains("face") && p["face"].is_object()) {
+    const nlohmann::json& f = p["face"];
+    const std::vector<float> box = f.value("box", std::vector<float>{});
+    if (box.size() == 4) {
+      std::snprintf(text, sizeof text, "; face box %.0f %.0f %.0f %.0f, score %.3f", box[0], box[1], box[2], box[3],
+                    f.value("score", 0.0f));
+      record += text;
+    }
+  }
+  return record;
+}
+
+// Registers each face of a photo (or the one chosen), or one sample, and returns their rows;
+// each face's box and score go into `metadata` ("face ID").
 std::vector<ResultRow> register_one(const RegistrationOptions& options, const RegistrationSetup& setup,
                                     DetectorContext& detectors, const DlibShapePredictor* dlib,
                                     const std::string& path, const std::string& trace_dir, bool quiet,
-                                    const ExportOptions& exports) {
+                                    const ExportOptions& exports, Metadata& metadata) {
   const std::vector<Sample> faces = detectors.read_every_face(path);
   std::vector<ResultRow> rows;
   for (size_t k = 0; k < faces.size(); ++k) {
-    if (!quiet && faces.size() > 1) {
-      const cv::Rect2f b = face_box(faces[k]);
-      std::printf("%sface %zu of %zu: %s, landmark box %.0f %.0f %.0f %.0f\n", k ? "\n" : "", k + 1, faces.size(),
-                  faces[k].id.c_str(), b.x, b.y, b.width, b.height);
-    }
+    if (box_from(faces[k]) == "detected") metadata.emplace_back("face " + faces[k].id, face_record(faces[k]));
+    if (!quiet && faces.size() > 1)
+      std::printf("%sface %zu of %zu: %s, %s\n", k ? "\n" : "", k + 1, faces.size(), faces[k].id.c_str(),
+                  face_record(faces[k]).c_str());
     for (ResultRow& r : register_sample(options, setup, detectors, dlib, faces[k], trace_dir, quiet, exports))
       rows.push_back(std::move(r));
   }
@@ -278,10 +305,11 @@ void add_register_command(CLI::App& cli) {
     DetectorContext detectors(*detector_options);
     std::unique_ptr<DlibShapePredictor> dlib;
     if (*with_dlib) dlib = std::make_unique<DlibShapePredictor>();
-    const Metadata metadata = run_metadata(*options, {*target});
+    Metadata metadata = run_metadata(*options, {*target});
     if (!dataset) {
-      write_result_files(*files, register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet, *exports),
-                         metadata);
+      const std::vector<ResultRow> rows =
+          register_one(*options, setup, detectors, dlib.get(), *target, *trace_dir, files->quiet, *exports, metadata);
+      write_result_files(*files, rows, metadata);
       return;
     }
     ShardResult r = register_dataset(*options, setup, detectors, dlib.get(), *target, *trace_dir, *threads, *per_fp,

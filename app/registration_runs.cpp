@@ -19,4 +19,9 @@ DlibErrors dlib_errors(const Sample& s, const DlibShapePredictor& dlib, bool ora
   return {point_errors(*b.fps, s.truth->fps, s.omega()), false};
 }
 
+Eigen::VectorXf dlib_on_detector_errors(const Sample& s, const DlibShapePredictor& dlib) {
+  const std::optional<Eigen::Matrix2Xf> fps = dlib_on_detected_box(s, dlib);
+  return fps ? point_errors(*fps, s.truth->fps, s.omega()) : Eigen::VectorXf();
+}
+
 }  // namespace shr::app

@@ -26,4 +26,8 @@ struct DlibErrors {
 
 DlibErrors dlib_errors(const Sample& sample, const DlibShapePredictor& dlib, bool oracle);
 
+// dlib's errors on the networks' face detector's box (dlib_on_detected_box); empty where the
+// sample's box was not detected.
+Eigen::VectorXf dlib_on_detector_errors(const Sample& sample, const DlibShapePredictor& dlib);
+
 }  // namespace shr::app

@@ -65,6 +65,8 @@ SampleResults register_for_report(const ReportOptions& o, const RegistrationSetu
       const DlibErrors d = dlib_errors(s, *dlib, o.detectors.crop == "truth");
       if (d.missed) out.dlib_missed = true;
       else out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibMethod, d.errors, e.occluded));
+      if (const Eigen::VectorXf on = dlib_on_detector_errors(s, *dlib); on.size())
+        out.rows.push_back(landmark_row(s.id, e.occlusion, kDlibOnDetectorMethod, on, e.occluded));
     }
   }
   return out;

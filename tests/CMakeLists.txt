@@ -709,6 +709,10 @@ add_test(NAME cli.register.oracle_table_says_so
          COMMAND $<TARGET_FILE:shr> register ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth --policy greedy --dlib --crop truth)
 set_tests_properties(cli.register.oracle_table_says_so PROPERTIES FIXTURES_REQUIRED cli_maps_truth
                      PASS_REGULAR_EXPRESSION "crops: TRUE LANDMARKS \\(oracle\\)\ndlib's box: TRUE LANDMARKS \\(oracle\\)")
+add_test(NAME cli.ablation.oracle_row_says_so
+         COMMAND $<TARGET_FILE:shr> ablation ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth --arm "greedy: --policy greedy")
+set_tests_properties(cli.ablation.oracle_row_says_so PROPERTIES FIXTURES_REQUIRED cli_maps_truth
+                     PASS_REGULAR_EXPRESSION "\\| FP-net \\(ORACLE: 6 faces cropped around their true landmarks\\) \\|")
 add_test(NAME cli.studio.a_photo
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:shr-studio>
                  ${cli_dataset}/000000.png --box 60 60 130 130

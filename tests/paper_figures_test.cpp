@@ -117,6 +117,20 @@ TEST(PaperFigures, Table2PoolsTheOccludedFpsAndListsThePapersValues) {
   EXPECT_EQ(nme["references"][1]["label"], "paper: FP-Net+SHR");
 }
 
+// Faces a method's face detector missed: counted in its cells and as failures over all faces,
+// which the failure plot draws.
+TEST(PaperFigures, Table2CountsTheFacesNotFoundAsFailuresOverAllFaces) {
+  const NotFound missed{{fp_net_shr_method("network"), {{0, 10}}}, {kFpNetMethod, {{25, 5}}}};
+  const ReportSection s = table2_section(registrations(), "network", missed);
+  EXPECT_EQ(s.table.rows[1][1], "1.89 / – / 0.0 (10 of 20 found; all faces: 50.0)");
+  EXPECT_EQ(s.table.rows[0][2], "5.00 / 5.00 / 100.0 (10 of 15 found; all faces: 100.0)");
+  EXPECT_EQ(s.table.rows[0][1], "2.00 / – / 0.0") << "no face missed at 0 %: as before";
+  const json failures = section_json(s)[2];
+  EXPECT_EQ(failures["title"], "Failures (NME > 4 % or not found)");
+  EXPECT_NEAR(failures["series"][1]["y"][0].get<double>(), 50.0, 1e-4);
+  EXPECT_NEAR(failures["series"][0]["y"][0].get<double>(), 0.0, 1e-4);
+}
+
 TEST(PaperFigures, Fig5WithExactRetrievalHasAZeroBoxAndSaysWhenThereIsNone) {
   std::vector<SpInitialisationRow> rows;
   for (int i = 0; i < 6; ++i) rows.push_back({std::to_string(i), 0.09f, {0.0f, 0.01f * (i + 1), 0.0f, 0.02f}});

@@ -87,6 +87,31 @@ TEST(ShardResult, ReadsBackEveryNumberExactly) {
   EXPECT_FALSE(f.results[0].nrme);
 }
 
+// A face the detector did not find keeps its level, apart from the samples that failed; dlib's
+// misses and its errors on the detector's box come back.
+TEST(ShardResult, KeepsTheFacesNotFoundAndDlibsMisses) {
+  ShardResult r = shard(0, 2, {2, 3});
+  r.samples[0].figures.reset(), r.samples[0].not_found = 0.25f;
+  ShardSample dlib;
+  dlib.entry = 0;
+  dlib.figures = figures(id_in(r.shard, 0), 0.1f);
+  dlib.figures->landmarks->dlib_missed = true;
+  dlib.figures->landmarks->dlib_on_detector = Eigen::VectorXf::Constant(kNumFPs, 0.125f);
+  ResultRow row = dlib.figures->results.back();
+  row.method = kDlibOnDetectorMethod;
+  dlib.figures->results.push_back(row);
+  r.samples.insert(r.samples.begin(), dlib);
+  const ShardResult back = parse_shard_result(shard_result_json(r), "s.json");
+  ASSERT_EQ(back.samples.size(), 3u);
+  EXPECT_TRUE(back.samples[0].figures->landmarks->dlib_missed);
+  EXPECT_EQ(back.samples[0].figures->landmarks->dlib_on_detector, dlib.figures->landmarks->dlib_on_detector);
+  EXPECT_EQ(back.samples[1].not_found, 0.25f);
+  EXPECT_FALSE(back.samples[1].figures);
+  EXPECT_TRUE(back.samples[1].error.empty()) << "not found is not a failure to register";
+  EXPECT_FALSE(back.samples[2].not_found);
+  EXPECT_EQ(back.samples[2].error, "d/3.json: no image");
+}
+
 // The document of shard(0, 2, {0}) with `from` replaced by `to`.
 std::string edited(const std::string& from, const std::string& to) {
   std::string text = shard_result_json(shard(0, 2, {0}));

@@ -104,6 +104,8 @@ void sample_section(const PanelInput& in, const ViewState& view) {
   ImGui::Text("%d / %d  %s", view.nav.sample_index + 1, in.source.size(), s.id.c_str());
   if (s.image.empty()) return;
   ImGui::Text("image %dx%d, face ROI omega %.1f px", s.image.cols, s.image.rows, s.omega());
+  if (const size_t faces = detected_landmark_boxes(s).size(); faces > 1)
+    ImGui::TextWrapped("%zu faces found: a click in another's box registers it", faces);
   if (s.truth) {
     if (s.truth->pose) {
       ImGui::Text("pose yaw %.1f  pitch %.1f  roll %.1f", s.truth->pose->yaw, s.truth->pose->pitch,

@@ -32,4 +32,9 @@ DlibBaseline dlib_baseline(const Sample& s, const DlibShapePredictor& dlib, bool
   return b;
 }
 
+std::optional<Eigen::Matrix2Xf> dlib_on_detected_box(const Sample& s, const DlibShapePredictor& dlib) {
+  if (box_from(s) != "detected" || s.image.empty()) return std::nullopt;
+  return fps_from_ibug68(dlib.predict(s.image, face_box_of_landmarks(face_box(s), kDlibOffsets)));
+}
+
 }  // namespace shr

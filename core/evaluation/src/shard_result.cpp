@@ -32,6 +32,7 @@ json landmarks_json(const LandmarkErrors& l) {
   for (const Eigen::VectorXf& e : l.shr) shr.push_back(vector_json(e));
   return {{"fp_net", vector_json(l.fp_net)},
           {"dlib", vector_json(l.dlib)},
+          {"dlib_on_detector", vector_json(l.dlib_on_detector)},
           {"shr", shr},
           {"occluded", l.occluded},
           {"box_from", l.box_from},
@@ -113,6 +114,8 @@ LandmarkErrors parse_landmarks(const JsonValue& v, size_t policies) {
   l.fp_net = fp_errors(v.at("fp_net"));
   const JsonValue dlib = v.at("dlib");
   if (!dlib.elements().empty()) l.dlib = fp_errors(dlib);
+  const JsonValue on_detector = v.at("dlib_on_detector");
+  if (!on_detector.elements().empty()) l.dlib_on_detector = fp_errors(on_detector);
   for (const JsonValue& e : v.at("shr").elements(static_cast<int>(policies))) l.shr.push_back(fp_errors(e));
   l.occluded = v.at("occluded").booleans<kNumFPs>();
   l.box_from = v.at("box_from").text();
@@ -140,6 +143,7 @@ std::vector<std::string> row_methods(const std::vector<std::string>& policies, c
     methods.push_back(kFpNetMethod);
     for (const std::string& p : policies) methods.push_back(fp_net_shr_method(p));
     if (l->dlib.size()) methods.push_back(kDlibMethod);  // none where its detector missed
+    if (l->dlib_on_detector.size()) methods.push_back(kDlibOnDetectorMethod);
   }
   std::sort(methods.begin(), methods.end());
   return methods;

@@ -237,6 +237,10 @@ struct LandmarkFigures {
     return static_cast<float>(100 * occluded / occluded_fps);
   }
   float failure_percent() const { return 100.0f * failures / faces; }
+  // Over all faces, a face not found being a failure.
+  float all_faces_failure_percent() const {
+    return 100 * failures_over_all_faces(faces ? failures / static_cast<float>(faces) : 0, faces, not_found);
+  }
   // NME / occluded FPs' NME / failures of the faces found; where some were not found, how
   // many were, and the failures over all faces (a face not found being one).
   std::string cell() const {
@@ -248,7 +252,7 @@ struct LandmarkFigures {
     }
     if (not_found)
       c += " (" + std::to_string(faces) + " of " + std::to_string(faces + not_found) + " found; all faces: " +
-           fixed(100 * failures_over_all_faces(faces ? failures / static_cast<float>(faces) : 0, faces, not_found), 1) +
+           fixed(all_faces_failure_percent(), 1) +
            ")";
     return c;
   }
@@ -264,11 +268,12 @@ ReportSection table2_section(const std::vector<ResultRow>& rows, const std::stri
       "truth says are occluded, and the failure rate (a face's NME above 4 %), all in %, of "
       "FP-net, FP-net+SHR (" + policy + " policy: FP-net's detections where an FP is judged visible, "
       "the registered model's projection where occluded) and dlib's 68-point predictor where it "
-      "ran, by occluded share. Cells: NME / occluded FPs' NME / failures of the faces the method "
+      "ran (on its own HOG detector's box, and on the networks' face detector's box moved into "
+      "dlib's box convention: the two predictors on the same faces), by occluded share. Cells: NME / occluded FPs' NME / failures of the faces the method "
       "found; where its face detector missed some, how many it found and its failures over all "
       "faces, a face not found being one. The paper's values are "
       "on COFW (real occlusion, ω the bounding box size), drawn as reference lines.";
-  std::vector<std::string> methods{kFpNetMethod, fp_net_shr_method(policy), kDlibMethod};
+  std::vector<std::string> methods{kFpNetMethod, fp_net_shr_method(policy), kDlibMethod, kDlibOnDetectorMethod};
   const std::vector<ResultRow> used = only(rows, methods);
   s.csv = results_csv(used);
   if (used.empty()) return s;
@@ -283,7 +288,8 @@ ReportSection table2_section(const std::vector<ResultRow>& rows, const std::stri
   s.table.header.push_back("all");
   LinePlotFigure nme{"NME of the 19 FPs", "occluded share of the face (%)", "NME (%)", {}, {}, true};
   LinePlotFigure occluded{"NME of the occluded FPs", "occluded share of the face (%)", "NME of occluded FPs (%)", {}, {}, true};
-  LinePlotFigure failures{"Failure rate (NME > 4 %)", "occluded share of the face (%)", "failures (%)", {}, {}, true};
+  LinePlotFigure failures{"Failures (NME > 4 % or not found)", "occluded share of the face (%)",
+                          "failures (%)", {}, {}, true};
   for (const std::string& m : methods) {
     if (!by.count(m)) continue;
     std::vector<std::string> line{m};
@@ -291,9 +297,9 @@ ReportSection table2_section(const std::vector<ResultRow>& rows, const std::stri
     for (int l : levels) {
       const LandmarkFigures& x = by[m][l];
       line.push_back(x.cell());
+      if (x.faces || x.not_found) f.x.push_back(static_cast<float>(l)), f.y.push_back(x.all_faces_failure_percent());
       if (!x.faces) continue;
       a.x.push_back(static_cast<float>(l)), a.y.push_back(x.nme_percent());
-      f.x.push_back(static_cast<float>(l)), f.y.push_back(x.failure_percent());
       if (const auto v = x.occluded_percent()) o.x.push_back(static_cast<float>(l)), o.y.push_back(*v);
     }
     line.push_back(all[m].cell());

@@ -19,4 +19,9 @@ struct DlibBaseline {
 // Throws std::invalid_argument when the sample has no true landmarks.
 DlibBaseline dlib_baseline(const Sample& sample, const DlibShapePredictor& dlib, bool oracle = false);
 
+// dlib's 19 FPs (2 x 19) on the box another face detector found: its landmark box (the
+// sample's face_box, where the networks' crop came from) moved into dlib's box convention by
+// kDlibOffsets. None unless the sample's box was detected (box_from "detected").
+std::optional<Eigen::Matrix2Xf> dlib_on_detected_box(const Sample& sample, const DlibShapePredictor& dlib);
+
 }  // namespace shr

@@ -23,6 +23,9 @@ inline constexpr const char* kFpAllMethod = "FP(All)";
 inline constexpr const char* kFpVisMethod = "FP(Vis)";
 inline constexpr const char* kFpNetMethod = "FP-net";
 inline constexpr const char* kDlibMethod = "dlib";
+// dlib's predictor on the box the networks' face detector gave (moved into dlib's box
+// convention): the two landmark predictors on the same faces.
+inline constexpr const char* kDlibOnDetectorMethod = "dlib on the face detector's box";
 // "FP(Vis)+SHR network", "FP-net+SHR greedy", ...
 std::string shr_method(const std::string& policy);
 std::string fp_net_shr_method(const std::string& policy);

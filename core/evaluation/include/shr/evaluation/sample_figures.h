@@ -20,6 +20,7 @@ namespace shr {
 // dlib has no errors: the face is not found for dlib).
 struct LandmarkErrors {
   Eigen::VectorXf fp_net, dlib;
+  Eigen::VectorXf dlib_on_detector;  // kDlibOnDetectorMethod's; empty where it did not run
   std::vector<Eigen::VectorXf> shr;
   std::array<bool, kNumFPs> occluded{};
   std::string box_from;

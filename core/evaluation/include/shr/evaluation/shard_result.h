@@ -14,7 +14,8 @@
 //    {"entry": K, "not_found": OCCLUSION}, the face detector found no face (counted at its level)
 //    {"entry": K, "figures": {"occlusion", "score": [...], "error": [... or null],
 //     "fallback", "visibility": null or 19 x [tp, fp, fn, tn],
-//     "landmarks": null or {"fp_net": [19], "dlib": [] or [19], "shr": [[19], ...],
+//     "landmarks": null or {"fp_net": [19], "dlib": [] or [19], "dlib_on_detector": [] or [19],
+//                           "shr": [[19], ...],
 //                           "occluded": [19 booleans], "box_from", "crop_from_truth",
 //                           "dlib_missed"},
 //     "rows": [results.h's rows, every field, numbers exact]}}]}

@@ -188,8 +188,7 @@ Sample DetectorContext::read(const std::string& path, const std::optional<cv::Re
     s.provenance = p.dump();
     return s;
   }
-  const cv::Mat rgb = read_rgb_image(path);
-  if (rgb.empty()) throw std::runtime_error(path + ": cannot read the image (missing, or not an image)");
+  const cv::Mat rgb = photo_pixels(path);
   const std::string stem = fs::path(path).stem().string();
   // A box given by hand keeps the list of the detector's faces, for the viewer to draw.
   if (given) return photo_face(path, rgb, face_detector().detect(rgb), *given, "given", std::nullopt, stem);
@@ -198,11 +197,7 @@ Sample DetectorContext::read(const std::string& path, const std::optional<cv::Re
     check_landmark_box(box, options_.context, "--box");
     return photo_face(path, rgb, {}, box, "given", std::nullopt, stem);
   }
-  const std::vector<FaceDetection> faces = face_detector().detect(rgb);
-  if (faces.empty())
-    throw NoFaceFound(path + ": no face found by " + face_detector().name() +
-                          " (give its landmark box with --box X Y W H)",
-                      rgb);
+  const std::vector<FaceDetection> faces = photo_faces(path, rgb);
   FaceDetection face = *largest_face(faces);
   if (options_.face) {
     if (*options_.face >= static_cast<int>(faces.size()))
@@ -218,13 +213,8 @@ std::vector<Sample> DetectorContext::read_every_face(const std::string& photo) {
   if (!is_photo(photo) || fs::exists(fs::path(photo).replace_extension(".pts")) || options_.face ||
       options_.largest || !options_.box.empty())
     return {read(photo)};
-  const cv::Mat rgb = read_rgb_image(photo);
-  if (rgb.empty()) throw std::runtime_error(photo + ": cannot read the image (missing, or not an image)");
-  const std::vector<FaceDetection> faces = face_detector().detect(rgb);
-  if (faces.empty())
-    throw NoFaceFound(photo + ": no face found by " + face_detector().name() +
-                          " (give its landmark box with --box X Y W H)",
-                      rgb);
+  const cv::Mat rgb = photo_pixels(photo);
+  const std::vector<FaceDetection> faces = photo_faces(photo, rgb);
   const std::string stem = fs::path(photo).stem().string();
   std::vector<Sample> samples;
   for (size_t k = 0; k < faces.size(); ++k)
@@ -252,6 +242,21 @@ Sample DetectorContext::photo_face(const std::string& path, const cv::Mat& rgb, 
   if (face) p["face"] = faces_json({*face}, face_detector().offsets()).front();
   s.provenance = p.dump();
   return s;
+}
+
+cv::Mat DetectorContext::photo_pixels(const std::string& path) {
+  cv::Mat rgb = read_rgb_image(path);
+  if (rgb.empty()) throw std::runtime_error(path + ": cannot read the image (missing, or not an image)");
+  return rgb;
+}
+
+std::vector<FaceDetection> DetectorContext::photo_faces(const std::string& path, const cv::Mat& rgb) {
+  std::vector<FaceDetection> faces = face_detector().detect(rgb);
+  if (faces.empty())
+    throw NoFaceFound(path + ": no face found by " + face_detector().name() +
+                          " (give its landmark box with --box X Y W H)",
+                      rgb);
+  return faces;
 }
 
 float DetectorContext::crop_roll(const std::optional<FaceDetection>& face) const {

@@ -81,6 +81,9 @@ class DetectorContext {
   Sample photo_face(const std::string& path, const cv::Mat& rgb, const std::vector<FaceDetection>& faces,
                     const cv::Rect2f& box, const std::string& from, const std::optional<FaceDetection>& face,
                     const std::string& id);
+  // A photo's pixels; its faces, or NoFaceFound.
+  static cv::Mat photo_pixels(const std::string& path);
+  std::vector<FaceDetection> photo_faces(const std::string& path, const cv::Mat& rgb);
   // The roll the networks' crop is turned by: the face's (face_roll) with --upright, else 0.
   float crop_roll(const std::optional<FaceDetection>& face) const;
   DetectorOptions options_;

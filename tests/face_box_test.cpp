@@ -17,6 +17,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The boxes of every face the detector found, and the one a click at a point chooses: another
+// face's (the smallest holding the point), never the face registered.
+TEST(FaceBox, AClickInAnotherDetectedFacesBoxChoosesIt) {
+  Sample s;
+  s.roi = cv::Rect2f(0, 0, 10, 10);
+  s.provenance = R"({"landmark_box": [10, 10, 50, 50], "box_from": "detected", "faces": [
+      {"box": [9, 5, 52, 60], "score": 0.9, "landmark_box": [10, 10, 50, 50]},
+      {"box": [100, 5, 60, 60], "score": 0.8, "landmark_box": [100, 10, 60, 60]},
+      {"box": [120, 20, 20, 20], "score": 0.7, "landmark_box": [120, 20, 20, 20]},
+      {"box": [0, 0, 1, 1], "score": 0.7, "landmark_box": [0, 0, -1, 1]}]})";
+  EXPECT_EQ(detected_landmark_boxes(s).size(), 3u) << "a malformed box is left out";
+  EXPECT_FALSE(other_detected_face_at(s, {30, 30})) << "the face registered";
+  EXPECT_EQ(other_detected_face_at(s, {110, 30}), cv::Rect2f(100, 10, 60, 60));
+  EXPECT_EQ(other_detected_face_at(s, {125, 25}), cv::Rect2f(120, 20, 20, 20)) << "the smaller of two";
+  EXPECT_FALSE(other_detected_face_at(s, {300, 300}));
+  s.provenance = R"({"faces": "none"})";
+  EXPECT_TRUE(detected_landmark_boxes(s).empty());
+}
+
 TEST(FaceBox, IsTheProvenancesLandmarkBoxElseTheRoi) {
   Sample s;
   s.roi = cv::Rect2f(10, 20, 30, 40);

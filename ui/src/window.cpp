@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "shr/data/face_detection.h"
 #include "shr/ui/commands.h"
 #include "shr/ui/gl.h"
 #include "shr/ui/imgui_setup.h"
@@ -154,8 +153,10 @@ class MouseHandler {
     }
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       if (pressed_on_) view.nav.inspect = pressed_on_;
-      if (clicked_ && view.layers.face_box)
-        if (const auto other = other_face_under(studio.scene().sample, under)) view.requests.face_box = *other;
+      const bool moved = io.MouseDragMaxDistanceSqr[0] >= io.MouseDragThreshold * io.MouseDragThreshold;
+      if (clicked_ && !moved && view.layers.face_box)
+        if (const auto other = other_detected_face_at(studio.scene().sample, cv::Point2f(under.x(), under.y())))
+          view.requests.face_box = *other;
       clicked_ = false;
       dragged_sp_ = -1;
       pressed_on_.reset();
@@ -171,15 +172,6 @@ class MouseHandler {
     const GroundTruth& truth = *scene.sample.truth;
     if (const auto l = nearest_landmark(truth.fps, truth.nfps, under, radius))
       studio.corrections().press(*l);
-  }
-  // Another face the detector found, whose landmark box holds `at` (the smallest of them).
-  static std::optional<cv::Rect2f> other_face_under(const Sample& sample, const Eigen::Vector2f& at) {
-    const cv::Rect2f shown = face_box(sample);
-    std::optional<cv::Rect2f> best;
-    for (const cv::Rect2f& b : detected_landmark_boxes(sample))
-      if (b.contains(cv::Point2f(at.x(), at.y())) && box_iou(b, shown) < 0.5f && (!best || b.area() < best->area()))
-        best = b;
-    return best;
   }
   int dragged_sp_ = -1;
   bool clicked_ = false;  // a press that has not dragged

@@ -46,6 +46,16 @@ std::vector<cv::Rect2f> detected_landmark_boxes(const Sample& sample) {
   return boxes;
 }
 
+std::optional<cv::Rect2f> other_detected_face_at(const Sample& sample, const cv::Point2f& at) {
+  const cv::Rect2f shown = face_box(sample);
+  std::optional<cv::Rect2f> best;
+  for (const cv::Rect2f& b : detected_landmark_boxes(sample)) {
+    const float both = (b & shown).area(), iou = both / (b.area() + shown.area() - both);
+    if (b.contains(at) && iou < 0.5f && (!best || b.area() < best->area())) best = b;
+  }
+  return best;
+}
+
 std::string box_from(const Sample& sample) {
   const nlohmann::json p = nlohmann::json::parse(sample.provenance, nullptr, false);
   return p.is_object() ? p.value("box_from", "") : "";

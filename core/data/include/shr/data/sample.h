@@ -79,6 +79,9 @@ cv::Rect2f face_box(const Sample& sample);
 // provenance's "faces"), the one its maps were made of among them; empty where none is
 // recorded.
 std::vector<cv::Rect2f> detected_landmark_boxes(const Sample& sample);
+// Another face than the one registered whose landmark box holds `at` (the smallest such,
+// where boxes nest), for a click to choose; nullopt where none does.
+std::optional<cv::Rect2f> other_detected_face_at(const Sample& sample, const cv::Point2f& at);
 
 // Where a sample's landmark box came from (its provenance's box_from: "detected", "not found",
 // "truth", "given"), or "" for a sample that came with its maps.

@@ -182,5 +182,29 @@ TEST(YuNet, FindsTheAnnotatedFaceOfRealPhotos) {
   }
 }
 
+// A small face in a big photo: a 300-W face shrunk to 40 pixels on a 3000-pixel canvas is 8.5
+// pixels at the first pass's 640, too small for YuNet; the second pass (1,600: 21 pixels)
+// finds it, where it is.
+TEST(YuNet, TheSecondPassFindsASmallFaceInABigPhoto) {
+  const fs::path pts = fs::path(SHR_TEST_SHARED_DIR) / "data/300w/afw/1051618982_1.pts";
+  if (!fs::exists(pts)) GTEST_SKIP() << "../shared/data is not here";
+  const Sample s = read_dataset_entry(pts.string());
+  const cv::Rect2f box = landmark_roi(s.truth->fps, s.truth->nfps);
+  const cv::Rect face = network_crop(box, 1.6f) & cv::Rect(0, 0, s.image.cols, s.image.rows);
+  const int side = 40 * face.width / static_cast<int>(box.width);  // the landmark box at ~40 px
+  cv::Mat small, canvas(3000, 3000, CV_8UC3, cv::Scalar::all(120));
+  cv::resize(s.image(face), small, cv::Size(side, side * face.height / face.width), 0, 0, cv::INTER_AREA);
+  const cv::Rect at(2100, 900, small.cols, small.rows);
+  small.copyTo(canvas(at));
+  YuNetSettings one_pass;
+  one_pass.second_pass_side = one_pass.input_side;
+  EXPECT_TRUE(yunet_face_detector(default_yunet_model(), one_pass)->detect(canvas).empty()) << "too small at 640";
+  const std::vector<FaceDetection> found = yunet_face_detector()->detect(canvas);
+  ASSERT_EQ(found.size(), 1u);
+  const cv::Point2f centre = (found[0].box.tl() + found[0].box.br()) * 0.5f;
+  EXPECT_TRUE(cv::Rect2f(at).contains(centre));
+  EXPECT_GT(found[0].box.width, 25.0f) << "in the photo's pixels";
+}
+
 }  // namespace
 }  // namespace shr

@@ -33,6 +33,11 @@ void add_detector_options(CLI::App& c, DetectorOptions& o) {
   c.add_option("--face-detector", o.face_detector,
                "The face detector: yunet (YuNet 2022mar, shipped), haar (OpenCV's Haar cascade, "
                "--cascade), dlib-hog (dlib's HOG detector), or a YuNet FILE.onnx")
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            return is_face_detector_name(name) ? std::string() : "not " + std::string(kFaceDetectorChoices);
+          },
+          "DETECTOR"))
       ->capture_default_str();
   c.add_option("--cascade", o.cascade, "The Haar cascade (XML) of --face-detector haar")->capture_default_str();
   CLI::Option* face = c.add_option("--face", o.face,

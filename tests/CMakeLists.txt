@@ -336,7 +336,8 @@ foreach(usage "synth_count_abc;synth --count abc --out x" "unknown_option;--no-s
               "train_detector_lr;train-detector --data x --out y --lr 5"
               "train_detector_rotation;train-detector --data x --out y --rotation -1"
               "annotations_neither_flagged_nor_all;annotations export x --format cvat --out y"
-              "annotations_unknown_format;annotations export x --format coco --all --out y")
+              "annotations_unknown_format;annotations export x --format coco --all --out y"
+              "unknown_face_detector;register x.png --face-detector mtcnn")
   list(GET usage 0 name)
   list(GET usage 1 arguments)
   add_test(NAME cli.usage_error_exits_2.${name} COMMAND sh -c "${shr} ${arguments}; echo exit=$?")

@@ -25,6 +25,10 @@ bool is_onnx(const std::string& name) {
 
 }  // namespace
 
+bool is_face_detector_name(const std::string& name) {
+  return name == "yunet" || name == "haar" || name == "dlib-hog" || is_onnx(name);
+}
+
 std::unique_ptr<FaceDetector> dlib_hog_face_detector() {
   detect_dlib_faces(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(0)));  // a build without dlib says so now
   return std::make_unique<DlibHogFaceDetector>();
@@ -36,8 +40,7 @@ std::unique_ptr<FaceDetector> make_face_detector(const std::string& name, const 
   if (name == "haar") return haar_face_detector(cascade);
   if (name == "dlib-hog") return dlib_hog_face_detector();
   if (is_onnx(name)) return yunet_face_detector(name, yunet);
-  throw std::runtime_error("--face-detector " + name +
-                           ": not a face detector (yunet, haar, dlib-hog, or a YuNet FILE.onnx)");
+  throw std::runtime_error("--face-detector " + name + ": not " + kFaceDetectorChoices);
 }
 
 }  // namespace shr

@@ -11,6 +11,10 @@
 namespace shr {
 
 inline constexpr const char* kDefaultFaceDetector = "yunet";
+inline constexpr const char* kFaceDetectorChoices = "a face detector (yunet, haar, dlib-hog, or a YuNet FILE.onnx)";
+
+// Whether `name` names a face detector make_face_detector makes (a file is not opened yet).
+bool is_face_detector_name(const std::string& name);
 
 // `cascade`: the Haar cascade file "haar" loads; `yunet`: how YuNet runs. Throws std::runtime_error naming the
 // detector or file and what is wrong (an unknown name lists the choices).

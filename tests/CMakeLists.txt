@@ -691,9 +691,9 @@ add_test(NAME cli.launch.train_detector
                  --out ${SHR_TEST_OUTPUT_DIR}/cli_launch_detector)
 set_tests_properties(cli.launch.train_detector PROPERTIES FIXTURES_REQUIRED cli_dataset
                      PASS_REGULAR_EXPRESSION "fp-net: [0-9]+ training faces, [0-9]+ validation faces, on 2 processes.*epoch 2: train loss [0-9.]+, validation loss [0-9.]+, validation NME [0-9.]+ .*wrote .*fp_net.json")
+# Each run writes a fresh folder (a folder of another build's run is refused, as it should be).
 add_test(NAME cli.maps.a_dataset
-         COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --fp-net ${cli_detectors}/fp/fp_net.json
-                 --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps)
+         COMMAND sh -c "rm -rf ${SHR_TEST_OUTPUT_DIR}/cli_maps && ${shr} maps ${cli_dataset} --fp-net ${cli_detectors}/fp/fp_net.json --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps")
 set_tests_properties(cli.maps.a_dataset PROPERTIES FIXTURES_REQUIRED "cli_dataset;cli_detectors"
                      FIXTURES_SETUP cli_maps PASS_REGULAR_EXPRESSION "wrote 6 samples")
 add_test(NAME cli.register.landmark_table
@@ -702,8 +702,7 @@ set_tests_properties(cli.register.landmark_table PROPERTIES FIXTURES_REQUIRED cl
                      PASS_REGULAR_EXPRESSION "landmarks: the 19 FPs.*crops: face detector \\(yunet\\).*dlib's box: its HOG face detector's.*a face it misses is not found for dlib.*FP-net +[0-9]+ of [0-9]+ .*FP-net\\+SHR .*dlib \\(68-point predictor\\) +[0-9]+ of [0-9]+ ")
 # --crop truth: the old oracle protocol, and the table says so.
 add_test(NAME cli.maps.truth_crops
-         COMMAND $<TARGET_FILE:shr> maps ${cli_dataset} --crop truth --fp-net ${cli_detectors}/fp/fp_net.json
-                 --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth)
+         COMMAND sh -c "rm -rf ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth && ${shr} maps ${cli_dataset} --crop truth --fp-net ${cli_detectors}/fp/fp_net.json --nfp-net ${cli_detectors}/nfp/nfp_net.json --out ${SHR_TEST_OUTPUT_DIR}/cli_maps_truth")
 set_tests_properties(cli.maps.truth_crops PROPERTIES FIXTURES_REQUIRED "cli_dataset;cli_detectors"
                      FIXTURES_SETUP cli_maps_truth PASS_REGULAR_EXPRESSION "wrote 6 samples")
 add_test(NAME cli.register.oracle_table_says_so

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "shr/data/face_detection.h"
+#include "shr/data/face_detector.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/detection/photo_sample.h"
 #include "shr/model/landmark_layout.h"
@@ -166,8 +167,8 @@ TEST(FaceDetection, CropBoxesAndBordersKnownAnswers) {
 
 TEST(FaceDetection, NoFaceIsNoneAndAMissingCascadeIsNamed) {
   const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
-  EXPECT_FALSE(detect_face(blank).has_value());
-  EXPECT_NE(test::error_message([&] { detect_face(blank, "/nonexistent/cascade.xml"); })
+  EXPECT_TRUE(haar_face_detector()->detect(blank).empty());
+  EXPECT_NE(test::error_message([&] { haar_face_detector("/nonexistent/cascade.xml"); })
                 .find("/nonexistent/cascade.xml: cannot load the face cascade"),
             std::string::npos);
 }
@@ -180,9 +181,9 @@ TEST(FaceDetection, FindsTheFaceOfARealPhoto) {
   cv::Mat rgb;
   cv::cvtColor(cv::imread(photo.string()), rgb, cv::COLOR_BGR2RGB);
   const Eigen::Matrix2Xf truth = read_pts((dir / "1051618982_1.pts").string());
-  const auto face = detect_face(rgb);
+  const auto face = largest_face(haar_face_detector()->detect(rgb));
   ASSERT_TRUE(face.has_value());
-  const cv::Rect2f box(*face);
+  const cv::Rect2f box = face->box;
   EXPECT_TRUE(box.contains({truth(0, 30), truth(1, 30)})) << "nose tip (iBUG 30)";
   EXPECT_TRUE(box.contains({truth(0, 36), truth(1, 36)}) && box.contains({truth(0, 45), truth(1, 45)}))
       << "eye corners (iBUG 36, 45)";

@@ -51,13 +51,6 @@ std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascad
   return faces;
 }
 
-std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade) {
-  const std::vector<cv::Rect> faces = detect_faces(rgb, cascade);
-  if (faces.empty()) return std::nullopt;
-  return *std::max_element(faces.begin(), faces.end(),
-                           [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
-}
-
 namespace {
 
 cv::Rect2f square(float cx, float cy, float side) { return {cx - 0.5f * side, cy - 0.5f * side, side, side}; }

@@ -94,9 +94,9 @@ class YuNetFaceDetector : public FaceDetector {
   // The faces at `side` pixels on the photo's larger side (never scaled up), in photo pixels.
   static std::vector<FaceDetection> run(cv::FaceDetectorYN& net, const cv::Mat& rgb, int side) {
     const double scale = std::min(1.0, static_cast<double>(side) / std::max(rgb.cols, rgb.rows));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    if (scale < 1) cv::resize(bgr, bgr, cv::Size(), scale, scale, cv::INTER_AREA);
+    cv::Mat scaled = rgb, bgr;  // scaled first: a big photo's channels are swapped once it is small
+    if (scale < 1) cv::resize(rgb, scaled, cv::Size(), scale, scale, cv::INTER_AREA);
+    cv::cvtColor(scaled, bgr, cv::COLOR_RGB2BGR);
     net.setInputSize(bgr.size());
     cv::Mat out;
     net.detect(bgr, out);

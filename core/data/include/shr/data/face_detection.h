@@ -18,11 +18,9 @@ namespace shr {
 // SHR_FACE_CASCADE overrides it.
 std::string default_face_cascade();
 
-// Every face the cascade finds in an RGB image. Throws std::runtime_error naming the cascade
-// file when it does not load.
+// Every face the cascade finds in an RGB image (face_detector.h's haar_face_detector). Throws
+// std::runtime_error naming the cascade file when it does not load.
 std::vector<cv::Rect> detect_faces(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
-// The largest of them, or nullopt when there is none.
-std::optional<cv::Rect> detect_face(const cv::Mat& rgb, const std::string& cascade = default_face_cascade());
 
 // What a photo's reader throws when the face detector finds no face in it (of an annotated
 // entry: none that matches the annotation), with the photo, so that the viewer can show it and

@@ -16,6 +16,7 @@ struct RegistrationOptions {
   RegistrationSettings settings;
   std::vector<std::string> policies{policy_kind_name(PolicyKind::Network)};  // the first: a run's
   std::string policy_mode = "argmax";
+  std::string peak = peak_method_name(PeakDecoding{}.method);
   std::vector<float> lambda;
 
   std::vector<PolicyKind> policy_kinds() const;
@@ -60,6 +61,15 @@ inline void add_registration_options(CLI::App& c, RegistrationOptions& o) {
                "lambda1 lambda2 lambda3, each 0 to 1 (default 0.21 0.60 0.19)")
       ->expected(3);
   c.add_option("--blur", s.params.blur, "Score blur, 0 to 20 map pixels")->capture_default_str();
+  c.add_option("--peak", o.peak,
+               "How an FP map becomes a point: dark (sub-pixel, DARK's Taylor step on the map "
+               "modulated at --peak-sigma) or argmax (the paper's maximum)")
+      ->check(CLI::IsMember({"dark", "argmax"}))
+      ->capture_default_str();
+  c.add_option("--peak-sigma", s.params.peak.sigma,
+               "DARK's modulation, map pixels (the detector's training sigma), 0.05 to " +
+                   std::to_string(static_cast<int>(kMaxPeakSigma)))
+      ->capture_default_str();
   c.add_option("--sps", s.params.sp_fps,
                "FP indices of the SensiblePoints, each once (default 6 11 18)");
   c.add_option("--seed", s.params.seed, "Seed for the random policy")->capture_default_str();
@@ -86,6 +96,7 @@ inline RegistrationSettings RegistrationOptions::typed_settings() const {
   RegistrationSettings s = settings;
   if (!lambda.empty()) s.params.weights = {lambda[0], lambda[1], lambda[2]};
   s.policy_mode = policy_mode == "sample" ? NetworkPolicy::Mode::Sample : NetworkPolicy::Mode::Argmax;
+  s.params.peak.method = peak_method_from_name(peak);
   return s;
 }
 

@@ -47,6 +47,7 @@ Metadata run_metadata(const RegistrationOptions& o, const std::vector<std::strin
           {"T2", text(p.iterations)},
           {"epsilon2", text(p.step_fraction)},
           {"blur", text(p.blur)},
+          {"peak", std::string(peak_method_name(p.peak.method)) + " (sigma " + text(p.peak.sigma) + ")"},
           {"sps", joined(p.sp_fps)},
           {"seed", text(p.seed)},
           {"fit_shape", p.fit_shape ? "yes" : "no"}};

@@ -38,6 +38,7 @@ add_executable(shr_core_tests
   lambda_selection_test.cpp
   landmark_annotations_test.cpp
   landmark_layout_test.cpp
+  map_peak_test.cpp
   mediapipe_face_test.cpp
   mesh_export_test.cpp
   mesh_loader_test.cpp

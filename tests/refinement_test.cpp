@@ -38,6 +38,28 @@ TEST_F(Refinement, VisitsNT1T2HypothesesAndReturnsTheBest) {
   EXPECT_GE(t.best.score.s, t.initial.score.s);  // never below the start
 }
 
+TEST_F(Refinement, DecodesXaSubPixelByDefaultAndAtTheMapsMaximumAsThePaper) {
+  GreedyPolicy greedy;
+  RefinementParams dark, argmax;
+  dark.steps = argmax.steps = 1;
+  argmax.peak.method = PeakMethod::argmax;
+  double dark_error = 0, argmax_error = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Sample s = sample(40 + i, 0, 0.0f);
+    const RegistrationModel m = registration_model(s);
+    const Trace a = refine({s, m, visibility_}, greedy, argmax), d = refine({s, m, visibility_}, greedy, dark);
+    for (int k = 0; k < kNumFPs; ++k) {
+      const Eigen::Vector2f cell = s.fp_maps->to_map(a.detected_fps.col(k));
+      EXPECT_NEAR(cell.x(), std::round(cell.x()), 1e-3f);
+      EXPECT_NEAR(cell.y(), std::round(cell.y()), 1e-3f);
+      EXPECT_LE((s.fp_maps->to_map(d.detected_fps.col(k)) - cell).cwiseAbs().maxCoeff(), 0.5f + 1e-4f);
+    }
+    dark_error += (d.detected_fps - s.truth->fps).colwise().norm().mean();
+    argmax_error += (a.detected_fps - s.truth->fps).colwise().norm().mean();
+  }
+  EXPECT_LT(dark_error, 0.9 * argmax_error);  // the synthetic maps are Gaussians about the truth
+}
+
 TEST_F(Refinement, GreedyNeverEndsBelowItsStartAndImprovesOnAverage) {
   GreedyPolicy greedy;
   double gain = 0;

@@ -57,6 +57,15 @@ const std::map<std::string, Setter>& setters() {
          s.params.weights = {w[0], w[1], w[2]};
        }},
       {"blur", [](auto& s, py::handle v, const auto& k) { s.params.blur = setting<float>(v, k); }},
+      {"peak",
+       [](auto& s, py::handle v, const auto& k) {
+         try {
+           s.params.peak.method = peak_method_from_name(setting<std::string>(v, k));
+         } catch (const std::invalid_argument& e) {
+           throw py::value_error("setting '" + k + "': " + e.what());
+         }
+       }},
+      {"peak_sigma", [](auto& s, py::handle v, const auto& k) { s.params.peak.sigma = setting<float>(v, k); }},
       {"sps", [](auto& s, py::handle v, const auto& k) { s.params.sp_fps = setting<std::vector<int>>(v, k); }},
       {"seed", [](auto& s, py::handle v, const auto& k) { s.params.seed = setting<uint64_t>(v, k); }},
       {"fit_shape", [](auto& s, py::handle v, const auto& k) { s.params.fit_shape = setting<bool>(v, k); }},
@@ -128,7 +137,7 @@ void bind_registration(py::module_& m) {
       },
       "sample"_a, "policy"_a = "network",
       "Registers the sample with SHR; settings: model, generic, visibility, references, policy_file, "
-      "policy_mode, iterations, steps, step, weights, blur, sps, seed, fit_shape");
+      "policy_mode, iterations, steps, step, weights, blur, peak, peak_sigma, sps, seed, fit_shape");
   m.def(
       "visibility",
       [](const PySample& s, const py::kwargs& settings) {

@@ -23,6 +23,7 @@
 #include "shr/common/tool_provenance.h"
 #include "shr/detection/torchscript_detector.h"
 #include "shr/model/landmark_layout.h"
+#include "shr/data/map_peak.h"
 #include "shr/registration/visibility.h"
 
 namespace shr {
@@ -80,9 +81,10 @@ torch::Tensor heatmap_loss(const torch::Tensor& out, const torch::Tensor& target
   return ((1 + (kPeakWeight - 1) * target) * (out - target).pow(2)).sum();
 }
 
-// Mean landmark error over ω of maps [n, K, 80, 80] against the views' samples.
+// Mean landmark error over ω of maps [n, K, 80, 80] against the views' samples, each map's
+// peak decoded as registration decodes it (DARK at the targets' σ).
 double view_nme(const torch::Tensor& maps, const std::vector<FaceView>& views,
-                const std::vector<const Sample*>& samples, bool fp) {
+                const std::vector<const Sample*>& samples, const DetectorTrainingSettings& s) {
   double sum = 0;
   const torch::Tensor m = maps.contiguous();
   for (size_t i = 0; i < views.size(); ++i) {
@@ -91,10 +93,10 @@ double view_nme(const torch::Tensor& maps, const std::vector<FaceView>& views,
                                          {detail::kNetworkInput, detail::kNetworkInput});
     for (int j = 0; j < m.size(1); ++j)
       cm.maps.push_back(cv::Mat(kMapSize, kMapSize, CV_32F, m[i][j].data_ptr<float>()).clone());
-    const Eigen::Matrix2Xf in_view = detected_fps(cm);  // each map's maximum
+    const Eigen::Matrix2Xf in_view = map_peaks(cm, {PeakMethod::dark, s.sigma});
     const Eigen::Matrix<float, 2, 3>& back = views[i].view_to_image;
     const Eigen::Matrix2Xf predicted = (back.leftCols<2>() * in_view).colwise() + back.col(2);
-    const Eigen::Matrix2Xf& truth = fp ? samples[i]->truth->fps : samples[i]->truth->nfps;
+    const Eigen::Matrix2Xf& truth = s.fp ? samples[i]->truth->fps : samples[i]->truth->nfps;
     sum += (predicted - truth).colwise().norm().mean() / std::max(1e-6f, samples[i]->omega());
   }
   return sum;
@@ -344,7 +346,7 @@ class Trainer {
       loss += heatmap_loss(out, target_tensor(views, s_)).item<double>();
       nme += view_nme(out, views,
                       {validation_samples_.begin() + start, validation_samples_.begin() + start + count},
-                      s_.fp);
+                      s_);
     }
     group_.sum(sums, "summing the validation figures");
     e.validation_loss = loss / validation_faces_;

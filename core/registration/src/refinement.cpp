@@ -168,7 +168,7 @@ Trace refine(const RegistrationInput& in, Policy& policy, const RefinementParams
   trace.sample_id = in.sample.id;
   trace.policy = policy.name();
   trace.sp_fps = params.sp_fps;
-  trace.detected_fps = detected_fps(*in.sample.fp_maps);
+  trace.detected_fps = detected_fps(*in.sample.fp_maps, params.peak);
   const VisibilityResult vis = infer_visibility(in.visibility, *in.sample.fp_maps);
   trace.visible = vis.visible;
   trace.occlusion_ratio = vis.occlusion_ratio;

@@ -50,6 +50,7 @@ void validate(const RefinementParams& p) {
   for (int i = 0; i < 3; ++i)
     check_range("lambda" + std::to_string(i + 1) + " (weights)", lambda[i], 0.0f, kMaxScoreWeight);
   check_sps(p.sp_fps);
+  check_range("peak sigma", p.peak.sigma, 0.05f, kMaxPeakSigma);
   // Within the caps above no product overflows: at most 19 · 1000 · 100 moves.
   const size_t moves =
       p.sp_fps.size() * static_cast<size_t>(p.steps) * static_cast<size_t>(p.iterations);

@@ -161,15 +161,8 @@ float Gaussian2::log_density(const Eigen::Vector2f& x) const {
          std::log(2.0f * static_cast<float>(M_PI));
 }
 
-Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps) {
-  Eigen::Matrix2Xf out(2, fp_maps.count());
-  for (int k = 0; k < fp_maps.count(); ++k) {
-    cv::Point p;
-    cv::minMaxLoc(fp_maps.maps[k], nullptr, nullptr, nullptr, &p);
-    out.col(k) =
-        fp_maps.to_image(Eigen::Vector2f(static_cast<float>(p.x), static_cast<float>(p.y)));
-  }
-  return out;
+Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps, const PeakDecoding& decoding) {
+  return map_peaks(fp_maps, decoding);
 }
 
 VisibilityResult infer_visibility(const VisibilityModel& m, const ConfidenceMaps& fp_maps) {

@@ -28,6 +28,7 @@ struct RefinementParams {
   float blur = kDefaultScoreBlur;
   std::vector<int> sp_fps = default_sp_fps();
   float retrieval_yaw = kRetrievalYaw;
+  PeakDecoding peak;  // how FP-net's maps become x_a (map_peak.h; the paper: argmax)
   uint64_t seed = 0;  // for stochastic policies
   bool fit_shape = false;  // beyond the paper: registered_shape.h
   ShapeFitSettings shape = registered_shape_settings();

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "shr/data/map_peak.h"
 #include "shr/data/sample.h"
 #include "shr/registration/visibility_features.h"
 
@@ -132,7 +133,7 @@ VisibilityModel default_visibility_model();
 // the provenance names none. Throws std::runtime_error when the named file does not load.
 std::shared_ptr<const VisibilityModel> maps_visibility_model(const Sample& sample);
 
-// FP-net's prediction of each FP: the maximum of its map, in image pixels (2 x 19).
-Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps);
+// FP-net's prediction of each FP (x_a): the peak of its map, in image pixels (2 x 19).
+Eigen::Matrix2Xf detected_fps(const ConfidenceMaps& fp_maps, const PeakDecoding& decoding = {});
 
 }  // namespace shr

@@ -50,6 +50,9 @@ void add_detector_options(CLI::App& c, DetectorOptions& o) {
              "Turn the networks' crop by the face's in-plane rotation, from the eyes the face "
              "detector gives (YuNet), so that the networks see the face upright (the shipped "
              "networks were trained on unturned crops: docs/face-detection.md measures both)");
+  c.add_flag("--flip-test", o.flip_test,
+             "Also run the networks on the mirrored crop and average each landmark's two maps "
+             "(test-time augmentation: twice the networks' time; docs/fp-net.md measures it)");
   c.add_option("--crop", o.crop,
                "Of dataset entries with ground truth: crop around the face detector's face that "
                "matches the annotation (none: the face is not found, counted, not registered), or "
@@ -102,8 +105,8 @@ bool is_photo(const std::string& path) {
 
 void DetectorContext::load() {
   std::call_once(loaded_, [this] {
-    fp_ = std::make_unique<TorchScriptDetector>(options_.fp_net);
-    nfp_ = std::make_unique<TorchScriptDetector>(options_.nfp_net);
+    fp_ = std::make_unique<TorchScriptDetector>(options_.fp_net, options_.flip_test);
+    nfp_ = std::make_unique<TorchScriptDetector>(options_.nfp_net, options_.flip_test);
     check_detector_pair(*fp_, *nfp_);
   });
 }

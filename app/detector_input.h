@@ -33,6 +33,7 @@ struct DetectorOptions {
   std::optional<int> face;        // of a photo's faces, the K-th (0: the detector's best)
   bool largest = false;           // of a photo's faces, the largest
   bool upright = false;           // turn the networks' crop by the face's roll (its eyes)
+  bool flip_test = false;         // average the maps with the mirrored crop's
   bool replace_maps = false;  // run the networks on entries that have maps of their own too
 };
 

@@ -12,6 +12,7 @@
 
 #include "shr/data/face_detection.h"
 #include "shr/data/face_detector.h"
+#include "shr/data/face_view.h"
 #include "shr/data/ibug_pts.h"
 #include "shr/detection/photo_sample.h"
 #include "shr/model/landmark_layout.h"
@@ -93,6 +94,34 @@ TEST(TorchScriptDetector, ReordersMapsAndReturnsTheFeature) {
   EXPECT_NEAR(out.maps.maps[20].at<float>(0, 0), 1.0f, 1e-4f);
   ASSERT_EQ(out.feature.size(), 80);  // the green mean of each pooled row
   EXPECT_NEAR(out.feature[5], 128.0f / 255.0f, 1e-4f);
+}
+
+// --flip-test: map k is the mean of the crop's map k and the mirrored crop's map of k's
+// mirror image, flipped back. The test module's map k is the red channel times k + 1.
+TEST(TorchScriptDetector, AFlipTestAveragesEachMapWithItsMirrorsFlippedBack) {
+  const auto dir = test::scratch_dir();
+  save_module((dir / "fp.pt").string(), kNumFPs, false);
+  const TorchScriptDetector plain(describe(dir, "fp", "fp.pt")), flip(describe(dir, "fp", "fp.pt"), true);
+  EXPECT_FALSE(plain.flip_test());
+  EXPECT_TRUE(flip.flip_test());
+  const DetectorOutput out = flip.run(half_red(160));
+  ASSERT_EQ(out.maps.count(), kNumFPs);
+  ASSERT_EQ(fp_mirror()[0], 5);  // r_brow_outer <-> l_brow_outer
+  ASSERT_EQ(fp_mirror()[13], 13);  // the nose tip is its own mirror
+  // The mirrored crop is red on its right; flipped back, red on the left again.
+  EXPECT_NEAR(out.maps.maps[0].at<float>(40, 10), 0.5f * (1 + 6), 1e-4f);
+  EXPECT_NEAR(out.maps.maps[0].at<float>(40, 70), -0.5f * (1 + 6), 1e-4f);
+  EXPECT_NEAR(out.maps.maps[5].at<float>(40, 10), 0.5f * (6 + 1), 1e-4f);
+  EXPECT_NEAR(out.maps.maps[13].at<float>(40, 10), 14.0f, 1e-4f);
+  // The test module treats every pixel alike, so mirroring the crop and flipping its maps
+  // back gives its maps again: a self-mirrored landmark's map is the plain one, also on a
+  // crop that is not symmetric (red top left only).
+  cv::Mat corner(160, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+  corner(cv::Rect(0, 0, 40, 40)).setTo(cv::Scalar(255, 0, 0));
+  const DetectorOutput c = flip.run(corner), p = plain.run(corner);
+  EXPECT_EQ(cv::norm(c.maps.maps[13], p.maps.maps[13], cv::NORM_INF), 0.0);
+  EXPECT_NEAR(c.maps.maps[0].at<float>(5, 5), 3.5f, 1e-4f);
+  EXPECT_NEAR(c.maps.maps[0].at<float>(5, 74), -3.5f, 1e-4f);
 }
 
 TEST(TorchScriptDetector, ANetworkThatDoesNotMatchItsDescriptionIsAClearError) {
@@ -238,6 +267,7 @@ TEST(PhotoSample, ATurnedCropsMapsLandOnThePhotoTurnedBack) {
   const Eigen::Vector2f via_crop = to_image.leftCols<2>() * crop_point + to_image.col(2);
   EXPECT_LT((s.fp_maps->map_to_image * Eigen::Vector3f(20, 60, 1) - via_crop).norm(), 1.0f);
   EXPECT_EQ(nlohmann::json::parse(s.provenance)["maps"]["crop_roll"].get<float>(), static_cast<float>(M_PI / 2));
+  EXPECT_FALSE(nlohmann::json::parse(s.provenance)["maps"].contains("flip_test"));
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ void detect_maps(Sample& s, const cv::Rect& crop, const TorchScriptDetector& fp,
                {"nfp_net", nfp.path()},
                {"crop", {crop.x, crop.y, crop.width, crop.height}}};
   if (roll != 0) p["maps"]["crop_roll"] = roll;
+  if (fp.flip_test()) p["maps"]["flip_test"] = true;
   if (!fp.description().visibility.empty()) p["maps"]["visibility"] = fp.description().visibility;
   if (!fp.description().references.empty()) p["maps"]["references"] = fp.description().references;
   if (!fp.description().policy.empty()) p["maps"]["policy"] = fp.description().policy;

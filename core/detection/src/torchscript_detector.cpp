@@ -11,6 +11,7 @@
 #include "shr/common/asset_dir.h"
 #include "shr/common/json_file.h"
 #include "shr/common/limits.h"
+#include "shr/data/face_view.h"
 #include "shr/detection/torch_runtime.h"
 #include "shr/model/landmark_layout.h"
 
@@ -103,8 +104,8 @@ DetectorDescription load_detector_description(const std::string& path) {
   return d;
 }
 
-TorchScriptDetector::TorchScriptDetector(const std::string& description_path)
-    : path_(description_path), description_(load_detector_description(description_path)) {
+TorchScriptDetector::TorchScriptDetector(const std::string& description_path, bool flip_test)
+    : path_(description_path), description_(load_detector_description(description_path)), flip_test_(flip_test) {
   if (!fs::exists(description_.module_path))
     throw std::runtime_error(path_ + ": its module " + description_.module_path + " does not exist");
   try {
@@ -118,9 +119,7 @@ TorchScriptDetector::~TorchScriptDetector() = default;
 TorchScriptDetector::TorchScriptDetector(TorchScriptDetector&&) noexcept = default;
 TorchScriptDetector& TorchScriptDetector::operator=(TorchScriptDetector&&) noexcept = default;
 
-DetectorOutput TorchScriptDetector::run(const cv::Mat& crop_rgb) const {
-  if (crop_rgb.empty() || crop_rgb.type() != CV_8UC3)
-    throw std::invalid_argument(path_ + ": the detector takes an RGB image (8 bits, 3 channels)");
+DetectorOutput TorchScriptDetector::run_once(const cv::Mat& crop_rgb) const {
   const DetectorDescription& d = description_;
   std::vector<std::optional<FloatTensor>> out;
   try {
@@ -159,6 +158,24 @@ DetectorOutput TorchScriptDetector::run(const cv::Mat& crop_rgb) const {
     result.feature = Eigen::Map<const Eigen::VectorXf>(f.values.data(), static_cast<Eigen::Index>(f.values.size()));
   }
   return result;
+}
+
+DetectorOutput TorchScriptDetector::run(const cv::Mat& crop_rgb) const {
+  if (crop_rgb.empty() || crop_rgb.type() != CV_8UC3)
+    throw std::invalid_argument(path_ + ": the detector takes an RGB image (8 bits, 3 channels)");
+  DetectorOutput result = run_once(crop_rgb);
+  if (!flip_test_) return result;
+  // The mirrored crop's map of landmark mirror[k], mirrored back, is a second look at k.
+  cv::Mat mirrored;
+  cv::flip(crop_rgb, mirrored, 1);
+  const DetectorOutput other = run_once(mirrored);
+  const int* mirror = description_.fp ? fp_mirror().data() : nfp_mirror().data();
+  for (size_t k = 0; k < result.maps.maps.size(); ++k) {
+    cv::Mat back;
+    cv::flip(other.maps.maps[static_cast<size_t>(mirror[k])], back, 1);
+    result.maps.maps[k] = 0.5f * (result.maps.maps[k] + back);
+  }
+  return result;  // the feature stays the unmirrored crop's: the references were built on such
 }
 
 }  // namespace shr

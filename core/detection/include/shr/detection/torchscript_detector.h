@@ -69,7 +69,9 @@ struct DetectorOutput {
 class TorchScriptDetector {
  public:
   // Loads the description and its module; throws std::runtime_error naming what is wrong.
-  explicit TorchScriptDetector(const std::string& description_path);
+  // `flip_test`: each run also looks at the mirrored crop and averages the two maps of each
+  // landmark (its mirror's map flipped back): test-time augmentation at twice the time.
+  explicit TorchScriptDetector(const std::string& description_path, bool flip_test = false);
   ~TorchScriptDetector();
   TorchScriptDetector(TorchScriptDetector&&) noexcept;
   TorchScriptDetector& operator=(TorchScriptDetector&&) noexcept;
@@ -77,6 +79,7 @@ class TorchScriptDetector {
   const DetectorDescription& description() const { return description_; }
   const std::string& path() const { return path_; }  // the description file
 
+  bool flip_test() const { return flip_test_; }
   // The maps of a face crop (RGB CV_8UC3, any size: resized to the network's input). Throws
   // std::runtime_error when the network's outputs do not match its description.
   DetectorOutput run(const cv::Mat& crop_rgb) const;
@@ -85,6 +88,9 @@ class TorchScriptDetector {
   std::string path_;
   DetectorDescription description_;
   std::unique_ptr<ScriptModule> module_;
+  bool flip_test_ = false;
+
+  DetectorOutput run_once(const cv::Mat& crop_rgb) const;
 };
 
 }  // namespace shr

@@ -38,9 +38,9 @@ void bench_detectors(const DetectorOptions& o, const cv::Mat& crop, int count, i
     if (i >= 0) fp_ms += f, nfp_ms += n;
   }
   fp_ms /= count, nfp_ms /= count;
-  std::printf("detectors on %d thread%s (a %dx%d crop, resized to the networks' input), libtorch %s on %s:\n",
-              threads, threads > 1 ? "s" : "", crop.cols, crop.rows, torch_runtime().version().c_str(),
-              torch_runtime().blas().c_str());
+  std::printf("detectors on %d thread%s (a %dx%d crop, resized to the networks' input%s), libtorch %s on %s:\n",
+              threads, threads > 1 ? "s" : "", crop.cols, crop.rows, o.flip_test ? ", and mirrored" : "",
+              torch_runtime().version().c_str(), torch_runtime().blas().c_str());
   std::printf("  FP-net  %8.2f ms per face, %5.2f x the baseline (%s)\n", fp_ms, fp_ms / baseline_ms, o.fp_net.c_str());
   std::printf("  NFP-net %8.2f ms per face, %5.2f x the baseline (%s)\n", nfp_ms, nfp_ms / baseline_ms, o.nfp_net.c_str());
   std::printf("  both    %8.2f ms per face, %5.2f x the baseline\n", fp_ms + nfp_ms, (fp_ms + nfp_ms) / baseline_ms);
@@ -155,6 +155,8 @@ void add_bench_command(CLI::App& cli) {
       ->capture_default_str();
   c->add_option("--fp-net", detectors->fp_net, "FP-net for --detectors")->capture_default_str();
   c->add_option("--nfp-net", detectors->nfp_net, "NFP-net for --detectors")->capture_default_str();
+  c->add_flag("--flip-test", detectors->flip_test,
+              "Time --detectors with the mirrored crop's pass too (shr maps --flip-test)");
   auto files = std::make_shared<ResultFiles>();
   add_result_file_options(*c, *files);
   c->get_option("--quiet")->excludes("--detectors");

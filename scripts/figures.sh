@@ -8,15 +8,19 @@
 #   real-faces  the 300-W validation split as `scripts/real_faces.sh WORK/real --data-only`
 #               prepares it (reconstructed with ICT, occluded at six levels, FP-net's maps of
 #               the face detector's crops): Fig. 5 and Table 2 with the default face, dlib
-#               beside; (real-faces-reconstructed) Fig. 6 and 7 with each photo's own shape.
-# About 10 minutes on 2 cores (5 more the first time, for the real faces' data).
+#               beside; (real-faces-reconstructed) Fig. 6 and 7 with each photo's own shape;
+#   test-set    lfpw-test (224 faces no network, classifier, policy, setting or epoch was
+#               trained, tuned or chosen on), occluded at the six levels, FP-net's maps of the
+#               face detector's crops: Table 2 with the default face, dlib beside.
+# About 12 minutes on 2 cores (5 more the first time, for the real faces' data).
 # Usage: scripts/figures.sh [WORK_DIR]
 set -eu
 cd "$(dirname "$0")/.."
 W=${1:-/tmp/shr-figures}
 B=build/app/shr
 mkdir -p "$W"
-rm -rf assets/figures/synthetic assets/figures/real-faces assets/figures/real-faces-reconstructed
+rm -rf assets/figures/synthetic assets/figures/real-faces assets/figures/real-faces-reconstructed \
+  assets/figures/test-set
 
 $B synth --count 500 --occlusion 0.01 0.04 0.09 0.16 0.25 --seed 77 --out "$W/synthetic" --overwrite
 $B synth --count 500 --occlusion 0 0.04 0.09 0.16 0.25 --seed 78 --out "$W/synthetic-references" --overwrite
@@ -40,3 +44,16 @@ $B report $maps --model default --dlib --figures fig5 table2 --out assets/figure
 $B report $maps --figures fig6 fig7 --out assets/figures/real-faces-reconstructed \
   --title "SHR on the 300-W validation split: the reconstructed faces" \
   --readme README.md --readme-section real-faces-reconstructed
+
+test_maps=""
+seed=60
+for l in 0 0.01 0.04 0.09 0.16 0.25; do
+  seed=$((seed + 1))
+  rm -rf "$W/test/occ_$l" "$W/test/maps_$l"
+  $B occlude ../shared/data/300w/lfpw-test --level $l --seed $seed --out "$W/test/occ_$l"
+  $B maps "$W/test/occ_$l" --out "$W/test/maps_$l"
+  test_maps="$test_maps $W/test/maps_$l"
+done
+$B report $test_maps --model default --dlib --figures table2 --out assets/figures/test-set \
+  --title "SHR on lfpw-test, a test set (never trained, tuned or chosen on): a generic face" \
+  --readme README.md --readme-section test-set

@@ -27,20 +27,14 @@ if [ ! -f "$W/prepared" ]; then  # the data of an earlier whole run are reused
   touch "$W/prepared"
 fi
 [ "${2:-}" = "--data-only" ] && exit 0
-# The previous release's visibility classifier (ζ by the paper's error gap), for its arm.
-git show f225750:assets/detectors/visibility.json > "$W/visibility.gap.json"
-previous="--model default --visibility $W/visibility.gap.json --policy-file assets/policy/default.json"
 maps=""
 for l in $LEVELS; do maps="$maps $W/maps_$l"; done
 $B ablation $maps \
-  --arm "previous release (ζ by the error gap, synthetic-world networks): $previous" \
-  --arm "previous + ζ by cost: --model default --policy-file assets/policy/default.json" \
-  --arm "previous + networks trained on real maps: --model default --visibility $W/visibility.gap.json" \
-  --arm "previous + λ tuned on real maps: $previous --lambda 0.34 0.49 0.17" \
-  --arm "previous + ICT model: --model $ICT --visibility $W/visibility.gap.json --policy-file assets/policy/default.json" \
-  --arm "shipped (ζ by cost, real-map networks): --model default" \
+  --arm "shipped: --model default" \
+  --arm "shipped, the paper's argmax decoding: --model default --peak argmax" \
   --arm "shipped, greedy policy: --model default --policy greedy" \
-  --arm "shipped + λ tuned on real maps: --model default --lambda 0.34 0.49 0.17" \
+  --arm "shipped, synthetic-world policy networks: --model default --policy-file assets/policy/default.json" \
+  --arm "shipped + λ tuned on the previous networks' maps: --model default --lambda 0.34 0.49 0.17" \
   --arm "shipped + ICT model: --model $ICT" \
   --arm "shipped + ICT model + --fit-shape: --model $ICT --fit-shape" \
   --arm "shipped, reconstructed model (oracle shape; Fig. 7 protocol): " \

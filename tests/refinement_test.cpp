@@ -209,6 +209,8 @@ TEST(RefinementParams, EachParameterOutsideItsRangeIsNamedWithTheRange) {
   EXPECT_EQ(error([](RefinementParams& p) { p.blur = 1e9f; }), "blur is 1e+09; it must be 0 to 20");
   EXPECT_EQ(error([](RefinementParams& p) { p.weights.lambda2 = NAN; }),
             "lambda2 (weights) is nan; it must be 0 to 1");
+  EXPECT_EQ(error([](RefinementParams& p) { p.peak.sigma = 0; }), "peak sigma is 0; it must be 0.05 to 10");
+  EXPECT_EQ(error([](RefinementParams& p) { p.peak.sigma = NAN; }), "peak sigma is nan; it must be 0.05 to 10");
   EXPECT_EQ(error([](RefinementParams& p) {
               p.sp_fps = {6, 19};
             }),

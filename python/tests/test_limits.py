@@ -20,6 +20,8 @@ NFP = np.zeros((21, 80, 80), np.float32)
     ({"blur": 1e9}, r"blur is 1e\+09; it must be 0 to 20"),
     ({"weights": (0.21, float("nan"), 0.19)}, r"lambda2 \(weights\) is nan; it must be 0 to 1"),
     ({"sps": [6, 6]}, r"sps: FP 6 is named twice"),
+    ({"peak_sigma": 0.0}, r"peak sigma is 0; it must be 0.05 to 10"),
+    ({"peak": "soft-argmax"}, r"setting 'peak': peak decoding 'soft-argmax': expected dark or argmax"),
     ({"model": "face\0.json"}, r"setting 'model' holds a NUL byte: 'face\\x00.json'"),
 ])
 def test_settings_outside_the_command_lines_ranges_are_named(settings, message):

@@ -7,7 +7,7 @@
 #   3. those training faces occluded at 0, 9, 16 and 25 % (shr occlude), their maps from crops
 #      around the true landmarks (training data: the crop the networks were trained on);
 #   4. the visibility classifier on those maps (shr train-visibility);
-#   5. the policy networks by REINFORCE on those maps (shr train-policy), with the new
+#   5. the policy networks by REINFORCE on those maps (shr train-policy, the paper's 3 epochs), with the new
 #      classifier and references; the validation split at 25 % scored after each epoch;
 #   6. with --install, WORK/detectors copied over assets/detectors/.
 # Nothing here sees the validation split but step 5's read-only score, nor lfpw-test.
@@ -82,7 +82,7 @@ $B maps "$W/val_occ/helen" "$W/val_occ/afw" --fp-net "$D/fp_net.json" --nfp-net 
   --out "$W/val_maps"
 $B train-policy --out "$W/policy" --data $vis --validation "$W/val_maps" \
   --visibility "$D/visibility.json" --references "$D/references.json" \
-  --epochs 1 --lr 3e-3 --discount 0.9 --threads 2
+  --epochs 3 --lr 3e-3 --discount 0.9 --threads 2
 cp "$W/policy"/policy.*.npy "$D/policy.npy"
 sed 's/"policy\.[0-9a-f]*\.npy"/"policy.npy"/' "$W/policy/policy.json" > "$D/policy.json"
 cp "$W/policy/training.csv" "$D/policy.training.csv"

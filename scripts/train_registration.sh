@@ -7,11 +7,12 @@
 #   3. those training faces occluded at 0, 9, 16 and 25 % (shr occlude), their maps from crops
 #      around the true landmarks (training data: the crop the networks were trained on);
 #   4. the visibility classifier on those maps (shr train-visibility);
-#   5. the policy networks by REINFORCE on those maps (shr train-policy, the paper's 3 epochs), with the new
-#      classifier and references; the validation split at 25 % scored after each epoch;
+#   5. the policy networks by REINFORCE on those maps (shr train-policy, the paper's 3
+#      epochs), with the new classifier and references; the validation split at 25 % scored
+#      after each epoch;
 #   6. with --install, WORK/detectors copied over assets/detectors/.
 # Nothing here sees the validation split but step 5's read-only score, nor lfpw-test.
-# About 50 minutes on 2 cores. Usage:
+# About 20 minutes on 2 cores (1,823 training faces). Usage:
 #   scripts/train_registration.sh FP_JSON NFP_JSON [WORK_DIR] [--install]
 set -eu
 cd "$(dirname "$0")/.."

@@ -218,11 +218,25 @@ TEST(FaceDetection, FindsTheFaceOfARealPhoto) {
       << "eye corners (iBUG 36, 45)";
 }
 
+// The test module saved as NET.pt in `dir`, with its description NET.json.
+std::string test_network(const std::filesystem::path& dir, const std::string& net, int maps) {
+  save_module((dir / (net + ".pt")).string(), maps, false);
+  return describe(dir, net, net + ".pt");
+}
+
+// The test module as an FP-net and an NFP-net, in a folder of their own.
+struct TestNetworks {
+  explicit TestNetworks(bool flip_test = false)
+      : dir(test::scratch_dir()),
+        fp(test_network(dir, "fp", kNumFPs), flip_test),
+        nfp(test_network(dir, "nfp", kNumNFPs), flip_test) {}
+  std::filesystem::path dir;
+  TorchScriptDetector fp, nfp;
+};
+
 TEST(PhotoSample, KeepsThePhotoAndGivesTheCropsMapsInPhotoPixels) {
-  const auto dir = test::scratch_dir();
-  save_module((dir / "fp.pt").string(), kNumFPs, false);
-  save_module((dir / "nfp.pt").string(), kNumNFPs, false);
-  const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
+  const TestNetworks nets;
+  const TorchScriptDetector &fp = nets.fp, &nfp = nets.nfp;
   const cv::Mat photo = half_red(400);
   const cv::Rect face(150, 150, 100, 100);
   const Sample s = photo_sample(photo, "p", face, network_crop(face, 1.4f), fp, nfp);
@@ -245,10 +259,8 @@ TEST(PhotoSample, KeepsThePhotoAndGivesTheCropsMapsInPhotoPixels) {
 // A crop turned by a roll (--upright): the networks see the photo turned, and the maps'
 // transform, a full affine now, carries the turn back onto the photo.
 TEST(PhotoSample, ATurnedCropsMapsLandOnThePhotoTurnedBack) {
-  const auto dir = test::scratch_dir();
-  save_module((dir / "fp.pt").string(), kNumFPs, false);
-  save_module((dir / "nfp.pt").string(), kNumNFPs, false);
-  const TorchScriptDetector fp(describe(dir, "fp", "fp.pt")), nfp(describe(dir, "nfp", "nfp.pt"));
+  const TestNetworks nets;
+  const TorchScriptDetector &fp = nets.fp, &nfp = nets.nfp;
   const cv::Mat photo = half_red(400);
   const cv::Rect face(150, 150, 100, 100), crop = network_crop(face, 1.4f);  // 130-269
   const Sample s = photo_sample(photo, "p", face, crop, fp, nfp, static_cast<float>(M_PI / 2));
@@ -268,6 +280,9 @@ TEST(PhotoSample, ATurnedCropsMapsLandOnThePhotoTurnedBack) {
   EXPECT_LT((s.fp_maps->map_to_image * Eigen::Vector3f(20, 60, 1) - via_crop).norm(), 1.0f);
   EXPECT_EQ(nlohmann::json::parse(s.provenance)["maps"]["crop_roll"].get<float>(), static_cast<float>(M_PI / 2));
   EXPECT_FALSE(nlohmann::json::parse(s.provenance)["maps"].contains("flip_test"));
+  const TestNetworks flipped(true);
+  const Sample f = photo_sample(photo, "p", face, crop, flipped.fp, flipped.nfp);
+  EXPECT_TRUE(nlohmann::json::parse(f.provenance)["maps"]["flip_test"].get<bool>());
 }
 
 }  // namespace
